@@ -1,0 +1,1 @@
+//! Dryden wind turbulence (WIND.md). Filled by the wind issue.
