@@ -1,1 +1,17 @@
+//! # fmu-plant: the quadrotor plant and its motors
+//!
+//! Pure Rust physics (SPEC §1–§4) plus the FMU declarations of `quadrotor` and `motors`.
+//! The C symbols are stamped only by the leaf crates under `fmus/`.
 
+pub mod dynamics;
+pub mod integrate;
+pub mod mixer;
+pub mod motors;
+pub mod motors_fmu;
+pub mod params;
+pub mod plant;
+pub mod quadrotor_fmu;
+pub mod rotation;
+
+#[cfg(test)]
+mod physics_tests;
