@@ -1,1 +1,179 @@
+//! Helpers for the cross-crate tests: load a built FMU library with libloading and call its
+//! FMI 2.0 functions as a master would.
+//!
+//! The libraries come from `cargo build --release` (the README's test command builds them
+//! first); `QUADSIM_LIB_DIR` overrides where they are looked for.
+#![allow(clippy::missing_safety_doc)]
 
+use std::ffi::{c_void, CStr, CString};
+use std::os::raw::{c_char, c_int};
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+use fmi2_export::types::*;
+use libloading::{Library, Symbol};
+
+pub fn lib_dir() -> PathBuf {
+    std::env::var_os("QUADSIM_LIB_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/release"))
+}
+
+/// Messages the FMU logged: (status, category, format, message).
+pub type LogBook = Mutex<Vec<(i32, String, String, String)>>;
+
+/// The logger is C-variadic; Rust cannot define variadic functions on stable. On x86-64
+/// System V (and AArch64 Linux) a call through a variadic pointer passes these pointer and
+/// integer arguments exactly like a non-variadic call, so a six-argument function receives
+/// the `"%s"` format and the message. The tests assert that the format is `"%s"`.
+unsafe extern "C" fn record(env: *mut c_void, _name: fmi2String, status: c_int, category: fmi2String, fmt: fmi2String, msg: fmi2String) {
+    let s = |p: *const c_char| if p.is_null() { String::new() } else { unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned() };
+    let book = unsafe { &*(env as *const LogBook) };
+    book.lock().unwrap().push((status, s(category), s(fmt), s(msg)));
+}
+
+pub struct Fmu {
+    lib: Library,
+    pub identifier: String,
+    pub guid: String,
+}
+
+pub struct Instance<'a> {
+    fmu: &'a Fmu,
+    pub c: fmi2Component,
+    pub log: Box<LogBook>,
+    _callbacks: Box<fmi2CallbackFunctions>,
+}
+
+impl Fmu {
+    pub fn load(identifier: &str, guid: String) -> Fmu {
+        let path = lib_dir().join(format!("lib{identifier}.so"));
+        assert!(path.exists(), "{} is missing: run `cargo build --release` first (the README's test command does)", path.display());
+        // SAFETY: loading our own FMU library; its initialisers are Rust's.
+        let lib = unsafe { Library::new(&path) }.expect("dlopen");
+        Fmu { lib, identifier: identifier.into(), guid }
+    }
+
+    pub fn sym<T>(&self, name: &str) -> Symbol<'_, T> {
+        // SAFETY: the caller names the FMI 2.0 signature of `name`.
+        unsafe { self.lib.get(name.as_bytes()) }.unwrap_or_else(|e| panic!("{name}: {e}"))
+    }
+
+    pub fn has(&self, name: &str) -> bool {
+        unsafe { self.lib.get::<*const c_void>(name.as_bytes()) }.is_ok()
+    }
+
+    pub fn instantiate(&self, name: &str, guid: &str) -> Instance<'_> {
+        let log: Box<LogBook> = Box::default();
+        let logger: unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String) = record;
+        let callbacks = Box::new(fmi2CallbackFunctions {
+            // SAFETY: see `record`.
+            logger: Some(unsafe { std::mem::transmute(logger) }),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
+            component_environment: &*log as *const LogBook as *mut c_void,
+        });
+        let f: Symbol<unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component> =
+            self.sym("fmi2Instantiate");
+        let n = CString::new(name).unwrap();
+        let g = CString::new(guid).unwrap();
+        let res = CString::new("file:///tmp/resources").unwrap();
+        let c = unsafe { f(n.as_ptr(), FMI2_COSIMULATION, g.as_ptr(), res.as_ptr(), &*callbacks, 0, 0) };
+        Instance { fmu: self, c, log, _callbacks: callbacks }
+    }
+}
+
+impl Instance<'_> {
+    pub fn messages(&self) -> Vec<String> {
+        self.log.lock().unwrap().iter().map(|m| m.3.clone()).collect()
+    }
+    pub fn formats_are_percent_s(&self) -> bool {
+        self.log.lock().unwrap().iter().all(|m| m.2 == "%s")
+    }
+    fn call0(&self, name: &str) -> fmi2Status {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component) -> fmi2Status> = self.fmu.sym(name);
+        unsafe { f(self.c) }
+    }
+    pub fn setup(&self, t0: f64) -> fmi2Status {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2Boolean, f64, f64, fmi2Boolean, f64) -> fmi2Status> = self.fmu.sym("fmi2SetupExperiment");
+        unsafe { f(self.c, 0, 0.0, t0, 0, 0.0) }
+    }
+    pub fn enter_init(&self) -> fmi2Status {
+        self.call0("fmi2EnterInitializationMode")
+    }
+    pub fn exit_init(&self) -> fmi2Status {
+        self.call0("fmi2ExitInitializationMode")
+    }
+    pub fn terminate(&self) -> fmi2Status {
+        self.call0("fmi2Terminate")
+    }
+    pub fn reset(&self) -> fmi2Status {
+        self.call0("fmi2Reset")
+    }
+    pub fn initialize(&self, reals: &[(u32, f64)]) {
+        assert_eq!(self.setup(0.0), fmi2Status::fmi2OK);
+        assert_eq!(self.set_reals(reals), fmi2Status::fmi2OK);
+        assert_eq!(self.enter_init(), fmi2Status::fmi2OK);
+        assert_eq!(self.exit_init(), fmi2Status::fmi2OK, "{:?}", self.messages());
+    }
+    pub fn set_reals(&self, reals: &[(u32, f64)]) -> fmi2Status {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, *const u32, usize, *const f64) -> fmi2Status> = self.fmu.sym("fmi2SetReal");
+        let vr: Vec<u32> = reals.iter().map(|r| r.0).collect();
+        let v: Vec<f64> = reals.iter().map(|r| r.1).collect();
+        unsafe { f(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
+    }
+    pub fn get_reals(&self, vr: &[u32]) -> Result<Vec<f64>, fmi2Status> {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) -> fmi2Status> = self.fmu.sym("fmi2GetReal");
+        let mut v = vec![0.0; vr.len()];
+        match unsafe { f(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) } {
+            fmi2Status::fmi2OK => Ok(v),
+            s => Err(s),
+        }
+    }
+    pub fn do_step(&self, t: f64, h: f64) -> fmi2Status {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status> = self.fmu.sym("fmi2DoStep");
+        unsafe { f(self.c, t, h, 1) }
+    }
+    pub fn get_state(&self) -> fmi2FMUstate {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status> = self.fmu.sym("fmi2GetFMUstate");
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(unsafe { f(self.c, &mut s) }, fmi2Status::fmi2OK);
+        s
+    }
+    pub fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status> = self.fmu.sym("fmi2SetFMUstate");
+        unsafe { f(self.c, s) }
+    }
+    pub fn free_state(&self, mut s: fmi2FMUstate) {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status> = self.fmu.sym("fmi2FreeFMUstate");
+        assert_eq!(unsafe { f(self.c, &mut s) }, fmi2Status::fmi2OK);
+        assert!(s.is_null());
+    }
+    pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let size_f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status> = self.fmu.sym("fmi2SerializedFMUstateSize");
+        let ser: Symbol<unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut c_char, usize) -> fmi2Status> = self.fmu.sym("fmi2SerializeFMUstate");
+        let mut n = 0;
+        assert_eq!(unsafe { size_f(self.c, s, &mut n) }, fmi2Status::fmi2OK);
+        let mut buf = vec![0u8; n];
+        assert_eq!(unsafe { ser(self.c, s, buf.as_mut_ptr() as *mut c_char, n) }, fmi2Status::fmi2OK);
+        buf
+    }
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, fmi2Status> {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, *const c_char, usize, *mut fmi2FMUstate) -> fmi2Status> = self.fmu.sym("fmi2DeSerializeFMUstate");
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        match unsafe { f(self.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) } {
+            fmi2Status::fmi2OK => Ok(s),
+            e => Err(e),
+        }
+    }
+}
+
+impl Drop for Instance<'_> {
+    fn drop(&mut self) {
+        if !self.c.is_null() {
+            let f: Symbol<unsafe extern "C" fn(fmi2Component)> = self.fmu.sym("fmi2FreeInstance");
+            unsafe { f(self.c) };
+        }
+    }
+}

@@ -1,0 +1,181 @@
+//! The built FMU libraries through dlopen, as a master sees them: exported symbols, GUID
+//! check, state machine, bad input, independent instances, FMU state round trips.
+
+use fmi2_export::types::fmi2Status::{fmi2Error, fmi2OK};
+use fmi2_export::{abi::FUNCTION_NAMES, xml};
+use fmu_plant::motors_fmu::{vars as mv, MotorsFmu};
+use fmu_plant::quadrotor_fmu::{vars as qv, QuadrotorFmu};
+use integration_tests::Fmu;
+
+fn plant() -> Fmu {
+    Fmu::load("quadrotor", xml::guid::<QuadrotorFmu>())
+}
+
+fn motors() -> Fmu {
+    Fmu::load("motors", xml::guid::<MotorsFmu>())
+}
+
+fn hover() -> f64 {
+    fmu_plant::params::hover_speed(0.486, 9.806, 2.9842e-5)
+}
+
+/// A plant flying a manoeuvre: rotor speeds that roll, pitch and yaw it.
+fn manoeuvre(k: usize) -> [(u32, f64); 4] {
+    let s = (k as f64 * 0.05).sin();
+    let w = hover();
+    [(qv::OMEGA1, w + 3.0 * s), (qv::OMEGA2, w - 2.0), (qv::OMEGA3, w + 1.0), (qv::OMEGA4, w + 2.0 * s)]
+}
+
+const WATCH: [u32; 7] = [qv::X, qv::Y, qv::Z, qv::QW, qv::QX, qv::P, qv::R];
+
+#[test]
+fn all_34_functions_are_exported_with_the_standard_answers() {
+    for fmu in [plant(), motors()] {
+        for name in FUNCTION_NAMES {
+            assert!(fmu.has(name), "{} lacks {name}", fmu.identifier);
+        }
+        let tp: libloading::Symbol<unsafe extern "C" fn() -> *const std::os::raw::c_char> = fmu.sym("fmi2GetTypesPlatform");
+        let v: libloading::Symbol<unsafe extern "C" fn() -> *const std::os::raw::c_char> = fmu.sym("fmi2GetVersion");
+        unsafe {
+            assert_eq!(std::ffi::CStr::from_ptr(tp()).to_str().unwrap(), "default");
+            assert_eq!(std::ffi::CStr::from_ptr(v()).to_str().unwrap(), "2.0");
+        }
+    }
+}
+
+#[test]
+fn wrong_guid_gives_null_and_a_logged_message() {
+    let fmu = plant();
+    let inst = fmu.instantiate("bad", "{00000000-0000-0000-0000-000000000000}");
+    assert!(inst.c.is_null());
+    let msgs = inst.messages();
+    assert!(msgs.iter().any(|m| m.contains("GUID")), "{msgs:?}");
+    assert!(inst.formats_are_percent_s(), "logger must be called with \"%s\"");
+}
+
+#[test]
+fn out_of_order_calls_are_errors_and_the_process_lives() {
+    let fmu = plant();
+    let i = fmu.instantiate("p", &fmu.guid);
+    assert!(!i.c.is_null());
+    assert_eq!(i.do_step(0.0, 0.01), fmi2Error);
+    assert_eq!(i.exit_init(), fmi2Error);
+    assert_eq!(i.terminate(), fmi2Error);
+    assert_eq!(i.get_reals(&[qv::Z]), Err(fmi2Error));
+    i.initialize(&[]);
+    assert_eq!(i.enter_init(), fmi2Error);
+    assert_eq!(i.setup(0.0), fmi2Error);
+    assert_eq!(i.do_step(0.0, 0.01), fmi2OK);
+    let msgs = i.messages();
+    assert!(msgs.iter().filter(|m| m.contains("not allowed in phase")).count() >= 5, "{msgs:?}");
+    assert!(i.formats_are_percent_s());
+}
+
+#[test]
+fn nan_input_and_nonpositive_mass_are_errors_naming_the_variable() {
+    let fmu = plant();
+    let i = fmu.instantiate("p", &fmu.guid);
+    i.initialize(&[]);
+    assert_eq!(i.set_reals(&[(qv::WIND_VX, f64::NAN)]), fmi2Error);
+    assert!(i.messages().iter().any(|m| m.contains("'wind_vx'")), "{:?}", i.messages());
+    assert_eq!(i.do_step(0.0, 0.01), fmi2Error, "the instance is in the error phase");
+    assert_eq!(i.reset(), fmi2OK);
+    i.initialize(&[]);
+    assert_eq!(i.set_reals(&[(qv::MASS_SCALE, 0.0)]), fmi2OK);
+    assert_eq!(i.do_step(0.0, 0.01), fmi2Error);
+    assert!(i.messages().iter().any(|m| m.contains("'mass_scale' must be > 0")), "{:?}", i.messages());
+
+    let j = fmu.instantiate("q", &fmu.guid);
+    assert_eq!(j.setup(0.0), fmi2OK);
+    assert_eq!(j.set_reals(&[(qv::MASS, -0.5)]), fmi2Error);
+    assert!(j.messages().iter().any(|m| m.contains("'m'")), "{:?}", j.messages());
+    let k = fmu.instantiate("r", &fmu.guid);
+    assert_eq!(k.set_reals(&[(qv::MASS, 0.0)]), fmi2OK);
+    assert_eq!(k.enter_init(), fmi2OK);
+    assert_eq!(k.exit_init(), fmi2Error);
+    assert!(k.messages().iter().any(|m| m.contains("'m' must be > 0")), "{:?}", k.messages());
+}
+
+fn fly(i: &integration_tests::Instance, from: usize, to: usize) -> Vec<u64> {
+    let mut out = Vec::new();
+    for k in from..to {
+        assert_eq!(i.set_reals(&manoeuvre(k)), fmi2OK);
+        assert_eq!(i.do_step(k as f64 * 0.01, 0.01), fmi2OK);
+        out.extend(i.get_reals(&WATCH).unwrap().iter().map(|x| x.to_bits()));
+    }
+    out
+}
+
+#[test]
+fn interleaved_instances_equal_each_alone() {
+    let fmu = plant();
+    let alone = {
+        let a = fmu.instantiate("alone", &fmu.guid);
+        a.initialize(&[(qv::Z0, 1.0)]);
+        fly(&a, 0, 300)
+    };
+    let a = fmu.instantiate("a", &fmu.guid);
+    let b = fmu.instantiate("b", &fmu.guid);
+    a.initialize(&[(qv::Z0, 1.0)]);
+    b.initialize(&[(qv::Z0, 1.0)]);
+    // Integer parameters are not Reals: SetReal on one is refused.
+    assert_eq!(b.set_reals(&[(qv::MODEL, 1.0)]), fmi2Error);
+    let mut ra = Vec::new();
+    let mut rb = Vec::new();
+    for k in 0..300 {
+        ra.extend(fly(&a, k, k + 1));
+        rb.extend(fly(&b, k, k + 1));
+    }
+    assert_eq!(ra, alone);
+    assert_eq!(rb, alone);
+}
+
+#[test]
+fn fmu_state_get_set_serialize_and_reset_are_exact() {
+    let fmu = plant();
+    let i = fmu.instantiate("p", &fmu.guid);
+    i.initialize(&[(qv::Z0, 1.0)]);
+    fly(&i, 0, 100);
+    let s = i.get_state();
+    let bytes = i.serialize(s);
+    let continued = fly(&i, 100, 250);
+    assert_eq!(i.set_state(s), fmi2OK);
+    assert_eq!(fly(&i, 100, 250), continued, "restored state continues bit-identically");
+    // Deserialized into a fresh instance of the same FMU.
+    let j = fmu.instantiate("q", &fmu.guid);
+    let d = j.deserialize(&bytes).unwrap();
+    assert_eq!(j.set_state(d), fmi2OK);
+    assert_eq!(fly(&j, 100, 250), continued, "deserialized state continues bit-identically");
+    j.free_state(d);
+    i.free_state(s);
+    assert!(j.deserialize(&bytes[..bytes.len() / 2]).is_err());
+    // Another FMU's state is refused.
+    let m = motors();
+    let mi = m.instantiate("m", &m.guid);
+    assert!(mi.deserialize(&bytes).is_err());
+    assert!(mi.messages().iter().any(|x| x.contains("another FMU")), "{:?}", mi.messages());
+    // Reset: the same run again from the start.
+    assert_eq!(i.reset(), fmi2OK);
+    i.initialize(&[(qv::Z0, 1.0)]);
+    let again = fly(&i, 0, 100);
+    let k = fmu.instantiate("k", &fmu.guid);
+    k.initialize(&[(qv::Z0, 1.0)]);
+    assert_eq!(fly(&k, 0, 100), again);
+}
+
+#[test]
+fn motors_feed_through_and_saturate() {
+    let fmu = motors();
+    let i = fmu.instantiate("m", &fmu.guid);
+    i.initialize(&[]);
+    // Hover thrust: every rotor at the hover speed, immediately (T_m = 0).
+    assert_eq!(i.set_reals(&[(mv::T_CMD, 0.486 * 9.806)]), fmi2OK);
+    let w = i.get_reals(&[mv::OMEGA1, mv::OMEGA4, mv::T_REAL]).unwrap();
+    assert!((w[0] - hover()).abs() < 1e-9 && (w[1] - hover()).abs() < 1e-9 && (w[2] - 0.486 * 9.806).abs() < 1e-12, "{w:?}");
+    // Far too much roll torque: rotors 2 and 4 clip, the realised torque is the limit.
+    assert_eq!(i.set_reals(&[(mv::TAUX_CMD, 2.0)]), fmi2OK);
+    let r = i.get_reals(&[mv::OMEGA2, mv::OMEGA4, mv::TAUX_REAL]).unwrap();
+    assert_eq!(r[0], 0.0);
+    assert_eq!(r[1], 280.0);
+    assert!(r[2] < 0.585, "{r:?}");
+}

@@ -1,0 +1,37 @@
+"""libcosimpy 0.0.6 (libcosim, the OSP master) loads and steps every FMU."""
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimObserver import CosimObserver
+from libcosimpy.CosimSlave import CosimLocalSlave
+import fmpy
+import pytest
+
+from conftest import EXPECTED_FMUS, HOVER
+
+
+def vrs(path):
+    return {v.name: v.valueReference for v in fmpy.read_model_description(str(path)).modelVariables}
+
+
+@pytest.mark.parametrize("name", EXPECTED_FMUS)
+def test_libcosim_loads_and_steps(fmus, name):
+    path = fmus / f"{name}.fmu"
+    ex = CosimExecution.from_step_size(step_size=10_000_000)  # 10 ms in ns
+    idx = ex.add_local_slave(CosimLocalSlave(fmu_path=str(path), instance_name=name))
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(obs)
+    v = vrs(path)
+    if name == "quadrotor":
+        ex.real_initial_value(idx, v["z0"], 1.0)
+        for i in range(1, 5):
+            ex.real_initial_value(idx, v[f"omega[{i}]"], HOVER)
+        watch = [v["z"], v["x"]]
+    else:
+        ex.real_initial_value(idx, v["T"], 4.765716)
+        watch = [v["omega[1]"], v["T_real"]]
+    assert ex.step(step_count=1000)
+    values = obs.last_real_values(idx, watch)
+    assert ex.status().current_time == 10_000_000_000
+    if name == "quadrotor":
+        assert abs(values[0] - 1.0) < 1e-9 and abs(values[1]) < 1e-12, values
+    else:
+        assert abs(values[0] - HOVER) < 1e-9 and abs(values[1] - 4.765716) < 1e-12, values

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The project's test command: builds and packs the FMUs, runs every Rust test, then the
+# interop tests with real FMI masters (fmpy, libcosimpy) from a pinned virtualenv.
+# Installs its own Python needs; the system needs cargo, python3 (with venv) and, once the
+# master imports FMUs through the `fmi` crate, libclang-dev (.ci/run installs it).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+venv=.venv
+if [ ! -x "$venv/bin/python" ]; then
+    python3 -m venv "$venv"
+fi
+"$venv/bin/python" -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
+
+cargo build --release --workspace --locked
+target/release/quadsim pack --out target/fmus
+cargo test --release --workspace --locked
+FMU_DIR=target/fmus "$venv/bin/python" -m pytest -q tests/python
