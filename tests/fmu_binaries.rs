@@ -6,6 +6,7 @@ use fmi2_export::{abi::FUNCTION_NAMES, xml};
 use fmu_plant::motors_fmu::{vars as mv, MotorsFmu};
 use fmu_plant::quadrotor_fmu::{vars as qv, QuadrotorFmu};
 use integration_tests::Fmu;
+use wind::fmu::{vars as wv, DrydenWindFmu};
 
 fn plant() -> Fmu {
     Fmu::load("quadrotor", xml::guid::<QuadrotorFmu>())
@@ -178,4 +179,37 @@ fn motors_feed_through_and_saturate() {
     assert_eq!(r[0], 0.0);
     assert_eq!(r[1], 280.0);
     assert!(r[2] < 0.585, "{r:?}");
+}
+
+#[test]
+fn wind_series_is_reproduced_by_reset_and_state_restore() {
+    let fmu = Fmu::load("dryden_wind", xml::guid::<DrydenWindFmu>());
+    let run = |i: &integration_tests::Instance, from: usize, to: usize| -> Vec<u64> {
+        (from..to)
+            .flat_map(|k| {
+                assert_eq!(i.do_step(k as f64 * 0.01, 0.01), fmi2OK);
+                i.get_reals(&[wv::GUST_U, wv::GUST_V, wv::GUST_W, wv::WIND_P, wv::WIND_Q, wv::WIND_R]).unwrap()
+            })
+            .map(f64::to_bits)
+            .collect()
+    };
+    let i = fmu.instantiate("w", &fmu.guid);
+    let setup = [(wv::AIRSPEED, 10.0), (wv::W20, 5.0)];
+    i.initialize(&setup);
+    let first = run(&i, 0, 500);
+    let s = i.get_state();
+    let bytes = i.serialize(s);
+    let tail = run(&i, 500, 1500);
+    assert_eq!(i.set_state(s), fmi2OK);
+    assert_eq!(run(&i, 500, 1500), tail);
+    let j = fmu.instantiate("w2", &fmu.guid);
+    let d = j.deserialize(&bytes).unwrap();
+    assert_eq!(j.set_state(d), fmi2OK);
+    assert_eq!(run(&j, 500, 1500), tail);
+    assert_eq!(i.reset(), fmi2OK);
+    i.initialize(&setup);
+    assert_eq!(run(&i, 0, 500), first, "fmi2Reset reproduces the series");
+    // A step that is not a multiple of T is refused with a reason.
+    assert_eq!(i.do_step(5.0, 0.015), fmi2Error);
+    assert!(i.messages().iter().any(|m| m.contains("not a multiple")), "{:?}", i.messages());
 }

@@ -26,6 +26,7 @@ pub fn all() -> Vec<Entry> {
     vec![
         entry::<fmu_plant::quadrotor_fmu::QuadrotorFmu>(),
         entry::<fmu_plant::motors_fmu::MotorsFmu>(),
+        entry::<wind::fmu::DrydenWindFmu>(),
     ]
 }
 

@@ -5,3 +5,4 @@
 
 pub mod catalog;
 pub mod pack;
+pub mod wind_tools;

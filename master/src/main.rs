@@ -31,6 +31,66 @@ enum Command {
     },
     /// Print the Markdown tables of every FMU's variables (docs/VARIABLES.md).
     Variables,
+    /// Write the wind library's gust series as CSV (what the dryden_wind FMU outputs for the same settings).
+    WindSeries {
+        #[command(flatten)]
+        wind: WindArgs,
+        #[arg(long, default_value_t = 600.0)]
+        seconds: f64,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Plot the ensemble Welch PSD of u, v, w against the analytic Dryden spectra (SVG) and print the band errors.
+    WindPsd {
+        #[command(flatten)]
+        wind: WindArgs,
+        /// Number of runs (seeds 0..runs) in the ensemble.
+        #[arg(long, default_value_t = 32)]
+        runs: u64,
+        #[arg(long, default_value_t = 600.0)]
+        seconds: f64,
+        /// Output directory; the plot is DIR/wind_psd_<mode>.svg.
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+#[derive(clap::Args)]
+struct WindArgs {
+    /// exact or matlab
+    #[arg(long, default_value = "exact")]
+    mode: String,
+    /// W20, mean wind at 20 ft (m/s)
+    #[arg(long, default_value_t = 5.0)]
+    w20: f64,
+    /// Convection speed V (m/s)
+    #[arg(long, default_value_t = 10.0)]
+    airspeed: f64,
+    /// Altitude (m)
+    #[arg(long, default_value_t = 20.0)]
+    altitude: f64,
+    /// Span b (m)
+    #[arg(long, default_value_t = 0.72)]
+    span: f64,
+    /// Sample time T (s)
+    #[arg(long, default_value_t = 0.01)]
+    sample_time: f64,
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+}
+
+impl WindArgs {
+    fn case(&self) -> Result<quadsim::wind_tools::WindCase, String> {
+        let settings = wind::Settings {
+            mode: quadsim::wind_tools::mode_from_name(&self.mode)?,
+            w20: self.w20,
+            span: self.span,
+            sample_time: self.sample_time,
+            seed: self.seed,
+            ..wind::Settings::default()
+        };
+        Ok(quadsim::wind_tools::WindCase { settings, airspeed: self.airspeed, altitude: self.altitude })
+    }
 }
 
 fn run(cli: Cli) -> Result<(), String> {
@@ -61,6 +121,17 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Variables => {
             print!("{}", catalog::variables_markdown());
+            Ok(())
+        }
+        Command::WindSeries { wind, seconds, out } => quadsim::wind_tools::write_series(&wind.case()?, seconds, &out),
+        Command::WindPsd { wind, runs, seconds, out } => {
+            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+            let path = out.join(format!("wind_psd_{}.svg", wind.mode));
+            let errors = quadsim::wind_tools::plot_psd(&wind.case()?, runs, seconds, &path)?;
+            for (i, lo, db, tol) in errors {
+                println!("{} band from {lo:.4} Hz: {db:+.3} dB (tolerance {tol} dB)", ["u", "v", "w"][i]);
+            }
+            println!("wrote {}", path.display());
             Ok(())
         }
     }

@@ -4,7 +4,7 @@ import pathlib
 
 import pytest
 
-EXPECTED_FMUS = ["quadrotor", "motors"]
+EXPECTED_FMUS = ["quadrotor", "motors", "dryden_wind"]
 
 
 def fmu_dir() -> pathlib.Path:

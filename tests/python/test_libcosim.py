@@ -25,13 +25,21 @@ def test_libcosim_loads_and_steps(fmus, name):
         for i in range(1, 5):
             ex.real_initial_value(idx, v[f"omega[{i}]"], HOVER)
         watch = [v["z"], v["x"]]
-    else:
+    elif name == "motors":
         ex.real_initial_value(idx, v["T"], 4.765716)
         watch = [v["omega[1]"], v["T_real"]]
+    else:
+        ex.integer_initial_value(idx, v["airspeed_mode"], 1)
+        ex.real_initial_value(idx, v["airspeed"], 10.0)
+        watch = [v["V_c"], v["gust_u"], v["sigma_w"]]
     assert ex.step(step_count=1000)
     values = obs.last_real_values(idx, watch)
     assert ex.status().current_time == 10_000_000_000
     if name == "quadrotor":
         assert abs(values[0] - 1.0) < 1e-9 and abs(values[1]) < 1e-12, values
-    else:
+    elif name == "motors":
         assert abs(values[0] - HOVER) < 1e-9 and abs(values[1] - 4.765716) < 1e-12, values
+    else:
+        # Default W20 = 7.7 m/s at 20 m: sigma_w = 0.77 m/s; the gust is live and bounded.
+        assert values[0] == 10.0 and abs(values[2] - 0.77) < 1e-12, values
+        assert 0.0 < abs(values[1]) < 5 * 1.4, values

@@ -1,1 +1,15 @@
-//! Dryden wind turbulence (WIND.md). Filled by the wind issue.
+//! # wind: Dryden wind turbulence (MIL-F-8785C), WIND.md
+//!
+//! A plain Rust library — [`scales`] (scale lengths, intensities), [`dryden`] (both discrete
+//! modes, seeded), [`spectrum`] (Welch PSD and the analytic shapes) — and the `dryden_wind`
+//! FMU declaration in [`fmu`], exported by the leaf crate `wind/fmu`.
+
+pub mod dryden;
+pub mod fmu;
+pub mod scales;
+pub mod spectrum;
+
+#[cfg(test)]
+mod statistics_tests;
+
+pub use dryden::{Dryden, Gust, Mode, Settings};
