@@ -49,3 +49,14 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     fn outputs(&mut self, t: f64, values: &mut Values) -> Result<(), ModelError>;
     fn step(&mut self, t: f64, h: f64, values: &mut Values) -> Result<(), ModelError>;
 }
+
+/// The value of a Real that must be strictly positive, or an error naming the variable as
+/// declared in `vars` (e.g. "'m' must be > 0, got 0").
+pub fn positive(vars: &[Variable], values: &Values, vr: u32) -> Result<f64, ModelError> {
+    let x = values.real(vr);
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(ModelError::new(format!("'{}' must be > 0, got {x}", vars[vr as usize].name)))
+    }
+}

@@ -251,3 +251,37 @@ fn panics_become_errors_through_the_c_abi() {
         abi::free_instance::<Integrator>(c);
     }
 }
+
+/// The same model with one description changed in its table.
+#[derive(Clone, Serialize, Deserialize)]
+struct Redescribed(Integrator);
+
+const REDESCRIBED: &[Variable] = &{
+    let mut v = [vars::VARIABLES[0], vars::VARIABLES[1], vars::VARIABLES[2], vars::VARIABLES[3], vars::VARIABLES[4], vars::VARIABLES[5]];
+    v[1].description = "a different description";
+    v
+};
+
+impl Model for Redescribed {
+    const IDENTIFIER: &'static str = "integrator";
+    const DESCRIPTION: &'static str = "Test model";
+    const VARIABLES: &'static [Variable] = REDESCRIBED;
+    fn new(v: &Values, t0: f64) -> Result<Self, ModelError> {
+        Integrator::new(v, t0).map(Redescribed)
+    }
+    fn outputs(&mut self, t: f64, v: &mut Values) -> Result<(), ModelError> {
+        self.0.outputs(t, v)
+    }
+    fn step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
+        self.0.step(t, h, v)
+    }
+}
+
+#[test]
+fn guid_changes_when_the_interface_changes() {
+    assert_eq!(vars::VARIABLES.len(), 6);
+    assert_ne!(xml::guid::<Integrator>(), xml::guid::<Redescribed>());
+    assert_eq!(xml::guid::<Integrator>(), xml::guid::<Integrator>(), "and is stable otherwise");
+    // A binary built from one interface refuses the other's GUID.
+    assert!(Instance::<Redescribed>::new("x", true, &xml::guid::<Integrator>(), None, false, Box::new(|_, _, _| {})).is_err());
+}

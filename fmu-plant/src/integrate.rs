@@ -14,24 +14,40 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use crate::dynamics::{euler_derivative, rigid_derivative, EulerState, Loads, RigidState};
 use crate::params::Body;
 
-pub fn rk4_rigid(body: &Body, loads: &Loads, s: &RigidState, dt: f64) -> RigidState {
-    let f = |x: &RigidState| rigid_derivative(body, loads, x);
-    let k1 = f(s);
-    let k2 = f(&s.axpy(dt / 2.0, &k1));
-    let k3 = f(&s.axpy(dt / 2.0, &k2));
-    let k4 = f(&s.axpy(dt, &k3));
-    let mut next = s.axpy(dt / 6.0, &k1).axpy(dt / 3.0, &k2).axpy(dt / 3.0, &k3).axpy(dt / 6.0, &k4);
-    next.attitude /= next.attitude.norm();
-    next
+/// A state that RK4 can combine: `self + h d`.
+pub trait Axpy: Sized {
+    fn axpy(&self, h: f64, d: &Self) -> Self;
 }
 
-pub fn rk4_euler(body: &Body, loads: &Loads, s: &EulerState, dt: f64) -> EulerState {
-    let f = |x: &EulerState| euler_derivative(body, loads, x);
+impl Axpy for RigidState {
+    fn axpy(&self, h: f64, d: &Self) -> Self {
+        RigidState::axpy(self, h, d)
+    }
+}
+
+impl Axpy for EulerState {
+    fn axpy(&self, h: f64, d: &Self) -> Self {
+        EulerState::axpy(self, h, d)
+    }
+}
+
+/// One classical RK4 step (eq. 4.36) of `x' = f(x)`.
+pub fn rk4<S: Axpy>(s: &S, dt: f64, f: impl Fn(&S) -> S) -> S {
     let k1 = f(s);
     let k2 = f(&s.axpy(dt / 2.0, &k1));
     let k3 = f(&s.axpy(dt / 2.0, &k2));
     let k4 = f(&s.axpy(dt, &k3));
     s.axpy(dt / 6.0, &k1).axpy(dt / 3.0, &k2).axpy(dt / 3.0, &k3).axpy(dt / 6.0, &k4)
+}
+
+pub fn rk4_rigid(body: &Body, loads: &Loads, s: &RigidState, dt: f64) -> RigidState {
+    let mut next = rk4(s, dt, |x| rigid_derivative(body, loads, x));
+    next.attitude /= next.attitude.norm();
+    next
+}
+
+pub fn rk4_euler(body: &Body, loads: &Loads, s: &EulerState, dt: f64) -> EulerState {
+    rk4(s, dt, |x| euler_derivative(body, loads, x))
 }
 
 /// exp of the body rotation `w h` as a quaternion factor (rotation by |w| h about w).

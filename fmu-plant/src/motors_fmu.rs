@@ -133,11 +133,8 @@ impl Model for MotorsFmu {
     const VARIABLES: &'static [Variable] = VARIABLES;
 
     fn new(v: &Values, _start_time: f64) -> Result<Self, ModelError> {
-        let positive = |vr: u32, name: &str| {
-            let x = v.real(vr);
-            if x > 0.0 { Ok(x) } else { Err(ModelError::new(format!("'{name}' must be > 0, got {x}"))) }
-        };
-        let rotors = Rotors { thrust_coeff: positive(THRUST_COEFF, "b")?, drag_coeff: positive(DRAG_COEFF, "d")?, arm: positive(ARM, "l")? };
+        let positive = |vr: u32| fmi2_export::positive(VARIABLES, v, vr);
+        let rotors = Rotors { thrust_coeff: positive(THRUST_COEFF)?, drag_coeff: positive(DRAG_COEFF)?, arm: positive(ARM)? };
         let (w_min, w_max) = (v.real(W_MIN), v.real(W_MAX));
         if w_min > w_max {
             return Err(ModelError::new(format!("'w_min' ({w_min}) is above 'w_max' ({w_max})")));

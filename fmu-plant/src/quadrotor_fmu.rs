@@ -114,20 +114,15 @@ pub struct QuadrotorFmu {
     wrench_input: bool,
 }
 
-fn positive(v: &Values, vr: u32, name: &str) -> Result<f64, ModelError> {
-    let x = v.real(vr);
-    if x > 0.0 {
-        Ok(x)
-    } else {
-        Err(ModelError::new(format!("'{name}' must be > 0, got {x}")))
-    }
+fn positive(v: &Values, vr: u32) -> Result<f64, ModelError> {
+    fmi2_export::positive(VARIABLES, v, vr)
 }
 
 impl QuadrotorFmu {
     /// The loads of the current inputs, with their validation.
     fn loads(&self, v: &Values) -> Result<Loads, ModelError> {
-        let mass = self.plant.body.mass * positive(v, MASS_SCALE, "mass_scale")?;
-        let inertia = self.plant.body.inertia * positive(v, INERTIA_SCALE, "inertia_scale")?;
+        let mass = self.plant.body.mass * positive(v, MASS_SCALE)?;
+        let inertia = self.plant.body.inertia * positive(v, INERTIA_SCALE)?;
         let (wrench, net) = if self.wrench_input {
             (Vector4::from(v.reals::<4>(T_IN)), 0.0)
         } else {
@@ -155,16 +150,16 @@ impl Model for QuadrotorFmu {
 
     fn new(v: &Values, _start_time: f64) -> Result<Self, ModelError> {
         let body = Body {
-            mass: positive(v, MASS, "m")?,
+            mass: positive(v, MASS)?,
             gravity: v.real(GRAVITY),
-            inertia: Vector3::new(positive(v, JX, "Jx")?, positive(v, JY, "Jy")?, positive(v, JZ, "Jz")?),
+            inertia: Vector3::new(positive(v, JX)?, positive(v, JY)?, positive(v, JZ)?),
             drag: Vector3::from(v.reals::<3>(KX)),
             rot_damping: Vector3::from(v.reals::<3>(KPX)),
             rotor_inertia: v.real(ROTOR_INERTIA),
             prop_radius: v.real(PROP_RADIUS),
             ground_effect: v.bool(GROUND_EFFECT),
         };
-        let rotors = Rotors { thrust_coeff: positive(v, THRUST_COEFF, "b")?, drag_coeff: positive(v, DRAG_COEFF, "d")?, arm: positive(v, ARM, "l")? };
+        let rotors = Rotors { thrust_coeff: positive(v, THRUST_COEFF)?, drag_coeff: positive(v, DRAG_COEFF)?, arm: positive(v, ARM)? };
         let thesis = v.int(MODEL) == 1;
         let integrator = if v.int(INTEGRATOR) == 1 { Integrator::CrouchGrossman } else { Integrator::Rk4 };
         if thesis && integrator == Integrator::CrouchGrossman {
