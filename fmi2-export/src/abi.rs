@@ -230,12 +230,7 @@ pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
     unsafe {
         with::<M>(c, "fmi2GetBoolean", |i| {
             let out = slice_mut(value, n)?;
-            let mut tmp = vec![false; n];
-            let s = i.get_boolean(slice(vr, n)?, &mut tmp)?;
-            for (o, b) in out.iter_mut().zip(tmp) {
-                *o = if b { FMI2_TRUE } else { FMI2_FALSE };
-            }
-            Ok(s)
+            i.get(slice(vr, n)?, crate::Kind::Boolean, |k, x| out[k] = if x != 0.0 { FMI2_TRUE } else { FMI2_FALSE })
         })
     }
 }
@@ -260,8 +255,8 @@ pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
 pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean) -> fmi2Status {
     unsafe {
         with::<M>(c, "fmi2SetBoolean", |i| {
-            let b: Vec<bool> = slice(value, n)?.iter().map(|&v| v != 0).collect();
-            i.set_boolean(slice(vr, n)?, &b)
+            let values = slice(value, n)?;
+            i.set(slice(vr, n)?, crate::Kind::Boolean, |k| if values[k] != 0 { 1.0 } else { 0.0 })
         })
     }
 }

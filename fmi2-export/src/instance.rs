@@ -281,7 +281,7 @@ impl<M: Model> Instance<M> {
         Ok(v)
     }
 
-    fn get(&mut self, vrs: &[u32], kind: Kind, mut out: impl FnMut(usize, f64)) -> CallResult {
+    pub(crate) fn get(&mut self, vrs: &[u32], kind: Kind, mut out: impl FnMut(usize, f64)) -> CallResult {
         self.require(&[Phase::InitializationMode, Phase::StepComplete, Phase::Terminated, Phase::Error])?;
         for &vr in vrs {
             Self::variable(vr, kind)?;
@@ -295,7 +295,7 @@ impl<M: Model> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
-    fn set(&mut self, vrs: &[u32], kind: Kind, value: impl Fn(usize) -> f64) -> CallResult {
+    pub(crate) fn set(&mut self, vrs: &[u32], kind: Kind, value: impl Fn(usize) -> f64) -> CallResult {
         self.require(&[Phase::Instantiated, Phase::InitializationMode, Phase::StepComplete])?;
         let initializing = self.core.phase != Phase::StepComplete;
         for (i, &vr) in vrs.iter().enumerate() {
