@@ -213,3 +213,21 @@ fn wind_series_is_reproduced_by_reset_and_state_restore() {
     assert_eq!(i.do_step(5.0, 0.015), fmi2Error);
     assert!(i.messages().iter().any(|m| m.contains("not a multiple")), "{:?}", i.messages());
 }
+
+#[test]
+fn wind_guard_warning_at_initialization_reaches_the_master() {
+    use fmi2_export::types::fmi2Status::fmi2Warning;
+    let fmu = Fmu::load("dryden_wind", xml::guid::<DrydenWindFmu>());
+    let i = fmu.instantiate("w", &fmu.guid);
+    // Warnings are logged only with debug logging on (errors always are).
+    let logging: libloading::Symbol<unsafe extern "C" fn(fmi2_export::types::fmi2Component, i32, usize, *const *const std::os::raw::c_char) -> fmi2_export::types::fmi2Status> =
+        fmu.sym("fmi2SetDebugLogging");
+    assert_eq!(unsafe { logging(i.c, 1, 0, std::ptr::null()) }, fmi2OK);
+    assert_eq!(i.setup(0.0), fmi2OK);
+    // V_c = V_min = 10 m/s with T = 30 ms: pi V T / (4 b) = 0.33 > 0.25.
+    assert_eq!(i.set_reals(&[(wv::V_MIN, 10.0), (wv::SAMPLE_TIME, 0.03)]), fmi2OK);
+    assert_eq!(i.enter_init(), fmi2OK);
+    assert_eq!(i.exit_init(), fmi2Warning);
+    assert!(i.messages().iter().any(|m| m.contains("pi V T / (4 b)") && m.contains("> 0.25")), "{:?}", i.messages());
+    assert_eq!(i.do_step(0.0, 0.03), fmi2OK, "a warning does not stop the instance");
+}

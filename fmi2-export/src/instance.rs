@@ -256,7 +256,7 @@ impl<M: Model> Instance<M> {
     fn refresh_outputs(&mut self) -> Result<(), Fail> {
         let core = &mut self.core;
         if core.model.is_none() || (core.phase == Phase::InitializationMode && core.dirty) {
-            core.model = Some(M::new(&core.values, core.start_time).map_err(|e| Fail::Failed(e.0))?);
+            core.model = Some(M::new(&mut core.values, core.start_time).map_err(|e| Fail::Failed(e.0))?);
             core.dirty = true;
         }
         if core.dirty {
@@ -359,7 +359,6 @@ impl<M: Model> Instance<M> {
                 "currentCommunicationPoint {t} does not match the instance's time {now}"
             )));
         }
-        self.refresh_outputs()?;
         let core = &mut self.core;
         let model = core.model.as_mut().expect("built at initialization");
         model.step(t, h, &mut core.values).map_err(|e| Fail::Failed(format!("at t = {t}: {}", e.0)))?;

@@ -29,10 +29,12 @@ impl std::error::Error for ModelError {}
 ///
 /// Lifecycle as the export layer drives it:
 /// - `new` builds the model from the parameter and start values whenever outputs are needed
-///   in initialization mode and once more at `fmi2ExitInitializationMode` (validate here);
+///   in initialization mode and once more at `fmi2ExitInitializationMode` (validate here; it
+///   only reads `values`, and may report warnings with `values.warn`);
 /// - `outputs` computes every output from the state and the current inputs (called lazily
 ///   after inputs changed, so direct feedthrough works in Gauss–Seidel masters);
-/// - `step` advances the state from `t` to `t + h` with the inputs held.
+/// - `step` advances the state from `t` to `t + h` with the inputs held (reading the inputs
+///   itself: outputs are not refreshed before a step).
 ///
 /// The whole model value is the FMU state: `Clone` for `fmi2GetFMUstate`, serde for
 /// serialization. It must therefore own everything that influences its future (RNG states,
@@ -45,7 +47,7 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     /// The variable table (see [`crate::variables!`]).
     const VARIABLES: &'static [Variable];
 
-    fn new(values: &Values, start_time: f64) -> Result<Self, ModelError>;
+    fn new(values: &mut Values, start_time: f64) -> Result<Self, ModelError>;
     fn outputs(&mut self, t: f64, values: &mut Values) -> Result<(), ModelError>;
     fn step(&mut self, t: f64, h: f64, values: &mut Values) -> Result<(), ModelError>;
 }

@@ -31,7 +31,7 @@ impl Model for Integrator {
     const IDENTIFIER: &'static str = "integrator";
     const DESCRIPTION: &'static str = "Test model";
     const VARIABLES: &'static [Variable] = vars::VARIABLES;
-    fn new(v: &Values, _t0: f64) -> Result<Self, ModelError> {
+    fn new(v: &mut Values, _t0: f64) -> Result<Self, ModelError> {
         if v.real(vars::GAIN) == 0.0 {
             return Err(ModelError::new("parameter 'gain' must not be 0"));
         }
@@ -266,7 +266,7 @@ impl Model for Redescribed {
     const IDENTIFIER: &'static str = "integrator";
     const DESCRIPTION: &'static str = "Test model";
     const VARIABLES: &'static [Variable] = REDESCRIBED;
-    fn new(v: &Values, t0: f64) -> Result<Self, ModelError> {
+    fn new(v: &mut Values, t0: f64) -> Result<Self, ModelError> {
         Integrator::new(v, t0).map(Redescribed)
     }
     fn outputs(&mut self, t: f64, v: &mut Values) -> Result<(), ModelError> {

@@ -64,9 +64,3 @@ pub struct fmi2CallbackFunctions {
     pub step_finished: fmi2StepFinished,
     pub component_environment: fmi2ComponentEnvironment,
 }
-
-#[allow(dead_code)]
-fn _assert_ffi_sizes() {
-    let _: [u8; 4] = [0; std::mem::size_of::<fmi2Status>()];
-    let _ = std::mem::size_of::<c_void>();
-}

@@ -125,9 +125,7 @@ pub fn check_declaration(vars: &[Variable]) -> Vec<String> {
 
 /// The modelDescription.xml of `M`, with its GUID.
 pub fn model_description<M: Model>() -> String {
-    let draft = write_document::<M>("");
-    let guid = format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, draft.as_bytes()));
-    write_document::<M>(&guid)
+    write_document::<M>(&guid::<M>())
 }
 
 /// The GUID that `model_description::<M>()` carries and `fmi2Instantiate` checks.

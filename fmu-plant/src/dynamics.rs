@@ -54,7 +54,8 @@ pub fn ground_effect(prop_radius: f64, z: f64) -> f64 {
     1.0 / (1.0 - ratio * ratio)
 }
 
-fn effective_thrust(body: &Body, loads: &Loads, z: f64) -> f64 {
+/// The thrust acting on the body at altitude `z` (with the ground effect when enabled).
+pub fn effective_thrust(body: &Body, loads: &Loads, z: f64) -> f64 {
     if body.ground_effect {
         loads.thrust * ground_effect(body.prop_radius, z)
     } else {

@@ -132,8 +132,8 @@ impl Model for MotorsFmu {
         "Quadrotor motors (SPEC 4): inverse-mixer allocation, rotor-speed saturation with flags, exact first-order lag, wrench/speed/PWM inputs, ideal-actuator option";
     const VARIABLES: &'static [Variable] = VARIABLES;
 
-    fn new(v: &Values, _start_time: f64) -> Result<Self, ModelError> {
-        let positive = |vr: u32| fmi2_export::positive(VARIABLES, v, vr);
+    fn new(v: &mut Values, _start_time: f64) -> Result<Self, ModelError> {
+        let positive = |vr: u32| fmi2_export::positive(VARIABLES, &*v, vr);
         let rotors = Rotors { thrust_coeff: positive(THRUST_COEFF)?, drag_coeff: positive(DRAG_COEFF)?, arm: positive(ARM)? };
         let (w_min, w_max) = (v.real(W_MIN), v.real(W_MAX));
         if w_min > w_max {

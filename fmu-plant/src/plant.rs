@@ -47,6 +47,14 @@ pub struct Report {
     pub rates: Vector3<f64>,
 }
 
+/// Inelastic, no-slip contact: below z = 0 the vehicle is put on the ground at rest.
+fn ground(enabled: bool, position: &mut Vector3<f64>, velocity: &mut Vector3<f64>) {
+    if enabled && position.z < 0.0 {
+        position.z = 0.0;
+        *velocity = Vector3::zeros();
+    }
+}
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Plant {
     pub body: Body,
@@ -89,17 +97,11 @@ impl Plant {
                         Integrator::Rk4 => rk4_rigid(&self.body, loads, s, dt),
                         Integrator::CrouchGrossman => crouch_grossman_rigid(&self.body, loads, s, dt),
                     };
-                    if self.ground_contact && s.position.z < 0.0 {
-                        s.position.z = 0.0;
-                        s.velocity = Vector3::zeros();
-                    }
+                    ground(self.ground_contact, &mut s.position, &mut s.velocity);
                 }
                 State::Thesis(s) => {
                     *s = rk4_euler(&self.body, loads, s, dt);
-                    if self.ground_contact && s.position.z < 0.0 {
-                        s.position.z = 0.0;
-                        s.velocity = Vector3::zeros();
-                    }
+                    ground(self.ground_contact, &mut s.position, &mut s.velocity);
                 }
             }
         }

@@ -148,7 +148,7 @@ impl Model for QuadrotorFmu {
         "Quadrotor rigid-body plant (SPEC 3): full quaternion model or the thesis' Euler model, RK4 or Crouch-Grossman sub-steps, wind and disturbance inputs";
     const VARIABLES: &'static [Variable] = VARIABLES;
 
-    fn new(v: &Values, _start_time: f64) -> Result<Self, ModelError> {
+    fn new(v: &mut Values, _start_time: f64) -> Result<Self, ModelError> {
         let body = Body {
             mass: positive(v, MASS)?,
             gravity: v.real(GRAVITY),
@@ -185,11 +185,7 @@ impl Model for QuadrotorFmu {
         v.set_reals(PHI, r.angles.as_slice());
         v.set_reals(PHI_DOT, r.angle_rates.as_slice());
         v.set_reals(P, r.rates.as_slice());
-        let thrust = if self.plant.body.ground_effect {
-            loads.thrust * crate::dynamics::ground_effect(self.plant.body.prop_radius, r.position.z)
-        } else {
-            loads.thrust
-        };
+        let thrust = crate::dynamics::effective_thrust(&self.plant.body, &loads, r.position.z);
         v.set_reals(T_APPLIED, &[thrust, loads.torque.x, loads.torque.y, loads.torque.z]);
         Ok(())
     }

@@ -68,25 +68,23 @@ pub struct DrydenWindFmu {
     dryden: Dryden,
     mean: Vector3<f64>,
     heading: f64,
-    altitude_from_input: bool,
-    altitude: f64,
-    constant_airspeed: Option<f64>,
-    v_min: f64,
     window: (f64, f64),
 }
 
-impl DrydenWindFmu {
-    fn conditions(&self, v: &Values) -> (f64, f64) {
-        let altitude = if self.altitude_from_input { v.real(Z) } else { self.altitude };
-        let airspeed = self.constant_airspeed.unwrap_or_else(|| {
-            let rel = Vector3::new(v.real(VX), v.real(VY), v.real(VZ)) - self.mean;
-            rel.norm().max(self.v_min)
-        });
-        (airspeed, altitude)
-    }
+/// Convection speed and altitude under the current inputs (WIND.md §4).
+fn conditions(v: &Values, mean: &Vector3<f64>) -> (f64, f64) {
+    let altitude = if v.bool(ALTITUDE_FROM_INPUT) { v.real(Z) } else { v.real(ALTITUDE) };
+    let airspeed = if v.int(AIRSPEED_MODE) == 1 {
+        v.real(AIRSPEED)
+    } else {
+        (Vector3::new(v.real(VX), v.real(VY), v.real(VZ)) - mean).norm().max(v.real(V_MIN))
+    };
+    (airspeed, altitude)
+}
 
+impl DrydenWindFmu {
     fn follow(&mut self, v: &mut Values) -> Result<(), ModelError> {
-        let (airspeed, altitude) = self.conditions(v);
+        let (airspeed, altitude) = conditions(v, &self.mean);
         let (v0, h0) = (self.dryden.airspeed, self.dryden.altitude);
         let moved = |a: f64, b: f64| (a - b).abs() > 0.01 * b.abs() || (a == 0.0) != (b == 0.0);
         if moved(airspeed, v0) || moved(altitude.max(10.0 * scales::FT), h0.max(10.0 * scales::FT)) {
@@ -104,7 +102,7 @@ impl Model for DrydenWindFmu {
         "Dryden wind turbulence (MIL-F-8785C, WIND.md): seeded linear and angular gusts, exact or Simulink-discrete filters, mean wind, active window";
     const VARIABLES: &'static [Variable] = VARIABLES;
 
-    fn new(v: &Values, _start_time: f64) -> Result<Self, ModelError> {
+    fn new(v: &mut Values, _start_time: f64) -> Result<Self, ModelError> {
         let w20 = match v.int(INTENSITY) {
             1 => scales::LIGHT,
             2 => scales::MODERATE,
@@ -126,19 +124,12 @@ impl Model for DrydenWindFmu {
         if t_off < t_on {
             return Err(ModelError::new(format!("'t_off' ({t_off} s) is before 't_on' ({t_on} s)")));
         }
-        let mut m = DrydenWindFmu {
-            dryden: Dryden::new(settings, 1.0, 20.0).map_err(|e| ModelError::new(format!("{e} (check 'T', 'b', 'W20', 'intensity_scale')")))?.0,
-            mean,
-            heading,
-            altitude_from_input: v.bool(ALTITUDE_FROM_INPUT),
-            altitude: v.real(ALTITUDE),
-            constant_airspeed: (v.int(AIRSPEED_MODE) == 1).then(|| v.real(AIRSPEED)),
-            v_min: v.real(V_MIN),
-            window: (t_on, t_off),
-        };
-        let (airspeed, altitude) = m.conditions(v);
-        m.dryden.retune(airspeed, altitude).map_err(ModelError::new)?;
-        Ok(m)
+        let (airspeed, altitude) = conditions(v, &mean);
+        let (dryden, warnings) = Dryden::new(settings, airspeed, altitude).map_err(ModelError::new)?;
+        for w in warnings {
+            v.warn(w);
+        }
+        Ok(DrydenWindFmu { dryden, mean, heading, window: (t_on, t_off) })
     }
 
     fn outputs(&mut self, t: f64, v: &mut Values) -> Result<(), ModelError> {
