@@ -1,8 +1,21 @@
 //! # quadsim: the co-simulation master of the quadrotor bundle
 //!
 //! This library holds what the `quadsim` binary does; it links the model crates only for
-//! their declarations (modelDescription, documentation), never their C symbols.
+//! their declarations (modelDescription, documentation), never their C symbols. FMUs are
+//! imported with the `fmi` crate ([`fmu`]), scenarios are TOML ([`scenario`], [`signals`]),
+//! the call order comes from the declared feedthrough ([`schedule`]), [`sim`] runs the loop,
+//! [`results`] and [`metrics`] write what came out.
 
 pub mod catalog;
+pub mod fmu;
+pub mod inspect;
+pub mod logging;
+pub mod metrics;
 pub mod pack;
+pub mod plots;
+pub mod results;
+pub mod scenario;
+pub mod schedule;
+pub mod signals;
+pub mod sim;
 pub mod wind_tools;

@@ -4,7 +4,10 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use quadsim::{catalog, pack};
+use std::io::IsTerminal;
+
+use quadsim::scenario::{self, Order, Scenario, Value};
+use quadsim::{catalog, logging, metrics, pack, plots, sim};
 
 #[derive(Parser)]
 #[command(name = "quadsim", version, about = "Quadrotor FMU bundle: co-simulation master and packer")]
@@ -15,6 +18,25 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Run a scenario (a built-in name or a TOML file; default: the built-in `default`).
+    Run {
+        #[arg(default_value = "default")]
+        scenario: String,
+        #[command(flatten)]
+        run: RunArgs,
+        /// Output folder for results.csv, metrics.json and the plots (default: results/<scenario name>).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Do not draw plots.
+        #[arg(long)]
+        no_plots: bool,
+    },
+    /// List the built-in scenarios.
+    Scenarios,
+    /// Check an FMU: our structural checks, then fmpy's validate_fmu if fmpy is installed.
+    Validate { fmu: Vec<PathBuf> },
+    /// Print an FMU's model information and variables (causality, type, unit, start).
+    Info { fmu: PathBuf },
     /// Zip the built FMU libraries into DIR/<modelIdentifier>.fmu (run `cargo build --release` first).
     Pack {
         /// Output directory for the .fmu files.
@@ -53,6 +75,51 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+}
+
+#[derive(clap::Args, Clone)]
+struct RunArgs {
+    /// Folder of the .fmu files (default: the scenario's `fmu_dir`, or `fmus` for built-ins).
+    #[arg(long)]
+    fmu_dir: Option<PathBuf>,
+    /// Jacobi stepping (every FMU steps on the previous outputs) instead of Gauss-Seidel.
+    #[arg(long)]
+    jacobi: bool,
+    /// Seed of the scenario's random signals (overrides the scenario's `seed`).
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Set a parameter: --set instance.variable=value (repeatable).
+    #[arg(long = "set", value_name = "INSTANCE.VAR=VALUE")]
+    set: Vec<String>,
+    /// No progress bar and no FMU warnings.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+impl RunArgs {
+    fn options(&self) -> Result<sim::RunOptions, String> {
+        let mut set = Vec::new();
+        for s in &self.set {
+            let (k, v) = s.split_once('=').ok_or_else(|| format!("--set {s}: expected instance.variable=value"))?;
+            let v = v.trim();
+            let value = if v == "true" || v == "false" {
+                Value::Bool(v == "true")
+            } else if let Ok(i) = v.parse::<i64>() {
+                Value::Int(i)
+            } else {
+                Value::Float(v.parse::<f64>().map_err(|_| format!("--set {s}: '{v}' is not a number or boolean"))?)
+            };
+            set.push((k.trim().to_string(), value));
+        }
+        Ok(sim::RunOptions {
+            fmu_dir: self.fmu_dir.clone(),
+            order: self.jacobi.then_some(Order::Jacobi),
+            seed: self.seed,
+            set,
+            progress: !self.quiet && std::io::stderr().is_terminal(),
+            ..Default::default()
+        })
+    }
 }
 
 #[derive(clap::Args)]
@@ -95,6 +162,74 @@ impl WindArgs {
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
+        Command::Run { scenario, run, out, no_plots } => {
+            logging::init(run.quiet);
+            let scn = Scenario::load(&scenario)?;
+            let out = out.unwrap_or_else(|| PathBuf::from("results").join(&scn.name));
+            let mut opts = run.options()?;
+            opts.out = Some(out.clone());
+            let outcome = sim::run(&scn, &opts)?;
+            let m = metrics::compute(&outcome, &scn.metrics);
+            let json = serde_json::to_string_pretty(&m).map_err(|e| e.to_string())?;
+            std::fs::write(out.join("metrics.json"), json + "\n").map_err(|e| format!("{}: {e}", out.display()))?;
+            print!("{}", m.summary());
+            for w in &outcome.warnings {
+                eprintln!("quadsim: warning: {w}");
+            }
+            if !no_plots {
+                for p in plots::run_plots(&outcome, &scn.metrics, &out)? {
+                    println!("  plot {}", p.display());
+                }
+            }
+            println!("wrote {} and {}", out.join("results.csv").display(), out.join("metrics.json").display());
+            Ok(())
+        }
+        Command::Scenarios => {
+            for (name, _) in scenario::BUILTIN {
+                let s = Scenario::load(name)?;
+                println!("{name:<16} {:>6.1} s  {}", s.stop - s.start, s.description);
+            }
+            Ok(())
+        }
+        Command::Validate { fmu } => {
+            let mut bad = 0;
+            for f in &fmu {
+                let mut problems = quadsim::inspect::structural_problems(f);
+                let fmpy = quadsim::inspect::fmpy_problems(f);
+                let fmpy_note = match fmpy {
+                    None => "fmpy not installed: its checks were skipped".to_string(),
+                    Some(Ok(p)) => {
+                        let n = p.len();
+                        problems.extend(p.into_iter().map(|x| format!("fmpy: {x}")));
+                        format!("fmpy validate_fmu: {n} problem(s)")
+                    }
+                    Some(Err(e)) => {
+                        problems.push(e);
+                        "fmpy validate_fmu did not run".to_string()
+                    }
+                };
+                if problems.is_empty() {
+                    println!("{}: ok ({fmpy_note})", f.display());
+                } else {
+                    bad += 1;
+                    println!("{}: {} problem(s) ({fmpy_note})", f.display(), problems.len());
+                    for p in problems {
+                        println!("  - {p}");
+                    }
+                }
+            }
+            if bad > 0 {
+                Err(format!("{bad} of {} FMU(s) have problems", fmu.len()))
+            } else {
+                Ok(())
+            }
+        }
+        Command::Info { fmu } => {
+            logging::init(false);
+            let f = quadsim::fmu::FmuFile::open(&fmu)?;
+            print!("{}", quadsim::inspect::info_text(&f.info));
+            Ok(())
+        }
         Command::Pack { out, lib_dir } => {
             let lib_dir = match lib_dir {
                 Some(d) => d,
