@@ -55,7 +55,7 @@ impl Model for Integrator {
 fn declaration_check_reports_problems() {
     assert!(xml::check_declaration(vars::VARIABLES).is_empty());
     let bad = [
-        Variable::parameter("a", 1.0, "1/s", "unknown unit"),
+        Variable::parameter("a", 1.0, "furlong/s", "unknown unit"),
         Variable::parameter("a", 5.0, "m", "duplicate, start outside range").range(0.0, 1.0),
         Variable::output("y", "m", "").depends_on(&[0]),
     ];

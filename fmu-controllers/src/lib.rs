@@ -1,1 +1,16 @@
-//! Trajectories and controllers (SPEC §6, §7). Filled by the controller issues.
+//! Trajectories and controllers (SPEC §6, §7).
+//!
+//! - [`trajectory`]: the six reference trajectories with exact derivatives;
+//! - [`controller`]: the interface every controller implements (`command` at a communication
+//!   point, `advance` over a step) and the design model's drift terms;
+//! - [`attitude`]: thrust and desired attitude from virtual accelerations (exact Z-Y-X inverse);
+//! - [`cascade`]: the cascade structure and its four channel laws (IBC, SMC, DSMC, PID);
+//! - [`shell`]: the one FMU shell for every controller; [`cascade_fmus`]: the four FMU
+//!   declarations.
+
+pub mod attitude;
+pub mod cascade;
+pub mod cascade_fmus;
+pub mod controller;
+pub mod shell;
+pub mod trajectory;

@@ -69,10 +69,13 @@ pub struct FmuSpec {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Connection {
-    /// `instance.output`
+    /// `instance.output`, or an instance name when `variables` is given.
     pub from: String,
-    /// `instance.input`
+    /// `instance.input`, or an instance name when `variables` is given.
     pub to: String,
+    /// Connect `from.v -> to.v` for every name `v` in the list (same-named variables).
+    #[serde(default)]
+    pub variables: Option<Vec<String>>,
 }
 
 /// One signal or a list of signals that are added.
@@ -243,16 +246,16 @@ impl Scenario {
             }
         }
         let mut targets = HashSet::new();
-        for c in &self.connection {
-            split_name(&c.from)?;
-            split_name(&c.to)?;
-            if !targets.insert(c.to.as_str()) {
-                return Err(format!("input '{}' is driven twice", c.to));
+        for (from, to) in self.connections()? {
+            split_name(&from)?;
+            split_name(&to)?;
+            if !targets.insert(to.clone()) {
+                return Err(format!("input '{to}' is driven twice"));
             }
         }
         for i in &self.input {
             split_name(&i.to)?;
-            if !targets.insert(i.to.as_str()) {
+            if !targets.insert(i.to.clone()) {
                 return Err(format!("input '{}' is driven twice (by a connection or another [[input]])", i.to));
             }
             for s in i.signal.parts() {
@@ -277,6 +280,25 @@ impl Scenario {
             return Err("metrics.input_max must have one value per metrics.inputs".into());
         }
         Ok(())
+    }
+
+    /// Every connection as (`instance.output`, `instance.input`), the `variables` lists expanded.
+    pub fn connections(&self) -> Result<Vec<(String, String)>, String> {
+        let mut out = Vec::new();
+        for c in &self.connection {
+            match &c.variables {
+                None => out.push((c.from.clone(), c.to.clone())),
+                Some(vars) => {
+                    for (side, name) in [("from", &c.from), ("to", &c.to)] {
+                        if name.is_empty() || name.contains('.') {
+                            return Err(format!("connection with `variables`: {side} = '{name}' must be an instance name"));
+                        }
+                    }
+                    out.extend(vars.iter().map(|v| (format!("{}.{v}", c.from), format!("{}.{v}", c.to))));
+                }
+            }
+        }
+        Ok(out)
     }
 
     /// Number of communication steps.

@@ -316,7 +316,8 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
     // --- connections and signals
     let mut slots = Slots::default();
     let mut sets: Vec<(VarId, usize, VarType, Option<usize>)> = Vec::new();
-    for c in &scn.connection {
+    for (c_from, c_to) in scn.connections()? {
+        let c = crate::scenario::Connection { from: c_from, to: c_to, variables: None };
         let from = resolve(&files, &index, &c.from)?;
         let to = resolve(&files, &index, &c.to)?;
         let (fi, ti) = (info_of(from), info_of(to));

@@ -1,0 +1,75 @@
+//! The one interface every controller implements (RotorPy's `update(t, state, reference)`, in
+//! typed form, split in two for the FMI timing of SPEC §7):
+//!
+//! - [`Controller::command`]: the wrench at communication point `t_k` from the state at `t_k`
+//!   (direct feedthrough); it does not change the controller's state, so a master may call it
+//!   again after changing inputs;
+//! - [`Controller::advance`]: after the command was applied over `[t_k, t_k + h]`, move the
+//!   controller's own state (integrators, filters, warm starts) to `t_k + h`.
+
+use nalgebra::{Vector3, Vector4};
+use serde::{Deserialize, Serialize};
+
+use crate::trajectory::{Reference, Trajectory};
+
+/// The measured state, as the plant outputs it (SI units, rad, Z-Y-X Euler angles).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct State {
+    /// Position (m), inertial, z up.
+    pub pos: Vector3<f64>,
+    /// Velocity (m/s), inertial.
+    pub vel: Vector3<f64>,
+    /// `[phi, theta, psi]` (rad).
+    pub euler: Vector3<f64>,
+    /// `[phi', theta', psi']` (rad/s).
+    pub euler_rates: Vector3<f64>,
+    /// Unit quaternion `[q0, q1, q2, q3]`, scalar first, body to inertial.
+    pub quat: Vector4<f64>,
+    /// Body rates `[p, q, r]` (rad/s).
+    pub body_rates: Vector3<f64>,
+}
+
+/// What a controller hands back at a communication point.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Command {
+    /// `[T, tau_x, tau_y, tau_z]` (N, N·m).
+    pub wrench: Vector4<f64>,
+    /// The reference it tracks at this instant.
+    pub reference: Reference,
+    /// Desired `[phi_d, theta_d, psi_d]` (rad).
+    pub desired: Vector3<f64>,
+}
+
+pub trait Controller {
+    fn command(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command;
+    fn advance(&mut self, t: f64, h: f64, x: &State, trajectory: &Trajectory);
+}
+
+/// Quadrotor constants the controllers' design model uses (SPEC §2, §3.2).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DesignModel {
+    /// kg
+    pub mass: f64,
+    /// m/s²
+    pub gravity: f64,
+    /// kg·m², diagonal
+    pub inertia: Vector3<f64>,
+    /// N/(m/s), diagonal translational drag
+    pub drag: Vector3<f64>,
+}
+
+impl DesignModel {
+    /// Drift terms `f_1..f_6` of the thesis model (SPEC §3.2) at state `x`: the accelerations
+    /// of each channel without control (`f_3` contains `-g`).
+    pub fn drift(&self, x: &State) -> [f64; 6] {
+        let (j, r) = (self.inertia, x.euler_rates);
+        [
+            -self.drag.x * x.vel.x / self.mass,
+            -self.drag.y * x.vel.y / self.mass,
+            -self.gravity - self.drag.z * x.vel.z / self.mass,
+            (j.y - j.z) / j.x * r.y * r.z,
+            (j.z - j.x) / j.y * r.x * r.z,
+            (j.x - j.y) / j.z * r.x * r.y,
+        ]
+    }
+}

@@ -1,0 +1,203 @@
+//! One FMU shell for every controller: the same inputs (the plant's state outputs, by the same
+//! names), the same outputs (the wrench `T, tau_x, tau_y, tau_z` by the motors' input names, the
+//! reference, the desired attitude), the same trajectory and timing parameters; a controller adds
+//! only its gains and diagnostics.
+//!
+//! Timing (SPEC §7): the outputs at `t_k` are the command computed from the inputs at `t_k`
+//! (direct feedthrough, declared in ModelStructure); `fmi2DoStep(t_k, h)` then advances the
+//! controller's own state. With `delay = true` the outputs at `t_k` are the command computed at
+//! `t_{k-1}` (one sample of computation delay; at `t_0` the command of `t_0`). The communication
+//! step must equal the controller's period `h`.
+//!
+//! A controller FMU declares its variable table with [`controller_variables!`] (the common part
+//! first, so the common value references are the same in every controller) and implements
+//! [`Declaration`]; its leaf crate is `fmi2_export::export_fmu!(ControllerFmu<ItsDeclaration>)`.
+
+use nalgebra::{Vector3, Vector4};
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Serialize};
+
+use fmi2_export::{Model, ModelError, Values, Variable};
+
+use crate::attitude::TiltLimit;
+use crate::cascade::CascadeSettings;
+use crate::controller::{Command, Controller, DesignModel, State};
+use crate::trajectory::{Shape, Trajectory};
+
+/// The common variable table followed by a controller's own entries.
+#[macro_export]
+macro_rules! controller_variables {
+    ($($rest:tt)*) => {
+        #[allow(unused_imports)]
+        use ::fmi2_export::Variable as V;
+        ::fmi2_export::variables! {
+            TRAJECTORY = V::parameter("trajectory", 1.0, "", "Reference: 0 line, 1 helix, 2 spiral, 3 inclined eight, 4 square, 5 eight (SPEC 6)").integer().range(0.0, 5.0),
+            T_OFFSET = V::parameter("t_offset", 0.0, "s", "The trajectory is evaluated at t - t_offset"),
+            SCALE = V::parameter("scale", 1.0, "1", "Position scale of the trajectory").min(0.0),
+            MASS = V::parameter("m", 0.486, "kg", "Design mass m").min(0.0),
+            GRAVITY = V::parameter("g", 9.806, "m/s2", "Gravity g").min(0.0),
+            JX = V::parameter("Jx", 3.8278e-3, "kg.m2", "Design inertia J_x").min(0.0),
+            JY = V::parameter("Jy", 3.8288e-3, "kg.m2", "Design inertia J_y").min(0.0),
+            JZ = V::parameter("Jz", 7.6566e-3, "kg.m2", "Design inertia J_z").min(0.0),
+            KX = V::parameter("K_x", 5.567e-4, "N.s/m", "Design translational drag K_x").min(0.0),
+            KY = V::parameter("K_y", 5.567e-4, "N.s/m", "Design translational drag K_y").min(0.0),
+            KZ = V::parameter("K_z", 6.354e-4, "N.s/m", "Design translational drag K_z").min(0.0),
+            PERIOD = V::parameter("h", 0.01, "s", "Control period; the communication step must equal it").min(0.0),
+            DELAY = V::parameter("delay", 0.0, "", "One sample of computation delay: output at t_k the command computed at t_(k-1)").boolean(),
+            TILT_MAX = V::parameter("tilt_max", 1.0471975511965976, "rad", "Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)").range(0.0, 1.5707963267948966),
+            V3_MIN = V::parameter("v3_min", 0.9806, "m/s2", "Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude").min(0.0),
+            RATE_FILTER = V::parameter("rate_filter", 0.02, "s", "Time constant of the filtered backward difference giving the rates of phi_d, theta_d").min(0.0),
+            DESIRED_RATES = V::parameter("desired_rates", 1.0, "", "Use the filtered rates of phi_d, theta_d as rate references (else zero)").boolean(),
+            X = V::input("x", 0.0, "m", "Position x (inertial, plant output x)"),
+            Y = V::input("y", 0.0, "m", "Position y"),
+            Z = V::input("z", 0.0, "m", "Position z (up)"),
+            VX = V::input("vx", 0.0, "m/s", "Velocity x (inertial)"),
+            VY = V::input("vy", 0.0, "m/s", "Velocity y"),
+            VZ = V::input("vz", 0.0, "m/s", "Velocity z"),
+            QW = V::input("qw", 1.0, "1", "Attitude quaternion q0 (scalar)"),
+            QX = V::input("qx", 0.0, "1", "Attitude quaternion q1"),
+            QY = V::input("qy", 0.0, "1", "Attitude quaternion q2"),
+            QZ = V::input("qz", 0.0, "1", "Attitude quaternion q3"),
+            PHI = V::input("phi", 0.0, "rad", "Roll phi (Z-Y-X Euler)"),
+            THETA = V::input("theta", 0.0, "rad", "Pitch theta"),
+            PSI = V::input("psi", 0.0, "rad", "Yaw psi"),
+            PHI_DOT = V::input("phi_dot", 0.0, "rad/s", "Roll rate phi'"),
+            THETA_DOT = V::input("theta_dot", 0.0, "rad/s", "Pitch rate theta'"),
+            PSI_DOT = V::input("psi_dot", 0.0, "rad/s", "Yaw rate psi'"),
+            P = V::input("p", 0.0, "rad/s", "Body rate p"),
+            Q = V::input("q", 0.0, "rad/s", "Body rate q"),
+            R = V::input("r", 0.0, "rad/s", "Body rate r"),
+            T_CMD = V::output("T", "N", "Thrust command").feedthrough(),
+            TAUX_CMD = V::output("tau_x", "N.m", "Roll torque command").feedthrough(),
+            TAUY_CMD = V::output("tau_y", "N.m", "Pitch torque command").feedthrough(),
+            TAUZ_CMD = V::output("tau_z", "N.m", "Yaw torque command").feedthrough(),
+            X_REF = V::output("x_ref", "m", "Reference position x").feedthrough(),
+            Y_REF = V::output("y_ref", "m", "Reference position y").feedthrough(),
+            Z_REF = V::output("z_ref", "m", "Reference position z").feedthrough(),
+            VX_REF = V::output("vx_ref", "m/s", "Reference velocity x").feedthrough(),
+            VY_REF = V::output("vy_ref", "m/s", "Reference velocity y").feedthrough(),
+            VZ_REF = V::output("vz_ref", "m/s", "Reference velocity z").feedthrough(),
+            AX_REF = V::output("ax_ref", "m/s2", "Reference acceleration x").feedthrough(),
+            AY_REF = V::output("ay_ref", "m/s2", "Reference acceleration y").feedthrough(),
+            AZ_REF = V::output("az_ref", "m/s2", "Reference acceleration z").feedthrough(),
+            PSI_REF = V::output("psi_ref", "rad", "Reference heading psi").feedthrough(),
+            PHI_D = V::output("phi_d", "rad", "Desired roll").feedthrough(),
+            THETA_D = V::output("theta_d", "rad", "Desired pitch").feedthrough(),
+            PSI_D = V::output("psi_d", "rad", "Desired yaw").feedthrough(),
+            $($rest)*
+        }
+    };
+}
+
+/// The common table alone: its value references are the same in every controller.
+pub mod common {
+    crate::controller_variables! {}
+}
+
+use common::*;
+
+/// What a controller FMU adds to the shell.
+pub trait Declaration: Clone + Serialize + DeserializeOwned + 'static {
+    type C: Controller + Clone + Serialize + DeserializeOwned;
+    const IDENTIFIER: &'static str;
+    const DESCRIPTION: &'static str;
+    const VARIABLES: &'static [Variable];
+    /// Build the controller from the parameters (the common settings already checked).
+    fn build(v: &Values, settings: CascadeSettings) -> Result<Self::C, ModelError>;
+    /// Write the controller's own outputs for the state and time of the current outputs.
+    fn diagnostics(c: &Self::C, t: f64, x: &State, trajectory: &Trajectory, v: &mut Values);
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct ControllerFmu<D: Declaration> {
+    controller: D::C,
+    trajectory: Trajectory,
+    period: f64,
+    delay: bool,
+    /// With `delay`: the command to output until the next step.
+    held: Option<Command>,
+}
+
+/// The plant state from the inputs.
+pub fn state(v: &Values) -> State {
+    State {
+        pos: Vector3::from(v.reals::<3>(X)),
+        vel: Vector3::from(v.reals::<3>(VX)),
+        euler: Vector3::from(v.reals::<3>(PHI)),
+        euler_rates: Vector3::from(v.reals::<3>(PHI_DOT)),
+        quat: Vector4::from(v.reals::<4>(QW)),
+        body_rates: Vector3::from(v.reals::<3>(P)),
+    }
+}
+
+/// The common settings, checked.
+pub fn settings(v: &Values) -> Result<CascadeSettings, ModelError> {
+    let positive = |vr: u32| fmi2_export::positive(common::VARIABLES, v, vr);
+    let model = DesignModel {
+        mass: positive(MASS)?,
+        gravity: v.real(GRAVITY),
+        inertia: Vector3::new(positive(JX)?, positive(JY)?, positive(JZ)?),
+        drag: Vector3::new(v.real(KX), v.real(KY), v.real(KZ)),
+    };
+    let tilt_max = v.real(TILT_MAX);
+    if !(tilt_max > 0.0 && tilt_max < std::f64::consts::FRAC_PI_2) {
+        return Err(ModelError::new(format!("'tilt_max' = {tilt_max} must be in (0, pi/2)")));
+    }
+    Ok(CascadeSettings {
+        model,
+        limit: TiltLimit { tilt_max, v3_min: positive(V3_MIN)? },
+        h: positive(PERIOD)?,
+        rate_filter: v.real(RATE_FILTER),
+        desired_rates: v.bool(DESIRED_RATES),
+    })
+}
+
+fn write_command(c: &Command, v: &mut Values) {
+    v.set_reals(T_CMD, c.wrench.as_slice());
+    v.set_reals(X_REF, c.reference.pos.as_slice());
+    v.set_reals(VX_REF, c.reference.vel.as_slice());
+    v.set_reals(AX_REF, c.reference.acc.as_slice());
+    v.set_real(PSI_REF, c.reference.psi);
+    v.set_reals(PHI_D, c.desired.as_slice());
+}
+
+impl<D: Declaration> Model for ControllerFmu<D> {
+    const IDENTIFIER: &'static str = D::IDENTIFIER;
+    const DESCRIPTION: &'static str = D::DESCRIPTION;
+    const VARIABLES: &'static [Variable] = D::VARIABLES;
+
+    fn new(v: &mut Values, _start_time: f64) -> Result<Self, ModelError> {
+        let s = settings(v)?;
+        let shape = Shape::from_index(v.int(TRAJECTORY) as i64)
+            .ok_or_else(|| ModelError::new(format!("'trajectory' = {} is not 0..5", v.int(TRAJECTORY))))?;
+        let trajectory = Trajectory { shape, t_offset: v.real(T_OFFSET), scale: v.real(SCALE) };
+        Ok(ControllerFmu { controller: D::build(v, s)?, trajectory, period: s.h, delay: v.bool(DELAY), held: None })
+    }
+
+    fn outputs(&mut self, t: f64, v: &mut Values) -> Result<(), ModelError> {
+        let x = state(v);
+        let cmd = match (self.delay, self.held) {
+            (true, Some(c)) => c,
+            _ => self.controller.command(t, &x, &self.trajectory),
+        };
+        write_command(&cmd, v);
+        D::diagnostics(&self.controller, t, &x, &self.trajectory, v);
+        Ok(())
+    }
+
+    fn step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
+        if (h - self.period).abs() > 1e-9 * self.period {
+            return Err(ModelError::new(format!(
+                "communication step {h} s differs from the controller period 'h' = {} s; set 'h' to the step",
+                self.period
+            )));
+        }
+        let x = state(v);
+        if self.delay {
+            self.held = Some(self.controller.command(t, &x, &self.trajectory));
+        }
+        self.controller.advance(t, h, &x, &self.trajectory);
+        Ok(())
+    }
+}
