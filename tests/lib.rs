@@ -177,3 +177,63 @@ impl Drop for Instance<'_> {
         }
     }
 }
+
+/// Every FMU of the catalog packed from the built libraries into `target/test-fmus` (once per
+/// test process).
+pub fn packed_fmus() -> PathBuf {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/test-fmus").join(format!("{}", std::process::id()));
+        for e in quadsim::catalog::all() {
+            quadsim::pack::pack_one(&e, &lib_dir(), &dir).unwrap_or_else(|e| panic!("{e}"));
+        }
+        dir
+    })
+    .clone()
+}
+
+/// Copy the zip `src` to `dst`, passing each entry through `edit` (return None to drop it), then
+/// append `extra` entries.
+pub fn rewrite_fmu(src: &std::path::Path, dst: &std::path::Path, mut edit: impl FnMut(&str, Vec<u8>) -> Option<(String, Vec<u8>)>, extra: &[(&str, &[u8])]) {
+    use std::io::{Read, Write};
+    let mut a = zip::ZipArchive::new(std::fs::File::open(src).unwrap()).unwrap();
+    let mut w = zip::ZipWriter::new(std::fs::File::create(dst).unwrap());
+    let opts = zip::write::SimpleFileOptions::default();
+    for i in 0..a.len() {
+        let mut f = a.by_index(i).unwrap();
+        let name = f.name().to_string();
+        let mut bytes = Vec::new();
+        f.read_to_end(&mut bytes).unwrap();
+        if let Some((n, b)) = edit(&name, bytes) {
+            w.start_file(n, opts).unwrap();
+            w.write_all(&b).unwrap();
+        }
+    }
+    for (n, b) in extra {
+        w.start_file(*n, opts).unwrap();
+        w.write_all(b).unwrap();
+    }
+    w.finish().unwrap();
+}
+
+/// The hand-written C FMU `tests/fixtures/faulty.c`, compiled with the system C compiler and
+/// packed into `dir/faulty.fmu`.
+pub fn faulty_fmu(dir: &std::path::Path) -> PathBuf {
+    let fixtures = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fixtures");
+    let so = dir.join("faulty.so");
+    let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
+    let status = std::process::Command::new(&cc)
+        .args(["-shared", "-fPIC", "-O1", "-o"])
+        .arg(&so)
+        .arg(fixtures.join("faulty.c"))
+        .status()
+        .unwrap_or_else(|e| panic!("cannot run the C compiler '{cc}' (needed for the faulty test FMU): {e}"));
+    assert!(status.success(), "compiling faulty.c failed");
+    let fmu = dir.join("faulty.fmu");
+    let xml = std::fs::read(fixtures.join("faulty.xml")).unwrap();
+    let bin = std::fs::read(&so).unwrap();
+    let empty = dir.join("empty.zip");
+    zip::ZipWriter::new(std::fs::File::create(&empty).unwrap()).finish().unwrap();
+    rewrite_fmu(&empty, &fmu, |_, _| None, &[("modelDescription.xml", &xml), ("binaries/linux64/faulty.so", &bin)]);
+    fmu
+}

@@ -311,6 +311,18 @@ pub fn parse_model_description(xml: &str) -> Result<ModelInfo, String> {
     })
 }
 
+/// A zip entry name that stays inside the extraction folder: relative, no `..` component, no
+/// drive letter or backslash tricks. (The zip crate's own `enclosed_name` turns an absolute path
+/// into a relative one; such an archive is refused here instead.)
+pub fn safe_entry_name(name: &str) -> bool {
+    !name.is_empty()
+        && !name.starts_with('/')
+        && !name.starts_with('\\')
+        && !name.contains('\0')
+        && !name.as_bytes().get(1).is_some_and(|&b| b == b':')
+        && !name.split(['/', '\\']).any(|c| c == "..")
+}
+
 /// The platform folder this master loads binaries from.
 pub const PLATFORM: &str = "linux64";
 
@@ -321,7 +333,7 @@ impl FmuFile {
         let mut archive = zip::ZipArchive::new(file).map_err(|e| err(path, format!("not a zip archive (an FMU must be one): {e}")))?;
         for i in 0..archive.len() {
             let entry = archive.by_index_raw(i).map_err(|e| err(path, format!("corrupt zip entry {i}: {e}")))?;
-            if entry.enclosed_name().is_none() {
+            if !safe_entry_name(entry.name()) || entry.enclosed_name().is_none() {
                 return Err(err(path, format!("zip entry '{}' escapes the extraction folder; refusing to unpack", entry.name())));
             }
         }

@@ -51,6 +51,14 @@ pub fn init(quiet: bool) {
     }
 }
 
+/// Install the logger if none is (without changing `quiet`), so that FMU errors reach the
+/// master's messages also when the library is used without the CLI.
+pub fn ensure() {
+    if log::set_logger(&LOGGER).is_ok() {
+        log::set_max_level(log::LevelFilter::Warn);
+    }
+}
+
 pub fn clear_last_error(instance: &str) {
     LAST_ERROR.with(|m| m.borrow_mut().remove(instance));
 }

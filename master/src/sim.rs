@@ -261,6 +261,7 @@ impl Progress {
 /// variable or time; rows recorded before an error stay in `results.csv`.
 pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
     let wall = Instant::now();
+    crate::logging::ensure();
     let order = opts.order.unwrap_or(scn.order);
     let seed = opts.seed.unwrap_or(scn.seed);
 

@@ -1,0 +1,285 @@
+//! The master end to end, through the packed FMUs: closed loops, the stepping orders, and every
+//! robustness case of the master issue (each error names the file/instance/variable/time and
+//! the rows computed before a mid-run failure stay in results.csv).
+
+use std::path::{Path, PathBuf};
+
+use integration_tests::{faulty_fmu, lib_dir, packed_fmus, rewrite_fmu};
+use quadsim::results::read_csv;
+use quadsim::scenario::Scenario;
+use quadsim::sim::{run, Outcome, RunOptions};
+
+fn opts(out: Option<&Path>) -> RunOptions {
+    RunOptions { fmu_dir: Some(packed_fmus()), out: out.map(Path::to_path_buf), ..Default::default() }
+}
+
+fn scenario(text: &str) -> Scenario {
+    Scenario::parse(text, "test scenario", Path::new(".")).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn column(o: &Outcome, name: &str) -> Vec<f64> {
+    o.series.get(name).unwrap_or_else(|| panic!("no column {name}")).to_vec()
+}
+
+/// The hover scenario with extra TOML appended (more inputs, connections, FMUs).
+fn hover_plus(extra: &str) -> Scenario {
+    let text = quadsim::scenario::BUILTIN.iter().find(|(n, _)| *n == "hover").unwrap().1;
+    scenario(&format!("{text}\n{extra}"))
+}
+
+#[test]
+fn hover_wrench_holds_hover() {
+    let dir = tempfile::tempdir().unwrap();
+    let scn = Scenario::load("hover").unwrap();
+    let o = run(&scn, &opts(Some(dir.path()))).unwrap();
+    assert_eq!(o.steps, 1000);
+    for (name, target) in [("plant.x", 0.0), ("plant.y", 0.0), ("plant.z", 1.0)] {
+        let worst = column(&o, name).iter().map(|v| (v - target).abs()).fold(0.0, f64::max);
+        assert!(worst < 1e-9, "{name} drifts by {worst} m");
+    }
+    let (cols, rows) = read_csv(&dir.path().join("results.csv")).unwrap();
+    assert_eq!(rows.len(), 1001);
+    assert_eq!(rows[1000][0], 10.0);
+    let z = cols.iter().position(|c| c == "plant.z").unwrap() + 1;
+    assert!((rows[1000][z] - 1.0).abs() < 1e-9);
+    // time is t0 + n h: row n has exactly n * 0.01
+    assert!(rows.iter().enumerate().all(|(n, r)| r[0] == n as f64 * 0.01));
+}
+
+#[test]
+fn default_closed_loop_tracks_the_helix() {
+    let scn = Scenario::load("default").unwrap();
+    let o = run(&scn, &opts(None)).unwrap();
+    let m = quadsim::metrics::compute(&o, &scn.metrics);
+    let prmse = m.prmse_cm.unwrap();
+    assert!(prmse < 20.0, "PRMSE {prmse} cm");
+    // after the start-up transient the error stays within a few cm despite the wind
+    let (x, y, z) = (column(&o, "plant.x"), column(&o, "plant.y"), column(&o, "plant.z"));
+    let (xr, yr, zr) = (column(&o, "ctrl.x_ref"), column(&o, "ctrl.y_ref"), column(&o, "ctrl.z_ref"));
+    let n = x.len();
+    let late = (n - 500..n).map(|k| ((x[k] - xr[k]).powi(2) + (y[k] - yr[k]).powi(2) + (z[k] - zr[k]).powi(2)).sqrt()).fold(0.0, f64::max);
+    assert!(late < 0.1, "error in the last 5 s up to {late} m");
+    assert_eq!(m.step_time.len(), 4);
+}
+
+#[test]
+fn gauss_seidel_acts_without_delay_and_jacobi_with_one_step() {
+    // The controller's command at t_k is computed from the plant state at t_k in Gauss-Seidel
+    // order and from the state at t_(k-1) in Jacobi order; the motors follow suit.
+    let scn = Scenario::load("default").unwrap();
+    let short = |mut s: Scenario| {
+        s.stop = 2.0;
+        s
+    };
+    let gs = run(&short(scn.clone()), &opts(None)).unwrap();
+    let mut jo = opts(None);
+    jo.order = Some(quadsim::scenario::Order::Jacobi);
+    let ja = run(&short(scn), &jo).unwrap();
+    let (tg, tj) = (column(&gs, "ctrl.T"), column(&ja, "ctrl.T"));
+    assert_eq!(tg.len(), tj.len());
+    assert!(tg.iter().zip(&tj).any(|(a, b)| (a - b).abs() > 1e-9), "orders gave identical thrust");
+}
+
+#[test]
+fn algebraic_loop_is_reported_with_its_variables() {
+    let scn = scenario(
+        r#"
+name = "loop"
+stop = 1.0
+[[fmu]]
+name = "m1"
+path = "motors.fmu"
+[[fmu]]
+name = "m2"
+path = "motors.fmu"
+[[connection]]
+from = "m1.T_real"
+to = "m2.T"
+[[connection]]
+from = "m2.T_real"
+to = "m1.T"
+"#,
+    );
+    let e = run(&scn, &opts(None)).unwrap_err();
+    assert!(e.contains("algebraic loop"), "{e}");
+    assert!(e.contains("m1.T_real") && e.contains("m2.T") && e.contains("m2.T_real") && e.contains("m1.T"), "{e}");
+    // Jacobi order has no loop
+    let mut jo = opts(None);
+    jo.order = Some(quadsim::scenario::Order::Jacobi);
+    run(&scn, &jo).unwrap();
+}
+
+fn expect_error(scn: &Scenario, fmu_dir: &Path, parts: &[&str]) -> String {
+    let o = RunOptions { fmu_dir: Some(fmu_dir.to_path_buf()), ..Default::default() };
+    let e = run(scn, &o).expect_err("the run should fail");
+    assert!(!e.contains('\n'), "not one line: {e}");
+    for p in parts {
+        assert!(e.contains(p), "'{p}' missing in: {e}");
+    }
+    e
+}
+
+fn single(path: &str) -> Scenario {
+    scenario(&format!("name = 'one'\nstop = 0.1\n[[fmu]]\nname = 'a'\npath = '{path}'\n"))
+}
+
+#[test]
+fn broken_archives_are_refused_with_the_file_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let good = packed_fmus().join("motors.fmu");
+    expect_error(&single("missing.fmu"), d, &["missing.fmu", "cannot open"]);
+
+    std::fs::write(d.join("notzip.fmu"), b"this is not a zip").unwrap();
+    expect_error(&single("notzip.fmu"), d, &["notzip.fmu", "not a zip"]);
+
+    rewrite_fmu(&good, &d.join("slip.fmu"), |n, b| Some((n.into(), b)), &[("../../evil.txt", b"x")]);
+    expect_error(&single("slip.fmu"), d, &["slip.fmu", "../../evil.txt", "escapes"]);
+    assert!(!d.join("../evil.txt").exists() && !d.parent().unwrap().join("../evil.txt").exists());
+
+    rewrite_fmu(&good, &d.join("abs.fmu"), |n, b| Some((n.into(), b)), &[("/tmp/quadsim-absolute-evil.txt", b"x")]);
+    expect_error(&single("abs.fmu"), d, &["abs.fmu", "escapes"]);
+    assert!(!Path::new("/tmp/quadsim-absolute-evil.txt").exists());
+
+    rewrite_fmu(&good, &d.join("nobin.fmu"), |n, b| (!n.starts_with("binaries/")).then(|| (n.into(), b)), &[]);
+    expect_error(&single("nobin.fmu"), d, &["nobin.fmu", "binaries/linux64/motors.so"]);
+
+    let edit_xml = |from: &'static str, to: &'static str| {
+        move |n: &str, b: Vec<u8>| {
+            if n == "modelDescription.xml" {
+                let s = String::from_utf8(b).unwrap();
+                assert!(s.contains(from));
+                Some((n.to_string(), s.replacen(from, to, 1).into_bytes()))
+            } else {
+                Some((n.to_string(), b))
+            }
+        }
+    };
+    rewrite_fmu(&good, &d.join("v3.fmu"), edit_xml("fmiVersion=\"2.0\"", "fmiVersion=\"3.0\""), &[]);
+    expect_error(&single("v3.fmu"), d, &["v3.fmu", "fmiVersion", "3.0"]);
+
+    rewrite_fmu(&good, &d.join("guid.fmu"), edit_xml("guid=\"{", "guid=\"{0"), &[]);
+    expect_error(&single("guid.fmu"), d, &["guid.fmu", "instance 'a'", "fmi2Instantiate failed", "GUID"]);
+
+    rewrite_fmu(&good, &d.join("noxml.fmu"), |n, b| (n != "modelDescription.xml").then(|| (n.into(), b)), &[]);
+    expect_error(&single("noxml.fmu"), d, &["noxml.fmu", "modelDescription.xml"]);
+}
+
+#[test]
+fn bad_connections_are_refused_naming_the_variables() {
+    let fmus = packed_fmus();
+    let with = |conn: &str| hover_plus(&format!("[[connection]]\n{conn}\n"));
+    expect_error(&with("from = 'motors.bogus'\nto = 'plant.T'"), &fmus, &["motors.bogus", "no variable 'bogus'"]);
+    expect_error(&with("from = 'nobody.x'\nto = 'plant.T'"), &fmus, &["nobody.x", "no instance named 'nobody'"]);
+    // Boolean output into a Real input
+    expect_error(&with("from = 'motors.sat[1]'\nto = 'plant.T_bias'"), &fmus, &["motors.sat[1]", "plant.T_bias", "type mismatch", "Boolean -> Real"]);
+    // into an output, from an input
+    expect_error(&with("from = 'motors.T_real'\nto = 'plant.z'"), &fmus, &["plant.z", "not an input"]);
+    expect_error(&with("from = 'plant.T'\nto = 'plant.tau_dist_x'"), &fmus, &["plant.T", "not an output"]);
+    // unit mismatch: m into N
+    expect_error(&with("from = 'plant.z'\nto = 'plant.T_bias'"), &fmus, &["plant.z", "unit mismatch", "m -> N"]);
+    // unknown parameter
+    let s = scenario(
+        "name = 'p'\nstop = 0.1\n[[fmu]]\nname = 'plant'\npath = 'quadrotor.fmu'\nparameters = { massive = 3.0 }\n",
+    );
+    expect_error(&s, &fmus, &["plant.massive", "no variable 'massive'"]);
+    let s = scenario("name = 'p'\nstop = 0.1\n[[fmu]]\nname = 'plant'\npath = 'quadrotor.fmu'\nparameters = { model = 0.5 }\n");
+    expect_error(&s, &fmus, &["plant.model", "Integer"]);
+}
+
+#[test]
+fn an_fmu_error_mid_run_stops_with_the_time_and_keeps_the_rows() {
+    let dir = tempfile::tempdir().unwrap();
+    // mass_scale must be positive: a step to -1 at t = 0.5 s makes the plant fail
+    let scn = hover_plus("[[input]]\nto = 'plant.mass_scale'\nsignal = { kind = 'step', value = -1.0, start = 0.5, outside = 1.0 }\n");
+    let o = RunOptions { fmu_dir: Some(packed_fmus()), out: Some(dir.path().to_path_buf()), ..Default::default() };
+    let e = run(&scn, &o).unwrap_err();
+    // the plant refuses as soon as it computes its outputs with the bad input, at t = 0.5 s
+    for p in ["quadrotor.fmu", "instance 'plant'", "fmi2GetReal returned fmi2Error", "t = 0.5", "mass_scale", "50 rows kept"] {
+        assert!(e.contains(p), "'{p}' missing in: {e}");
+    }
+    let (_, rows) = read_csv(&dir.path().join("results.csv")).unwrap();
+    assert_eq!(rows.len(), 50, "rows 0 .. 0.49 s");
+    assert_eq!(rows[49][0], 0.49);
+}
+
+fn faulty_scenario(mode: i32) -> Scenario {
+    scenario(&format!(
+        "name = 'faulty'\nstop = 1.0\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nparameters = {{ mode = {mode}, t_fail = 0.3 }}\n"
+    ))
+}
+
+#[test]
+fn nan_outputs_and_fatal_statuses_of_a_foreign_fmu() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = faulty_fmu(dir.path());
+    assert!(fmu.exists());
+    let out = dir.path().join("out");
+    let o = |_mode: i32| RunOptions { fmu_dir: Some(dir.path().to_path_buf()), out: Some(out.clone()), ..Default::default() };
+    let e = run(&faulty_scenario(0), &o(0)).unwrap_err();
+    for p in ["faulty.fmu", "instance 'f'", "output 'y' is NaN", "t = 0.3"] {
+        assert!(e.contains(p), "'{p}' missing in: {e}");
+    }
+    let (_, rows) = read_csv(&out.join("results.csv")).unwrap();
+    assert_eq!(rows.len(), 30, "rows before 0.3 s are kept");
+    assert!((rows[29][1] - rows[29][0]).abs() < 1e-12);
+
+    let e = run(&faulty_scenario(1), &o(1)).unwrap_err();
+    for p in ["instance 'f'", "fmi2DoStep returned fmi2Fatal", "t = 0.29", "deliberate fatal failure"] {
+        assert!(e.contains(p), "'{p}' missing in: {e}");
+    }
+    let e = run(&faulty_scenario(2), &o(2)).unwrap_err();
+    for p in ["fmi2DoStep returned fmi2Error", "deliberate error"] {
+        assert!(e.contains(p), "'{p}' missing in: {e}");
+    }
+    // our structural validator runs on a foreign FMU too
+    assert!(quadsim::inspect::structural_problems(&fmu).is_empty(), "{:?}", quadsim::inspect::structural_problems(&fmu));
+}
+
+#[test]
+fn the_binary_exits_non_zero_with_a_one_line_error() {
+    let exe: PathBuf = lib_dir().join("quadsim");
+    let dir = tempfile::tempdir().unwrap();
+    let out = std::process::Command::new(&exe)
+        .args(["run", "hover", "--quiet", "--fmu-dir"])
+        .arg(dir.path())
+        .arg("--out")
+        .arg(dir.path().join("o"))
+        .output()
+        .unwrap_or_else(|e| panic!("{}: {e}", exe.display()));
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.starts_with("quadsim: error: ") && err.contains("quadrotor.fmu") && err.trim().lines().count() == 1, "{err}");
+    // and a good run prints the summary and writes the files
+    let out = std::process::Command::new(&exe)
+        .args(["run", "--quiet", "--fmu-dir"])
+        .arg(packed_fmus())
+        .arg("--out")
+        .arg(dir.path().join("ok"))
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("PRMSE") && stdout.contains("ARMSE"), "{stdout}");
+    for f in ["results.csv", "metrics.json", "position.svg", "attitude.svg", "inputs.svg", "trajectory_3d.svg"] {
+        assert!(dir.path().join("ok").join(f).exists(), "{f}");
+    }
+    let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join("ok/metrics.json")).unwrap()).unwrap();
+    assert!(m["prmse_cm"].as_f64().unwrap() > 0.0);
+    assert_eq!(m["cse"].as_array().unwrap().len(), 4);
+    assert_eq!(m["step_time"].as_array().unwrap().len(), 4);
+}
+
+#[test]
+fn signals_drive_inputs_at_the_right_samples() {
+    // a 1 N force step on x in [1, 2) s pushes the hovering vehicle; before it nothing moves
+    let scn = hover_plus("[[input]]\nto = 'plant.F_dist_x'\nsignal = { kind = 'step', value = 1.0, start = 1.0, end = 2.0 }\n");
+    let o = run(&scn, &opts(None)).unwrap();
+    let x = column(&o, "plant.x");
+    // the force is set at t = 1.0 s (row 100) and acts over the step that follows
+    assert!(x[..=100].iter().all(|&v| v == 0.0), "moved before the step acted");
+    assert!(x[101] > 0.0);
+    // x = F t^2 / (2 m) during the push (drag is negligible): 1 s of push gives about 1.03 m
+    let m = 0.486;
+    assert!((x[200] - 1.0 / (2.0 * m)).abs() < 0.01, "x(2 s) = {}", x[200]);
+}
