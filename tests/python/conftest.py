@@ -5,11 +5,13 @@ import pathlib
 import pytest
 
 EXPECTED_FMUS = ["quadrotor", "motors", "dryden_wind"]
+CONTROLLER_FMUS = ["ibc", "smc", "dsmc", "pid"]
+ALL_FMUS = EXPECTED_FMUS + CONTROLLER_FMUS
 
 
 def fmu_dir() -> pathlib.Path:
     d = pathlib.Path(os.environ.get("FMU_DIR", pathlib.Path(__file__).parents[2] / "target" / "fmus"))
-    missing = [n for n in EXPECTED_FMUS if not (d / f"{n}.fmu").exists()]
+    missing = [n for n in ALL_FMUS if not (d / f"{n}.fmu").exists()]
     if missing:
         raise RuntimeError(f"{d} lacks {missing}: run the README's build command (quadsim pack) first")
     return d

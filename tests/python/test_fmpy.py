@@ -4,16 +4,16 @@ import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
 
-from conftest import EXPECTED_FMUS, HOVER, M, G
+from conftest import ALL_FMUS, HOVER, M, G
 
 
-@pytest.mark.parametrize("name", EXPECTED_FMUS)
+@pytest.mark.parametrize("name", ALL_FMUS)
 def test_validate_fmu_reports_no_problems(fmus, name):
     problems = validate_fmu(str(fmus / f"{name}.fmu"))
     assert problems == [], problems
 
 
-@pytest.mark.parametrize("name", EXPECTED_FMUS)
+@pytest.mark.parametrize("name", ALL_FMUS)
 def test_every_variable_has_unit_and_description(fmus, name):
     md = fmpy.read_model_description(str(fmus / f"{name}.fmu"))
     assert md.fmiVersion == "2.0"
