@@ -70,6 +70,10 @@ pub struct Cascade<L> {
     /// `phi_d, theta_d` of the previous step and their filtered rates.
     previous: Option<[f64; 2]>,
     rates: [f64; 2],
+    /// The last evaluation and the (t, state) it was made for: the FMU computes the outputs and
+    /// then steps with the same inputs, so the step reuses it instead of evaluating again.
+    #[serde(skip)]
+    cache: Option<(f64, State, Evaluation)>,
 }
 
 /// A command with the channel data it was computed from.
@@ -82,7 +86,19 @@ pub struct Evaluation {
 
 impl<L: Law> Cascade<L> {
     pub fn new(settings: CascadeSettings, law: L) -> Cascade<L> {
-        Cascade { settings, law, previous: None, rates: [0.0; 2] }
+        Cascade { settings, law, previous: None, rates: [0.0; 2], cache: None }
+    }
+
+    /// [`Cascade::evaluate`], reusing the last result for the same time and state.
+    pub fn evaluation(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Evaluation {
+        if let Some((tc, xc, ev)) = &self.cache {
+            if *tc == t && xc == x {
+                return *ev;
+            }
+        }
+        let ev = self.evaluate(t, x, trajectory);
+        self.cache = Some((t, *x, ev));
+        ev
     }
 
     /// The command at `t` and the channel data, without changing any state.
@@ -153,11 +169,12 @@ impl<L: Law> Cascade<L> {
 
 impl<L: Law> Controller for Cascade<L> {
     fn command(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command {
-        self.evaluate(t, x, trajectory).command
+        self.evaluation(t, x, trajectory).command
     }
 
     fn advance(&mut self, t: f64, h: f64, x: &State, trajectory: &Trajectory) {
-        let ev = self.evaluate(t, x, trajectory);
+        let ev = self.evaluation(t, x, trajectory);
+        self.cache = None;
         for (i, c) in ev.channels.iter().enumerate() {
             self.law.advance(i, c, h);
         }

@@ -21,8 +21,8 @@ fn gains(v: &Values, first: u32, vars: &[Variable]) -> Result<[f64; 6], ModelErr
 }
 
 /// Write a channel diagnostic per channel for the current state.
-fn per_channel<L: Law>(c: &Cascade<L>, t: f64, x: &State, tr: &Trajectory, v: &mut Values, first: u32, f: impl Fn(&L, usize, &crate::cascade::Channel) -> f64) {
-    let ev = c.evaluate(t, x, tr);
+fn per_channel<L: Law>(c: &mut Cascade<L>, t: f64, x: &State, tr: &Trajectory, v: &mut Values, first: u32, f: impl Fn(&L, usize, &crate::cascade::Channel) -> f64) {
+    let ev = c.evaluation(t, x, tr);
     for (i, ch) in ev.channels.iter().enumerate() {
         v.set_real(first + i as u32, f(&c.law, i, ch));
     }
@@ -77,7 +77,7 @@ impl Declaration for IbcDecl {
         Ok(Cascade::new(s, law))
     }
 
-    fn diagnostics(c: &Self::C, _t: f64, _x: &State, _tr: &Trajectory, v: &mut Values) {
+    fn diagnostics(c: &mut Self::C, _t: f64, _x: &State, _tr: &Trajectory, v: &mut Values) {
         v.set_reals(ibc_vars::P_X, &c.law.integral);
     }
 }
@@ -145,7 +145,7 @@ impl Declaration for SmcDecl {
         Ok(Cascade::new(s, law))
     }
 
-    fn diagnostics(c: &Self::C, t: f64, x: &State, tr: &Trajectory, v: &mut Values) {
+    fn diagnostics(c: &mut Self::C, t: f64, x: &State, tr: &Trajectory, v: &mut Values) {
         per_channel(c, t, x, tr, v, smc_vars::S_X, |l, i, ch| l.surface(i, ch));
     }
 }
@@ -214,7 +214,7 @@ impl Declaration for DsmcDecl {
         Ok(Cascade::new(s, law))
     }
 
-    fn diagnostics(c: &Self::C, t: f64, x: &State, tr: &Trajectory, v: &mut Values) {
+    fn diagnostics(c: &mut Self::C, t: f64, x: &State, tr: &Trajectory, v: &mut Values) {
         per_channel(c, t, x, tr, v, dsmc_vars::S_X, |l, i, ch| l.surface(i, ch));
         for i in 0..6 {
             v.set_real(dsmc_vars::BAND_X + i as u32, c.law.band(i, c.settings.h));
@@ -290,7 +290,7 @@ impl Declaration for PidDecl {
         Ok(Cascade::new(s, law))
     }
 
-    fn diagnostics(c: &Self::C, _t: f64, _x: &State, _tr: &Trajectory, v: &mut Values) {
+    fn diagnostics(c: &mut Self::C, _t: f64, _x: &State, _tr: &Trajectory, v: &mut Values) {
         v.set_reals(pid_vars::I_X, &c.law.integral);
     }
 }

@@ -105,7 +105,7 @@ pub trait Declaration: Clone + Serialize + DeserializeOwned + 'static {
     /// Build the controller from the parameters (the common settings already checked).
     fn build(v: &Values, settings: CascadeSettings) -> Result<Self::C, ModelError>;
     /// Write the controller's own outputs for the state and time of the current outputs.
-    fn diagnostics(c: &Self::C, t: f64, x: &State, trajectory: &Trajectory, v: &mut Values);
+    fn diagnostics(c: &mut Self::C, t: f64, x: &State, trajectory: &Trajectory, v: &mut Values);
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -182,7 +182,7 @@ impl<D: Declaration> Model for ControllerFmu<D> {
             _ => self.controller.command(t, &x, &self.trajectory),
         };
         write_command(&cmd, v);
-        D::diagnostics(&self.controller, t, &x, &self.trajectory, v);
+        D::diagnostics(&mut self.controller, t, &x, &self.trajectory, v);
         Ok(())
     }
 

@@ -6,6 +6,7 @@
 //! the call order comes from the declared feedthrough ([`schedule`]), [`sim`] runs the loop,
 //! [`results`] and [`metrics`] write what came out.
 
+pub mod bench;
 pub mod catalog;
 pub mod fmu;
 pub mod inspect;
@@ -17,5 +18,6 @@ pub mod results;
 pub mod scenario;
 pub mod schedule;
 pub mod signals;
+pub mod sweep;
 pub mod sim;
 pub mod wind_tools;

@@ -33,6 +33,38 @@ enum Command {
     },
     /// List the built-in scenarios.
     Scenarios,
+    /// Run a scenario over seeds and/or controllers in parallel threads; writes one metrics table (CSV).
+    Sweep {
+        scenario: String,
+        #[command(flatten)]
+        run: RunArgs,
+        /// Seeds: a range `0..50` (end excluded) or a list `1,2,7`.
+        #[arg(long, default_value = "0..1")]
+        seeds: String,
+        /// Controllers to swap into the controller instance, e.g. `pid,ibc` (their `<name>.fmu` in the FMU folder).
+        #[arg(long, value_delimiter = ',')]
+        controllers: Vec<String>,
+        /// The instance whose FMU the controllers replace.
+        #[arg(long, default_value = "ctrl")]
+        controller_instance: String,
+        /// Parallel runs (default: the number of cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// The table to write.
+        #[arg(long, default_value = "results/sweep.csv")]
+        out: PathBuf,
+    },
+    /// Benchmark the master: per-step overhead on the `bench` scenario, and the ratio to an fmpy loop.
+    Bench {
+        #[arg(long)]
+        fmu_dir: Option<PathBuf>,
+        /// Runs of each loop; the best counts.
+        #[arg(long, default_value_t = 5)]
+        repeat: usize,
+        /// A Python with fmpy installed: also time the same loop driven by fmpy's FMU2Slave.
+        #[arg(long)]
+        python: Option<PathBuf>,
+    },
     /// Check an FMU: our structural checks, then fmpy's validate_fmu if fmpy is installed.
     Validate { fmu: Vec<PathBuf> },
     /// Print an FMU's model information and variables (causality, type, unit, start).
@@ -182,6 +214,29 @@ fn run(cli: Cli) -> Result<(), String> {
                 }
             }
             println!("wrote {} and {}", out.join("results.csv").display(), out.join("metrics.json").display());
+            Ok(())
+        }
+        Command::Sweep { scenario, run, seeds, controllers, controller_instance, jobs, out } => {
+            logging::init(true);
+            let scn = Scenario::load(&scenario)?;
+            let seeds = quadsim::sweep::parse_seeds(&seeds)?;
+            let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+            let t0 = std::time::Instant::now();
+            let runs = quadsim::sweep::sweep(&scn, &run.options()?, &seeds, &controllers, &controller_instance, jobs)?;
+            quadsim::sweep::write_table(&out, &scn.name, &runs)?;
+            let failed = runs.iter().filter(|r| r.result.is_err()).count();
+            println!("{} runs ({failed} failed) in {:.2} s on {jobs} threads; wrote {}", runs.len(), t0.elapsed().as_secs_f64(), out.display());
+            for r in runs.iter().filter(|r| r.result.is_err()) {
+                if let Err(e) = &r.result {
+                    eprintln!("  seed {} {}: {e}", r.seed, r.controller.clone().unwrap_or_default());
+                }
+            }
+            Ok(())
+        }
+        Command::Bench { fmu_dir, repeat, python } => {
+            logging::init(true);
+            let report = quadsim::bench::bench(fmu_dir.as_deref(), repeat, python.as_deref())?;
+            print!("{}", report.text());
             Ok(())
         }
         Command::Scenarios => {

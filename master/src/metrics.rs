@@ -242,6 +242,7 @@ mod tests {
             series,
             columns: vec![],
             warnings: vec![],
+            fmu_call_seconds: None,
         }
     }
 

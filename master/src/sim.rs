@@ -36,6 +36,8 @@ pub struct RunOptions {
     pub progress: bool,
     /// Record only the metric variables (for benchmarks and sweeps).
     pub minimal_record: bool,
+    /// Time every FMU call (get, set, doStep) to separate the master's own time (benchmarks).
+    pub profile_calls: bool,
 }
 
 /// Per-instance step timing (seconds per `fmi2DoStep`).
@@ -74,6 +76,8 @@ pub struct Outcome {
     pub series: Series,
     pub columns: Vec<String>,
     pub warnings: Vec<String>,
+    /// With `profile_calls`: wall time spent inside FMU functions during the step loop (s).
+    pub fmu_call_seconds: Option<f64>,
 }
 
 /// Every exchanged value, one f64 slot each (Integer and Boolean values are exact in an f64).
@@ -129,7 +133,7 @@ fn value_of(instance: &str, var: &str, v: &Value, ty: VarType) -> Result<f64, St
 }
 
 /// Run the batched calls of one communication point.
-fn exchange(slaves: &mut [Slave<'_>], ops: &mut [Op], bus: &mut Bus, driven: &[Driven], t: f64) -> Result<(), String> {
+fn exchange(slaves: &mut [Slave<'_>], ops: &mut [Op], bus: &mut Bus, driven: &[Driven], t: f64, mut clock: Option<&mut f64>) -> Result<(), String> {
     for d in driven {
         bus.values[d.slot] = d.parts.iter().map(|p| p.value(t)).sum();
     }
@@ -142,7 +146,7 @@ fn exchange(slaves: &mut [Slave<'_>], ops: &mut [Op], bus: &mut Bus, driven: &[D
                 let mut done = 0;
                 while done < n {
                     let m = (n - done).min(64);
-                    slave.get_real(&op.vrs[done..done + m], &mut scratch[..m], t)?;
+                    timed(&mut clock, || slave.get_real(&op.vrs[done..done + m], &mut scratch[..m], t))?;
                     for k in 0..m {
                         let x = scratch[k];
                         if !x.is_finite() {
@@ -166,7 +170,7 @@ fn exchange(slaves: &mut [Slave<'_>], ops: &mut [Op], bus: &mut Bus, driven: &[D
                     for k in 0..m {
                         scratch[k] = bus.values[op.slots[done + k]];
                     }
-                    slave.set_real(&op.vrs[done..done + m], &scratch[..m], t)?;
+                    timed(&mut clock, || slave.set_real(&op.vrs[done..done + m], &scratch[..m], t))?;
                     done += m;
                 }
             }
@@ -179,9 +183,9 @@ fn exchange(slaves: &mut [Slave<'_>], ops: &mut [Op], bus: &mut Bus, driven: &[D
                     match dir {
                         Dir::Get => {
                             if ty == VarType::Boolean {
-                                slave.get_boolean(vrs, &mut scratch[..m], t)?;
+                                timed(&mut clock, || slave.get_boolean(vrs, &mut scratch[..m], t))?;
                             } else {
-                                slave.get_integer(vrs, &mut scratch[..m], t)?;
+                                timed(&mut clock, || slave.get_integer(vrs, &mut scratch[..m], t))?;
                             }
                             for k in 0..m {
                                 bus.values[op.slots[done + k]] = if ty == VarType::Boolean {
@@ -196,9 +200,9 @@ fn exchange(slaves: &mut [Slave<'_>], ops: &mut [Op], bus: &mut Bus, driven: &[D
                                 scratch[k] = bus.values[op.slots[done + k]].round() as i32;
                             }
                             if ty == VarType::Boolean {
-                                slave.set_boolean(vrs, &scratch[..m], t)?;
+                                timed(&mut clock, || slave.set_boolean(vrs, &scratch[..m], t))?;
                             } else {
-                                slave.set_integer(vrs, &scratch[..m], t)?;
+                                timed(&mut clock, || slave.set_integer(vrs, &scratch[..m], t))?;
                             }
                         }
                     }
@@ -208,6 +212,19 @@ fn exchange(slaves: &mut [Slave<'_>], ops: &mut [Op], bus: &mut Bus, driven: &[D
         }
     }
     Ok(())
+}
+
+/// Run `f`, adding its wall time to `clock` when profiling.
+fn timed<T>(clock: &mut Option<&mut f64>, f: impl FnOnce() -> T) -> T {
+    match clock {
+        Some(c) => {
+            let t0 = Instant::now();
+            let r = f();
+            **c += t0.elapsed().as_secs_f64();
+            r
+        }
+        None => f(),
+    }
 }
 
 /// Resolve `instance.variable` to a VarId.
@@ -294,6 +311,15 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
     for spec in &scn.fmu {
         for (k, v) in &spec.parameters {
             all_params.push((format!("{}.{k}", spec.name), v.clone()));
+        }
+    }
+    if let Some(seed) = opts.seed {
+        // the run's seed also seeds every FMU that has an Integer parameter named `seed`
+        for (spec, f) in scn.fmu.iter().zip(&files) {
+            if f.info.variable("seed").is_some_and(|v| v.causality == Causality::Parameter && v.ty == VarType::Integer) {
+                let s = i64::try_from(seed % (i32::MAX as u64)).unwrap_or(0);
+                all_params.push((format!("{}.seed", spec.name), Value::Int(s)));
+            }
         }
     }
     all_params.extend(opts.set.iter().cloned());
@@ -450,7 +476,7 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
     for s in slaves.iter_mut() {
         s.enter_initialization(scn.start, Some(scn.stop))?;
     }
-    exchange(&mut slaves, &mut ops, &mut bus, &driven, scn.start)?;
+    exchange(&mut slaves, &mut ops, &mut bus, &driven, scn.start, None)?;
     for s in slaves.iter_mut() {
         s.exit_initialization(scn.start)?;
     }
@@ -498,9 +524,11 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
     // --- the step loop
     let loop_start = Instant::now();
     let mut outcome_err = None;
+    let mut call_seconds = 0.0f64;
     for n in 0..=steps {
         let t = scn.start + n as f64 * h;
-        if let Err(e) = exchange(&mut slaves, &mut ops, &mut bus, &driven, t) {
+        let clock = if opts.profile_calls { Some(&mut call_seconds) } else { None };
+        if let Err(e) = exchange(&mut slaves, &mut ops, &mut bus, &driven, t, clock) {
             outcome_err = Some(e);
             break;
         }
@@ -518,7 +546,9 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
                 failed = Some(e);
                 break;
             }
-            step_times[k].seconds.push(t0.elapsed().as_secs_f64());
+            let dt = t0.elapsed().as_secs_f64();
+            step_times[k].seconds.push(dt);
+            call_seconds += dt;
         }
         if let Some(e) = failed {
             outcome_err = Some(e);
@@ -555,6 +585,7 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
         series,
         columns,
         warnings,
+        fmu_call_seconds: opts.profile_calls.then_some(call_seconds),
     })
 }
 
