@@ -283,3 +283,15 @@ fn signals_drive_inputs_at_the_right_samples() {
     let m = 0.486;
     assert!((x[200] - 1.0 / (2.0 * m)).abs() < 0.01, "x(2 s) = {}", x[200]);
 }
+
+#[test]
+fn the_readme_scenario_example_parses() {
+    let readme = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../README.md")).unwrap();
+    let start = readme.find("```toml\nname = \"example\"").expect("the README has the scenario example");
+    let body = &readme[start + 8..];
+    let text = &body[..body.find("```").unwrap()];
+    let s = Scenario::parse(text, "README example", Path::new(".")).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(s.input.len(), 5);
+    assert_eq!(s.connections().unwrap().len(), 13);
+    assert_eq!(s.input[4].signal.parts().len(), 3);
+}
