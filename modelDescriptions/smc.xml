@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="smc" guid="{34dd6535-ea98-57e4-9871-438e95fa5f57}" description="Sliding-mode cascade controller with psign boundary layer (SPEC 7.1, thesis 3.4)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="smc" guid="{8c7fcf76-3f5d-54c7-ace2-92195ae701bc}" description="Sliding-mode cascade controller with psign boundary layer (SPEC 7.1, thesis 3.4)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="smc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -9,11 +9,11 @@
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
-    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
-    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
   </UnitDefinitions>
@@ -78,7 +78,7 @@
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="tilt_max" valueReference="13" description="Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0.0" max="1.5707963267948966" start="1.0471975511965976"/>
+      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="v3_min" valueReference="14" description="Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude" causality="parameter" variability="fixed" initial="exact">
@@ -93,284 +93,293 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="x" valueReference="17" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="T_max" valueReference="17" description="Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors&apos; 9.36 N it leaves room for the torques" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="y" valueReference="18" description="Position y" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="tau_max_xy" valueReference="18" description="Largest roll and pitch torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="z" valueReference="19" description="Position z (up)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="tau_max_z" valueReference="19" description="Largest yaw torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="vx" valueReference="20" description="Velocity x (inertial)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="x" valueReference="20" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="vy" valueReference="21" description="Velocity y" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="y" valueReference="21" description="Position y" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="vz" valueReference="22" description="Velocity z" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="z" valueReference="22" description="Position z (up)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="qw" valueReference="23" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="vx" valueReference="23" description="Velocity x (inertial)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="qx" valueReference="24" description="Attitude quaternion q1" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="vy" valueReference="24" description="Velocity y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="qy" valueReference="25" description="Attitude quaternion q2" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="vz" valueReference="25" description="Velocity z" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="qz" valueReference="26" description="Attitude quaternion q3" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="qw" valueReference="26" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="phi" valueReference="27" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="qx" valueReference="27" description="Attitude quaternion q1" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="theta" valueReference="28" description="Pitch theta" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="qy" valueReference="28" description="Attitude quaternion q2" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="psi" valueReference="29" description="Yaw psi" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="qz" valueReference="29" description="Attitude quaternion q3" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="phi_dot" valueReference="30" description="Roll rate phi&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="phi" valueReference="30" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="theta_dot" valueReference="31" description="Pitch rate theta&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="theta" valueReference="31" description="Pitch theta" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="psi_dot" valueReference="32" description="Yaw rate psi&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="psi" valueReference="32" description="Yaw psi" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="p" valueReference="33" description="Body rate p" causality="input" variability="continuous">
+    <ScalarVariable name="phi_dot" valueReference="33" description="Roll rate phi&apos;" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="q" valueReference="34" description="Body rate q" causality="input" variability="continuous">
+    <ScalarVariable name="theta_dot" valueReference="34" description="Pitch rate theta&apos;" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="r" valueReference="35" description="Body rate r" causality="input" variability="continuous">
+    <ScalarVariable name="psi_dot" valueReference="35" description="Yaw rate psi&apos;" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="T" valueReference="36" description="Thrust command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="p" valueReference="36" description="Body rate p" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="tau_x" valueReference="37" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="q" valueReference="37" description="Body rate q" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="tau_y" valueReference="38" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="r" valueReference="38" description="Body rate r" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="tau_z" valueReference="39" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="T" valueReference="39" description="Thrust command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="x_ref" valueReference="40" description="Reference position x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tau_x" valueReference="40" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="y_ref" valueReference="41" description="Reference position y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tau_y" valueReference="41" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="z_ref" valueReference="42" description="Reference position z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tau_z" valueReference="42" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="vx_ref" valueReference="43" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="x_ref" valueReference="43" description="Reference position x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="vy_ref" valueReference="44" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="y_ref" valueReference="44" description="Reference position y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="vz_ref" valueReference="45" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="z_ref" valueReference="45" description="Reference position z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="ax_ref" valueReference="46" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="vx_ref" valueReference="46" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="ay_ref" valueReference="47" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="vy_ref" valueReference="47" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="az_ref" valueReference="48" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="vz_ref" valueReference="48" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="psi_ref" valueReference="49" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="ax_ref" valueReference="49" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="phi_d" valueReference="50" description="Desired roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="ay_ref" valueReference="50" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="theta_d" valueReference="51" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="az_ref" valueReference="51" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="psi_d" valueReference="52" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_ref" valueReference="52" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="lambda_x" valueReference="53" description="SMC surface slope lambda, x (3.4.3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="phi_d" valueReference="53" description="Desired roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="lambda_y" valueReference="54" description="SMC surface slope lambda, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="theta_d" valueReference="54" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="lambda_z" valueReference="55" description="SMC surface slope lambda, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="35.0"/>
+    <ScalarVariable name="psi_d" valueReference="55" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="lambda_phi" valueReference="56" description="SMC surface slope lambda, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="10.0"/>
+    <ScalarVariable name="lambda_x" valueReference="56" description="SMC surface slope lambda, x (3.4.3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="lambda_theta" valueReference="57" description="SMC surface slope lambda, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="10.0"/>
+    <ScalarVariable name="lambda_y" valueReference="57" description="SMC surface slope lambda, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="lambda_psi" valueReference="58" description="SMC surface slope lambda, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="1e-5"/>
+    <ScalarVariable name="lambda_z" valueReference="58" description="SMC surface slope lambda, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="kappa_x" valueReference="59" description="SMC switching gain kappa, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="5.0"/>
+    <ScalarVariable name="lambda_phi" valueReference="59" description="SMC surface slope lambda, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="kappa_y" valueReference="60" description="SMC switching gain kappa, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="5.0"/>
+    <ScalarVariable name="lambda_theta" valueReference="60" description="SMC surface slope lambda, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="kappa_z" valueReference="61" description="SMC switching gain kappa, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="3.0"/>
+    <ScalarVariable name="lambda_psi" valueReference="61" description="SMC surface slope lambda, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="kappa_phi" valueReference="62" description="SMC switching gain kappa, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="0.7"/>
+    <ScalarVariable name="kappa_x" valueReference="62" description="SMC switching gain kappa, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.15"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="kappa_theta" valueReference="63" description="SMC switching gain kappa, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="0.7"/>
+    <ScalarVariable name="kappa_y" valueReference="63" description="SMC switching gain kappa, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.15"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="kappa_psi" valueReference="64" description="SMC switching gain kappa, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="1e-6"/>
+    <ScalarVariable name="kappa_z" valueReference="64" description="SMC switching gain kappa, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="mu_x" valueReference="65" description="SMC proportional reaching gain mu, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="1.0"/>
+    <ScalarVariable name="kappa_phi" valueReference="65" description="SMC switching gain kappa, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="mu_y" valueReference="66" description="SMC proportional reaching gain mu, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="1.0"/>
+    <ScalarVariable name="kappa_theta" valueReference="66" description="SMC switching gain kappa, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="mu_z" valueReference="67" description="SMC proportional reaching gain mu, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="3.5"/>
+    <ScalarVariable name="kappa_psi" valueReference="67" description="SMC switching gain kappa, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="mu_phi" valueReference="68" description="SMC proportional reaching gain mu, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="0.01"/>
+    <ScalarVariable name="mu_x" valueReference="68" description="SMC proportional reaching gain mu, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="mu_theta" valueReference="69" description="SMC proportional reaching gain mu, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="0.01"/>
+    <ScalarVariable name="mu_y" valueReference="69" description="SMC proportional reaching gain mu, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="mu_psi" valueReference="70" description="SMC proportional reaching gain mu, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="5e-5"/>
+    <ScalarVariable name="mu_z" valueReference="70" description="SMC proportional reaching gain mu, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="eta_pos" valueReference="71" description="Boundary layer eta of psign(S) = S/(|S| + eta), position channels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.0" start="0.05"/>
+    <ScalarVariable name="mu_phi" valueReference="71" description="SMC proportional reaching gain mu, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="eta_att" valueReference="72" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" start="0.05"/>
+    <ScalarVariable name="mu_theta" valueReference="72" description="SMC proportional reaching gain mu, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="s_x" valueReference="73" description="Sliding variable S = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="mu_psi" valueReference="73" description="SMC proportional reaching gain mu, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="s_y" valueReference="74" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="eta_pos" valueReference="74" description="Boundary layer eta of psign(S) = S/(|S| + eta), position channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="s_z" valueReference="75" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="eta_att" valueReference="75" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="s_phi" valueReference="76" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="s_x" valueReference="76" description="Sliding variable S = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="s_theta" valueReference="77" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="s_y" valueReference="77" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="s_psi" valueReference="78" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_z" valueReference="78" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="s_phi" valueReference="79" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="s_theta" valueReference="80" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="s_psi" valueReference="81" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="37" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="38" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="39" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="40" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="41" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="42" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="43" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="44" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="45" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="46" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="47" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="48" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="49" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="50" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="51" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="52" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="53" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="74" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="75" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="76" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="77" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="78" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
-      <Unknown index="79" dependencies="18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36"/>
+      <Unknown index="40" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="41" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="42" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="43" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="44" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="45" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="46" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="47" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="48" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="49" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="50" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="51" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="52" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="53" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="54" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="55" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="56" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="77" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="78" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="79" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="80" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="81" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="82" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
@@ -385,12 +394,15 @@
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -16,7 +16,9 @@
 //!
 //! Before that, `v3` is clamped to at least `v3_min > 0` and the horizontal part `(v1, v2)` is
 //! scaled down so that the tilt `atan(|(v1, v2)| / v3)` stays at most `tilt_max`: a request for
-//! more than g downwards, or an extreme tilt, never yields an inverted desired attitude.
+//! more than g downwards, or an extreme tilt, never yields an inverted desired attitude. With a
+//! thrust limit (`a_max = T_max/m`), `v3` is capped at `a_max` and the horizontal part at
+//! `sqrt(a_max² - v3²)`: altitude has priority over horizontal motion.
 
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -27,20 +29,34 @@ pub struct TiltLimit {
     pub tilt_max: f64,
     /// m/s², > 0
     pub v3_min: f64,
+    /// Largest `|v| = T/m` (m/s²); 0 = no limit. The vertical part has priority: the horizontal
+    /// part is cut to what the thrust limit leaves.
+    pub a_max: f64,
 }
 
 /// `(T, [phi_d, theta_d, psi_d])` for virtual acceleration `v` (m/s², gravity included).
 pub fn thrust_and_attitude(v: Vector3<f64>, psi_d: f64, mass: f64, limit: &TiltLimit) -> (f64, Vector3<f64>) {
-    let v3 = v.z.max(limit.v3_min);
+    let (t, d, _) = limited_thrust_and_attitude(v, psi_d, mass, limit);
+    (t, d)
+}
+
+/// [`thrust_and_attitude`], and which of `v1, v2, v3` the limits changed (for anti-windup).
+pub fn limited_thrust_and_attitude(v: Vector3<f64>, psi_d: f64, mass: f64, limit: &TiltLimit) -> (f64, Vector3<f64>, [bool; 3]) {
+    let mut v3 = v.z.max(limit.v3_min);
     let horizontal = v.x.hypot(v.y);
-    let max_h = v3 * limit.tilt_max.tan();
+    let mut max_h = v3 * limit.tilt_max.tan();
+    if limit.a_max > 0.0 {
+        v3 = v3.min(limit.a_max);
+        max_h = max_h.min((limit.a_max * limit.a_max - v3 * v3).max(0.0).sqrt());
+    }
     let k = if horizontal > max_h { max_h / horizontal } else { 1.0 };
     let (v1, v2) = (v.x * k, v.y * k);
     let (s, c) = psi_d.sin_cos();
     let a = v1 * c + v2 * s;
     let b = v1 * s - v2 * c;
     let thrust = mass * (v1 * v1 + v2 * v2 + v3 * v3).sqrt();
-    (thrust, Vector3::new(b.atan2(a.hypot(v3)), a.atan2(v3), psi_d))
+    let cut = k < 1.0;
+    (thrust, Vector3::new(b.atan2(a.hypot(v3)), a.atan2(v3), psi_d), [cut, cut, v3 != v.z])
 }
 
 /// Wrap an angle to (-pi, pi].
@@ -61,7 +77,7 @@ mod tests {
 
     #[test]
     fn inverts_the_plants_thrust_direction_up_to_80_degrees() {
-        let limit = TiltLimit { tilt_max: 85f64.to_radians(), v3_min: 1e-3 };
+        let limit = TiltLimit { tilt_max: 85f64.to_radians(), v3_min: 1e-3, a_max: 0.0 };
         let mut worst: f64 = 0.0;
         for i in 0..=16 {
             for j in 0..=16 {
@@ -88,7 +104,7 @@ mod tests {
 
     #[test]
     fn clamps_keep_the_vehicle_upright() {
-        let limit = TiltLimit { tilt_max: 0.5, v3_min: 2.0 };
+        let limit = TiltLimit { tilt_max: 0.5, v3_min: 2.0, a_max: 0.0 };
         // more than g downwards: v3 is held at v3_min, never an inverted attitude
         let (t, d) = thrust_and_attitude(Vector3::new(0.0, 0.0, -30.0), 0.0, 1.0, &limit);
         assert_eq!(t, 2.0);
@@ -97,6 +113,11 @@ mod tests {
         // a huge horizontal request is cut to the maximum tilt
         let (_, d) = thrust_and_attitude(Vector3::new(100.0, 0.0, 9.8), 0.0, 1.0, &limit);
         assert!((d.y - 0.5).abs() < 1e-12);
+        // a thrust limit keeps the vertical part and cuts the horizontal one
+        let lim = TiltLimit { tilt_max: 1.0, v3_min: 1.0, a_max: 12.0 };
+        let (t, d) = thrust_and_attitude(Vector3::new(30.0, 0.0, 9.8), 0.0, 0.5, &lim);
+        assert!((t - 6.0).abs() < 1e-12);
+        assert!((d.y - (12f64 * 12.0 - 9.8 * 9.8).sqrt().atan2(9.8)).abs() < 1e-12);
         assert_eq!(wrap_pi(3.0 * std::f64::consts::PI), std::f64::consts::PI);
         assert!((wrap_pi(-0.1 - 2.0 * std::f64::consts::PI) + 0.1).abs() < 1e-12);
     }

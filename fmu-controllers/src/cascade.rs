@@ -14,12 +14,15 @@
 //! trajectory's `psi, psi', psi''`. Angle errors are wrapped to (-pi, pi].
 //!
 //! A [`Law`] gives one channel's virtual control from a [`Channel`]; the cascade does the rest.
+//! Optional command limits (`T_max`, `tau_max_xy`, `tau_max_z`; off by default, as in the
+//! thesis' ideal-actuator runs) clamp the wrench so that the rotors' allocation keeps its
+//! authority when the rotor limits are on.
 
 use nalgebra::{Vector3, Vector4};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
-use crate::attitude::{thrust_and_attitude, wrap_pi, TiltLimit};
+use crate::attitude::{limited_thrust_and_attitude, wrap_pi, TiltLimit};
 use crate::controller::{Command, Controller, DesignModel, State};
 use crate::trajectory::Trajectory;
 
@@ -47,8 +50,9 @@ pub struct Channel {
 pub trait Law: Clone + Serialize + DeserializeOwned {
     /// Virtual acceleration of channel `i` (0..6: x, y, z, phi, theta, psi).
     fn control(&self, i: usize, c: &Channel, h: f64) -> f64;
-    /// Advance the law's own state of channel `i` over one control step `h`.
-    fn advance(&mut self, i: usize, c: &Channel, h: f64);
+    /// Advance the law's own state of channel `i` over one control step `h`; `limited` says
+    /// that a limit changed the channel's command (integrators should not wind up).
+    fn advance(&mut self, i: usize, c: &Channel, h: f64, limited: bool);
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -61,6 +65,8 @@ pub struct CascadeSettings {
     pub rate_filter: f64,
     /// Use the filtered difference of `phi_d, theta_d` as their rate reference (else zero).
     pub desired_rates: bool,
+    /// Largest commanded `T` (N), `|tau_x|, |tau_y|` and `|tau_z|` (N·m); 0 = no limit.
+    pub command_limits: [f64; 3],
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -82,6 +88,8 @@ pub struct Evaluation {
     pub command: Command,
     pub channels: [Channel; 6],
     desired_rates: [f64; 2],
+    /// Channels whose command a limit changed (tilt, thrust or torque), for anti-windup.
+    pub limited: [bool; 6],
 }
 
 impl<L: Law> Cascade<L> {
@@ -126,7 +134,7 @@ impl<L: Law> Cascade<L> {
             v[i] = self.law.control(i, &c, h);
             channels[i] = c;
         }
-        let (thrust, desired) = thrust_and_attitude(v, r.psi, s.model.mass, &s.limit);
+        let (thrust, desired, pos_limited) = limited_thrust_and_attitude(v, r.psi, s.model.mass, &s.limit);
         let mut desired_rates = [0.0; 2];
         if s.desired_rates {
             if let Some(prev) = self.previous {
@@ -159,11 +167,18 @@ impl<L: Law> Cascade<L> {
             torque[k] = s.model.inertia[k] * self.law.control(3 + k, &c, h);
             channels[3 + k] = c;
         }
-        Evaluation {
-            command: Command { wrench: Vector4::new(thrust, torque.x, torque.y, torque.z), reference: r, desired },
-            channels,
-            desired_rates,
-        }
+        let lim = s.command_limits;
+        let cap = |x: f64, m: f64| if m > 0.0 { x.clamp(-m, m) } else { x };
+        let wrench = Vector4::new(cap(thrust, lim[0]), cap(torque.x, lim[1]), cap(torque.y, lim[1]), cap(torque.z, lim[2]));
+        let limited = [
+            pos_limited[0],
+            pos_limited[1],
+            pos_limited[2],
+            wrench[1] != torque.x,
+            wrench[2] != torque.y,
+            wrench[3] != torque.z,
+        ];
+        Evaluation { command: Command { wrench, reference: r, desired }, channels, desired_rates, limited }
     }
 }
 
@@ -176,7 +191,7 @@ impl<L: Law> Controller for Cascade<L> {
         let ev = self.evaluation(t, x, trajectory);
         self.cache = None;
         for (i, c) in ev.channels.iter().enumerate() {
-            self.law.advance(i, c, h);
+            self.law.advance(i, c, h, ev.limited[i]);
         }
         self.previous = Some([ev.command.desired.x, ev.command.desired.y]);
         self.rates = ev.desired_rates;
@@ -196,6 +211,10 @@ pub type Gains = [f64; 6];
 /// Integral backstepping (SPEC §7.1, thesis §3.3 with erratum 6):
 /// `p = ∫e dt`, `chi = r' + beta p + alpha1 e`, `e2 = chi - x'`,
 /// `v = r'' + (1 + beta - alpha1²) e + (alpha1 + alpha2) e2 - alpha1 beta p - f`.
+/// With exact cancellation each channel's error obeys
+/// `s³ + (alpha1 + alpha2) s² + (1 + beta + alpha1 alpha2) s + alpha2 beta = 0`, which is how
+/// our default gains were placed (see `docs/CONTROLLERS.md`). Integration stops while a limit
+/// changes the channel's command (anti-windup, our addition).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Ibc {
     pub beta: Gains,
@@ -217,8 +236,11 @@ impl Law for Ibc {
         c.r_ddot + (1.0 + b - a1 * a1) * c.e + (a1 + a2) * self.e2(i, c) - a1 * b * p - c.f
     }
 
-    fn advance(&mut self, i: usize, c: &Channel, h: f64) {
-        self.integral[i] += c.e * h;
+    fn advance(&mut self, i: usize, c: &Channel, h: f64, limited: bool) {
+        // anti-windup (ours; the thesis has none): no integration while the command is limited
+        if !limited {
+            self.integral[i] += c.e * h;
+        }
     }
 }
 
@@ -245,7 +267,7 @@ impl Law for Smc {
         c.r_ddot + self.lambda[i] * c.e_dot + self.kappa[i] * psign(s, self.eta[i]) + self.mu[i] * s - c.f
     }
 
-    fn advance(&mut self, _i: usize, _c: &Channel, _h: f64) {}
+    fn advance(&mut self, _i: usize, _c: &Channel, _h: f64, _limited: bool) {}
 }
 
 /// Discrete sliding mode (SPEC §7.1, thesis §4.2 with erratum 9): `s[k] = e'[k] + lambda e[k]`,
@@ -280,14 +302,15 @@ impl Law for Dsmc {
         (c.r_dot_next + l * e_next - (1.0 - h * sg) * s + h * m * psign(s, self.eta[i]) - c.x_dot) / h - c.f
     }
 
-    fn advance(&mut self, _i: usize, _c: &Channel, _h: f64) {}
+    fn advance(&mut self, _i: usize, _c: &Channel, _h: f64, _limited: bool) {}
 }
 
 /// PID cascade (SPEC §7.1, the thesis' ch. 5 flight-test structure; gains are ours):
 /// position channels `v = r'' + kp e + kd e' + ki ∫e - f`; attitude channels: angle P to a rate
 /// set-point `w_d = ka e + r'`, then rate PID on `e_w = w_d - x'`:
 /// `v = r'' + kr e_w + kri ∫e_w + krd (e_w - e_w,prev)/h - f`.
-/// Anti-windup: each integral is clamped so that its term stays within `i_limit`.
+/// Anti-windup: each integral is clamped so that its term stays within `i_limit`, and does not
+/// integrate while a limit changes the channel's command.
 /// The drift `f` enters as model feed-forward (gravity in z; the others are small).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Pid {
@@ -333,10 +356,10 @@ impl Law for Pid {
         }
     }
 
-    fn advance(&mut self, i: usize, c: &Channel, h: f64) {
+    fn advance(&mut self, i: usize, c: &Channel, h: f64, limited: bool) {
         let input = if i < 3 { c.e } else { self.rate_error(i - 3, c) };
         let g = self.gain_i(i);
-        let mut next = self.integral[i] + input * h;
+        let mut next = if limited { self.integral[i] } else { self.integral[i] + input * h };
         if g > 0.0 {
             let cap = self.i_limit[i] / g;
             next = next.clamp(-cap, cap);

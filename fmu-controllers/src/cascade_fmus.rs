@@ -30,23 +30,23 @@ fn per_channel<L: Law>(c: &mut Cascade<L>, t: f64, x: &State, tr: &Trajectory, v
 
 pub mod ibc_vars {
     crate::controller_variables! {
-        BETA_X = V::parameter("beta_x", 50.0, "1/s2", "IBC integral gain beta, x (Table 3.1)").min(0.0),
-        BETA_Y = V::parameter("beta_y", 50.0, "1/s2", "IBC integral gain beta, y").min(0.0),
-        BETA_Z = V::parameter("beta_z", 18.0, "1/s2", "IBC integral gain beta, z").min(0.0),
-        BETA_PHI = V::parameter("beta_phi", 100.0, "1/s2", "IBC integral gain beta, roll").min(0.0),
-        BETA_THETA = V::parameter("beta_theta", 100.0, "1/s2", "IBC integral gain beta, pitch").min(0.0),
-        BETA_PSI = V::parameter("beta_psi", 10.0, "1/s2", "IBC integral gain beta, yaw").min(0.0),
-        ALPHA1_X = V::parameter("alpha1_x", 7.0, "1/s", "IBC gain alpha1, x").min(0.0),
-        ALPHA1_Y = V::parameter("alpha1_y", 7.0, "1/s", "IBC gain alpha1, y").min(0.0),
-        ALPHA1_Z = V::parameter("alpha1_z", 15.0, "1/s", "IBC gain alpha1, z").min(0.0),
-        ALPHA1_PHI = V::parameter("alpha1_phi", 70.0, "1/s", "IBC gain alpha1, roll").min(0.0),
-        ALPHA1_THETA = V::parameter("alpha1_theta", 70.0, "1/s", "IBC gain alpha1, pitch").min(0.0),
-        ALPHA1_PSI = V::parameter("alpha1_psi", 6.0, "1/s", "IBC gain alpha1, yaw").min(0.0),
-        ALPHA2_X = V::parameter("alpha2_x", 5.0, "1/s", "IBC gain alpha2, x").min(0.0),
-        ALPHA2_Y = V::parameter("alpha2_y", 5.0, "1/s", "IBC gain alpha2, y").min(0.0),
-        ALPHA2_Z = V::parameter("alpha2_z", 0.5, "1/s", "IBC gain alpha2, z").min(0.0),
-        ALPHA2_PHI = V::parameter("alpha2_phi", 0.5, "1/s", "IBC gain alpha2, roll").min(0.0),
-        ALPHA2_THETA = V::parameter("alpha2_theta", 0.5, "1/s", "IBC gain alpha2, pitch").min(0.0),
+        BETA_X = V::parameter("beta_x", 3.61, "1/s2", "IBC integral gain beta, x (Table 3.1)").min(0.0),
+        BETA_Y = V::parameter("beta_y", 3.61, "1/s2", "IBC integral gain beta, y").min(0.0),
+        BETA_Z = V::parameter("beta_z", 10.0, "1/s2", "IBC integral gain beta, z").min(0.0),
+        BETA_PHI = V::parameter("beta_phi", 180.0, "1/s2", "IBC integral gain beta, roll").min(0.0),
+        BETA_THETA = V::parameter("beta_theta", 180.0, "1/s2", "IBC integral gain beta, pitch").min(0.0),
+        BETA_PSI = V::parameter("beta_psi", 24.0, "1/s2", "IBC integral gain beta, yaw").min(0.0),
+        ALPHA1_X = V::parameter("alpha1_x", 3.35, "1/s", "IBC gain alpha1, x").min(0.0),
+        ALPHA1_Y = V::parameter("alpha1_y", 3.35, "1/s", "IBC gain alpha1, y").min(0.0),
+        ALPHA1_Z = V::parameter("alpha1_z", 6.0, "1/s", "IBC gain alpha1, z").min(0.0),
+        ALPHA1_PHI = V::parameter("alpha1_phi", 27.0, "1/s", "IBC gain alpha1, roll").min(0.0),
+        ALPHA1_THETA = V::parameter("alpha1_theta", 27.0, "1/s", "IBC gain alpha1, pitch").min(0.0),
+        ALPHA1_PSI = V::parameter("alpha1_psi", 10.0, "1/s", "IBC gain alpha1, yaw").min(0.0),
+        ALPHA2_X = V::parameter("alpha2_x", 4.15, "1/s", "IBC gain alpha2, x").min(0.0),
+        ALPHA2_Y = V::parameter("alpha2_y", 4.15, "1/s", "IBC gain alpha2, y").min(0.0),
+        ALPHA2_Z = V::parameter("alpha2_z", 6.0, "1/s", "IBC gain alpha2, z").min(0.0),
+        ALPHA2_PHI = V::parameter("alpha2_phi", 10.0, "1/s", "IBC gain alpha2, roll").min(0.0),
+        ALPHA2_THETA = V::parameter("alpha2_theta", 10.0, "1/s", "IBC gain alpha2, pitch").min(0.0),
         ALPHA2_PSI = V::parameter("alpha2_psi", 5.0, "1/s", "IBC gain alpha2, yaw").min(0.0),
         P_X = V::output("p_x", "m.s", "Integral of the x error").feedthrough(),
         P_Y = V::output("p_y", "m.s", "Integral of the y error").feedthrough(),
@@ -86,24 +86,24 @@ pub type IbcFmu = ControllerFmu<IbcDecl>;
 
 pub mod smc_vars {
     crate::controller_variables! {
-        LAMBDA_X = V::parameter("lambda_x", 20.0, "1/s", "SMC surface slope lambda, x (3.4.3)").min(0.0),
-        LAMBDA_Y = V::parameter("lambda_y", 20.0, "1/s", "SMC surface slope lambda, y").min(0.0),
-        LAMBDA_Z = V::parameter("lambda_z", 35.0, "1/s", "SMC surface slope lambda, z").min(0.0),
-        LAMBDA_PHI = V::parameter("lambda_phi", 10.0, "1/s", "SMC surface slope lambda, roll").min(0.0),
-        LAMBDA_THETA = V::parameter("lambda_theta", 10.0, "1/s", "SMC surface slope lambda, pitch").min(0.0),
-        LAMBDA_PSI = V::parameter("lambda_psi", 1e-5, "1/s", "SMC surface slope lambda, yaw").min(0.0),
-        KAPPA_X = V::parameter("kappa_x", 5.0, "m/s2", "SMC switching gain kappa, x").min(0.0),
-        KAPPA_Y = V::parameter("kappa_y", 5.0, "m/s2", "SMC switching gain kappa, y").min(0.0),
-        KAPPA_Z = V::parameter("kappa_z", 3.0, "m/s2", "SMC switching gain kappa, z").min(0.0),
-        KAPPA_PHI = V::parameter("kappa_phi", 0.7, "rad/s2", "SMC switching gain kappa, roll").min(0.0),
-        KAPPA_THETA = V::parameter("kappa_theta", 0.7, "rad/s2", "SMC switching gain kappa, pitch").min(0.0),
-        KAPPA_PSI = V::parameter("kappa_psi", 1e-6, "rad/s2", "SMC switching gain kappa, yaw").min(0.0),
-        MU_X = V::parameter("mu_x", 1.0, "1/s", "SMC proportional reaching gain mu, x").min(0.0),
-        MU_Y = V::parameter("mu_y", 1.0, "1/s", "SMC proportional reaching gain mu, y").min(0.0),
-        MU_Z = V::parameter("mu_z", 3.5, "1/s", "SMC proportional reaching gain mu, z").min(0.0),
-        MU_PHI = V::parameter("mu_phi", 1e-2, "1/s", "SMC proportional reaching gain mu, roll").min(0.0),
-        MU_THETA = V::parameter("mu_theta", 1e-2, "1/s", "SMC proportional reaching gain mu, pitch").min(0.0),
-        MU_PSI = V::parameter("mu_psi", 5e-5, "1/s", "SMC proportional reaching gain mu, yaw").min(0.0),
+        LAMBDA_X = V::parameter("lambda_x", 3.0, "1/s", "SMC surface slope lambda, x (3.4.3)").min(0.0),
+        LAMBDA_Y = V::parameter("lambda_y", 3.0, "1/s", "SMC surface slope lambda, y").min(0.0),
+        LAMBDA_Z = V::parameter("lambda_z", 4.0, "1/s", "SMC surface slope lambda, z").min(0.0),
+        LAMBDA_PHI = V::parameter("lambda_phi", 15.0, "1/s", "SMC surface slope lambda, roll").min(0.0),
+        LAMBDA_THETA = V::parameter("lambda_theta", 15.0, "1/s", "SMC surface slope lambda, pitch").min(0.0),
+        LAMBDA_PSI = V::parameter("lambda_psi", 3.0, "1/s", "SMC surface slope lambda, yaw").min(0.0),
+        KAPPA_X = V::parameter("kappa_x", 0.15, "m/s2", "SMC switching gain kappa, x").min(0.0),
+        KAPPA_Y = V::parameter("kappa_y", 0.15, "m/s2", "SMC switching gain kappa, y").min(0.0),
+        KAPPA_Z = V::parameter("kappa_z", 0.2, "m/s2", "SMC switching gain kappa, z").min(0.0),
+        KAPPA_PHI = V::parameter("kappa_phi", 0.5, "rad/s2", "SMC switching gain kappa, roll").min(0.0),
+        KAPPA_THETA = V::parameter("kappa_theta", 0.5, "rad/s2", "SMC switching gain kappa, pitch").min(0.0),
+        KAPPA_PSI = V::parameter("kappa_psi", 0.1, "rad/s2", "SMC switching gain kappa, yaw").min(0.0),
+        MU_X = V::parameter("mu_x", 1.5, "1/s", "SMC proportional reaching gain mu, x").min(0.0),
+        MU_Y = V::parameter("mu_y", 1.5, "1/s", "SMC proportional reaching gain mu, y").min(0.0),
+        MU_Z = V::parameter("mu_z", 2.0, "1/s", "SMC proportional reaching gain mu, z").min(0.0),
+        MU_PHI = V::parameter("mu_phi", 20.0, "1/s", "SMC proportional reaching gain mu, roll").min(0.0),
+        MU_THETA = V::parameter("mu_theta", 20.0, "1/s", "SMC proportional reaching gain mu, pitch").min(0.0),
+        MU_PSI = V::parameter("mu_psi", 6.0, "1/s", "SMC proportional reaching gain mu, yaw").min(0.0),
         ETA_POS = V::parameter("eta_pos", 0.05, "m/s", "Boundary layer eta of psign(S) = S/(|S| + eta), position channels").min(0.0),
         ETA_ATT = V::parameter("eta_att", 0.05, "rad/s", "Boundary layer eta, attitude channels").min(0.0),
         S_X = V::output("s_x", "m/s", "Sliding variable S = e' + lambda e, x").feedthrough(),
@@ -154,24 +154,24 @@ pub type SmcFmu = ControllerFmu<SmcDecl>;
 
 pub mod dsmc_vars {
     crate::controller_variables! {
-        LAMBDA_X = V::parameter("lambda_x", 71.0, "1/s", "DSMC surface slope lambda, x (Table 4.1)").min(0.0),
-        LAMBDA_Y = V::parameter("lambda_y", 71.0, "1/s", "DSMC surface slope lambda, y").min(0.0),
-        LAMBDA_Z = V::parameter("lambda_z", 18.5, "1/s", "DSMC surface slope lambda, z").min(0.0),
-        LAMBDA_PHI = V::parameter("lambda_phi", 10.0, "1/s", "DSMC surface slope lambda, roll").min(0.0),
-        LAMBDA_THETA = V::parameter("lambda_theta", 10.0, "1/s", "DSMC surface slope lambda, pitch").min(0.0),
-        LAMBDA_PSI = V::parameter("lambda_psi", 25.0, "1/s", "DSMC surface slope lambda, yaw").min(0.0),
-        MU_X = V::parameter("mu_x", 7.9, "m/s2", "DSMC reaching gain mu, x").min(0.0),
-        MU_Y = V::parameter("mu_y", 7.9, "m/s2", "DSMC reaching gain mu, y").min(0.0),
-        MU_Z = V::parameter("mu_z", 0.9, "m/s2", "DSMC reaching gain mu, z").min(0.0),
-        MU_PHI = V::parameter("mu_phi", 1.9, "rad/s2", "DSMC reaching gain mu, roll").min(0.0),
-        MU_THETA = V::parameter("mu_theta", 1.9, "rad/s2", "DSMC reaching gain mu, pitch").min(0.0),
-        MU_PSI = V::parameter("mu_psi", 6.9, "rad/s2", "DSMC reaching gain mu, yaw").min(0.0),
-        SIGMA_X = V::parameter("sigma_x", 0.02, "1/s", "DSMC proportional reaching rate sigma, x").min(0.0),
-        SIGMA_Y = V::parameter("sigma_y", 0.02, "1/s", "DSMC proportional reaching rate sigma, y").min(0.0),
-        SIGMA_Z = V::parameter("sigma_z", 0.18, "1/s", "DSMC proportional reaching rate sigma, z").min(0.0),
-        SIGMA_PHI = V::parameter("sigma_phi", 0.2, "1/s", "DSMC proportional reaching rate sigma, roll").min(0.0),
-        SIGMA_THETA = V::parameter("sigma_theta", 0.2, "1/s", "DSMC proportional reaching rate sigma, pitch").min(0.0),
-        SIGMA_PSI = V::parameter("sigma_psi", 0.5, "1/s", "DSMC proportional reaching rate sigma, yaw").min(0.0),
+        LAMBDA_X = V::parameter("lambda_x", 2.5, "1/s", "DSMC surface slope lambda, x (Table 4.1)").min(0.0),
+        LAMBDA_Y = V::parameter("lambda_y", 2.5, "1/s", "DSMC surface slope lambda, y").min(0.0),
+        LAMBDA_Z = V::parameter("lambda_z", 3.0, "1/s", "DSMC surface slope lambda, z").min(0.0),
+        LAMBDA_PHI = V::parameter("lambda_phi", 15.0, "1/s", "DSMC surface slope lambda, roll").min(0.0),
+        LAMBDA_THETA = V::parameter("lambda_theta", 15.0, "1/s", "DSMC surface slope lambda, pitch").min(0.0),
+        LAMBDA_PSI = V::parameter("lambda_psi", 3.0, "1/s", "DSMC surface slope lambda, yaw").min(0.0),
+        MU_X = V::parameter("mu_x", 0.1, "m/s2", "DSMC reaching gain mu, x").min(0.0),
+        MU_Y = V::parameter("mu_y", 0.1, "m/s2", "DSMC reaching gain mu, y").min(0.0),
+        MU_Z = V::parameter("mu_z", 0.1, "m/s2", "DSMC reaching gain mu, z").min(0.0),
+        MU_PHI = V::parameter("mu_phi", 0.5, "rad/s2", "DSMC reaching gain mu, roll").min(0.0),
+        MU_THETA = V::parameter("mu_theta", 0.5, "rad/s2", "DSMC reaching gain mu, pitch").min(0.0),
+        MU_PSI = V::parameter("mu_psi", 0.15, "rad/s2", "DSMC reaching gain mu, yaw").min(0.0),
+        SIGMA_X = V::parameter("sigma_x", 3.0, "1/s", "DSMC proportional reaching rate sigma, x").min(0.0),
+        SIGMA_Y = V::parameter("sigma_y", 3.0, "1/s", "DSMC proportional reaching rate sigma, y").min(0.0),
+        SIGMA_Z = V::parameter("sigma_z", 4.0, "1/s", "DSMC proportional reaching rate sigma, z").min(0.0),
+        SIGMA_PHI = V::parameter("sigma_phi", 20.0, "1/s", "DSMC proportional reaching rate sigma, roll").min(0.0),
+        SIGMA_THETA = V::parameter("sigma_theta", 20.0, "1/s", "DSMC proportional reaching rate sigma, pitch").min(0.0),
+        SIGMA_PSI = V::parameter("sigma_psi", 5.0, "1/s", "DSMC proportional reaching rate sigma, yaw").min(0.0),
         ETA_POS = V::parameter("eta_pos", 0.05, "m/s", "Boundary layer eta of psign, position channels").min(0.0),
         ETA_ATT = V::parameter("eta_att", 0.05, "rad/s", "Boundary layer eta, attitude channels").min(0.0),
         S_X = V::output("s_x", "m/s", "Sliding variable s = e' + lambda e, x").feedthrough(),
@@ -226,20 +226,20 @@ pub type DsmcFmu = ControllerFmu<DsmcDecl>;
 
 pub mod pid_vars {
     crate::controller_variables! {
-        KP_X = V::parameter("kp_x", 4.0, "1/s2", "Position P gain, x").min(0.0),
-        KP_Y = V::parameter("kp_y", 4.0, "1/s2", "Position P gain, y").min(0.0),
-        KP_Z = V::parameter("kp_z", 6.0, "1/s2", "Position P gain, z").min(0.0),
-        KI_X = V::parameter("ki_x", 0.5, "1/s3", "Position I gain, x").min(0.0),
-        KI_Y = V::parameter("ki_y", 0.5, "1/s3", "Position I gain, y").min(0.0),
-        KI_Z = V::parameter("ki_z", 1.0, "1/s3", "Position I gain, z").min(0.0),
-        KD_X = V::parameter("kd_x", 3.6, "1/s", "Position D gain (on the velocity error), x").min(0.0),
-        KD_Y = V::parameter("kd_y", 3.6, "1/s", "Position D gain, y").min(0.0),
-        KD_Z = V::parameter("kd_z", 4.5, "1/s", "Position D gain, z").min(0.0),
-        KA_PHI = V::parameter("ka_phi", 8.0, "1/s", "Angle P gain to the rate set-point, roll").min(0.0),
-        KA_THETA = V::parameter("ka_theta", 8.0, "1/s", "Angle P gain, pitch").min(0.0),
+        KP_X = V::parameter("kp_x", 11.0, "1/s2", "Position P gain, x").min(0.0),
+        KP_Y = V::parameter("kp_y", 11.0, "1/s2", "Position P gain, y").min(0.0),
+        KP_Z = V::parameter("kp_z", 17.75, "1/s2", "Position P gain, z").min(0.0),
+        KI_X = V::parameter("ki_x", 6.0, "1/s3", "Position I gain, x").min(0.0),
+        KI_Y = V::parameter("ki_y", 6.0, "1/s3", "Position I gain, y").min(0.0),
+        KI_Z = V::parameter("ki_z", 13.1, "1/s3", "Position I gain, z").min(0.0),
+        KD_X = V::parameter("kd_x", 6.0, "1/s", "Position D gain (on the velocity error), x").min(0.0),
+        KD_Y = V::parameter("kd_y", 6.0, "1/s", "Position D gain, y").min(0.0),
+        KD_Z = V::parameter("kd_z", 7.5, "1/s", "Position D gain, z").min(0.0),
+        KA_PHI = V::parameter("ka_phi", 12.0, "1/s", "Angle P gain to the rate set-point, roll").min(0.0),
+        KA_THETA = V::parameter("ka_theta", 12.0, "1/s", "Angle P gain, pitch").min(0.0),
         KA_PSI = V::parameter("ka_psi", 4.0, "1/s", "Angle P gain, yaw").min(0.0),
-        KR_PHI = V::parameter("kr_phi", 30.0, "1/s", "Rate P gain, roll").min(0.0),
-        KR_THETA = V::parameter("kr_theta", 30.0, "1/s", "Rate P gain, pitch").min(0.0),
+        KR_PHI = V::parameter("kr_phi", 40.0, "1/s", "Rate P gain, roll").min(0.0),
+        KR_THETA = V::parameter("kr_theta", 40.0, "1/s", "Rate P gain, pitch").min(0.0),
         KR_PSI = V::parameter("kr_psi", 16.0, "1/s", "Rate P gain, yaw").min(0.0),
         KRI_PHI = V::parameter("kri_phi", 2.0, "1/s2", "Rate I gain, roll").min(0.0),
         KRI_THETA = V::parameter("kri_theta", 2.0, "1/s2", "Rate I gain, pitch").min(0.0),
@@ -296,3 +296,61 @@ impl Declaration for PidDecl {
 }
 
 pub type PidFmu = ControllerFmu<PidDecl>;
+
+/// The laws with the FMUs' default gains (read from the variable tables), and the thesis'
+/// original gains where ours differ.
+pub mod defaults {
+    use super::*;
+
+    fn law<D: Declaration<C = Cascade<L>>, L: Law>() -> L {
+        let v = Values::from_start(D::VARIABLES);
+        let s = crate::shell::settings(&v).expect("default settings");
+        D::build(&v, s).expect("default gains").law
+    }
+
+    pub fn ibc() -> Ibc {
+        law::<IbcDecl, Ibc>()
+    }
+
+    pub fn smc() -> Smc {
+        law::<SmcDecl, Smc>()
+    }
+
+    pub fn dsmc() -> Dsmc {
+        law::<DsmcDecl, Dsmc>()
+    }
+
+    pub fn pid() -> Pid {
+        law::<PidDecl, Pid>()
+    }
+
+    /// SMC with the gains of thesis §3.4.3 (SPEC §7.1).
+    pub fn smc_thesis() -> Smc {
+        Smc {
+            lambda: [20.0, 20.0, 35.0, 10.0, 10.0, 1e-5],
+            kappa: [5.0, 5.0, 3.0, 0.7, 0.7, 1e-6],
+            mu: [1.0, 1.0, 3.5, 1e-2, 1e-2, 5e-5],
+            eta: [0.05; 6],
+        }
+    }
+
+    /// IBC with the gains of thesis Table 3.1.
+    pub fn ibc_thesis() -> Ibc {
+        Ibc {
+            beta: [50.0, 50.0, 18.0, 100.0, 100.0, 10.0],
+            alpha1: [7.0, 7.0, 15.0, 70.0, 70.0, 6.0],
+            alpha2: [5.0, 5.0, 0.5, 0.5, 0.5, 5.0],
+            integral: [0.0; 6],
+        }
+    }
+
+    /// DSMC with the gains of thesis Table 4.1.
+    pub fn dsmc_thesis() -> Dsmc {
+        Dsmc {
+            lambda: [71.0, 71.0, 18.5, 10.0, 10.0, 25.0],
+            mu: [7.9, 7.9, 0.9, 1.9, 1.9, 6.9],
+            sigma: [0.02, 0.02, 0.18, 0.2, 0.2, 0.5],
+            eta: [0.05; 6],
+        }
+    }
+}

@@ -14,3 +14,6 @@ pub mod cascade_fmus;
 pub mod controller;
 pub mod shell;
 pub mod trajectory;
+
+#[cfg(test)]
+mod closed_loop_tests;

@@ -44,10 +44,13 @@ macro_rules! controller_variables {
             KZ = V::parameter("K_z", 6.354e-4, "N.s/m", "Design translational drag K_z").min(0.0),
             PERIOD = V::parameter("h", 0.01, "s", "Control period; the communication step must equal it").min(0.0),
             DELAY = V::parameter("delay", 0.0, "", "One sample of computation delay: output at t_k the command computed at t_(k-1)").boolean(),
-            TILT_MAX = V::parameter("tilt_max", 1.0471975511965976, "rad", "Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)").range(0.0, 1.5707963267948966),
+            TILT_MAX = V::parameter("tilt_max", 0.7853981633974483, "rad", "Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)").range(0.0, 1.5707963267948966),
             V3_MIN = V::parameter("v3_min", 0.9806, "m/s2", "Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude").min(0.0),
             RATE_FILTER = V::parameter("rate_filter", 0.02, "s", "Time constant of the filtered backward difference giving the rates of phi_d, theta_d").min(0.0),
             DESIRED_RATES = V::parameter("desired_rates", 1.0, "", "Use the filtered rates of phi_d, theta_d as rate references (else zero)").boolean(),
+            THRUST_MAX = V::parameter("T_max", 0.0, "N", "Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors' 9.36 N it leaves room for the torques").min(0.0),
+            TAU_MAX_XY = V::parameter("tau_max_xy", 0.0, "N.m", "Largest roll and pitch torque the controller commands (0 = no limit)").min(0.0),
+            TAU_MAX_Z = V::parameter("tau_max_z", 0.0, "N.m", "Largest yaw torque the controller commands (0 = no limit)").min(0.0),
             X = V::input("x", 0.0, "m", "Position x (inertial, plant output x)"),
             Y = V::input("y", 0.0, "m", "Position y"),
             Z = V::input("z", 0.0, "m", "Position z (up)"),
@@ -146,10 +149,11 @@ pub fn settings(v: &Values) -> Result<CascadeSettings, ModelError> {
     }
     Ok(CascadeSettings {
         model,
-        limit: TiltLimit { tilt_max, v3_min: positive(V3_MIN)? },
+        limit: TiltLimit { tilt_max, v3_min: positive(V3_MIN)?, a_max: v.real(THRUST_MAX) / model.mass },
         h: positive(PERIOD)?,
         rate_filter: v.real(RATE_FILTER),
         desired_rates: v.bool(DESIRED_RATES),
+        command_limits: [v.real(THRUST_MAX), v.real(TAU_MAX_XY), v.real(TAU_MAX_Z)],
     })
 }
 
