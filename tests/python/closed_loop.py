@@ -24,7 +24,7 @@ PARAMETERS = {
     "plant": {"Kx": 0.2, "Ky": 0.2, "Kz": 0.2},
     "motors": {},
     "wind": {"seed": 1, "W20": 5.0, "altitude_from_input": True},
-    "ctrl": {"trajectory": 1, "K_x": 0.2, "K_y": 0.2, "K_z": 0.2},
+    "ctrl": {"trajectory": 1, "K_x": 0.2, "K_y": 0.2, "K_z": 0.2, "T_max": 7.5, "tau_max_xy": 0.3, "tau_max_z": 0.03},
 }
 FILES = {"plant": "quadrotor.fmu", "motors": "motors.fmu", "wind": "dryden_wind.fmu", "ctrl": "pid.fmu"}
 
