@@ -295,3 +295,23 @@ fn the_readme_scenario_example_parses() {
     assert_eq!(s.connections().unwrap().len(), 13);
     assert_eq!(s.input[4].signal.parts().len(), 3);
 }
+
+#[test]
+fn every_thesis_scenario_runs_through_the_master_with_its_controllers() {
+    // plant + motors + controller (+ wind where the scenario says), all as FMUs
+    for (name, _) in quadsim::scenario::BUILTIN.iter().filter(|(n, _)| n.starts_with("ch")) {
+        let scn = Scenario::load(name).unwrap();
+        assert!(!scn.controllers.is_empty(), "{name} lists no controllers");
+        for c in &scn.controllers {
+            let s = scn.with_controller("ctrl", c).unwrap();
+            let o = run(&s, &opts(None)).unwrap_or_else(|e| panic!("{name} with {c}: {e}"));
+            let m = quadsim::metrics::compute(&o, &s.metrics);
+            let p = m.prmse_cm.unwrap();
+            // the start-up transients dominate (the runs start up to 1.7 m away); the worst of
+            // these runs is SMC on the 25 m disturbed spiral at 121 cm (docs/results/RESULTS.md)
+            assert!(p < 150.0, "{name} with {c}: PRMSE {p} cm");
+            let late = column(&o, "plant.z").len();
+            assert!(late > 1000);
+        }
+    }
+}

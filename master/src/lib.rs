@@ -14,6 +14,7 @@ pub mod logging;
 pub mod metrics;
 pub mod pack;
 pub mod plots;
+pub mod report;
 pub mod results;
 pub mod scenario;
 pub mod schedule;

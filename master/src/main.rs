@@ -30,6 +30,9 @@ enum Command {
         /// Do not draw plots.
         #[arg(long)]
         no_plots: bool,
+        /// Put this controller (`<name>.fmu`, e.g. smc) in the instance `ctrl`.
+        #[arg(long)]
+        controller: Option<String>,
     },
     /// List the built-in scenarios.
     Scenarios,
@@ -52,6 +55,13 @@ enum Command {
         jobs: Option<usize>,
         /// The table to write.
         #[arg(long, default_value = "results/sweep.csv")]
+        out: PathBuf,
+    },
+    /// Run the thesis' experiments with the controllers and write DIR/RESULTS.md with plots (docs/results is the committed copy).
+    Report {
+        #[arg(long)]
+        fmu_dir: Option<PathBuf>,
+        #[arg(long, default_value = "docs/results")]
         out: PathBuf,
     },
     /// Benchmark the master: per-step overhead on the `bench` scenario, and the ratio to an fmpy loop.
@@ -194,9 +204,12 @@ impl WindArgs {
 
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
-        Command::Run { scenario, run, out, no_plots } => {
+        Command::Run { scenario, run, out, no_plots, controller } => {
             logging::init(run.quiet);
-            let scn = Scenario::load(&scenario)?;
+            let mut scn = Scenario::load(&scenario)?;
+            if let Some(c) = &controller {
+                scn = scn.with_controller("ctrl", c)?;
+            }
             let out = out.unwrap_or_else(|| PathBuf::from("results").join(&scn.name));
             let mut opts = run.options()?;
             opts.out = Some(out.clone());
@@ -231,6 +244,13 @@ fn run(cli: Cli) -> Result<(), String> {
                     eprintln!("  seed {} {}: {e}", r.seed, r.controller.clone().unwrap_or_default());
                 }
             }
+            Ok(())
+        }
+        Command::Report { fmu_dir, out } => {
+            logging::init(true);
+            let t0 = std::time::Instant::now();
+            let path = quadsim::report::report(fmu_dir.as_deref(), &out)?;
+            println!("wrote {} in {:.1} s", path.display(), t0.elapsed().as_secs_f64());
             Ok(())
         }
         Command::Bench { fmu_dir, repeat, python } => {

@@ -34,7 +34,14 @@ fn range(series: &[&[f64]]) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-/// One panel: `lines` = (label, values, colour, dashed), plus horizontal limit lines.
+/// Every k-th sample so that a series has at most [`MAX_POINTS`] points (keeps the SVGs small).
+const MAX_POINTS: usize = 500;
+
+fn stride(n: usize) -> usize {
+    n.div_ceil(MAX_POINTS).max(1)
+}
+
+/// One panel: `lines` = (label, values, colour, thin), plus horizontal limit lines (red).
 fn panel(area: &Area<'_>, t: &[f64], title: &str, unit: &str, lines: &[(&str, Vec<f64>, RGBColor, bool)], limits: &[f64]) -> Result<(), String> {
     let mut all: Vec<&[f64]> = lines.iter().map(|l| l.1.as_slice()).collect();
     all.push(limits);
@@ -49,19 +56,19 @@ fn panel(area: &Area<'_>, t: &[f64], title: &str, unit: &str, lines: &[(&str, Ve
         .map_err(e)?;
     chart.configure_mesh().x_desc("t (s)").y_desc(unit).draw().map_err(e)?;
     for (label, v, colour, dashed) in lines {
-        let pts = t.iter().copied().zip(v.iter().copied());
+        let k = stride(t.len());
+        let pts = t.iter().copied().zip(v.iter().copied()).step_by(k);
+        // references thin, the vehicle thick (solid lines: a dashed series is one SVG element per dash)
         let style = colour.stroke_width(if *dashed { 1 } else { 2 });
         let c = *colour;
-        if *dashed {
-            chart.draw_series(DashedLineSeries::new(pts, 6, 4, style)).map_err(e)?
-        } else {
-            chart.draw_series(LineSeries::new(pts, style)).map_err(e)?
-        }
-        .label(*label)
+        chart
+            .draw_series(LineSeries::new(pts, style))
+            .map_err(e)?
+            .label(*label)
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c));
     }
     for &l in limits {
-        chart.draw_series(DashedLineSeries::new([(t0, l), (t1, l)], 3, 3, RED.stroke_width(1))).map_err(e)?;
+        chart.draw_series(LineSeries::new([(t0, l), (t1, l)], RED.stroke_width(1))).map_err(e)?;
     }
     chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e)?;
     Ok(())
@@ -153,7 +160,7 @@ pub fn run_plots(o: &Outcome, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf
                 pb.into_matrix()
             });
             chart.configure_axes().draw().map_err(e)?;
-            let pts = |v: &[Vec<f64>]| (0..v[0].len()).map(|k| (v[0][k], v[2][k], v[1][k])).collect::<Vec<_>>();
+            let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(stride(v[0].len())).map(|k| (v[0][k], v[2][k], v[1][k])).collect::<Vec<_>>();
             chart
                 .draw_series(LineSeries::new(pts(&p), BLUE.stroke_width(2)))
                 .map_err(e)?

@@ -165,6 +165,10 @@ pub struct Scenario {
     pub record: Vec<String>,
     #[serde(default)]
     pub metrics: MetricsSpec,
+    /// The controllers this experiment compares (their `<name>.fmu` swapped into the instance
+    /// `ctrl` by `quadsim run --controller`, `sweep` and `report`).
+    #[serde(default)]
+    pub controllers: Vec<String>,
     /// Folder the scenario file is in (set by the loader).
     #[serde(skip)]
     pub base_dir: PathBuf,
@@ -179,6 +183,20 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("default", include_str!("../scenarios/default.toml")),
     ("hover", include_str!("../scenarios/hover.toml")),
     ("bench", include_str!("../scenarios/bench.toml")),
+    ("ch3-nominal", include_str!("../scenarios/ch3-nominal.toml")),
+    ("ch3-robust-line", include_str!("../scenarios/ch3-robust-line.toml")),
+    ("ch3-robust-helix", include_str!("../scenarios/ch3-robust-helix.toml")),
+    ("ch3-robust-spiral", include_str!("../scenarios/ch3-robust-spiral.toml")),
+    ("ch3-compare-line", include_str!("../scenarios/ch3-compare-line.toml")),
+    ("ch4-nominal", include_str!("../scenarios/ch4-nominal.toml")),
+    ("ch4-wind", include_str!("../scenarios/ch4-wind.toml")),
+    ("ch4-mismatch", include_str!("../scenarios/ch4-mismatch.toml")),
+];
+
+/// Controller parameters every controller FMU has (the shell's), kept when swapping controllers.
+pub const COMMON_CONTROLLER_PARAMETERS: &[&str] = &[
+    "trajectory", "t_offset", "scale", "m", "g", "Jx", "Jy", "Jz", "K_x", "K_y", "K_z", "h", "delay", "tilt_max", "v3_min",
+    "rate_filter", "desired_rates", "T_max", "tau_max_xy", "tau_max_z",
 ];
 
 /// Split `instance.variable` (the variable part may contain dots and brackets).
@@ -280,6 +298,21 @@ impl Scenario {
             return Err("metrics.input_max must have one value per metrics.inputs".into());
         }
         Ok(())
+    }
+
+    /// The same scenario with controller `name` (`<name>.fmu`) in instance `instance`; the
+    /// instance's parameters other than the common controller ones are dropped.
+    pub fn with_controller(&self, instance: &str, name: &str) -> Result<Scenario, String> {
+        let mut s = self.clone();
+        let spec = s
+            .fmu
+            .iter_mut()
+            .find(|f| f.name == instance)
+            .ok_or_else(|| format!("scenario '{}' has no instance '{instance}' to put controller '{name}' in", self.name))?;
+        let dir = spec.path.parent().map(Path::to_path_buf).unwrap_or_default();
+        spec.path = dir.join(format!("{name}.fmu"));
+        spec.parameters.retain(|k, _| COMMON_CONTROLLER_PARAMETERS.contains(&k.as_str()));
+        Ok(s)
     }
 
     /// Every connection as (`instance.output`, `instance.input`), the `variables` lists expanded.

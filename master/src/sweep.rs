@@ -6,7 +6,7 @@
 //! The result is one CSV table with a row per run, in the order of the runs, whether it
 //! succeeded or not.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -46,7 +46,6 @@ pub fn sweep(
     }
     let ctrls: Vec<Option<String>> = if controllers.is_empty() { vec![None] } else { controllers.iter().cloned().map(Some).collect() };
     let plan: Vec<(Option<String>, u64)> = ctrls.iter().flat_map(|c| seeds.iter().map(move |&s| (c.clone(), s))).collect();
-    let fmu_dir: PathBuf = base.fmu_dir.clone().unwrap_or_else(|| scn.fmu_dir.clone().map(|d| scn.base_dir.join(d)).unwrap_or(scn.base_dir.clone()));
     let next = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<SweepRun>>> = Mutex::new((0..plan.len()).map(|_| None).collect());
     std::thread::scope(|s| {
@@ -59,17 +58,11 @@ pub fn sweep(
                 opts.out = None;
                 opts.progress = false;
                 opts.minimal_record = true;
-                if let Some(c) = &ctrl {
-                    // the scenario's own controller parameters may not exist in another controller
-                    opts.replace.push((controller_instance.to_string(), fmu_dir.join(format!("{c}.fmu"))));
-                }
-                let mut scn_run = scn.clone();
-                if ctrl.is_some() {
-                    for f in scn_run.fmu.iter_mut().filter(|f| f.name == controller_instance) {
-                        f.parameters.retain(|k, _| COMMON_CONTROLLER_PARAMETERS.contains(&k.as_str()));
-                    }
-                }
-                let result = run(&scn_run, &opts).map(|o| compute(&o, &scn.metrics));
+                let scn_run = match &ctrl {
+                    Some(c) => scn.with_controller(controller_instance, c),
+                    None => Ok(scn.clone()),
+                };
+                let result = scn_run.and_then(|s| run(&s, &opts)).map(|o| compute(&o, &scn.metrics));
                 if let Ok(mut r) = results.lock() {
                     r[i] = Some(SweepRun { controller: ctrl, seed, result });
                 }
@@ -79,12 +72,6 @@ pub fn sweep(
     let all = results.into_inner().map_err(|_| "a sweep thread panicked".to_string())?;
     all.into_iter().map(|r| r.ok_or_else(|| "a sweep run did not finish".to_string())).collect()
 }
-
-/// Controller parameters every controller FMU has (the shell's), kept when swapping controllers.
-pub const COMMON_CONTROLLER_PARAMETERS: &[&str] = &[
-    "trajectory", "t_offset", "scale", "m", "g", "Jx", "Jy", "Jz", "K_x", "K_y", "K_z", "h", "delay", "tilt_max", "v3_min",
-    "rate_filter", "desired_rates",
-];
 
 fn opt(x: Option<f64>) -> String {
     x.map(|v| format!("{v}")).unwrap_or_default()

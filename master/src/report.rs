@@ -1,0 +1,372 @@
+//! `quadsim report --out DIR`: run the thesis' experiments (SPEC §9) that the present
+//! controllers cover, and write `DIR/RESULTS.md` with the thesis' tables (Table 3.2 per-axis
+//! RMSE%, Table 3.3 CSE/CEE/time/PRMSE/ARMSE) beside ours, the chapter-4 comparisons, the
+//! evidence for the retuned gains, and one folder of plots and metrics per run.
+//!
+//! Every run is deterministic (fixed seeds); only the timing columns change between machines.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use crate::metrics::{compute, Metrics};
+use crate::scenario::{Scenario, Value};
+use crate::sim::{run, RunOptions};
+
+/// One run of the report.
+struct Case {
+    scenario: &'static str,
+    controller: &'static str,
+    /// Label of the variant ("" for the plain run).
+    variant: &'static str,
+    set: Vec<(String, Value)>,
+}
+
+impl Case {
+    fn new(scenario: &'static str, controller: &'static str) -> Case {
+        Case { scenario, controller, variant: "", set: vec![] }
+    }
+
+    fn dir_name(&self) -> String {
+        if self.variant.is_empty() {
+            format!("{}-{}", self.scenario, self.controller)
+        } else {
+            format!("{}-{}-{}", self.scenario, self.controller, self.variant)
+        }
+    }
+}
+
+const CHANNELS: [&str; 6] = ["x", "y", "z", "phi", "theta", "psi"];
+
+fn gains(prefix: &str, values: [f64; 6]) -> Vec<(String, Value)> {
+    CHANNELS.iter().zip(values).map(|(c, v)| (format!("ctrl.{prefix}_{c}"), Value::Float(v))).collect()
+}
+
+/// The thesis' gains as parameter settings (SPEC §7.1).
+fn thesis_gains(controller: &str) -> Vec<(String, Value)> {
+    use fmu_controllers::cascade_fmus::defaults::{dsmc_thesis, ibc_thesis, smc_thesis};
+    match controller {
+        "ibc" => {
+            let g = ibc_thesis();
+            [gains("beta", g.beta), gains("alpha1", g.alpha1), gains("alpha2", g.alpha2)].concat()
+        }
+        "smc" => {
+            let g = smc_thesis();
+            [gains("lambda", g.lambda), gains("kappa", g.kappa), gains("mu", g.mu)].concat()
+        }
+        "dsmc" => {
+            let g = dsmc_thesis();
+            [gains("lambda", g.lambda), gains("mu", g.mu), gains("sigma", g.sigma)].concat()
+        }
+        _ => vec![],
+    }
+}
+
+struct Done {
+    case: Case,
+    result: Result<Metrics, String>,
+}
+
+fn run_case(case: Case, fmu_dir: Option<&Path>, out: &Path) -> Done {
+    let dir = out.join(case.dir_name());
+    let result = (|| {
+        let scn = Scenario::load(case.scenario)?.with_controller("ctrl", case.controller)?;
+        let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), out: Some(dir.clone()), set: case.set.clone(), ..Default::default() };
+        let o = run(&scn, &opts)?;
+        let m = compute(&o, &scn.metrics);
+        std::fs::write(dir.join("metrics.json"), serde_json::to_string_pretty(&m).map_err(|e| e.to_string())? + "\n")
+            .map_err(|e| format!("{}: {e}", dir.display()))?;
+        crate::plots::run_plots(&o, &scn.metrics, &dir)?;
+        Ok(m)
+    })();
+    // the CSV is for local study (quadsim run); the report keeps the plots and metrics
+    let _ = std::fs::remove_file(dir.join("results.csv"));
+    Done { case, result }
+}
+
+fn num(x: Option<f64>, digits: usize) -> String {
+    match x {
+        Some(v) if v.is_finite() && v.abs() < 1e6 => format!("{v:.digits$}"),
+        Some(v) if v.is_finite() => format!("{v:.3e}"),
+        _ => "–".into(),
+    }
+}
+
+fn sci(v: &[f64]) -> String {
+    v.iter().map(|x| format!("{x:.3e}")).collect::<Vec<_>>().join(" / ")
+}
+
+fn find<'a>(done: &'a [Done], scenario: &str, controller: &str, variant: &str) -> Option<&'a Done> {
+    done.iter().find(|d| d.case.scenario == scenario && d.case.controller == controller && d.case.variant == variant)
+}
+
+fn status(d: Option<&Done>) -> String {
+    match d.map(|d| &d.result) {
+        Some(Ok(m)) => {
+            let prmse = m.prmse_cm.unwrap_or(f64::NAN);
+            if prmse > 100.0 {
+                format!("lost the trajectory (PRMSE {})", num(Some(prmse), 0))
+            } else {
+                "tracks".into()
+            }
+        }
+        Some(Err(e)) => {
+            // "file: instance 'x': call returned status at t = ...: why (n rows kept in ...)"
+            let why = e.split(" (").next().unwrap_or(e);
+            let at = why.find("at t = ").map(|i| &why[i..]).unwrap_or(why);
+            format!("failed {at}")
+        }
+        None => "not run".into(),
+    }
+}
+
+fn axis(m: &Metrics, name: &str) -> Option<f64> {
+    m.rmse.iter().find(|r| r.axis == name).and_then(|r| r.rmse_percent)
+}
+
+fn link(case: &Case, file: &str) -> String {
+    format!("[{}]({}/{file})", file.trim_end_matches(".svg"), case.dir_name())
+}
+
+/// Thesis Table 3.2 (RMSE %): trajectory, controller, x, y, z, psi.
+const THESIS_TABLE_3_2: &[(&str, &str, [f64; 4])] = &[
+    ("line", "smc", [0.2046, 0.8615, 0.4035, 0.5882]),
+    ("line", "ibc", [1.1736, 1.9060, 1.8607, 1.7171]),
+    ("helix", "smc", [23.1752, 0.9165, 0.5326, 0.4519]),
+    ("helix", "ibc", [23.6137, 1.9755, 2.3083, 1.7172]),
+    ("spiral", "smc", [3.1073, 3.1405, 3.0838, 0.4519]),
+    ("spiral", "ibc", [3.5068, 4.6514, 3.0092, 1.7171]),
+];
+
+/// Thesis Table 3.3: (case, controller, CSE[4], CEE[4], time ms, PRMSE cm, ARMSE deg).
+type Row33 = (&'static str, &'static str, [f64; 4], [f64; 4], f64, f64, f64);
+const THESIS_TABLE_3_3: &[Row33] = &[
+    ("without", "ibc", [4.5407e4, 0.0021, 0.0069, 4.7647e-4], [2.2729e-4, 8.9765e-5, 2.3942e-4, 5.6564e-8], 0.8528, 0.0051, 0.0718),
+    ("without", "smc", [4.5407e4, 0.0074, 0.0457, 5.2894e-4], [2.3160e-4, 9.2390e-4, 0.0022, 5.7366e-8], 0.6636, 0.0151, 0.0459),
+    ("without", "nmpc", [4.5407e4, 4.4816e-4, 5.7965e-4, 4.7172e-4], [2.1768e-4, 1.4897e-5, 1.5780e-5, 5.5041e-8], 16.0, 0.0584, 0.0047),
+    ("with", "ibc", [6.0236e4, 13.2886, 8.1007, 3.3047], [2.9813, 1.1165, 0.6525, 0.0016], 1.6, 0.8133, 1.9414),
+    ("with", "smc", [6.0241e4, 30.8017, 21.1184, 3.3084], [7.9003, 5.1253, 3.8687, 0.0021], 1.5, 0.1470, 0.4943),
+    ("with", "nmpc", [6.0191e4, 0.8102, 0.8088, 3.2275], [0.2527, 9.6626e-4, 0.0010, 0.0008], 26.7, 4.6709, 1.6334),
+];
+
+/// Run everything and write `out/RESULTS.md`; returns its path.
+pub fn report(fmu_dir: Option<&Path>, out: &Path) -> Result<PathBuf, String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut cases = Vec::new();
+    for s in ["ch3-nominal", "ch3-robust-line", "ch3-robust-helix", "ch3-robust-spiral", "ch3-compare-line", "ch4-nominal", "ch4-wind", "ch4-mismatch"] {
+        for c in Scenario::load(s)?.controllers {
+            let c: &'static str = match c.as_str() {
+                "ibc" => "ibc",
+                "smc" => "smc",
+                "dsmc" => "dsmc",
+                "pid" => "pid",
+                other => return Err(format!("scenario {s}: the report does not know controller '{other}' yet")),
+            };
+            cases.push(Case::new(s, c));
+        }
+    }
+    // DSMC with saturation under wind (SPEC §9: with and without saturation)
+    let saturated = |s: &'static str| Case { scenario: s, controller: "dsmc", variant: "saturated", set: vec![("motors.ideal".into(), Value::Bool(false))] };
+    cases.push(saturated("ch4-wind"));
+    cases.push(saturated("ch4-nominal"));
+    cases.push(saturated("ch4-mismatch"));
+    // the thesis' gains, for the evidence table
+    for (s, c) in [("ch3-nominal", "ibc"), ("ch3-nominal", "smc"), ("ch4-nominal", "dsmc"), ("ch4-wind", "dsmc"), ("ch4-mismatch", "dsmc")] {
+        cases.push(Case { scenario: s, controller: c, variant: "thesis-gains", set: thesis_gains(c) });
+    }
+    let done: Vec<Done> = cases.into_iter().map(|c| run_case(c, fmu_dir, out)).collect();
+
+    let mut md = String::new();
+    let w = &mut md;
+    let _ = writeln!(w, "# Results: the thesis' experiments with the cascade controllers\n");
+    let _ = writeln!(
+        w,
+        "Generated by `target/release/quadsim report --out docs/results` (after the README's build command); every run is deterministic, only the timing columns depend on the machine. Each run's plots (3D trajectory, position, attitude, inputs with limits) and `metrics.json` are in the folder named after it. NMPC and PSMC are not implemented yet (their columns hold the thesis' numbers only).\n"
+    );
+    let _ = writeln!(w, "Metric definitions: SPEC §8 (`master/src/metrics.rs`). Per-axis RMSE% is `100 RMSE / RMS(reference)`; the thesis does not define its normalisation, so these columns are comparable in size only. Limit violations count the samples where the controller's command leaves the rotors' wrench box (T in [0, 9.3585] N, |tau_x|, |tau_y| <= 0.5849 N.m, |tau_z| <= 0.0507 N.m); with ideal actuators (chapter 3, and chapter 4 unless saturated) the plant receives the command anyway.\n");
+
+    // ---------------------------------------------------------------- gains
+    let _ = writeln!(w, "## Gains: the thesis' against ours\n");
+    let _ = writeln!(w, "The thesis' gains implemented literally (SPEC §7.1) against the retuned defaults of the FMUs (pole placement with the attitude loop 5 to 10 times faster than the position loop; `docs/CONTROLLERS.md`).\n");
+    let _ = writeln!(w, "| scenario | controller | thesis gains | PRMSE cm | ARMSE deg | our gains | PRMSE cm | ARMSE deg |");
+    let _ = writeln!(w, "|---|---|---|---|---|---|---|---|");
+    for (s, c) in [("ch3-nominal", "ibc"), ("ch3-nominal", "smc"), ("ch4-nominal", "dsmc"), ("ch4-wind", "dsmc"), ("ch4-mismatch", "dsmc")] {
+        let th = find(&done, s, c, "thesis-gains");
+        let ours = find(&done, s, c, "");
+        let pm = |d: Option<&Done>| match d.map(|d| &d.result) {
+            Some(Ok(m)) => (num(m.prmse_cm, 2), num(m.armse_deg, 2)),
+            _ => ("–".into(), "–".into()),
+        };
+        let (tp, ta) = pm(th);
+        let (op, oa) = pm(ours);
+        let _ = writeln!(w, "| {s} | {} | {} | {tp} | {ta} | {} | {op} | {oa} |", c.to_uppercase(), status(th), status(ours));
+    }
+
+    // ---------------------------------------------------------------- ch3-nominal
+    let _ = writeln!(w, "\n## ch3-nominal (thesis §3.3.1, §3.4.3): helix from the thesis' initial state\n");
+    table_runs(w, &done, "ch3-nominal", &["ibc", "smc", "pid"], "");
+
+    // ---------------------------------------------------------------- Table 3.2
+    let _ = writeln!(w, "\n## Table 3.2 (ch3-robust): RMSE% under mass/inertia steps, force and torque steps and Dryden wind\n");
+    let _ = writeln!(w, "| trajectory | controller | x% | y% | z% | psi% | thesis x% | y% | z% | psi% | PRMSE cm | ARMSE deg | plots |");
+    let _ = writeln!(w, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for traj in ["line", "helix", "spiral"] {
+        let s = match traj {
+            "line" => "ch3-robust-line",
+            "helix" => "ch3-robust-helix",
+            _ => "ch3-robust-spiral",
+        };
+        for c in ["smc", "ibc", "pid"] {
+            let th = THESIS_TABLE_3_2.iter().find(|r| r.0 == traj && r.1 == c).map(|r| r.2);
+            let ths = th.map(|v| v.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>()).unwrap_or_else(|| vec!["–".into(); 4]);
+            match find(&done, s, c, "") {
+                Some(d @ Done { result: Ok(m), .. }) => {
+                    let _ = writeln!(
+                        w,
+                        "| {traj} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                        c.to_uppercase(),
+                        num(axis(m, "x"), 2),
+                        num(axis(m, "y"), 2),
+                        num(axis(m, "z"), 2),
+                        num(axis(m, "psi"), 2),
+                        ths[0],
+                        ths[1],
+                        ths[2],
+                        ths[3],
+                        num(m.prmse_cm, 2),
+                        num(m.armse_deg, 2),
+                        link(&d.case, "trajectory_3d.svg")
+                    );
+                }
+                other => {
+                    let _ = writeln!(w, "| {traj} | {} | {} | | | | {} | {} | {} | {} | | | |", c.to_uppercase(), status(other), ths[0], ths[1], ths[2], ths[3]);
+                }
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------- Table 3.3
+    let _ = writeln!(w, "\n## Table 3.3 (ch3-compare): the line without and with disturbances\n");
+    let _ = writeln!(w, "\"Without\" is `ch3-compare-line` (20 s); \"with\" is `ch3-robust-line` (60 s, the disturbances of ch3-robust; the thesis took its disturbed case from its ref. [124], which is not specified further, so CSE values of the disturbed case are not comparable). CSE and CEE are given for T / tau_x / tau_y / tau_z. Time: the thesis' average computation time per step; ours is the whole co-simulation step (four FMUs and the master), an upper bound on the controller's.\n");
+    let _ = writeln!(w, "| case | controller | CSE | CEE | time ms | PRMSE cm | ARMSE deg |");
+    let _ = writeln!(w, "|---|---|---|---|---|---|---|");
+    for (case, s) in [("without", "ch3-compare-line"), ("with", "ch3-robust-line")] {
+        for c in ["ibc", "smc", "nmpc", "pid"] {
+            if let Some(r) = THESIS_TABLE_3_3.iter().find(|r| r.0 == case && r.1 == c) {
+                let _ = writeln!(w, "| {case} | {} (thesis) | {} | {} | {} | {} | {} |", c.to_uppercase(), sci(&r.2), sci(&r.3), r.4, r.5, r.6);
+            }
+            if let Some(Done { result: Ok(m), .. }) = find(&done, s, c, "") {
+                let per_step_ms = m.loop_seconds / (m.samples.max(2) - 1) as f64 * 1e3;
+                let _ = writeln!(
+                    w,
+                    "| {case} | **{}** (ours) | {} | {} | {per_step_ms:.4} | {} | {} |",
+                    c.to_uppercase(),
+                    m.cse.as_deref().map(sci).unwrap_or_default(),
+                    m.cee.as_deref().map(sci).unwrap_or_default(),
+                    num(m.prmse_cm, 4),
+                    num(m.armse_deg, 4)
+                );
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------- chapter 4
+    for (s, title) in [
+        ("ch4-nominal", "ch4-nominal (thesis §4.3.1.1): inclined eight from a tilted start"),
+        ("ch4-wind", "ch4-wind (thesis §4.3.1.2): square under Dryden gusts in [10, 30) s"),
+        ("ch4-mismatch", "ch4-mismatch (thesis §4.3.1.3): helix with time-varying mass/inertia and input bias"),
+    ] {
+        let _ = writeln!(w, "\n## {title}\n");
+        table_runs(w, &done, s, &["dsmc", "pid"], "saturated");
+    }
+
+    // ---------------------------------------------------------------- account
+    let _ = writeln!(w, "\n## Where we agree with the thesis and where not\n");
+    account(w, &done);
+
+    let path = out.join("RESULTS.md");
+    std::fs::write(&path, md).map_err(|e| format!("{}: {e}", path.display()))?;
+    let failed: Vec<String> = done.iter().filter(|d| d.result.is_err()).map(|d| d.case.dir_name()).collect();
+    if !failed.is_empty() {
+        eprintln!("quadsim: note: runs that failed (reported in the document): {}", failed.join(", "));
+    }
+    Ok(path)
+}
+
+fn table_runs(w: &mut String, done: &[Done], scenario: &str, controllers: &[&str], extra_variant: &str) {
+    let _ = writeln!(w, "| controller | PRMSE cm | ARMSE deg | CSE T / tau_x / tau_y / tau_z | limit violations (samples, worst excess T / tau_x / tau_y / tau_z) | plots |");
+    let _ = writeln!(w, "|---|---|---|---|---|---|");
+    let mut rows: Vec<(&str, &str)> = controllers.iter().map(|c| (*c, "")).collect();
+    if !extra_variant.is_empty() {
+        rows.push(("dsmc", extra_variant));
+    }
+    for (c, v) in rows {
+        let label = if v.is_empty() { c.to_uppercase() } else { format!("{} ({v})", c.to_uppercase()) };
+        match find(done, scenario, c, v) {
+            Some(d @ Done { result: Ok(m), .. }) => {
+                let viol = m
+                    .limit_violations
+                    .as_ref()
+                    .map(|x| format!("{} ({})", x.count, x.worst_excess.iter().map(|e| format!("{e:.3}")).collect::<Vec<_>>().join(" / ")))
+                    .unwrap_or_default();
+                let _ = writeln!(
+                    w,
+                    "| {label} | {} | {} | {} | {viol} | {} {} {} {} |",
+                    num(m.prmse_cm, 3),
+                    num(m.armse_deg, 3),
+                    m.cse.as_deref().map(sci).unwrap_or_default(),
+                    link(&d.case, "trajectory_3d.svg"),
+                    link(&d.case, "position.svg"),
+                    link(&d.case, "attitude.svg"),
+                    link(&d.case, "inputs.svg")
+                );
+            }
+            other => {
+                let _ = writeln!(w, "| {label} | {} | | | | |", status(other));
+            }
+        }
+    }
+}
+
+fn prmse(done: &[Done], s: &str, c: &str, v: &str) -> Option<f64> {
+    find(done, s, c, v).and_then(|d| d.result.as_ref().ok()).and_then(|m| m.prmse_cm)
+}
+
+fn account(w: &mut String, done: &[Done]) {
+    // which controller rejects the ch3 disturbances best, by PRMSE over the three trajectories
+    let mut best = Vec::new();
+    for s in ["ch3-robust-line", "ch3-robust-helix", "ch3-robust-spiral"] {
+        let mut v: Vec<(&str, f64)> = ["ibc", "smc", "pid"].iter().filter_map(|c| prmse(done, s, c, "").map(|p| (*c, p))).collect();
+        v.sort_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((c, p)) = v.first() {
+            best.push(format!("{s}: {} ({p:.1} cm)", c.to_uppercase()));
+        }
+    }
+    let _ = writeln!(
+        w,
+        "- **Thesis: \"SMC rejects disturbances best of IBC/SMC/NMPC.\"** Not confirmed with our gains. Lowest PRMSE under the ch3-robust disturbances: {}. With a boundary layer, SMC is a proportional law inside the layer (`psign(S) ~ S/eta`) and has no integral action, so the constant force and torque steps leave a steady error until they end; IBC's integral removes it. SMC's robustness argument needs `kappa` above the disturbance (5 m/s² for the 2.5 N force, 260 rad/s² for the 1 N.m torque) with a thin layer, i.e. a gain `kappa/eta` that makes the loop faster than the 10 ms sampling and the cascade allow; the thesis' own gains have exactly this problem and diverge (table above).",
+        best.join("; ")
+    );
+    let _ = writeln!(
+        w,
+        "- **Thesis: nominal PRMSE below 0.06 cm and ARMSE below 0.09 deg (Table 3.3).** Our nominal line runs start at rest at the origin 1.73 m from the setpoint, so their PRMSE is dominated by the approach (tens of cm); the thesis' numbers imply a run that starts on the reference. After the transient our errors are below 1 mm (closed-loop tests in `fmu-controllers`).",
+    );
+    let violations = |sc: &str| {
+        find(done, sc, "dsmc", "").and_then(|d| d.result.as_ref().ok()).and_then(|m| m.limit_violations.as_ref()).map(|v| v.count).unwrap_or(0)
+    };
+    let pair = |sc: &str| format!("{sc}: {} cm ideal, {} cm saturated", num(prmse(done, sc, "dsmc", ""), 1), num(prmse(done, sc, "dsmc", "saturated"), 1));
+    let _ = writeln!(
+        w,
+        "- **Thesis: \"DSMC tracks well but exceeds limits, and with saturation can lose the trajectory under wind.\"** Partly confirmed. DSMC's commands leave the wrench box ({} samples in ch4-nominal, {} in ch4-wind, {} in ch4-mismatch). With the rotor limits applied: {}; {}; {}. Our wind (W20 = 7.7 m/s) is too mild to saturate the rotors on the square, so the loss shows under the input bias of ch4-mismatch instead, whose 0.5 N.m roll bias alone is 85% of the roll authority.",
+        violations("ch4-nominal"),
+        violations("ch4-wind"),
+        violations("ch4-mismatch"),
+        pair("ch4-nominal"),
+        pair("ch4-wind"),
+        pair("ch4-mismatch")
+    );
+    let _ = writeln!(
+        w,
+        "- **The thesis' gains.** IBC with Table 3.1, SMC with §3.4.3 and DSMC with Table 4.1 are run as the thesis lists them (first table). SPEC §7.1 reports that an independent simulation found IBC to track the nominal helix without limits while SMC and DSMC diverge; our cascade (with its tilt clamp at 45° and command path) shows the status in the table. We keep each law's structure and place the poles instead (`docs/CONTROLLERS.md`).",
+    );
+    let _ = writeln!(w, "- **Wind intensity.** The thesis does not state its wind; we use the FMU default (W20 = 7.7 m/s at 6 m) with a realistic plant drag K_ft = 0.2 N/(m/s) (the thesis' K_ft makes 5 m/s of wind a 3 mN force). This explains part of any difference in the disturbed cases.");
+}
