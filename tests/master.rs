@@ -315,3 +315,53 @@ fn every_thesis_scenario_runs_through_the_master_with_its_controllers() {
         }
     }
 }
+
+#[test]
+fn sweep_runs_seeds_and_controllers_in_parallel_threads() {
+    let mut scn = Scenario::load("default").unwrap();
+    scn.stop = 3.0;
+    let seeds = quadsim::sweep::parse_seeds("0..3").unwrap();
+    let ctrls = vec!["pid".to_string(), "ibc".to_string()];
+    let runs = quadsim::sweep::sweep(&scn, &opts(None), &seeds, &ctrls, "ctrl", 2).unwrap();
+    assert_eq!(runs.len(), 6);
+    let p = |c: &str, s: u64| runs.iter().find(|r| r.controller.as_deref() == Some(c) && r.seed == s).unwrap().result.as_ref().unwrap().prmse_cm.unwrap();
+    // the seed reaches the wind FMU's `seed` parameter: different gusts, different errors
+    assert_ne!(p("pid", 0), p("pid", 1));
+    assert_ne!(p("pid", 0), p("ibc", 0));
+    // a run equals the same run done alone
+    let alone = {
+        let mut o = opts(None);
+        o.seed = Some(1);
+        let s = scn.with_controller("ctrl", "ibc").unwrap();
+        quadsim::metrics::compute(&run(&s, &o).unwrap(), &s.metrics).prmse_cm.unwrap()
+    };
+    assert_eq!(alone, p("ibc", 1));
+    let table = quadsim::sweep::table("default", &runs);
+    assert_eq!(table.lines().count(), 7);
+    assert!(table.lines().skip(1).all(|l| l.split(',').nth(3) == Some("ok")), "{table}");
+}
+
+#[test]
+fn our_fmus_pass_our_validator() {
+    for e in quadsim::catalog::all() {
+        let path = packed_fmus().join(format!("{}.fmu", e.identifier));
+        let problems = quadsim::inspect::structural_problems(&path);
+        assert!(problems.is_empty(), "{}: {problems:?}", e.identifier);
+        let f = quadsim::fmu::FmuFile::open(&path).unwrap();
+        let text = quadsim::inspect::info_text(&f.info);
+        assert!(text.contains(&f.info.guid) && text.lines().count() > f.info.variables.len());
+    }
+    // and the validator finds problems: a missing unit definition
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.fmu");
+    rewrite_fmu(&packed_fmus().join("motors.fmu"), &bad, |n, b| {
+        if n == "modelDescription.xml" {
+            let s = String::from_utf8(b).unwrap().replacen("<Unit name=\"rad/s\">", "<Unit name=\"rad/sec\">", 1);
+            Some((n.into(), s.into_bytes()))
+        } else {
+            Some((n.into(), b))
+        }
+    }, &[]);
+    let problems = quadsim::inspect::structural_problems(&bad);
+    assert!(problems.iter().any(|p| p.contains("unit 'rad/s'")), "{problems:?}");
+}
