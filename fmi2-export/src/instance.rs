@@ -363,8 +363,9 @@ impl<M: Model> Instance<M> {
         let model = core.model.as_mut().expect("built at initialization");
         model.step(t, h, &mut core.values).map_err(|e| Fail::Failed(format!("at t = {t}: {}", e.0)))?;
         core.time = t + h;
+        // the outputs at t + h are computed when first read: a Gauss-Seidel master sets the new
+        // inputs first, so a feedthrough model computes them once per step, not twice
         core.dirty = true;
-        self.refresh_outputs()?;
         Ok(fmi2Status::fmi2OK)
     }
 

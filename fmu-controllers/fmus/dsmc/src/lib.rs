@@ -1,0 +1,2 @@
+//! The `dsmc` FMU: nothing but the export of the controller shell with its declaration.
+fmi2_export::export_fmu!(fmu_controllers::cascade_fmus::DsmcFmu);
