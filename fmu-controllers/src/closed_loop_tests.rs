@@ -52,6 +52,21 @@ pub fn simulate<L: Law>(
     limited: bool,
     surface: &dyn Fn(&L, usize, &Channel) -> f64,
 ) -> Trace {
+    fly(c, tr, init, seconds, limited, &|c: &Cascade<L>, t, x| {
+        let ev = c.evaluate(t, x, tr);
+        std::array::from_fn(|i| surface(&c.law, i, &ev.channels[i]))
+    })
+}
+
+/// The closed loop for any controller; `figures` records six numbers per step.
+pub fn fly<C: Controller>(
+    c: &mut C,
+    tr: &Trajectory,
+    init: &Initial,
+    seconds: f64,
+    limited: bool,
+    figures: &dyn Fn(&C, f64, &State) -> [f64; 6],
+) -> Trace {
     let body = Body::default();
     let rotors = Rotors::default();
     let mut plant = Plant::new(body.clone(), init, false, Integrator::Rk4, 1e-3, false);
@@ -71,11 +86,10 @@ pub fn simulate<L: Law>(
             body_rates: r.rates,
         };
         let cmd = c.command(t, &x, tr);
-        let ev = c.evaluate(t, &x, tr);
         trace.t.push(t);
         trace.error.push((cmd.reference.pos - x.pos).norm());
         trace.wrench.push(cmd.wrench);
-        trace.surfaces.push(std::array::from_fn(|i| surface(&c.law, i, &ev.channels[i])));
+        trace.surfaces.push(figures(c, t, &x));
         if k == n {
             break;
         }
@@ -93,7 +107,7 @@ pub fn simulate<L: Law>(
     trace
 }
 
-fn at_rest(pos: Vector3<f64>, psi: f64) -> Initial {
+pub fn at_rest(pos: Vector3<f64>, psi: f64) -> Initial {
     Initial { position: pos, velocity: Vector3::zeros(), angles: Vector3::new(0.0, 0.0, psi), rates: Vector3::zeros() }
 }
 
@@ -118,11 +132,11 @@ fn none<L>(_: &L, _: usize, _: &Channel) -> f64 {
     0.0
 }
 
-fn worst_after(tr: &Trace, t0: f64) -> f64 {
+pub fn worst_after(tr: &Trace, t0: f64) -> f64 {
     tr.t.iter().zip(&tr.error).filter(|(t, _)| **t >= t0).map(|(_, e)| *e).fold(0.0, f64::max)
 }
 
-fn rms(tr: &Trace) -> f64 {
+pub fn rms(tr: &Trace) -> f64 {
     (tr.error.iter().map(|e| e * e).sum::<f64>() / tr.error.len() as f64).sqrt()
 }
 

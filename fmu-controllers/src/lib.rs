@@ -12,8 +12,9 @@ pub mod attitude;
 pub mod cascade;
 pub mod cascade_fmus;
 pub mod controller;
+pub mod nmpc;
 pub mod shell;
 pub mod trajectory;
 
 #[cfg(test)]
-mod closed_loop_tests;
+pub(crate) mod closed_loop_tests;

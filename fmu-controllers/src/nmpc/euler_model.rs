@@ -1,0 +1,191 @@
+//! The thesis' Euler model (SPEC §3.2) as the NMPC's prediction model, its RK4 step and the
+//! exact Jacobians of that step.
+//!
+//! State `x = [x, y, z, x', y', z', phi, theta, psi, phi', theta', psi']`, input
+//! `u = [T, tau_x, tau_y, tau_z]`:
+//!
+//! ```text
+//! p''     = R(phi, theta, psi) e3 T/m - K p'/m - g e3
+//! phi''   = (Jy - Jz)/Jx theta' psi' + tau_x/Jx
+//! theta'' = (Jz - Jx)/Jy phi' psi'   + tau_y/Jy
+//! psi''   = (Jx - Jy)/Jz phi' theta' + tau_z/Jz
+//! ```
+//!
+//! with `R e3 = [c_phi s_theta c_psi + s_phi s_psi, c_phi s_theta s_psi - s_phi c_psi, c_phi c_theta]`.
+//! The continuous Jacobians `A = df/dx`, `B = df/du` are derived by hand; the RK4 step's Jacobians
+//! follow by the chain rule through the four stages (`k2 = f(x + h/2 k1)` gives
+//! `dk2/dx = A(x2) (I + h/2 dk1/dx)`, and so on), so they are exact up to round-off (tested
+//! against central differences).
+
+use nalgebra::{SMatrix, SVector, Vector3, Vector4};
+use serde::{Deserialize, Serialize};
+
+pub const NX: usize = 12;
+pub const NU: usize = 4;
+pub type X = SVector<f64, NX>;
+pub type U = SVector<f64, NU>;
+pub type Ax = SMatrix<f64, NX, NX>;
+pub type Bu = SMatrix<f64, NX, NU>;
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EulerModel {
+    /// kg
+    pub mass: f64,
+    /// m/s²
+    pub gravity: f64,
+    /// kg·m²
+    pub inertia: Vector3<f64>,
+    /// N/(m/s)
+    pub drag: Vector3<f64>,
+}
+
+impl EulerModel {
+    pub fn f(&self, x: &X, u: &U) -> X {
+        let (m, j, k) = (self.mass, self.inertia, self.drag);
+        let (sf, cf) = x[6].sin_cos();
+        let (st, ct) = x[7].sin_cos();
+        let (sp, cp) = x[8].sin_cos();
+        let (pd, td, qd) = (x[9], x[10], x[11]);
+        let t = u[0];
+        let mut d = X::zeros();
+        d[0] = x[3];
+        d[1] = x[4];
+        d[2] = x[5];
+        d[3] = (cf * st * cp + sf * sp) * t / m - k.x * x[3] / m;
+        d[4] = (cf * st * sp - sf * cp) * t / m - k.y * x[4] / m;
+        d[5] = cf * ct * t / m - self.gravity - k.z * x[5] / m;
+        d[6] = pd;
+        d[7] = td;
+        d[8] = qd;
+        d[9] = (j.y - j.z) / j.x * td * qd + u[1] / j.x;
+        d[10] = (j.z - j.x) / j.y * pd * qd + u[2] / j.y;
+        d[11] = (j.x - j.y) / j.z * pd * td + u[3] / j.z;
+        d
+    }
+
+    /// `(df/dx, df/du)` at `(x, u)`.
+    pub fn jacobians(&self, x: &X, u: &U) -> (Ax, Bu) {
+        let (m, j, k) = (self.mass, self.inertia, self.drag);
+        let (sf, cf) = x[6].sin_cos();
+        let (st, ct) = x[7].sin_cos();
+        let (sp, cp) = x[8].sin_cos();
+        let (pd, td, qd) = (x[9], x[10], x[11]);
+        let t = u[0];
+        let mut a = Ax::zeros();
+        let mut b = Bu::zeros();
+        for i in 0..3 {
+            a[(i, 3 + i)] = 1.0;
+            a[(6 + i, 9 + i)] = 1.0;
+        }
+        // thrust direction and its partial derivatives
+        let r = Vector3::new(cf * st * cp + sf * sp, cf * st * sp - sf * cp, cf * ct);
+        let dr_dphi = Vector3::new(-sf * st * cp + cf * sp, -sf * st * sp - cf * cp, -sf * ct);
+        let dr_dtheta = Vector3::new(cf * ct * cp, cf * ct * sp, -cf * st);
+        let dr_dpsi = Vector3::new(-cf * st * sp + sf * cp, cf * st * cp + sf * sp, 0.0);
+        for i in 0..3 {
+            a[(3 + i, 6)] = dr_dphi[i] * t / m;
+            a[(3 + i, 7)] = dr_dtheta[i] * t / m;
+            a[(3 + i, 8)] = dr_dpsi[i] * t / m;
+            a[(3 + i, 3 + i)] = -k[i] / m;
+            b[(3 + i, 0)] = r[i] / m;
+        }
+        let (c1, c2, c3) = ((j.y - j.z) / j.x, (j.z - j.x) / j.y, (j.x - j.y) / j.z);
+        a[(9, 10)] = c1 * qd;
+        a[(9, 11)] = c1 * td;
+        a[(10, 9)] = c2 * qd;
+        a[(10, 11)] = c2 * pd;
+        a[(11, 9)] = c3 * td;
+        a[(11, 10)] = c3 * pd;
+        b[(9, 1)] = 1.0 / j.x;
+        b[(10, 2)] = 1.0 / j.y;
+        b[(11, 3)] = 1.0 / j.z;
+        (a, b)
+    }
+
+    /// One RK4 step of length `h` with `u` held, and its exact Jacobians.
+    pub fn rk4(&self, x: &X, u: &U, h: f64) -> (X, Ax, Bu) {
+        let id = Ax::identity();
+        let k1 = self.f(x, u);
+        let (a1, b1) = self.jacobians(x, u);
+        let x2 = x + k1 * (h / 2.0);
+        let (a2, b2) = self.jacobians(&x2, u);
+        let k2 = self.f(&x2, u);
+        let k2x = a2 * (id + a1 * (h / 2.0));
+        let k2u = a2 * b1 * (h / 2.0) + b2;
+        let x3 = x + k2 * (h / 2.0);
+        let (a3, b3) = self.jacobians(&x3, u);
+        let k3 = self.f(&x3, u);
+        let k3x = a3 * (id + k2x * (h / 2.0));
+        let k3u = a3 * k2u * (h / 2.0) + b3;
+        let x4 = x + k3 * h;
+        let (a4, b4) = self.jacobians(&x4, u);
+        let k4 = self.f(&x4, u);
+        let k4x = a4 * (id + k3x * h);
+        let k4u = a4 * k3u * h + b4;
+        let next = x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        let ax = id + (a1 + k2x * 2.0 + k3x * 2.0 + k4x) * (h / 6.0);
+        let bu = (b1 + k2u * 2.0 + k3u * 2.0 + k4u) * (h / 6.0);
+        (next, ax, bu)
+    }
+
+    /// One forward-Euler step and its Jacobians (the thesis' PSMC prediction, eq. 4.23c).
+    pub fn euler(&self, x: &X, u: &U, h: f64) -> (X, Ax, Bu) {
+        let (a, b) = self.jacobians(x, u);
+        (x + self.f(x, u) * h, Ax::identity() + a * h, b * h)
+    }
+
+    /// The hover input `[m g, 0, 0, 0]`.
+    pub fn hover(&self) -> U {
+        Vector4::new(self.mass * self.gravity, 0.0, 0.0, 0.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model() -> EulerModel {
+        EulerModel { mass: 0.486, gravity: 9.806, inertia: Vector3::new(3.8278e-3, 3.8288e-3, 7.6566e-3), drag: Vector3::new(0.2, 0.25, 0.3) }
+    }
+
+    #[test]
+    fn rk4_jacobians_match_central_differences() {
+        let m = model();
+        let x = X::from_column_slice(&[0.3, -0.2, 1.1, 0.4, -0.3, 0.2, 0.3, -0.4, 0.9, 0.7, -0.5, 0.6]);
+        let u = U::new(5.3, 0.02, -0.03, 0.004);
+        let h = 0.01;
+        let (_, a, b) = m.rk4(&x, &u, h);
+        let eps = 1e-6;
+        let mut worst: f64 = 0.0;
+        for c in 0..NX {
+            let mut xp = x;
+            let mut xm = x;
+            xp[c] += eps;
+            xm[c] -= eps;
+            let d = (m.rk4(&xp, &u, h).0 - m.rk4(&xm, &u, h).0) / (2.0 * eps);
+            for r in 0..NX {
+                let err = (d[r] - a[(r, c)]).abs() / (1.0 + a[(r, c)].abs());
+                worst = worst.max(err);
+            }
+        }
+        for c in 0..NU {
+            let mut up = u;
+            let mut um = u;
+            up[c] += eps;
+            um[c] -= eps;
+            let d = (m.rk4(&x, &up, h).0 - m.rk4(&x, &um, h).0) / (2.0 * eps);
+            for r in 0..NX {
+                let err = (d[r] - b[(r, c)]).abs() / (1.0 + b[(r, c)].abs());
+                worst = worst.max(err);
+            }
+        }
+        assert!(worst < 1e-6, "worst relative Jacobian error {worst}");
+    }
+
+    #[test]
+    fn hover_is_an_equilibrium() {
+        let m = EulerModel { drag: Vector3::zeros(), ..model() };
+        let (x1, _, _) = m.rk4(&X::zeros(), &m.hover(), 0.01);
+        assert!(x1.norm() < 1e-15);
+    }
+}

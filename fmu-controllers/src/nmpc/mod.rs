@@ -1,0 +1,353 @@
+//! The NMPC engine (SPEC §7.2): direct multiple shooting over `N` stages of the Euler model with
+//! RK4 (or forward Euler), exact Jacobians, Gauss–Newton SQP with each QP solved by Clarabel.
+//!
+//! - **Real-time iteration** (`Mode::Rti`): one QP per control step, linearised along the
+//!   previous plan shifted by one stage (its first state replaced by the measurement).
+//! - **Converged SQP** (`Mode::Sqp`): relinearise at each QP's solution until the largest input
+//!   change is below `tol` or `max_iter` QPs ran.
+//!
+//! A QP that fails, hits its limit or returns non-finite values never stops the simulation: the
+//! controller applies the previous plan shifted by one step (or hover if there is none), reports
+//! the status, and counts the failure. State constraints are soft (slack with L1 and L2
+//! penalties), so every QP is feasible.
+//!
+//! References over the horizon: position and velocity from the trajectory at `t + j h`;
+//! `phi_ref, theta_ref` from §7.1's formulas applied to the reference acceleration (plus gravity
+//! and the design drag); `psi, psi'` from the trajectory; `phi', theta'` references as the
+//! difference of successive stage references; `u_ref = [m |a_ref + g e3 + K v_ref/m|, 0, 0, 0]`.
+
+pub mod euler_model;
+pub mod ocp;
+
+use std::time::Instant;
+
+use nalgebra::{DMatrix, Vector3, Vector4};
+use serde::{Deserialize, Serialize};
+
+use crate::attitude::{thrust_and_attitude, wrap_pi, TiltLimit};
+use crate::controller::{Command, Controller, State};
+use crate::trajectory::{Reference, Trajectory};
+use euler_model::{EulerModel, NU, NX, U, X};
+use ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    Rti,
+    Sqp,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Integrator {
+    Rk4,
+    Euler,
+}
+
+/// Solve outcome reported by the FMU (`status` output).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Status {
+    Solved = 0,
+    /// The last QP was solved to reduced accuracy, or SQP hit its iteration limit.
+    Inaccurate = 1,
+    /// A QP failed: the shifted previous plan is applied.
+    ShiftedPlan = 2,
+    /// A QP failed with no plan to fall back on: hover.
+    Hover = 3,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct NmpcSettings {
+    pub model: EulerModel,
+    pub h: f64,
+    pub horizon: usize,
+    pub mode: Mode,
+    pub integrator: Integrator,
+    pub sqp_max_iter: usize,
+    pub sqp_tol: f64,
+    /// Diagonal weights in the state order `[x, y, z, x', y', z', phi, theta, psi, phi', theta', psi']`.
+    pub q: [f64; NX],
+    /// Terminal weight factor: `H = terminal Q`.
+    pub terminal: f64,
+    pub r: [f64; NU],
+    /// Input box `[T, tau_x, tau_y, tau_z]`.
+    pub u_min: [f64; NU],
+    pub u_max: [f64; NU],
+    /// Soft state bounds `(state index, lo, hi)`.
+    pub state_bounds: Vec<(usize, f64, f64)>,
+    pub slack_l1: f64,
+    pub slack_l2: f64,
+    pub max_qp_iter: u32,
+    /// For the angle references (§7.1).
+    pub limit: TiltLimit,
+}
+
+/// Figures of the last solve.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
+pub struct Stats {
+    pub solve_seconds: f64,
+    pub qp_iterations: u32,
+    pub sqp_iterations: u32,
+    pub status: u8,
+    pub cost: f64,
+    pub failures: u32,
+    pub max_slack: f64,
+    pub predicted: [f64; NX],
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Nmpc {
+    pub settings: NmpcSettings,
+    #[serde(skip)]
+    ocp: Option<Ocp>,
+    /// The plan (states and inputs over the horizon) and whether it exists.
+    xs: Vec<X>,
+    us: Vec<U>,
+    have_plan: bool,
+    pub stats: Stats,
+    #[serde(skip)]
+    cache: Option<(f64, State, Command)>,
+    /// Force every QP to fail (tests of the fallback).
+    #[serde(skip)]
+    pub force_failure: bool,
+}
+
+fn to_x(s: &State) -> X {
+    let mut x = X::zeros();
+    x.fixed_rows_mut::<3>(0).copy_from(&s.pos);
+    x.fixed_rows_mut::<3>(3).copy_from(&s.vel);
+    x.fixed_rows_mut::<3>(6).copy_from(&s.euler);
+    x.fixed_rows_mut::<3>(9).copy_from(&s.euler_rates);
+    x
+}
+
+impl NmpcSettings {
+    fn layout(&self) -> Layout {
+        let mut m = DMatrix::<f64>::identity(NX, NX);
+        m.fill_with_identity();
+        let w = DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(&self.q));
+        let inputs = (0..NU)
+            .map(|k| {
+                let mut g = U::zeros();
+                g[k] = 1.0;
+                InputRow { g, lo: self.u_min[k], hi: self.u_max[k] }
+            })
+            .collect();
+        let soft = self
+            .state_bounds
+            .iter()
+            .map(|&(i, _, _)| {
+                let mut c = X::zeros();
+                c[i] = 1.0;
+                SoftRow { c, terminal_only: false }
+            })
+            .collect();
+        Layout {
+            horizon: self.horizon,
+            m,
+            w_terminal: &w * self.terminal,
+            w,
+            r: U::from_column_slice(&self.r),
+            inputs,
+            soft,
+            slack_l1: self.slack_l1,
+            slack_l2: self.slack_l2,
+            max_qp_iter: self.max_qp_iter,
+        }
+    }
+}
+
+/// The stage reference state and input from a trajectory reference.
+pub fn reference_state(model: &EulerModel, limit: &TiltLimit, r: &Reference) -> (X, U) {
+    let v = r.acc + Vector3::new(0.0, 0.0, model.gravity) + model.drag.component_mul(&r.vel) / model.mass;
+    let (thrust, d) = thrust_and_attitude(v, r.psi, model.mass, limit);
+    let mut x = X::zeros();
+    x.fixed_rows_mut::<3>(0).copy_from(&r.pos);
+    x.fixed_rows_mut::<3>(3).copy_from(&r.vel);
+    x[6] = d.x;
+    x[7] = d.y;
+    x[8] = r.psi;
+    x[11] = r.psi_dot;
+    (x, Vector4::new(thrust, 0.0, 0.0, 0.0))
+}
+
+impl Nmpc {
+    pub fn new(settings: NmpcSettings) -> Result<Nmpc, String> {
+        let ocp = Ocp::new(settings.layout())?;
+        let n = settings.horizon;
+        Ok(Nmpc {
+            settings,
+            ocp: Some(ocp),
+            xs: vec![X::zeros(); n + 1],
+            us: vec![U::zeros(); n],
+            have_plan: false,
+            stats: Stats::default(),
+            cache: None,
+            force_failure: false,
+        })
+    }
+
+    fn step_model(&self, x: &X, u: &U) -> (X, euler_model::Ax, euler_model::Bu) {
+        match self.settings.integrator {
+            Integrator::Rk4 => self.settings.model.rk4(x, u, self.settings.h),
+            Integrator::Euler => self.settings.model.euler(x, u, self.settings.h),
+        }
+    }
+
+    /// References over the horizon, angle errors taken relative to the measured state so that
+    /// a yaw near ±pi does not jump by 2 pi.
+    fn references(&self, t: f64, x0: &X, traj: &Trajectory) -> (Vec<X>, Vec<U>) {
+        let s = &self.settings;
+        let n = s.horizon;
+        let mut ys = Vec::with_capacity(n + 1);
+        let mut us = Vec::with_capacity(n);
+        for j in 0..=n {
+            let (mut y, u) = reference_state(&s.model, &s.limit, &traj.eval(t + j as f64 * s.h));
+            y[8] = x0[8] + wrap_pi(y[8] - x0[8]);
+            ys.push(y);
+            if j < n {
+                us.push(u);
+            }
+        }
+        for j in 0..=n {
+            let (a, b) = if j < n { (j, j + 1) } else { (j - 1, j) };
+            for k in [6, 7] {
+                ys[j][k + 3] = (ys[b][k] - ys[a][k]) / s.h;
+            }
+        }
+        (ys, us)
+    }
+
+    /// Solve at `(t, x)`; returns the input to apply and the stage-0 reference.
+    fn solve(&mut self, t: f64, state: &State, traj: &Trajectory) -> Command {
+        let started = Instant::now();
+        let x0 = to_x(state);
+        let (ys, urefs) = self.references(t, &x0, traj);
+        let n = self.settings.horizon;
+        if !self.have_plan {
+            for j in 0..=n {
+                self.xs[j] = x0;
+            }
+            self.us.copy_from_slice(&urefs);
+        }
+        self.xs[0] = x0;
+        let mut ocp = match self.ocp.take() {
+            Some(o) => o,
+            None => match Ocp::new(self.settings.layout()) {
+                Ok(o) => o,
+                Err(_) => return self.fallback(t, traj, started, 0, 0),
+            },
+        };
+        ocp.set_initial_state(&x0);
+        ocp.set_targets(&ys, &urefs);
+        let bounds = self.settings.state_bounds.clone();
+        ocp.set_soft_bounds(|_, k| (bounds[k].1, bounds[k].2));
+        let max_iter = if self.settings.mode == Mode::Rti { 1 } else { self.settings.sqp_max_iter.max(1) };
+        let mut qp_iters = 0;
+        let mut status = QpStatus::Failed;
+        let mut sqp = 0;
+        let mut converged = false;
+        for _ in 0..max_iter {
+            for j in 0..n {
+                let (f, a, b) = self.step_model(&self.xs[j], &self.us[j]);
+                ocp.set_dynamics(j, &f, &a, &b, &self.xs[j], &self.us[j]);
+            }
+            status = if self.force_failure { QpStatus::Failed } else { ocp.solve() };
+            sqp += 1;
+            qp_iters += ocp.iterations;
+            if status == QpStatus::Failed {
+                break;
+            }
+            let mut change: f64 = 0.0;
+            for j in 0..n {
+                let u = ocp.u(j);
+                change = change.max((u - self.us[j]).amax());
+                self.us[j] = u;
+            }
+            for j in 0..=n {
+                self.xs[j] = ocp.x(j);
+            }
+            self.xs[0] = x0;
+            if change < self.settings.sqp_tol {
+                converged = true;
+                break;
+            }
+        }
+        let max_slack = ocp.max_slack();
+        let cost = ocp.objective;
+        self.ocp = Some(ocp);
+        if status == QpStatus::Failed {
+            return self.fallback(t, traj, started, qp_iters, sqp);
+        }
+        self.have_plan = true;
+        let u0 = self.clamped(self.us[0]);
+        let st = if status == QpStatus::Solved && (converged || self.settings.mode == Mode::Rti) { Status::Solved } else { Status::Inaccurate };
+        self.stats = Stats {
+            solve_seconds: started.elapsed().as_secs_f64(),
+            qp_iterations: qp_iters,
+            sqp_iterations: sqp as u32,
+            status: st as u8,
+            cost,
+            failures: self.stats.failures,
+            max_slack,
+            predicted: self.xs[1].into(),
+        };
+        Command { wrench: u0, reference: traj.eval(t), desired: Vector3::new(ys[0][6], ys[0][7], ys[0][8]) }
+    }
+
+    /// Inputs inside the box (the QP's solution is, up to its tolerance; this removes the rest).
+    fn clamped(&self, u: U) -> U {
+        U::from_fn(|k, _| u[k].clamp(self.settings.u_min[k], self.settings.u_max[k]))
+    }
+
+    fn fallback(&mut self, t: f64, traj: &Trajectory, started: Instant, qp: u32, sqp: usize) -> Command {
+        let (u, status) = if self.have_plan { (self.us[0], Status::ShiftedPlan) } else { (self.settings.model.hover(), Status::Hover) };
+        let (y0, _) = reference_state(&self.settings.model, &self.settings.limit, &traj.eval(t));
+        self.stats = Stats {
+            solve_seconds: started.elapsed().as_secs_f64(),
+            qp_iterations: qp,
+            sqp_iterations: sqp as u32,
+            status: status as u8,
+            cost: 0.0,
+            failures: self.stats.failures + 1,
+            max_slack: 0.0,
+            predicted: self.xs[1].into(),
+        };
+        self.stats.cost = 0.0;
+        Command { wrench: self.clamped(u), reference: traj.eval(t), desired: Vector3::new(y0[6], y0[7], y0[8]) }
+    }
+
+    fn command_cached(&mut self, t: f64, x: &State, traj: &Trajectory) -> Command {
+        if let Some((tc, xc, c)) = &self.cache {
+            if *tc == t && xc == x {
+                return *c;
+            }
+        }
+        let c = self.solve(t, x, traj);
+        self.cache = Some((t, *x, c));
+        c
+    }
+}
+
+impl Controller for Nmpc {
+    fn command(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command {
+        self.command_cached(t, x, trajectory)
+    }
+
+    /// Shift the plan by one stage (warm start of the next linearisation).
+    fn advance(&mut self, t: f64, _h: f64, x: &State, trajectory: &Trajectory) {
+        self.command_cached(t, x, trajectory);
+        self.cache = None;
+        if self.have_plan {
+            let n = self.settings.horizon;
+            self.xs.rotate_left(1);
+            self.us.rotate_left(1);
+            if n >= 2 {
+                self.us[n - 1] = self.us[n - 2];
+            }
+            let (last, _, _) = self.step_model(&self.xs[n - 1], &self.us[n - 1]);
+            self.xs[n] = last;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,170 @@
+//! Tests of the NMPC engine: the QP against the unconstrained LQ solution, soft constraints,
+//! the failure fallback, determinism, and closed loops on the full plant.
+
+use nalgebra::{DMatrix, Vector3};
+
+use super::euler_model::{EulerModel, NU, NX, U, X};
+use super::ocp::{InputRow, Layout, Ocp, QpStatus};
+use super::*;
+use crate::trajectory::{Shape, Trajectory};
+
+pub fn thesis_model() -> EulerModel {
+    EulerModel { mass: 0.486, gravity: 9.806, inertia: Vector3::new(3.8278e-3, 3.8288e-3, 7.6566e-3), drag: Vector3::new(5.567e-4, 5.567e-4, 6.354e-4) }
+}
+
+pub fn settings(mode: Mode) -> NmpcSettings {
+    NmpcSettings {
+        model: thesis_model(),
+        h: 0.01,
+        horizon: 20,
+        mode,
+        integrator: Integrator::Rk4,
+        sqp_max_iter: 10,
+        sqp_tol: 1e-6,
+        q: [150.0, 150.0, 100.0, 19.0, 19.0, 10.0, 1.0, 2.0, 2.0, 2.0, 0.2, 0.2],
+        terminal: 10.0,
+        r: [1e-4; 4],
+        u_min: [0.0, -0.5849, -0.5849, -0.0507],
+        u_max: [9.3585, 0.5849, 0.5849, 0.0507],
+        state_bounds: vec![(6, -1.4, 1.4), (7, -1.4, 1.4)],
+        slack_l1: 1e3,
+        slack_l2: 1e4,
+        max_qp_iter: 50,
+        limit: crate::attitude::TiltLimit { tilt_max: 0.785, v3_min: 0.98, a_max: 0.0 },
+    }
+}
+
+#[test]
+fn the_qp_equals_the_unconstrained_lq_solution_on_a_linear_model() {
+    // a linear model x+ = A x + B u (the Euler model linearised at hover); no active constraints
+    let m = thesis_model();
+    let (_, a, b) = m.rk4(&X::zeros(), &m.hover(), 0.01);
+    let n = 15;
+    let q = DMatrix::<f64>::from_diagonal(&nalgebra::DVector::from_row_slice(&[150.0, 150.0, 100.0, 19.0, 19.0, 10.0, 1.0, 2.0, 2.0, 2.0, 0.2, 0.2]));
+    let qn = &q * 10.0;
+    let r = U::from_element(1e-2);
+    let layout = Layout {
+        horizon: n,
+        m: DMatrix::identity(NX, NX),
+        w: q.clone(),
+        w_terminal: qn.clone(),
+        r,
+        inputs: (0..NU).map(|k| InputRow { g: U::from_fn(|i, _| if i == k { 1.0 } else { 0.0 }), lo: -1e6, hi: 1e6 }).collect(),
+        soft: vec![],
+        slack_l1: 0.0,
+        slack_l2: 0.0,
+        max_qp_iter: 100,
+    };
+    let mut ocp = Ocp::new(layout).unwrap();
+    let x0 = X::from_column_slice(&[0.1, -0.2, 0.05, 0.0, 0.1, 0.0, 0.02, -0.01, 0.05, 0.0, 0.0, 0.1]);
+    // deviation coordinates: the model is linear about 0 with zero offset
+    for j in 0..n {
+        ocp.set_dynamics(j, &X::zeros(), &a, &b, &X::zeros(), &U::zeros());
+    }
+    ocp.set_initial_state(&x0);
+    ocp.set_targets(&vec![X::zeros(); n + 1], &vec![U::zeros(); n]);
+    assert_eq!(ocp.solve(), QpStatus::Solved);
+    // backward Riccati recursion of the same finite-horizon problem
+    let a = DMatrix::from_column_slice(NX, NX, a.as_slice());
+    let b = DMatrix::from_column_slice(NX, NU, b.as_slice());
+    let rm = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(r.as_slice()));
+    let mut p = qn;
+    let mut k0 = DMatrix::zeros(NU, NX);
+    for _ in 0..n {
+        let s = &rm + b.transpose() * &p * &b;
+        let k = s.clone().lu().solve(&(b.transpose() * &p * &a)).unwrap();
+        p = &q + a.transpose() * &p * (&a - &b * &k);
+        k0 = k;
+    }
+    let u_lq = -(k0 * DMatrix::from_column_slice(NX, 1, x0.as_slice()));
+    let u_qp = ocp.u(0);
+    let err = (0..NU).map(|i| (u_lq[i] - u_qp[i]).abs() / (1e-3 + u_lq[i].abs())).fold(0.0, f64::max);
+    assert!(err < 1e-5, "QP u0 {u_qp:?} vs LQ {u_lq:?} (relative {err})");
+}
+
+fn state_at(pos: Vector3<f64>, euler: Vector3<f64>) -> State {
+    State { pos, euler, quat: nalgebra::Vector4::new(1.0, 0.0, 0.0, 0.0), ..Default::default() }
+}
+
+#[test]
+fn an_infeasible_state_constraint_produces_slack_not_a_failure() {
+    let mut s = settings(Mode::Rti);
+    // phi must stay within +-0.05 rad, but the vehicle is at 0.3 rad: infeasible without slack
+    s.state_bounds = vec![(6, -0.05, 0.05)];
+    let mut c = Nmpc::new(s).unwrap();
+    let tr = Trajectory::new(Shape::Line);
+    let cmd = c.command(0.0, &state_at(Vector3::new(1.0, 1.0, 1.0), Vector3::new(0.3, 0.0, 1.0)), &tr);
+    assert_eq!(c.stats.status, Status::Solved as u8, "{:?}", c.stats);
+    assert!(c.stats.max_slack > 0.1, "slack {}", c.stats.max_slack);
+    assert!(cmd.wrench.iter().all(|v| v.is_finite()));
+}
+
+#[test]
+fn a_failed_qp_falls_back_and_says_so() {
+    let mut c = Nmpc::new(settings(Mode::Rti)).unwrap();
+    let tr = Trajectory::new(Shape::Line);
+    let x = state_at(Vector3::new(1.0, 1.0, 1.0), Vector3::new(0.0, 0.0, std::f64::consts::PI / 3.0));
+    c.force_failure = true;
+    let cmd = c.command(0.0, &x, &tr);
+    assert_eq!(c.stats.status, Status::Hover as u8);
+    assert_eq!(cmd.wrench, c.settings.model.hover());
+    assert_eq!(c.stats.failures, 1);
+    c.advance(0.0, 0.01, &x, &tr);
+    c.force_failure = false;
+    let _ = c.command(0.01, &x, &tr);
+    assert_eq!(c.stats.status, Status::Solved as u8);
+    c.advance(0.01, 0.01, &x, &tr);
+    c.force_failure = true;
+    let cmd = c.command(0.02, &x, &tr);
+    assert_eq!(c.stats.status, Status::ShiftedPlan as u8);
+    assert_eq!(c.stats.failures, 2);
+    assert!(cmd.wrench.iter().all(|v| v.is_finite()));
+}
+
+
+fn timing(label: &str, samples: &mut Vec<f64>) {
+    samples.sort_by(f64::total_cmp);
+    let p = |q: f64| samples[((samples.len() - 1) as f64 * q).round() as usize] * 1e3;
+    println!("{label}: solve median {:.3} ms, p95 {:.3} ms, p99 {:.3} ms, max {:.3} ms", p(0.5), p(0.95), p(0.99), p(1.0));
+}
+
+fn closed_loop(mode: Mode, seconds: f64) -> (crate::closed_loop_tests::Trace, Vec<f64>, Nmpc) {
+    use crate::closed_loop_tests::{fly, initial_ch3};
+    let mut c = Nmpc::new(settings(mode)).unwrap();
+    let tr = Trajectory::new(Shape::Helix);
+    let trace = fly(&mut c, &tr, &initial_ch3(), seconds, true, &|c: &Nmpc, _, _| {
+        [c.stats.solve_seconds, c.stats.status as f64, c.stats.qp_iterations as f64, c.stats.sqp_iterations as f64, c.stats.max_slack, 0.0]
+    });
+    let times: Vec<f64> = trace.surfaces.iter().map(|s| s[0]).collect();
+    (trace, times, c)
+}
+
+#[test]
+fn nmpc_tracks_the_helix_within_the_rotor_limits() {
+    for mode in [Mode::Rti, Mode::Sqp] {
+        let (trace, mut times, c) = closed_loop(mode, 20.0);
+        let late = crate::closed_loop_tests::worst_after(&trace, 10.0);
+        println!("{mode:?}: helix error after 10 s up to {late:.4} m, RMS {:.4} m, failures {}", crate::closed_loop_tests::rms(&trace), c.stats.failures);
+        timing(&format!("{mode:?}"), &mut times);
+        let qp: f64 = trace.surfaces.iter().map(|s| s[2]).sum::<f64>() / trace.surfaces.len() as f64;
+        let sqp: f64 = trace.surfaces.iter().map(|s| s[3]).sum::<f64>() / trace.surfaces.len() as f64;
+        println!("{mode:?}: mean QP iterations per step {qp:.1}, SQP iterations {sqp:.2}");
+        assert!(late < 0.02, "{mode:?}: error {late}");
+        assert_eq!(c.stats.failures, 0);
+        // the commands never leave the wrench box
+        let s = &c.settings;
+        for w in &trace.wrench {
+            for k in 0..4 {
+                assert!(w[k] >= s.u_min[k] && w[k] <= s.u_max[k], "{mode:?}: command {w:?} outside the box");
+            }
+        }
+    }
+}
+
+#[test]
+fn nmpc_runs_are_deterministic() {
+    let (a, _, _) = closed_loop(Mode::Rti, 2.0);
+    let (b, _, _) = closed_loop(Mode::Rti, 2.0);
+    assert_eq!(a.wrench, b.wrench);
+}
+
