@@ -42,6 +42,19 @@ pub enum Integrator {
     Euler,
 }
 
+/// What the cost penalises.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Cost {
+    /// NMPC (SPEC §7.2): `|x_j - r_j|²_Q`, terminal `terminal Q`.
+    Tracking,
+    /// PSMC (SPEC §7.3): sliding variables `s = e' + lambda e` per channel
+    /// `[x, y, z, phi, theta, psi]` against the reaching-law reference
+    /// `s_ref[0] = s[k]`, `s_ref[j+1] = (1 - h sigma) s_ref[j] - h mu psign(s_ref[j])`, weighted by
+    /// `weights` (terminal: `terminal` times), and the terminal sliding region
+    /// `|s_i[N]| <= h mu_i/(1 - h sigma_i)` as soft rows.
+    Sliding { lambda: [f64; 6], sigma: [f64; 6], mu: [f64; 6], eta: [f64; 6], weights: [f64; 6] },
+}
+
 /// Solve outcome reported by the FMU (`status` output).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Status {
@@ -56,6 +69,7 @@ pub enum Status {
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct NmpcSettings {
+    pub cost: Cost,
     pub model: EulerModel,
     pub h: f64,
     pub horizon: usize,
@@ -91,6 +105,9 @@ pub struct Stats {
     pub failures: u32,
     pub max_slack: f64,
     pub predicted: [f64; NX],
+    /// PSMC: the measured sliding variables and the reaching law's next reference.
+    pub surface: [f64; 6],
+    pub surface_ref: [f64; 6],
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -120,10 +137,25 @@ fn to_x(s: &State) -> X {
 }
 
 impl NmpcSettings {
+    /// The map from the state to the sliding variables, `s = M (r - x)` (6 x NX).
+    pub fn surface_map(lambda: &[f64; 6]) -> DMatrix<f64> {
+        let mut m = DMatrix::<f64>::zeros(6, NX);
+        for i in 0..3 {
+            m[(i, i)] = lambda[i];
+            m[(i, 3 + i)] = 1.0;
+            m[(3 + i, 6 + i)] = lambda[3 + i];
+            m[(3 + i, 9 + i)] = 1.0;
+        }
+        m
+    }
+
     fn layout(&self) -> Layout {
-        let mut m = DMatrix::<f64>::identity(NX, NX);
-        m.fill_with_identity();
-        let w = DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(&self.q));
+        let (m, w) = match &self.cost {
+            Cost::Tracking => (DMatrix::<f64>::identity(NX, NX), DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(&self.q))),
+            Cost::Sliding { lambda, weights, .. } => {
+                (Self::surface_map(lambda), DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(weights)))
+            }
+        };
         let inputs = (0..NU)
             .map(|k| {
                 let mut g = U::zeros();
@@ -131,7 +163,7 @@ impl NmpcSettings {
                 InputRow { g, lo: self.u_min[k], hi: self.u_max[k] }
             })
             .collect();
-        let soft = self
+        let mut soft: Vec<SoftRow> = self
             .state_bounds
             .iter()
             .map(|&(i, _, _)| {
@@ -140,6 +172,12 @@ impl NmpcSettings {
                 SoftRow { c, terminal_only: false }
             })
             .collect();
+        if let Cost::Sliding { lambda, .. } = &self.cost {
+            let sm = Self::surface_map(lambda);
+            for i in 0..6 {
+                soft.push(SoftRow { c: X::from_fn(|k, _| sm[(i, k)]), terminal_only: true });
+            }
+        }
         Layout {
             horizon: self.horizon,
             m,
@@ -237,9 +275,39 @@ impl Nmpc {
             },
         };
         ocp.set_initial_state(&x0);
-        ocp.set_targets(&ys, &urefs);
+        let nb = self.settings.state_bounds.len();
         let bounds = self.settings.state_bounds.clone();
-        ocp.set_soft_bounds(|_, k| (bounds[k].1, bounds[k].2));
+        match &self.settings.cost {
+            Cost::Tracking => {
+                ocp.set_targets(&ys, &urefs);
+                ocp.set_soft_bounds(|_, k| (bounds[k].1, bounds[k].2));
+            }
+            Cost::Sliding { lambda, sigma, mu, eta, .. } => {
+                let sm = NmpcSettings::surface_map(lambda);
+                let h = self.settings.h;
+                let s_of = |x: &X| -> [f64; 6] { std::array::from_fn(|i| (0..NX).map(|k| sm[(i, k)] * x[k]).sum()) };
+                // s = M (r - x) now, and the reaching law's references over the horizon
+                let mr0 = s_of(&ys[0]);
+                let mx0 = s_of(&x0);
+                let mut sref: [f64; 6] = std::array::from_fn(|i| mr0[i] - mx0[i]);
+                self.stats.surface = sref;
+                let mut targets = Vec::with_capacity(n + 1);
+                for j in 0..=n {
+                    let mr = s_of(&ys[j]);
+                    targets.push(X::from_fn(|i, _| if i < 6 { mr[i] - sref[i] } else { 0.0 }));
+                    for i in 0..6 {
+                        sref[i] = (1.0 - h * sigma[i]) * sref[i] - h * mu[i] * crate::cascade::psign(sref[i], eta[i]);
+                    }
+                    if j == 0 {
+                        self.stats.surface_ref = sref;
+                    }
+                }
+                ocp.set_targets(&targets, &urefs);
+                let band: [f64; 6] = std::array::from_fn(|i| h * mu[i] / (1.0 - h * sigma[i]));
+                let mrn = s_of(&ys[n]);
+                ocp.set_soft_bounds(|_, k| if k < nb { (bounds[k].1, bounds[k].2) } else { (mrn[k - nb] - band[k - nb], mrn[k - nb] + band[k - nb]) });
+            }
+        }
         let max_iter = if self.settings.mode == Mode::Rti { 1 } else { self.settings.sqp_max_iter.max(1) };
         let mut qp_iters = 0;
         let mut status = QpStatus::Failed;
@@ -289,6 +357,8 @@ impl Nmpc {
             failures: self.stats.failures,
             max_slack,
             predicted: self.xs[1].into(),
+            surface: self.stats.surface,
+            surface_ref: self.stats.surface_ref,
         };
         Command { wrench: u0, reference: traj.eval(t), desired: Vector3::new(ys[0][6], ys[0][7], ys[0][8]) }
     }
@@ -310,6 +380,8 @@ impl Nmpc {
             failures: self.stats.failures + 1,
             max_slack: 0.0,
             predicted: self.xs[1].into(),
+            surface: self.stats.surface,
+            surface_ref: self.stats.surface_ref,
         };
         self.stats.cost = 0.0;
         Command { wrench: self.clamped(u), reference: traj.eval(t), desired: Vector3::new(y0[6], y0[7], y0[8]) }

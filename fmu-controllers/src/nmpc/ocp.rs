@@ -15,8 +15,7 @@
 //! (NMPC: `M = I`, `y = r`; PSMC: `M` maps the state to the sliding variables).
 //!
 //! The sparsity pattern is built once; every solve writes the new `A_j, B_j` values, `b` and `q`
-//! in place (`update_A`, `update_b`, `update_q`), with presolve and equilibration off so that
-//! Clarabel allows it. Nothing is allocated per solve except inside Clarabel's own solve.
+//! in place (`update_A`, `update_b`, `update_q`), with presolve off so that Clarabel allows it. Nothing is allocated per solve except inside Clarabel's own solve.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
@@ -92,14 +91,15 @@ pub struct Ocp {
     pub objective: f64,
 }
 
-/// Clarabel's settings: presolve and equilibration off (so that the data can be updated in
-/// place), iterative refinement off (the KKT systems here are well conditioned; it halves the
-/// solve time), tolerances 1e-7.
+/// Clarabel's settings: presolve off (so that the data can be updated in place; the
+/// equilibration computed at the first solve is kept for the later ones), iterative refinement
+/// off (about halves the solve time here), tolerances 1e-6. Without equilibration the PSMC
+/// problem (weights up to 71² on the sliding variables) stalls with "insufficient progress".
 fn settings(max_iter: u32) -> DefaultSettings<f64> {
     DefaultSettings {
         verbose: false,
         presolve_enable: false,
-        equilibrate_enable: false,
+        equilibrate_enable: true,
         iterative_refinement_enable: false,
         tol_gap_abs: 1e-6,
         tol_gap_rel: 1e-6,

@@ -14,6 +14,7 @@ pub fn thesis_model() -> EulerModel {
 
 pub fn settings(mode: Mode) -> NmpcSettings {
     NmpcSettings {
+        cost: Cost::Tracking,
         model: thesis_model(),
         h: 0.01,
         horizon: 20,
@@ -166,5 +167,40 @@ fn nmpc_runs_are_deterministic() {
     let (a, _, _) = closed_loop(Mode::Rti, 2.0);
     let (b, _, _) = closed_loop(Mode::Rti, 2.0);
     assert_eq!(a.wrench, b.wrench);
+}
+
+
+pub fn psmc_settings(mode: Mode) -> NmpcSettings {
+    NmpcSettings {
+        cost: Cost::Sliding {
+            lambda: [71.0, 71.0, 18.5, 10.0, 10.0, 25.0],
+            sigma: [20.0; 6],
+            mu: [7.9, 7.9, 0.9, 1.9, 1.9, 6.9],
+            eta: [0.05; 6],
+            weights: [0.05, 0.05, 18.5, 10.0, 10.0, 11.0],
+        },
+        r: [1.0, 1e-2, 1e-2, 1e-3],
+        ..settings(mode)
+    }
+}
+
+#[test]
+fn psmc_tracks_the_helix_within_the_rotor_limits() {
+    use crate::closed_loop_tests::{fly, worst_after};
+    let mut c = Nmpc::new(psmc_settings(Mode::Rti)).unwrap();
+    let tr = Trajectory::new(Shape::Helix);
+    let init = crate::closed_loop_tests::at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0);
+    let trace = fly(&mut c, &tr, &init, 20.0, true, &|c: &Nmpc, _, _| c.stats.surface);
+    let late = worst_after(&trace, 10.0);
+    let mut times: Vec<f64> = vec![c.stats.solve_seconds];
+    timing("psmc", &mut times);
+    println!("psmc: helix error after 10 s up to {late:.4} m, failures {}", c.stats.failures);
+    assert!(late < 0.05, "psmc error {late}");
+    let s = &c.settings;
+    for w in &trace.wrench {
+        for k in 0..4 {
+            assert!(w[k] >= s.u_min[k] && w[k] <= s.u_max[k]);
+        }
+    }
 }
 
