@@ -303,15 +303,24 @@ fn every_thesis_scenario_runs_through_the_master_with_its_controllers() {
         let scn = Scenario::load(name).unwrap();
         assert!(!scn.controllers.is_empty(), "{name} lists no controllers");
         for c in &scn.controllers {
-            let s = scn.with_controller("ctrl", c).unwrap();
+            let mut s = scn.with_controller("ctrl", c).unwrap();
+            let predictive = c == "nmpc" || c == "psmc";
+            if predictive {
+                // a QP per step: 3 s are enough to check the wiring (the report runs them in full)
+                s.stop = 3.0;
+            }
             let o = run(&s, &opts(None)).unwrap_or_else(|e| panic!("{name} with {c}: {e}"));
             let m = quadsim::metrics::compute(&o, &s.metrics);
+            if predictive {
+                let v = m.limit_violations.as_ref().unwrap().count;
+                assert_eq!(v, 0, "{name} with {c}: {v} samples outside the wrench box");
+                continue;
+            }
             let p = m.prmse_cm.unwrap();
             // the start-up transients dominate (the runs start up to 1.7 m away); the worst of
             // these runs is SMC on the 25 m disturbed spiral at 121 cm (docs/results/RESULTS.md)
             assert!(p < 150.0, "{name} with {c}: PRMSE {p} cm");
-            let late = column(&o, "plant.z").len();
-            assert!(late > 1000);
+            assert!(column(&o, "plant.z").len() > 1000);
         }
     }
 }

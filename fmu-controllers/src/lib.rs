@@ -5,14 +5,17 @@
 //!   point, `advance` over a step) and the design model's drift terms;
 //! - [`attitude`]: thrust and desired attitude from virtual accelerations (exact Z-Y-X inverse);
 //! - [`cascade`]: the cascade structure and its four channel laws (IBC, SMC, DSMC, PID);
-//! - [`shell`]: the one FMU shell for every controller; [`cascade_fmus`]: the four FMU
-//!   declarations.
+//! - [`nmpc`]: the NMPC engine (Euler model, exact RK4 Jacobians, Clarabel QPs, RTI/SQP) used
+//!   by NMPC and PSMC;
+//! - [`shell`]: the one FMU shell for every controller; [`cascade_fmus`] and [`nmpc_fmus`]: the
+//!   six FMU declarations.
 
 pub mod attitude;
 pub mod cascade;
 pub mod cascade_fmus;
 pub mod controller;
 pub mod nmpc;
+pub mod nmpc_fmus;
 pub mod shell;
 pub mod trajectory;
 

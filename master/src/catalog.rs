@@ -31,6 +31,8 @@ pub fn all() -> Vec<Entry> {
         entry::<fmu_controllers::cascade_fmus::SmcFmu>(),
         entry::<fmu_controllers::cascade_fmus::DsmcFmu>(),
         entry::<fmu_controllers::cascade_fmus::PidFmu>(),
+        entry::<fmu_controllers::nmpc_fmus::NmpcFmu>(),
+        entry::<fmu_controllers::nmpc_fmus::PsmcFmu>(),
     ]
 }
 

@@ -169,6 +169,9 @@ pub struct Scenario {
     /// `ctrl` by `quadsim run --controller`, `sweep` and `report`).
     #[serde(default)]
     pub controllers: Vec<String>,
+    /// Parameters of one controller when it is swapped in: `[controller_parameters.nmpc]`.
+    #[serde(default)]
+    pub controller_parameters: BTreeMap<String, BTreeMap<String, Value>>,
     /// Folder the scenario file is in (set by the loader).
     #[serde(skip)]
     pub base_dir: PathBuf,
@@ -301,7 +304,8 @@ impl Scenario {
     }
 
     /// The same scenario with controller `name` (`<name>.fmu`) in instance `instance`; the
-    /// instance's parameters other than the common controller ones are dropped.
+    /// instance's parameters other than the common controller ones are dropped, and the
+    /// scenario's `[controller_parameters.<name>]` are added.
     pub fn with_controller(&self, instance: &str, name: &str) -> Result<Scenario, String> {
         let mut s = self.clone();
         let spec = s
@@ -312,6 +316,9 @@ impl Scenario {
         let dir = spec.path.parent().map(Path::to_path_buf).unwrap_or_default();
         spec.path = dir.join(format!("{name}.fmu"));
         spec.parameters.retain(|k, _| COMMON_CONTROLLER_PARAMETERS.contains(&k.as_str()));
+        if let Some(extra) = self.controller_parameters.get(name) {
+            spec.parameters.extend(extra.iter().map(|(k, v)| (k.clone(), v.clone())));
+        }
         Ok(s)
     }
 

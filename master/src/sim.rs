@@ -38,6 +38,8 @@ pub struct RunOptions {
     pub minimal_record: bool,
     /// Time every FMU call (get, set, doStep) to separate the master's own time (benchmarks).
     pub profile_calls: bool,
+    /// More variables to keep in memory in `Outcome::series` (besides the metric ones).
+    pub keep: Vec<String>,
 }
 
 /// Per-instance step timing (seconds per `fmi2DoStep`).
@@ -395,7 +397,7 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
     let mut record: Vec<VarId> = Vec::new();
     let m = &scn.metrics;
     let metric_names: Vec<&String> =
-        m.position.iter().chain(&m.position_ref).chain(&m.attitude).chain(&m.attitude_ref).chain(&m.inputs).collect();
+        m.position.iter().chain(&m.position_ref).chain(&m.attitude).chain(&m.attitude_ref).chain(&m.inputs).chain(&opts.keep).collect();
     if !opts.minimal_record {
         if scn.record.is_empty() {
             for (s, f) in files.iter().enumerate() {

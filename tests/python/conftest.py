@@ -5,7 +5,7 @@ import pathlib
 import pytest
 
 EXPECTED_FMUS = ["quadrotor", "motors", "dryden_wind"]
-CONTROLLER_FMUS = ["ibc", "smc", "dsmc", "pid"]
+CONTROLLER_FMUS = ["ibc", "smc", "dsmc", "pid", "nmpc", "psmc"]
 ALL_FMUS = EXPECTED_FMUS + CONTROLLER_FMUS
 
 

@@ -87,8 +87,11 @@ pub struct NmpcSettings {
     pub u_max: [f64; NU],
     /// Soft state bounds `(state index, lo, hi)`.
     pub state_bounds: Vec<(usize, f64, f64)>,
+    /// Slack penalties of the state bounds: linear and quadratic.
     pub slack_l1: f64,
     pub slack_l2: f64,
+    /// PSMC: linear penalty of the terminal band's slack (no quadratic term, SPEC §7.3).
+    pub band_l1: f64,
     pub max_qp_iter: u32,
     /// For the angle references (§7.1).
     pub limit: TiltLimit,
@@ -169,13 +172,13 @@ impl NmpcSettings {
             .map(|&(i, _, _)| {
                 let mut c = X::zeros();
                 c[i] = 1.0;
-                SoftRow { c, terminal_only: false }
+                SoftRow { c, terminal_only: false, l1: self.slack_l1, l2: self.slack_l2 }
             })
             .collect();
         if let Cost::Sliding { lambda, .. } = &self.cost {
             let sm = Self::surface_map(lambda);
             for i in 0..6 {
-                soft.push(SoftRow { c: X::from_fn(|k, _| sm[(i, k)]), terminal_only: true });
+                soft.push(SoftRow { c: X::from_fn(|k, _| sm[(i, k)]), terminal_only: true, l1: self.band_l1, l2: 0.0 });
             }
         }
         Layout {
@@ -186,8 +189,6 @@ impl NmpcSettings {
             r: U::from_column_slice(&self.r),
             inputs,
             soft,
-            slack_l1: self.slack_l1,
-            slack_l2: self.slack_l2,
             max_qp_iter: self.max_qp_iter,
         }
     }
@@ -324,6 +325,11 @@ impl Nmpc {
             if status == QpStatus::Failed {
                 break;
             }
+            // a plan with non-finite values (an ill-conditioned QP "solved") is a failure too
+            if (0..n).any(|j| !ocp.u(j).iter().all(|v| v.is_finite())) || (0..=n).any(|j| !ocp.x(j).iter().all(|v| v.is_finite())) {
+                status = QpStatus::Failed;
+                break;
+            }
             let mut change: f64 = 0.0;
             for j in 0..n {
                 let u = ocp.u(j);
@@ -369,6 +375,9 @@ impl Nmpc {
     }
 
     fn fallback(&mut self, t: f64, traj: &Trajectory, started: Instant, qp: u32, sqp: usize) -> Command {
+        if !self.us[0].iter().all(|v| v.is_finite()) {
+            self.have_plan = false;
+        }
         let (u, status) = if self.have_plan { (self.us[0], Status::ShiftedPlan) } else { (self.settings.model.hover(), Status::Hover) };
         let (y0, _) = reference_state(&self.settings.model, &self.settings.limit, &traj.eval(t));
         self.stats = Stats {
@@ -379,7 +388,7 @@ impl Nmpc {
             cost: 0.0,
             failures: self.stats.failures + 1,
             max_slack: 0.0,
-            predicted: self.xs[1].into(),
+            predicted: if self.xs[1].iter().all(|v| v.is_finite()) { self.xs[1].into() } else { self.xs[0].into() },
             surface: self.stats.surface,
             surface_ref: self.stats.surface_ref,
         };
@@ -417,6 +426,9 @@ impl Controller for Nmpc {
             }
             let (last, _, _) = self.step_model(&self.xs[n - 1], &self.us[n - 1]);
             self.xs[n] = last;
+            if !self.xs.iter().all(|x| x.iter().all(|v| v.is_finite())) {
+                self.have_plan = false;
+            }
         }
     }
 }

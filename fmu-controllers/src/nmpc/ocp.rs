@@ -12,6 +12,7 @@
 //! ```
 //!
 //! Cost `sum_(j<N) |M x_j - y_j|²_W + |u_j - u_ref,j|²_R + |M x_N - y_N|²_WN + sum (l1 e + l2 e²)`
+//! (the slack penalties `l1, l2` per soft row)
 //! (NMPC: `M = I`, `y = r`; PSMC: `M` maps the state to the sliding variables).
 //!
 //! The sparsity pattern is built once; every solve writes the new `A_j, B_j` values, `b` and `q`
@@ -37,6 +38,9 @@ pub struct InputRow {
 pub struct SoftRow {
     pub c: X,
     pub terminal_only: bool,
+    /// Slack penalties of this row: linear and quadratic.
+    pub l1: f64,
+    pub l2: f64,
 }
 
 #[derive(Clone, Debug)]
@@ -49,9 +53,6 @@ pub struct Layout {
     pub r: U,
     pub inputs: Vec<InputRow>,
     pub soft: Vec<SoftRow>,
-    /// Slack penalties: linear and quadratic.
-    pub slack_l1: f64,
-    pub slack_l2: f64,
     pub max_qp_iter: u32,
 }
 
@@ -222,8 +223,9 @@ impl Ocp {
                 pr.push(col);
                 pv.push(2.0 * layout.r[(col - u_col) % NU]);
             } else {
+                let slot = (col - e_col) / 2;
                 pr.push(col);
-                pv.push(2.0 * layout.slack_l2);
+                pv.push(2.0 * layout.soft[soft_slots[slot].1].l2);
             }
             pc[col + 1] = pr.len();
         }
@@ -238,7 +240,7 @@ impl Ocp {
         }
         let mut q = vec![0.0; n_var];
         for e in 0..ne {
-            q[e_col + e] = layout.slack_l1;
+            q[e_col + e] = layout.soft[soft_slots[e / 2].1].l1;
         }
         let cones = vec![SupportedConeT::ZeroConeT(NX * (n + 1)), SupportedConeT::NonnegativeConeT(n_row - NX * (n + 1))];
         Ok(Ocp {

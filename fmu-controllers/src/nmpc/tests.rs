@@ -30,6 +30,7 @@ pub fn settings(mode: Mode) -> NmpcSettings {
         state_bounds: vec![(6, -1.4, 1.4), (7, -1.4, 1.4)],
         slack_l1: 1e3,
         slack_l2: 1e4,
+        band_l1: 1e3,
         max_qp_iter: 50,
         limit: crate::attitude::TiltLimit { tilt_max: 0.785, v3_min: 0.98, a_max: 0.0 },
     }
@@ -52,8 +53,6 @@ fn the_qp_equals_the_unconstrained_lq_solution_on_a_linear_model() {
         r,
         inputs: (0..NU).map(|k| InputRow { g: U::from_fn(|i, _| if i == k { 1.0 } else { 0.0 }), lo: -1e6, hi: 1e6 }).collect(),
         soft: vec![],
-        slack_l1: 0.0,
-        slack_l2: 0.0,
         max_qp_iter: 100,
     };
     let mut ocp = Ocp::new(layout).unwrap();
@@ -203,4 +202,5 @@ fn psmc_tracks_the_helix_within_the_rotor_limits() {
         }
     }
 }
+
 

@@ -1,0 +1,244 @@
+//! The FMU declarations of `nmpc` (SPEC §7.2) and `psmc` (SPEC §7.3) on the shared engine
+//! ([`crate::nmpc`]) and the common controller shell.
+
+use fmi2_export::{ModelError, Values, Variable};
+use serde::{Deserialize, Serialize};
+
+use crate::cascade::CascadeSettings;
+use crate::controller::State;
+use crate::nmpc::euler_model::EulerModel;
+use crate::nmpc::{Cost, Integrator, Mode, Nmpc, NmpcSettings};
+use crate::shell::{ControllerFmu, Declaration};
+use crate::trajectory::Trajectory;
+
+/// The entries both predictive controllers add to the shell (one macro so that the two tables
+/// cannot drift apart); `$($rest)*` are the controller's own.
+macro_rules! predictive_variables {
+    ($($rest:tt)*) => {
+        $crate::controller_variables! {
+            HORIZON = V::parameter("N", 20.0, "", "Prediction horizon (stages of h)").integer().range(1.0, 200.0),
+            MODE = V::parameter("mode", 0.0, "", "0 = real-time iteration (one QP per step), 1 = converged SQP").integer().range(0.0, 1.0),
+            SQP_MAX_ITER = V::parameter("sqp_max_iter", 10.0, "", "SQP iterations at most (mode 1)").integer().range(1.0, 100.0),
+            SQP_TOL = V::parameter("sqp_tol", 1e-6, "1", "SQP stops when no input changes by more than this (N or N.m)").min(0.0),
+            INTEGRATOR = V::parameter("integrator", 0.0, "", "Prediction: 0 = RK4, 1 = forward Euler").integer().range(0.0, 1.0),
+            STATE_SET = V::parameter("state_set", 0.0, "", "Soft state set: 0 = |phi|, |theta| <= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])").integer().range(0.0, 1.0),
+            U_T_MIN = V::parameter("u_T_min", 0.0, "N", "Input box: smallest thrust").min(0.0),
+            U_T_MAX = V::parameter("u_T_max", 9.3585, "N", "Input box: largest thrust (rotor limit, eq. 2.23)").min(0.0),
+            U_TAU_XY = V::parameter("u_tau_xy", 0.5849, "N.m", "Input box: largest |tau_x|, |tau_y|").min(0.0),
+            U_TAU_Z = V::parameter("u_tau_z", 0.0507, "N.m", "Input box: largest |tau_z|").min(0.0),
+            SLACK_L1 = V::parameter("slack_l1", 1e3, "1", "Linear penalty on the state-constraint slack").min(0.0),
+            SLACK_L2 = V::parameter("slack_l2", 1e4, "1", "Quadratic penalty on the state-constraint slack").min(0.0),
+            QP_MAX_ITER = V::parameter("qp_max_iter", 50.0, "", "Clarabel iterations at most per QP").integer().range(1.0, 1000.0),
+            SOLVE_TIME = V::output("solve_time", "s", "Wall time of the last solve (all its QPs)").feedthrough(),
+            QP_ITERATIONS = V::output("qp_iterations", "", "Clarabel iterations of the last solve").integer().feedthrough(),
+            SQP_ITERATIONS = V::output("sqp_iterations", "", "QPs of the last solve").integer().feedthrough(),
+            STATUS = V::output("status", "", "0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover").integer().feedthrough(),
+            COST = V::output("cost", "1", "QP objective of the last solve").feedthrough(),
+            FAILURES = V::output("failures", "", "Failed solves so far").integer().feedthrough(),
+            SLACK = V::output("slack", "1", "Largest state-constraint slack of the last solve").feedthrough(),
+            PRED_X = V::output("pred_x", "m", "Predicted x one step ahead").feedthrough(),
+            PRED_Y = V::output("pred_y", "m", "Predicted y one step ahead").feedthrough(),
+            PRED_Z = V::output("pred_z", "m", "Predicted z one step ahead").feedthrough(),
+            PRED_PHI = V::output("pred_phi", "rad", "Predicted roll one step ahead").feedthrough(),
+            PRED_THETA = V::output("pred_theta", "rad", "Predicted pitch one step ahead").feedthrough(),
+            PRED_PSI = V::output("pred_psi", "rad", "Predicted yaw one step ahead").feedthrough(),
+            $($rest)*
+        }
+    };
+}
+
+pub mod nmpc_vars {
+    predictive_variables! {
+        Q_X = V::parameter("q_x", 150.0, "1/m2", "State weight Q, x").min(0.0),
+        Q_Y = V::parameter("q_y", 150.0, "1/m2", "State weight Q, y").min(0.0),
+        Q_Z = V::parameter("q_z", 100.0, "1/m2", "State weight Q, z").min(0.0),
+        Q_VX = V::parameter("q_vx", 19.0, "s2/m2", "State weight Q, x'").min(0.0),
+        Q_VY = V::parameter("q_vy", 19.0, "s2/m2", "State weight Q, y'").min(0.0),
+        Q_VZ = V::parameter("q_vz", 10.0, "s2/m2", "State weight Q, z'").min(0.0),
+        Q_PHI = V::parameter("q_phi", 1.0, "1/rad2", "State weight Q, phi").min(0.0),
+        Q_THETA = V::parameter("q_theta", 2.0, "1/rad2", "State weight Q, theta").min(0.0),
+        Q_PSI = V::parameter("q_psi", 2.0, "1/rad2", "State weight Q, psi").min(0.0),
+        Q_PHI_DOT = V::parameter("q_phi_dot", 2.0, "s2/rad2", "State weight Q, phi'").min(0.0),
+        Q_THETA_DOT = V::parameter("q_theta_dot", 0.2, "s2/rad2", "State weight Q, theta'").min(0.0),
+        Q_PSI_DOT = V::parameter("q_psi_dot", 0.2, "s2/rad2", "State weight Q, psi'").min(0.0),
+        TERMINAL = V::parameter("terminal", 10.0, "1", "Terminal weight H = terminal Q").min(0.0),
+        R_T = V::parameter("r_T", 1e-4, "1/N2", "Input weight R, thrust").min(0.0),
+        R_TAU_X = V::parameter("r_tau_x", 1e-4, "1/(N.m)2", "Input weight R, tau_x").min(0.0),
+        R_TAU_Y = V::parameter("r_tau_y", 1e-4, "1/(N.m)2", "Input weight R, tau_y").min(0.0),
+        R_TAU_Z = V::parameter("r_tau_z", 1e-4, "1/(N.m)2", "Input weight R, tau_z").min(0.0),
+    }
+}
+
+pub mod psmc_vars {
+    predictive_variables! {
+        LAMBDA_X = V::parameter("lambda_x", 71.0, "1/s", "Surface slope lambda of s = e' + lambda e, x (DSMC's, Table 4.1)").min(0.0),
+        LAMBDA_Y = V::parameter("lambda_y", 71.0, "1/s", "Surface slope, y").min(0.0),
+        LAMBDA_Z = V::parameter("lambda_z", 18.5, "1/s", "Surface slope, z").min(0.0),
+        LAMBDA_PHI = V::parameter("lambda_phi", 10.0, "1/s", "Surface slope, roll").min(0.0),
+        LAMBDA_THETA = V::parameter("lambda_theta", 10.0, "1/s", "Surface slope, pitch").min(0.0),
+        LAMBDA_PSI = V::parameter("lambda_psi", 25.0, "1/s", "Surface slope, yaw").min(0.0),
+        SIGMA_X = V::parameter("sigma_x", 20.0, "1/s", "Reaching-law rate sigma, x (SPEC 7.3: 20 on every channel)").min(0.0),
+        SIGMA_Y = V::parameter("sigma_y", 20.0, "1/s", "Reaching-law rate sigma, y").min(0.0),
+        SIGMA_Z = V::parameter("sigma_z", 20.0, "1/s", "Reaching-law rate sigma, z").min(0.0),
+        SIGMA_PHI = V::parameter("sigma_phi", 20.0, "1/s", "Reaching-law rate sigma, roll").min(0.0),
+        SIGMA_THETA = V::parameter("sigma_theta", 20.0, "1/s", "Reaching-law rate sigma, pitch").min(0.0),
+        SIGMA_PSI = V::parameter("sigma_psi", 20.0, "1/s", "Reaching-law rate sigma, yaw").min(0.0),
+        MU_X = V::parameter("mu_x", 7.9, "m/s2", "Reaching-law gain mu, x (Table 4.1)").min(0.0),
+        MU_Y = V::parameter("mu_y", 7.9, "m/s2", "Reaching-law gain mu, y").min(0.0),
+        MU_Z = V::parameter("mu_z", 0.9, "m/s2", "Reaching-law gain mu, z").min(0.0),
+        MU_PHI = V::parameter("mu_phi", 1.9, "rad/s2", "Reaching-law gain mu, roll").min(0.0),
+        MU_THETA = V::parameter("mu_theta", 1.9, "rad/s2", "Reaching-law gain mu, pitch").min(0.0),
+        MU_PSI = V::parameter("mu_psi", 6.9, "rad/s2", "Reaching-law gain mu, yaw").min(0.0),
+        W_X = V::parameter("w_x", 0.05, "s2/m2", "Cost weight Lambda on s_pred - s_ref, x (Table 4.1's PSMC 'lambda' row)").min(0.0),
+        W_Y = V::parameter("w_y", 0.05, "s2/m2", "Cost weight Lambda, y").min(0.0),
+        W_Z = V::parameter("w_z", 18.5, "s2/m2", "Cost weight Lambda, z").min(0.0),
+        W_PHI = V::parameter("w_phi", 10.0, "s2/rad2", "Cost weight Lambda, roll").min(0.0),
+        W_THETA = V::parameter("w_theta", 10.0, "s2/rad2", "Cost weight Lambda, pitch").min(0.0),
+        W_PSI = V::parameter("w_psi", 11.0, "s2/rad2", "Cost weight Lambda, yaw").min(0.0),
+        TERMINAL = V::parameter("terminal", 10.0, "1", "Terminal weight Eta = terminal Lambda").min(0.0),
+        ETA_POS = V::parameter("eta_pos", 0.05, "m/s", "Boundary layer eta of psign in the reaching law, position channels").min(0.0),
+        ETA_ATT = V::parameter("eta_att", 0.05, "rad/s", "Boundary layer eta, attitude channels").min(0.0),
+        R_T = V::parameter("r_T", 1.0, "1/N2", "Input weight R, thrust (Table 4.1, legible part)").min(0.0),
+        R_TAU_X = V::parameter("r_tau_x", 1e-2, "1/(N.m)2", "Input weight R, tau_x").min(0.0),
+        R_TAU_Y = V::parameter("r_tau_y", 1e-2, "1/(N.m)2", "Input weight R, tau_y").min(0.0),
+        R_TAU_Z = V::parameter("r_tau_z", 1e-3, "1/(N.m)2", "Input weight R, tau_z").min(0.0),
+        S_X = V::output("s_x", "m/s", "Sliding variable s = e' + lambda e, x").feedthrough(),
+        S_Y = V::output("s_y", "m/s", "Sliding variable, y").feedthrough(),
+        S_Z = V::output("s_z", "m/s", "Sliding variable, z").feedthrough(),
+        S_PHI = V::output("s_phi", "rad/s", "Sliding variable, roll").feedthrough(),
+        S_THETA = V::output("s_theta", "rad/s", "Sliding variable, pitch").feedthrough(),
+        S_PSI = V::output("s_psi", "rad/s", "Sliding variable, yaw").feedthrough(),
+        S_REF_X = V::output("s_ref_x", "m/s", "Reaching-law reference of s one step ahead, x").feedthrough(),
+        S_REF_Y = V::output("s_ref_y", "m/s", "Reaching-law reference, y").feedthrough(),
+        S_REF_Z = V::output("s_ref_z", "m/s", "Reaching-law reference, z").feedthrough(),
+        S_REF_PHI = V::output("s_ref_phi", "rad/s", "Reaching-law reference, roll").feedthrough(),
+        S_REF_THETA = V::output("s_ref_theta", "rad/s", "Reaching-law reference, pitch").feedthrough(),
+        S_REF_PSI = V::output("s_ref_psi", "rad/s", "Reaching-law reference, yaw").feedthrough(),
+    }
+}
+
+/// The settings both share, from the common part of either table (same value references).
+fn base(v: &Values, s: &CascadeSettings, cost: Cost, r: [f64; 4], q: [f64; 12], terminal: f64) -> Result<NmpcSettings, ModelError> {
+    use nmpc_vars as c;
+    let box_ = [v.real(c::U_T_MIN), v.real(c::U_T_MAX), v.real(c::U_TAU_XY), v.real(c::U_TAU_Z)];
+    if box_[0] > box_[1] {
+        return Err(ModelError::new(format!("'u_T_min' = {} is above 'u_T_max' = {}", box_[0], box_[1])));
+    }
+    let deg = std::f64::consts::PI / 180.0;
+    let state_bounds = if v.int(c::STATE_SET) == 1 {
+        vec![(0, -2.0, 2.0), (1, -2.0, 2.0), (6, -10.0 * deg, 10.0 * deg), (7, -15.0 * deg, 35.0 * deg), (8, -std::f64::consts::PI, std::f64::consts::PI)]
+    } else {
+        vec![(6, -80.0 * deg, 80.0 * deg), (7, -80.0 * deg, 80.0 * deg)]
+    };
+    Ok(NmpcSettings {
+        cost,
+        model: EulerModel { mass: s.model.mass, gravity: s.model.gravity, inertia: s.model.inertia, drag: s.model.drag },
+        h: s.h,
+        horizon: v.int(c::HORIZON) as usize,
+        mode: if v.int(c::MODE) == 1 { Mode::Sqp } else { Mode::Rti },
+        integrator: if v.int(c::INTEGRATOR) == 1 { Integrator::Euler } else { Integrator::Rk4 },
+        sqp_max_iter: v.int(c::SQP_MAX_ITER) as usize,
+        sqp_tol: v.real(c::SQP_TOL),
+        q,
+        terminal,
+        r,
+        u_min: [box_[0], -box_[2], -box_[2], -box_[3]],
+        u_max: [box_[1], box_[2], box_[2], box_[3]],
+        state_bounds,
+        slack_l1: v.real(c::SLACK_L1),
+        slack_l2: v.real(c::SLACK_L2),
+        band_l1: 1e3,
+        max_qp_iter: v.int(c::QP_MAX_ITER) as u32,
+        limit: s.limit,
+    })
+}
+
+fn write_stats(c: &Nmpc, v: &mut Values) {
+    use nmpc_vars as n;
+    let st = &c.stats;
+    v.set_real(n::SOLVE_TIME, st.solve_seconds);
+    v.set_int(n::QP_ITERATIONS, st.qp_iterations as i32);
+    v.set_int(n::SQP_ITERATIONS, st.sqp_iterations as i32);
+    v.set_int(n::STATUS, st.status as i32);
+    v.set_real(n::COST, if st.cost.is_finite() { st.cost } else { 0.0 });
+    v.set_int(n::FAILURES, st.failures as i32);
+    v.set_real(n::SLACK, st.max_slack);
+    v.set_reals(n::PRED_X, &st.predicted[0..3]);
+    v.set_reals(n::PRED_PHI, &st.predicted[6..9]);
+}
+
+fn build(settings: NmpcSettings) -> Result<Nmpc, ModelError> {
+    Nmpc::new(settings).map_err(ModelError::new)
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct NmpcDecl;
+
+impl Declaration for NmpcDecl {
+    type C = Nmpc;
+    const IDENTIFIER: &'static str = "nmpc";
+    const DESCRIPTION: &'static str = "NMPC on the Euler model (SPEC 7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by Clarabel";
+    const VARIABLES: &'static [Variable] = nmpc_vars::VARIABLES;
+
+    fn build(v: &Values, s: CascadeSettings) -> Result<Nmpc, ModelError> {
+        use nmpc_vars::*;
+        let q = v.reals::<12>(Q_X);
+        let r = v.reals::<4>(R_T);
+        build(base(v, &s, Cost::Tracking, r, q, v.real(TERMINAL))?)
+    }
+
+    fn diagnostics(c: &mut Nmpc, _t: f64, _x: &State, _tr: &Trajectory, v: &mut Values) {
+        write_stats(c, v);
+    }
+}
+
+pub type NmpcFmu = ControllerFmu<NmpcDecl>;
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PsmcDecl;
+
+impl Declaration for PsmcDecl {
+    type C = Nmpc;
+    const IDENTIFIER: &'static str = "psmc";
+    const DESCRIPTION: &'static str =
+        "Predictive sliding-mode control (SPEC 7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region";
+    const VARIABLES: &'static [Variable] = psmc_vars::VARIABLES;
+
+    fn build(v: &Values, s: CascadeSettings) -> Result<Nmpc, ModelError> {
+        use psmc_vars::*;
+        let (ep, ea) = (v.real(ETA_POS), v.real(ETA_ATT));
+        if ep <= 0.0 || ea <= 0.0 {
+            return Err(ModelError::new("boundary layers eta_pos, eta_att must be positive"));
+        }
+        let sigma = v.reals::<6>(SIGMA_X);
+        if let Some(k) = sigma.iter().position(|&sg| s.h * sg >= 1.0) {
+            return Err(ModelError::new(format!("'{}': h sigma must be below 1", VARIABLES[SIGMA_X as usize + k].name)));
+        }
+        let cost = Cost::Sliding { lambda: v.reals::<6>(LAMBDA_X), sigma, mu: v.reals::<6>(MU_X), eta: [ep, ep, ep, ea, ea, ea], weights: v.reals::<6>(W_X) };
+        build(base(v, &s, cost, v.reals::<4>(R_T), [0.0; 12], v.real(TERMINAL))?)
+    }
+
+    fn diagnostics(c: &mut Nmpc, _t: f64, _x: &State, _tr: &Trajectory, v: &mut Values) {
+        write_stats(c, v);
+        v.set_reals(psmc_vars::S_X, &c.stats.surface);
+        v.set_reals(psmc_vars::S_REF_X, &c.stats.surface_ref);
+    }
+}
+
+pub type PsmcFmu = ControllerFmu<PsmcDecl>;
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn both_tables_share_the_common_and_predictive_prefix() {
+        let (a, b) = (super::nmpc_vars::VARIABLES, super::psmc_vars::VARIABLES);
+        let n = super::nmpc_vars::PRED_PSI as usize + 1;
+        assert_eq!(n, super::psmc_vars::PRED_PSI as usize + 1);
+        for i in 0..n {
+            assert_eq!(a[i].name, b[i].name);
+        }
+        for i in 0..crate::shell::common::VARIABLES.len() {
+            assert_eq!(a[i].name, crate::shell::common::VARIABLES[i].name);
+        }
+    }
+}

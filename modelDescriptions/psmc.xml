@@ -1,0 +1,622 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{460822c6-da9f-5ca9-b14e-89a72c77b631}" description="Predictive sliding-mode control (SPEC 7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="psmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
+    <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
+    <Unit name="s2/m2"><BaseUnit m="-2" s="2"/></Unit>
+    <Unit name="s2/rad2"><BaseUnit s="2" rad="-2"/></Unit>
+    <Unit name="1/N2"><BaseUnit kg="-2" m="-2" s="4"/></Unit>
+    <Unit name="1/(N.m)2"><BaseUnit kg="-2" m="-4" s="4"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: always logged, even with debug logging off"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logAll" description="Everything, including informational messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="trajectory" valueReference="0" description="Reference: 0 line, 1 helix, 2 spiral, 3 inclined eight, 4 square, 5 eight (SPEC 6)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="5" start="1"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="t_offset" valueReference="1" description="The trajectory is evaluated at t - t_offset" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="scale" valueReference="2" description="Position scale of the trajectory" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="m" valueReference="3" description="Design mass m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.0" start="0.486"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="g" valueReference="4" description="Gravity g" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="9.806"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="Jx" valueReference="5" description="Design inertia J_x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.0038278"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="Jy" valueReference="6" description="Design inertia J_y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.0038288"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="Jz" valueReference="7" description="Design inertia J_z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="0.0076566"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="K_x" valueReference="8" description="Design translational drag K_x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" start="0.0005567"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="K_y" valueReference="9" description="Design translational drag K_y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" start="0.0005567"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="K_z" valueReference="10" description="Design translational drag K_z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" start="0.0006354"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="h" valueReference="11" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="delay" valueReference="12" description="One sample of computation delay: output at t_k the command computed at t_(k-1)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="tilt_max" valueReference="13" description="Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="v3_min" valueReference="14" description="Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.9806"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="rate_filter" valueReference="15" description="Time constant of the filtered backward difference giving the rates of phi_d, theta_d" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="desired_rates" valueReference="16" description="Use the filtered rates of phi_d, theta_d as rate references (else zero)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="T_max" valueReference="17" description="Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors&apos; 9.36 N it leaves room for the torques" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="tau_max_xy" valueReference="18" description="Largest roll and pitch torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="tau_max_z" valueReference="19" description="Largest yaw torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="x" valueReference="20" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="y" valueReference="21" description="Position y" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="z" valueReference="22" description="Position z (up)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="vx" valueReference="23" description="Velocity x (inertial)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="vy" valueReference="24" description="Velocity y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="vz" valueReference="25" description="Velocity z" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="qw" valueReference="26" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="qx" valueReference="27" description="Attitude quaternion q1" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="qy" valueReference="28" description="Attitude quaternion q2" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="qz" valueReference="29" description="Attitude quaternion q3" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="phi" valueReference="30" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="theta" valueReference="31" description="Pitch theta" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="psi" valueReference="32" description="Yaw psi" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="phi_dot" valueReference="33" description="Roll rate phi&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="theta_dot" valueReference="34" description="Pitch rate theta&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="psi_dot" valueReference="35" description="Yaw rate psi&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="p" valueReference="36" description="Body rate p" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="q" valueReference="37" description="Body rate q" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="r" valueReference="38" description="Body rate r" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="T" valueReference="39" description="Thrust command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="tau_x" valueReference="40" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="tau_y" valueReference="41" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="tau_z" valueReference="42" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="x_ref" valueReference="43" description="Reference position x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="y_ref" valueReference="44" description="Reference position y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="z_ref" valueReference="45" description="Reference position z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="vx_ref" valueReference="46" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="vy_ref" valueReference="47" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="vz_ref" valueReference="48" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="ax_ref" valueReference="49" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="ay_ref" valueReference="50" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="az_ref" valueReference="51" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="psi_ref" valueReference="52" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="phi_d" valueReference="53" description="Desired roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="theta_d" valueReference="54" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="psi_d" valueReference="55" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="N" valueReference="56" description="Prediction horizon (stages of h)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="200" start="20"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="mode" valueReference="57" description="0 = real-time iteration (one QP per step), 1 = converged SQP" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="sqp_max_iter" valueReference="58" description="SQP iterations at most (mode 1)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="100" start="10"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="sqp_tol" valueReference="59" description="SQP stops when no input changes by more than this (N or N.m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1e-6"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="integrator" valueReference="60" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="state_set" valueReference="61" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="u_T_min" valueReference="62" description="Input box: smallest thrust" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="u_T_max" valueReference="63" description="Input box: largest thrust (rotor limit, eq. 2.23)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="9.3585"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="u_tau_xy" valueReference="64" description="Input box: largest |tau_x|, |tau_y|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.5849"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="u_tau_z" valueReference="65" description="Input box: largest |tau_z|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0507"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="slack_l1" valueReference="66" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="slack_l2" valueReference="67" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10000.0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="qp_max_iter" valueReference="68" description="Clarabel iterations at most per QP" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="50"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="solve_time" valueReference="69" description="Wall time of the last solve (all its QPs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="qp_iterations" valueReference="70" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="sqp_iterations" valueReference="71" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="status" valueReference="72" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="cost" valueReference="73" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="failures" valueReference="74" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="slack" valueReference="75" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="pred_x" valueReference="76" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="pred_y" valueReference="77" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="pred_z" valueReference="78" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="pred_phi" valueReference="79" description="Predicted roll one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="pred_theta" valueReference="80" description="Predicted pitch one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="pred_psi" valueReference="81" description="Predicted yaw one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="lambda_x" valueReference="82" description="Surface slope lambda of s = e&apos; + lambda e, x (DSMC&apos;s, Table 4.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="71.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="lambda_y" valueReference="83" description="Surface slope, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="71.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="lambda_z" valueReference="84" description="Surface slope, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="18.5"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="lambda_phi" valueReference="85" description="Surface slope, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="lambda_theta" valueReference="86" description="Surface slope, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="lambda_psi" valueReference="87" description="Surface slope, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="25.0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="sigma_x" valueReference="88" description="Reaching-law rate sigma, x (SPEC 7.3: 20 on every channel)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="sigma_y" valueReference="89" description="Reaching-law rate sigma, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="sigma_z" valueReference="90" description="Reaching-law rate sigma, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="sigma_phi" valueReference="91" description="Reaching-law rate sigma, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="sigma_theta" valueReference="92" description="Reaching-law rate sigma, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="sigma_psi" valueReference="93" description="Reaching-law rate sigma, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="mu_x" valueReference="94" description="Reaching-law gain mu, x (Table 4.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="7.9"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="mu_y" valueReference="95" description="Reaching-law gain mu, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="7.9"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="mu_z" valueReference="96" description="Reaching-law gain mu, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.9"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="mu_phi" valueReference="97" description="Reaching-law gain mu, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="1.9"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="mu_theta" valueReference="98" description="Reaching-law gain mu, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="1.9"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="mu_psi" valueReference="99" description="Reaching-law gain mu, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="6.9"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="w_x" valueReference="100" description="Cost weight Lambda on s_pred - s_ref, x (Table 4.1&apos;s PSMC &apos;lambda&apos; row)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="w_y" valueReference="101" description="Cost weight Lambda, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="w_z" valueReference="102" description="Cost weight Lambda, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="18.5"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="w_phi" valueReference="103" description="Cost weight Lambda, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="w_theta" valueReference="104" description="Cost weight Lambda, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="w_psi" valueReference="105" description="Cost weight Lambda, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="11.0"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="terminal" valueReference="106" description="Terminal weight Eta = terminal Lambda" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="eta_pos" valueReference="107" description="Boundary layer eta of psign in the reaching law, position channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="eta_att" valueReference="108" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="r_T" valueReference="109" description="Input weight R, thrust (Table 4.1, legible part)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="r_tau_x" valueReference="110" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="r_tau_y" valueReference="111" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="r_tau_z" valueReference="112" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="s_x" valueReference="113" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="s_y" valueReference="114" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="s_z" valueReference="115" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="s_phi" valueReference="116" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="s_theta" valueReference="117" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="s_psi" valueReference="118" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="s_ref_x" valueReference="119" description="Reaching-law reference of s one step ahead, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="s_ref_y" valueReference="120" description="Reaching-law reference, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="s_ref_z" valueReference="121" description="Reaching-law reference, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="s_ref_phi" valueReference="122" description="Reaching-law reference, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="s_ref_theta" valueReference="123" description="Reaching-law reference, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="s_ref_psi" valueReference="124" description="Reaching-law reference, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="40" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="41" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="42" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="43" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="44" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="45" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="46" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="47" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="48" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="49" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="50" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="51" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="52" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="53" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="54" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="55" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="56" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="70" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="71" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="72" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="73" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="74" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="75" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="76" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="77" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="78" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="79" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="80" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="81" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="82" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="114" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="115" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="116" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="117" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="118" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="119" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="120" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="121" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="122" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="123" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="124" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="125" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
