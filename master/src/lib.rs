@@ -7,6 +7,7 @@
 //! [`results`] and [`metrics`] write what came out.
 
 pub mod bench;
+pub mod bench_mpc;
 pub mod catalog;
 pub mod fmu;
 pub mod inspect;

@@ -64,6 +64,17 @@ enum Command {
         #[arg(long, default_value = "docs/results")]
         out: PathBuf,
     },
+    /// Benchmark NMPC and PSMC: per-step solve time, iterations, tracking, both modes; with --python, against CasADi + IPOPT.
+    BenchMpc {
+        #[arg(long)]
+        fmu_dir: Option<PathBuf>,
+        /// A Python with casadi (tools/requirements-reference.txt): also run the IPOPT reference.
+        #[arg(long)]
+        python: Option<PathBuf>,
+        /// Length of the IPOPT comparison run (s).
+        #[arg(long, default_value_t = 10.0)]
+        seconds: f64,
+    },
     /// Benchmark the master: per-step overhead on the `bench` scenario, and the ratio to an fmpy loop.
     Bench {
         #[arg(long)]
@@ -251,6 +262,11 @@ fn run(cli: Cli) -> Result<(), String> {
             let t0 = std::time::Instant::now();
             let path = quadsim::report::report(fmu_dir.as_deref(), &out)?;
             println!("wrote {} in {:.1} s", path.display(), t0.elapsed().as_secs_f64());
+            Ok(())
+        }
+        Command::BenchMpc { fmu_dir, python, seconds } => {
+            logging::init(true);
+            print!("{}", quadsim::bench_mpc::bench_mpc(fmu_dir.as_deref(), python.as_deref(), seconds)?);
             Ok(())
         }
         Command::Bench { fmu_dir, repeat, python } => {

@@ -1,0 +1,111 @@
+//! `quadsim bench-mpc`: per-step solve time, iterations and tracking of NMPC and PSMC on the
+//! `ch3-compare-line` line and the `ch3-nominal` helix, in real-time-iteration and converged-SQP
+//! mode; with `--python`, the same OCP solved by CasADi + IPOPT (`tools/nmpc_ipopt.py`) on the
+//! helix in the same run, for the timing ratio and the quality comparison of SPEC §7.2.
+//!
+//! The quality comparison runs both on the thesis' Euler model as the plant (`plant.model = 1`)
+//! for `quality_seconds`, NMPC with the general state set (inactive on this run), so that the
+//! two closed loops solve the same problem on the same plant.
+
+use std::path::Path;
+
+use crate::metrics::{compute, percentile};
+use crate::scenario::{Scenario, Value};
+use crate::sim::{run, RunOptions};
+
+pub const IPOPT_REFERENCE: &str = include_str!("../../tools/nmpc_ipopt.py");
+
+pub struct Row {
+    pub scenario: String,
+    pub controller: String,
+    pub mode: &'static str,
+    pub solve_ms: [f64; 4],
+    pub qp_iterations: f64,
+    pub sqp_iterations: f64,
+    pub prmse_cm: f64,
+    pub armse_deg: f64,
+    pub failures: f64,
+}
+
+fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, set: Vec<(String, Value)>) -> Result<Row, String> {
+    let s = scn.with_controller("ctrl", controller)?;
+    let mut set = set;
+    set.push(("ctrl.mode".into(), Value::Int(mode)));
+    let keep = ["ctrl.solve_time", "ctrl.qp_iterations", "ctrl.sqp_iterations", "ctrl.failures"].map(String::from).to_vec();
+    let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), set, keep, minimal_record: true, ..Default::default() };
+    let o = run(&s, &opts)?;
+    let m = compute(&o, &s.metrics);
+    let col = |n: &str| o.series.get(n).map(|v| v[1..].to_vec()).unwrap_or_default();
+    let mut t = col("ctrl.solve_time");
+    t.sort_by(f64::total_cmp);
+    let mean = |v: Vec<f64>| v.iter().sum::<f64>() / v.len().max(1) as f64;
+    Ok(Row {
+        scenario: scn.name.clone(),
+        controller: controller.to_uppercase(),
+        mode: if mode == 0 { "RTI" } else { "SQP" },
+        solve_ms: [50.0, 95.0, 99.0, 100.0].map(|p| percentile(&t, p) * 1e3),
+        qp_iterations: mean(col("ctrl.qp_iterations")),
+        sqp_iterations: mean(col("ctrl.sqp_iterations")),
+        prmse_cm: m.prmse_cm.unwrap_or(f64::NAN),
+        armse_deg: m.armse_deg.unwrap_or(f64::NAN),
+        failures: col("ctrl.failures").last().copied().unwrap_or(0.0),
+    })
+}
+
+pub fn table(rows: &[Row]) -> String {
+    let mut s = String::from("| scenario | controller | mode | median ms | p95 ms | p99 ms | max ms | QP iterations | SQP iterations | PRMSE cm | ARMSE deg | failed solves |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for r in rows {
+        s.push_str(&format!(
+            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.2} | {:.3} | {:.3} | {} |\n",
+            r.scenario, r.controller, r.mode, r.solve_ms[0], r.solve_ms[1], r.solve_ms[2], r.solve_ms[3], r.qp_iterations, r.sqp_iterations, r.prmse_cm, r.armse_deg, r.failures
+        ));
+    }
+    s
+}
+
+/// The benchmark table, then (with `python`) the IPOPT comparison.
+pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds: f64) -> Result<String, String> {
+    let mut rows = Vec::new();
+    for name in ["ch3-compare-line", "ch3-nominal"] {
+        let scn = Scenario::load(name)?;
+        for c in ["nmpc", "psmc"] {
+            for mode in [0, 1] {
+                eprintln!("bench-mpc: {name} {c} mode {mode}");
+                rows.push(run_one(&scn, fmu_dir, c, mode, vec![])?);
+            }
+        }
+    }
+    let mut out = format!("NMPC/PSMC per control step (N = 20, one thread):\n\n{}", table(&rows));
+    // the same OCP on the Euler-model plant: ours in both modes, and IPOPT
+    let mut scn = Scenario::load("ch3-nominal")?;
+    scn.stop = quality_seconds;
+    let euler_plant = || vec![("plant.model".to_string(), Value::Int(1)), ("ctrl.state_set".to_string(), Value::Int(0))];
+    let ours: Vec<Row> = [0, 1].iter().map(|&m| run_one(&scn, fmu_dir, "nmpc", m, euler_plant())).collect::<Result<_, _>>()?;
+    out.push_str(&format!("\nNMPC on the Euler-model plant, ch3-nominal helix, {quality_seconds} s:\n\n{}", table(&ours)));
+    if let Some(py) = python {
+        let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
+        let script = dir.path().join("nmpc_ipopt.py");
+        std::fs::write(&script, IPOPT_REFERENCE).map_err(|e| e.to_string())?;
+        eprintln!("bench-mpc: CasADi + IPOPT reference, {quality_seconds} s");
+        let o = std::process::Command::new(py).arg(&script).arg(format!("{quality_seconds}")).output().map_err(|e| format!("{}: {e}", py.display()))?;
+        if !o.status.success() {
+            return Err(format!("the IPOPT reference failed: {}", String::from_utf8_lossy(&o.stderr).trim()));
+        }
+        let text = String::from_utf8_lossy(&o.stdout);
+        let get = |k: &str| -> Result<f64, String> {
+            text.lines().find_map(|l| l.strip_prefix(k)).and_then(|v| v.trim().parse().ok()).ok_or(format!("the IPOPT reference printed no '{k}'"))
+        };
+        let (p, a, med, p99) = (get("prmse_cm ")?, get("armse_deg ")?, get("median_ms ")?, get("p99_ms ")?);
+        out.push_str(&format!("\nCasADi + IPOPT, same OCP and plant: PRMSE {p:.3} cm, ARMSE {a:.3} deg, solve median {med:.3} ms, p99 {p99:.3} ms\n"));
+        for r in &ours {
+            out.push_str(&format!(
+                "  ours {}: PRMSE {:+.2}%, ARMSE {:+.2}% against IPOPT; median solve {:.1}x faster\n",
+                r.mode,
+                100.0 * (r.prmse_cm - p) / p,
+                100.0 * (r.armse_deg - a) / a,
+                med / r.solve_ms[0]
+            ));
+        }
+    }
+    Ok(out)
+}
