@@ -17,13 +17,13 @@
 //! `dk2/dx = A(x2) (I + h/2 dk1/dx)`, and so on), so they are exact up to round-off (tested
 //! against central differences).
 
-use nalgebra::{SMatrix, SVector, Vector3, Vector4};
+use nalgebra::{DMatrix, SMatrix, SVector, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
+pub use super::ocp::{NU, U};
+
 pub const NX: usize = 12;
-pub const NU: usize = 4;
 pub type X = SVector<f64, NX>;
-pub type U = SVector<f64, NU>;
 pub type Ax = SMatrix<f64, NX, NX>;
 pub type Bu = SMatrix<f64, NX, NU>;
 
@@ -134,6 +134,24 @@ impl EulerModel {
         (x + self.f(x, u) * h, Ax::identity() + a * h, b * h)
     }
 
+    /// The structural non-zeros of the RK4 (and forward-Euler) step's Jacobians `(A, B)`.
+    /// Nothing depends on the position; `p_i` and `v_i` depend on `v_i` alone (diagonal drag);
+    /// the angles and rates do not depend on `p`, `v` or `T`; the angles enter only through
+    /// themselves (diagonal) and the rates.
+    pub fn jacobian_pattern() -> (DMatrix<bool>, DMatrix<bool>) {
+        let a = DMatrix::from_fn(NX, NX, |r, c| {
+            let (gr, gc) = (r / 3, c / 3);
+            match gc {
+                0 => r == c,
+                1 => gr <= 1 && r % 3 == c % 3,
+                2 => gr <= 1 || (gr == 2 && r == c),
+                _ => true,
+            }
+        });
+        let b = DMatrix::from_fn(NX, NU, |r, c| r < 6 || c > 0);
+        (a, b)
+    }
+
     /// The hover input `[m g, 0, 0, 0]`.
     pub fn hover(&self) -> U {
         Vector4::new(self.mass * self.gravity, 0.0, 0.0, 0.0)
@@ -180,6 +198,33 @@ mod tests {
             }
         }
         assert!(worst < 1e-6, "worst relative Jacobian error {worst}");
+    }
+
+    #[test]
+    fn the_jacobians_vanish_outside_the_declared_pattern() {
+        let m = model();
+        let (pa, pb) = EulerModel::jacobian_pattern();
+        // the pattern has 66 of 144 entries of A and 42 of 48 of B
+        assert_eq!((pa.iter().filter(|v| **v).count(), pb.iter().filter(|v| **v).count()), (66, 42));
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for _ in 0..20 {
+            let x = X::from_fn(|_, _| 2.0 * rnd());
+            let u = U::new(5.0 + rnd(), rnd(), rnd(), rnd());
+            for (_, a, b) in [m.rk4(&x, &u, 0.01), m.euler(&x, &u, 0.01)] {
+                for r in 0..NX {
+                    for c in 0..NX {
+                        assert!(pa[(r, c)] || a[(r, c)] == 0.0, "A[{r},{c}] = {} outside the pattern", a[(r, c)]);
+                    }
+                    for c in 0..NU {
+                        assert!(pb[(r, c)] || b[(r, c)] == 0.0, "B[{r},{c}] = {} outside the pattern", b[(r, c)]);
+                    }
+                }
+            }
+        }
     }
 
     #[test]

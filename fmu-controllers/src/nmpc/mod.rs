@@ -27,8 +27,8 @@ use serde::{Deserialize, Serialize};
 use crate::attitude::{thrust_and_attitude, wrap_pi, TiltLimit};
 use crate::controller::{Command, Controller, State};
 use crate::trajectory::{Reference, Trajectory};
-use euler_model::{EulerModel, NU, NX, U, X};
-use ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow};
+use euler_model::{EulerModel, NX, X};
+use ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow, NU, U};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
@@ -122,6 +122,11 @@ pub struct Nmpc {
     xs: Vec<X>,
     us: Vec<U>,
     have_plan: bool,
+    /// Stage references of the current step (buffers kept between steps).
+    #[serde(skip)]
+    ys: Vec<X>,
+    #[serde(skip)]
+    urefs: Vec<U>,
     pub stats: Stats,
     #[serde(skip)]
     cache: Option<(f64, State, Command)>,
@@ -166,22 +171,18 @@ impl NmpcSettings {
                 InputRow { g, lo: self.u_min[k], hi: self.u_max[k] }
             })
             .collect();
-        let mut soft: Vec<SoftRow> = self
-            .state_bounds
-            .iter()
-            .map(|&(i, _, _)| {
-                let mut c = X::zeros();
-                c[i] = 1.0;
-                SoftRow { c, terminal_only: false, l1: self.slack_l1, l2: self.slack_l2 }
-            })
-            .collect();
+        let mut soft: Vec<SoftRow> = self.state_bounds.iter().map(|&(i, _, _)| SoftRow::state(NX, i, self.slack_l1, self.slack_l2)).collect();
         if let Cost::Sliding { lambda, .. } = &self.cost {
             let sm = Self::surface_map(lambda);
             for i in 0..6 {
-                soft.push(SoftRow { c: X::from_fn(|k, _| sm[(i, k)]), terminal_only: true, l1: self.band_l1, l2: 0.0 });
+                soft.push(SoftRow { c: (0..NX).map(|k| sm[(i, k)]).collect(), terminal_only: true, l1: self.band_l1, l2: 0.0 });
             }
         }
+        let (a_pattern, b_pattern) = EulerModel::jacobian_pattern();
         Layout {
+            nx: NX,
+            a_pattern,
+            b_pattern,
             horizon: self.horizon,
             m,
             w_terminal: &w * self.terminal,
@@ -218,6 +219,8 @@ impl Nmpc {
             xs: vec![X::zeros(); n + 1],
             us: vec![U::zeros(); n],
             have_plan: false,
+            ys: vec![X::zeros(); n + 1],
+            urefs: vec![U::zeros(); n],
             stats: Stats::default(),
             cache: None,
             force_failure: false,
@@ -233,39 +236,39 @@ impl Nmpc {
 
     /// References over the horizon, angle errors taken relative to the measured state so that
     /// a yaw near ±pi does not jump by 2 pi.
-    fn references(&self, t: f64, x0: &X, traj: &Trajectory) -> (Vec<X>, Vec<U>) {
+    /// Written into `self.ys` (`N + 1`) and `self.urefs` (`N`).
+    fn references(&mut self, t: f64, x0: &X, traj: &Trajectory) {
         let s = &self.settings;
         let n = s.horizon;
-        let mut ys = Vec::with_capacity(n + 1);
-        let mut us = Vec::with_capacity(n);
+        self.ys.resize(n + 1, X::zeros());
+        self.urefs.resize(n, U::zeros());
         for j in 0..=n {
             let (mut y, u) = reference_state(&s.model, &s.limit, &traj.eval(t + j as f64 * s.h));
             y[8] = x0[8] + wrap_pi(y[8] - x0[8]);
-            ys.push(y);
+            self.ys[j] = y;
             if j < n {
-                us.push(u);
+                self.urefs[j] = u;
             }
         }
         for j in 0..=n {
             let (a, b) = if j < n { (j, j + 1) } else { (j - 1, j) };
             for k in [6, 7] {
-                ys[j][k + 3] = (ys[b][k] - ys[a][k]) / s.h;
+                self.ys[j][k + 3] = (self.ys[b][k] - self.ys[a][k]) / s.h;
             }
         }
-        (ys, us)
     }
 
     /// Solve at `(t, x)`; returns the input to apply and the stage-0 reference.
     fn solve(&mut self, t: f64, state: &State, traj: &Trajectory) -> Command {
         let started = Instant::now();
         let x0 = to_x(state);
-        let (ys, urefs) = self.references(t, &x0, traj);
+        self.references(t, &x0, traj);
         let n = self.settings.horizon;
         if !self.have_plan {
             for j in 0..=n {
                 self.xs[j] = x0;
             }
-            self.us.copy_from_slice(&urefs);
+            self.us.copy_from_slice(&self.urefs);
         }
         self.xs[0] = x0;
         let mut ocp = match self.ocp.take() {
@@ -275,27 +278,33 @@ impl Nmpc {
                 Err(_) => return self.fallback(t, traj, started, 0, 0),
             },
         };
-        ocp.set_initial_state(&x0);
+        ocp.set_initial_state(x0.as_slice());
         let nb = self.settings.state_bounds.len();
-        let bounds = self.settings.state_bounds.clone();
+        let bounds = &self.settings.state_bounds;
+        let ys = &self.ys;
+        for j in 0..n {
+            ocp.set_input_reference(j, &self.urefs[j]);
+        }
         match &self.settings.cost {
             Cost::Tracking => {
-                ocp.set_targets(&ys, &urefs);
+                for j in 0..=n {
+                    ocp.set_target(j, ys[j].as_slice());
+                }
                 ocp.set_soft_bounds(|_, k| (bounds[k].1, bounds[k].2));
             }
             Cost::Sliding { lambda, sigma, mu, eta, .. } => {
-                let sm = NmpcSettings::surface_map(lambda);
                 let h = self.settings.h;
-                let s_of = |x: &X| -> [f64; 6] { std::array::from_fn(|i| (0..NX).map(|k| sm[(i, k)] * x[k]).sum()) };
+                // s = M x with M = surface_map(lambda): per channel lambda e + e'
+                let s_of = |x: &X| -> [f64; 6] { std::array::from_fn(|i| if i < 3 { lambda[i] * x[i] + x[3 + i] } else { lambda[i] * x[3 + i] + x[6 + i] }) };
                 // s = M (r - x) now, and the reaching law's references over the horizon
                 let mr0 = s_of(&ys[0]);
                 let mx0 = s_of(&x0);
                 let mut sref: [f64; 6] = std::array::from_fn(|i| mr0[i] - mx0[i]);
                 self.stats.surface = sref;
-                let mut targets = Vec::with_capacity(n + 1);
                 for j in 0..=n {
                     let mr = s_of(&ys[j]);
-                    targets.push(X::from_fn(|i, _| if i < 6 { mr[i] - sref[i] } else { 0.0 }));
+                    let target: [f64; 6] = std::array::from_fn(|i| mr[i] - sref[i]);
+                    ocp.set_target(j, &target);
                     for i in 0..6 {
                         sref[i] = (1.0 - h * sigma[i]) * sref[i] - h * mu[i] * crate::cascade::psign(sref[i], eta[i]);
                     }
@@ -303,7 +312,6 @@ impl Nmpc {
                         self.stats.surface_ref = sref;
                     }
                 }
-                ocp.set_targets(&targets, &urefs);
                 let band: [f64; 6] = std::array::from_fn(|i| h * mu[i] / (1.0 - h * sigma[i]));
                 let mrn = s_of(&ys[n]);
                 ocp.set_soft_bounds(|_, k| if k < nb { (bounds[k].1, bounds[k].2) } else { (mrn[k - nb] - band[k - nb], mrn[k - nb] + band[k - nb]) });
@@ -317,7 +325,7 @@ impl Nmpc {
         for _ in 0..max_iter {
             for j in 0..n {
                 let (f, a, b) = self.step_model(&self.xs[j], &self.us[j]);
-                ocp.set_dynamics(j, &f, &a, &b, &self.xs[j], &self.us[j]);
+                ocp.set_dynamics(j, f.as_slice(), a.as_slice(), b.as_slice(), self.xs[j].as_slice(), self.us[j].as_slice());
             }
             status = if self.force_failure { QpStatus::Failed } else { ocp.solve() };
             sqp += 1;
@@ -337,7 +345,7 @@ impl Nmpc {
                 self.us[j] = u;
             }
             for j in 0..=n {
-                self.xs[j] = ocp.x(j);
+                self.xs[j] = X::from_column_slice(ocp.x(j));
             }
             self.xs[0] = x0;
             if change < self.settings.sqp_tol {
@@ -366,7 +374,7 @@ impl Nmpc {
             surface: self.stats.surface,
             surface_ref: self.stats.surface_ref,
         };
-        Command { wrench: u0, reference: traj.eval(t), desired: Vector3::new(ys[0][6], ys[0][7], ys[0][8]) }
+        Command { wrench: u0, reference: traj.eval(t), desired: Vector3::new(self.ys[0][6], self.ys[0][7], self.ys[0][8]) }
     }
 
     /// Inputs inside the box (the QP's solution is, up to its tolerance; this removes the rest).

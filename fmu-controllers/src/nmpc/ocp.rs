@@ -1,6 +1,7 @@
-//! The optimal control problem of SPEC §7.2/§7.3 as one sparse QP per SQP iteration, solved by
+//! The optimal control problem of SPEC §7.2–§7.4 as one sparse QP per SQP iteration, solved by
 //! Clarabel (direct multiple shooting; the cost is quadratic in x and u, so the Gauss–Newton
-//! Hessian is the exact one and `P` never changes).
+//! Hessian is the exact one and `P` never changes). The state dimension `nx` is the model's
+//! (12 for the Euler model, 13 for the quaternion model); the input is `u = [T, tau_x, tau_y, tau_z]`.
 //!
 //! Variables `z = [x_0 .. x_N | u_0 .. u_(N-1) | slacks]`. Constraints, Clarabel's `A z + s = b`:
 //!
@@ -8,21 +9,26 @@
 //! x_0 = x_meas                                                  (zero cone)
 //! x_(j+1) - A_j x_j - B_j u_j = F(xb_j, ub_j) - A_j xb_j - B_j ub_j  (zero cone, linearised at xb, ub)
 //! lo_k <= g_k . u_j <= hi_k                                     (hard input rows: box or general)
-//! lo_jk - e_lo <= c_k . x_j <= hi_jk + e_hi,   e >= 0           (soft state rows, j = 1..N)
+//! lo_jk - e_jk <= c_jk . x_j <= hi_jk + e_jk,   e_jk >= 0       (soft state rows, one slack each)
 //! ```
 //!
 //! Cost `sum_(j<N) |M x_j - y_j|²_W + |u_j - u_ref,j|²_R + |M x_N - y_N|²_WN + sum (l1 e + l2 e²)`
-//! (the slack penalties `l1, l2` per soft row)
-//! (NMPC: `M = I`, `y = r`; PSMC: `M` maps the state to the sliding variables).
+//! (the slack penalties `l1, l2` per soft row; NMPC: `M = I`, `y = r`; PSMC: `M` maps the state to
+//! the sliding variables).
 //!
-//! The sparsity pattern is built once; every solve writes the new `A_j, B_j` values, `b` and `q`
-//! in place (`update_A`, `update_b`, `update_q`), with presolve off so that Clarabel allows it. Nothing is allocated per solve except inside Clarabel's own solve.
+//! The sparsity pattern is built once: `A_j, B_j` carry only the model's structural non-zeros
+//! (`Layout::a_pattern`, `b_pattern`, tested against the Jacobians in each model's tests), and a
+//! soft row carries the non-zeros of its `c` (which a caller may rewrite per stage, e.g. an
+//! obstacle's tangent plane, with `set_soft_row`). Every solve writes the new values, `b` and `q`
+//! in place (`update_A`, `update_b`, `update_q`), with presolve off so that Clarabel allows it.
+//! Nothing here allocates after `new`.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
-use nalgebra::{DMatrix, SVector};
+use nalgebra::{DMatrix, Vector4};
 
-use super::euler_model::{Ax, Bu, NU, NX, U, X};
+pub const NU: usize = 4;
+pub type U = Vector4<f64>;
 
 /// A hard input row `lo <= g . u <= hi`.
 #[derive(Clone, Copy, Debug)]
@@ -32,25 +38,38 @@ pub struct InputRow {
     pub hi: f64,
 }
 
-/// A soft state row `c . x_j` in `[lo_j, hi_j]` (bounds set per solve), on stages `first..=N`
-/// (`terminal_only`: on `N` alone).
-#[derive(Clone, Copy, Debug)]
+/// A soft state row `c . x_j` in `[lo_j, hi_j]` (bounds set per solve), on stages `1..=N`
+/// (`terminal_only`: on `N` alone). The non-zeros of `c` fix the row's pattern.
+#[derive(Clone, Debug)]
 pub struct SoftRow {
-    pub c: X,
+    pub c: Vec<f64>,
     pub terminal_only: bool,
     /// Slack penalties of this row: linear and quadratic.
     pub l1: f64,
     pub l2: f64,
 }
 
+impl SoftRow {
+    /// The row `x[i]` in bounds.
+    pub fn state(nx: usize, i: usize, l1: f64, l2: f64) -> SoftRow {
+        let mut c = vec![0.0; nx];
+        c[i] = 1.0;
+        SoftRow { c, terminal_only: false, l1, l2 }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct Layout {
+    pub nx: usize,
     pub horizon: usize,
-    /// Output map `M` (ny x NX) of the state cost.
+    /// Output map `M` (ny x nx) of the state cost.
     pub m: DMatrix<f64>,
     pub w: DMatrix<f64>,
     pub w_terminal: DMatrix<f64>,
     pub r: U,
+    /// Structural non-zeros of the discrete Jacobians `A_j` (nx x nx) and `B_j` (nx x NU).
+    pub a_pattern: DMatrix<bool>,
+    pub b_pattern: DMatrix<bool>,
     pub inputs: Vec<InputRow>,
     pub soft: Vec<SoftRow>,
     pub max_qp_iter: u32,
@@ -62,30 +81,49 @@ pub enum QpStatus {
     Solved,
     /// Solved to reduced accuracy.
     Inaccurate,
-    /// Anything else (infeasible, iteration limit, numerical trouble, non-finite result).
+    /// Anything else (infeasible, iteration limit, numerical trouble, non-finite result, a
+    /// Jacobian entry outside the declared pattern).
     Failed,
+}
+
+/// A soft row on one stage: its stage, row template, slack column and where its coefficients
+/// sit in `A` (`nz[nz_start..nz_start + count]` pairs of (state index, nz index of the upper
+/// row); the lower row's entry follows each upper one).
+#[derive(Clone, Copy, Debug)]
+struct SoftSlot {
+    stage: usize,
+    row: usize,
+    slack: usize,
+    nz_start: usize,
+    nz_count: usize,
 }
 
 pub struct Ocp {
     pub layout: Layout,
+    nx: usize,
     ny: usize,
-    n_var: usize,
     x_col: usize,
     u_col: usize,
     e_col: usize,
-    /// Soft rows active per stage: (stage, soft index, slack column of the upper side).
-    soft_slots: Vec<(usize, usize, usize)>,
+    slots: Vec<SoftSlot>,
+    /// (state index, nz index of the upper row's entry, nz index of the lower row's entry)
+    slot_nz: Vec<(usize, usize, usize)>,
     row_dyn: usize,
     row_soft: usize,
     a: CscMatrix<f64>,
-    /// nz index of -A_j[r, c] at [(j * NX + r) * NX + c] and of -B_j[r, c] at [(j * NX + r) * NU + c].
+    /// nz index of -A_j[r, c] at [(j * nx + r) * nx + c] and of -B_j[r, c] at
+    /// [(j * nx + r) * NU + c]; `usize::MAX` outside the pattern.
     pos_a: Vec<usize>,
     pos_b: Vec<usize>,
     b: Vec<f64>,
     q: Vec<f64>,
+    /// `-2 M' W` and `-2 M' W_N` (nx x ny), for the linear cost term.
+    grad: DMatrix<f64>,
+    grad_terminal: DMatrix<f64>,
     solver: Option<DefaultSolver<f64>>,
     p: CscMatrix<f64>,
     cones: Vec<SupportedConeT<f64>>,
+    pattern_violation: bool,
     /// The last solution.
     pub z: Vec<f64>,
     pub iterations: u32,
@@ -113,46 +151,58 @@ fn settings(max_iter: u32) -> DefaultSettings<f64> {
 impl Ocp {
     pub fn new(layout: Layout) -> Result<Ocp, String> {
         let n = layout.horizon;
+        let nx = layout.nx;
         if n == 0 {
             return Err("horizon must be at least 1".into());
         }
         let ny = layout.m.nrows();
-        if layout.m.ncols() != NX || layout.w.shape() != (ny, ny) || layout.w_terminal.shape() != (ny, ny) {
+        if layout.m.ncols() != nx || layout.w.shape() != (ny, ny) || layout.w_terminal.shape() != (ny, ny) {
             return Err("cost matrices have inconsistent sizes".into());
         }
+        if layout.a_pattern.shape() != (nx, nx) || layout.b_pattern.shape() != (nx, NU) {
+            return Err("Jacobian patterns have inconsistent sizes".into());
+        }
+        if let Some(s) = layout.soft.iter().find(|s| s.c.len() != nx) {
+            return Err(format!("a soft row has {} coefficients, the state has {nx}", s.c.len()));
+        }
         let x_col = 0;
-        let u_col = (n + 1) * NX;
+        let u_col = (n + 1) * nx;
         let e_col = u_col + n * NU;
-        let mut soft_slots = Vec::new();
-        let mut ne = 0;
+        let mut slots = Vec::new();
         for j in 1..=n {
             for (k, s) in layout.soft.iter().enumerate() {
                 if !s.terminal_only || j == n {
-                    soft_slots.push((j, k, e_col + ne));
-                    ne += 2;
+                    let slack = e_col + slots.len();
+                    slots.push(SoftSlot { stage: j, row: k, slack, nz_start: 0, nz_count: 0 });
                 }
             }
         }
+        let ne = slots.len();
         let n_var = e_col + ne;
-        let row_dyn = NX;
-        let row_in = NX * (n + 1);
+        let row_dyn = nx;
+        let row_in = nx * (n + 1);
         let row_soft = row_in + 2 * layout.inputs.len() * n;
-        let row_e = row_soft + 2 * soft_slots.len();
+        let row_e = row_soft + 2 * ne;
         let n_row = row_e + ne;
-        // triplets; tags: 0 = constant, 1 = A entry, 2 = B entry (with its slot)
+        // triplets (row, col, value, tag, slot); tags: 0 = constant, 1 = A entry, 2 = B entry,
+        // 3 = upper soft coefficient, 4 = lower soft coefficient (slot = index into slot_nz)
         let mut trip: Vec<(usize, usize, f64, u8, usize)> = Vec::new();
-        for c in 0..NX {
+        for c in 0..nx {
             trip.push((c, x_col + c, 1.0, 0, 0));
         }
         for j in 0..n {
-            for r in 0..NX {
-                let row = row_dyn + j * NX + r;
-                trip.push((row, x_col + (j + 1) * NX + r, 1.0, 0, 0));
-                for c in 0..NX {
-                    trip.push((row, x_col + j * NX + c, 0.0, 1, (j * NX + r) * NX + c));
+            for r in 0..nx {
+                let row = row_dyn + j * nx + r;
+                trip.push((row, x_col + (j + 1) * nx + r, 1.0, 0, 0));
+                for c in 0..nx {
+                    if layout.a_pattern[(r, c)] {
+                        trip.push((row, x_col + j * nx + c, 0.0, 1, (j * nx + r) * nx + c));
+                    }
                 }
                 for c in 0..NU {
-                    trip.push((row, u_col + j * NU + c, 0.0, 2, (j * NX + r) * NU + c));
+                    if layout.b_pattern[(r, c)] {
+                        trip.push((row, u_col + j * NU + c, 0.0, 2, (j * nx + r) * NU + c));
+                    }
                 }
             }
         }
@@ -167,17 +217,21 @@ impl Ocp {
                 }
             }
         }
-        for (i, &(j, k, ecol)) in soft_slots.iter().enumerate() {
+        let mut slot_nz = Vec::new();
+        for (i, slot) in slots.iter_mut().enumerate() {
             let row = row_soft + 2 * i;
-            let c = &layout.soft[k].c;
-            for s in 0..NX {
+            let c = &layout.soft[slot.row].c;
+            slot.nz_start = slot_nz.len();
+            for s in 0..nx {
                 if c[s] != 0.0 {
-                    trip.push((row, x_col + j * NX + s, c[s], 0, 0));
-                    trip.push((row + 1, x_col + j * NX + s, -c[s], 0, 0));
+                    trip.push((row, x_col + slot.stage * nx + s, c[s], 3, slot_nz.len()));
+                    trip.push((row + 1, x_col + slot.stage * nx + s, -c[s], 4, slot_nz.len()));
+                    slot_nz.push((s, 0, 0));
                 }
             }
-            trip.push((row, ecol, -1.0, 0, 0));
-            trip.push((row + 1, ecol + 1, -1.0, 0, 0));
+            slot.nz_count = slot_nz.len() - slot.nz_start;
+            trip.push((row, slot.slack, -1.0, 0, 0));
+            trip.push((row + 1, slot.slack, -1.0, 0, 0));
         }
         for e in 0..ne {
             trip.push((row_e + e, e_col + e, -1.0, 0, 0));
@@ -186,8 +240,8 @@ impl Ocp {
         let mut colptr = vec![0usize; n_var + 1];
         let mut rowval = Vec::with_capacity(trip.len());
         let mut nzval = Vec::with_capacity(trip.len());
-        let mut pos_a = vec![0usize; n * NX * NX];
-        let mut pos_b = vec![0usize; n * NX * NU];
+        let mut pos_a = vec![usize::MAX; n * nx * nx];
+        let mut pos_b = vec![usize::MAX; n * nx * NU];
         for (i, &(r, c, v, tag, slot)) in trip.iter().enumerate() {
             colptr[c + 1] += 1;
             rowval.push(r);
@@ -195,6 +249,8 @@ impl Ocp {
             match tag {
                 1 => pos_a[slot] = i,
                 2 => pos_b[slot] = i,
+                3 => slot_nz[slot].1 = i,
+                4 => slot_nz[slot].2 = i,
                 _ => {}
             }
         }
@@ -210,12 +266,12 @@ impl Ocp {
         let mut pv = Vec::new();
         for col in 0..n_var {
             if col < u_col {
-                let j = col / NX;
-                let c = col % NX;
+                let j = col / nx;
+                let c = col % nx;
                 let blk = if j == n { &mtwnm } else { &mtwm };
                 for r in 0..=c {
                     if blk[(r, c)] != 0.0 || r == c {
-                        pr.push(j * NX + r);
+                        pr.push(j * nx + r);
                         pv.push(blk[(r, c)]);
                     }
                 }
@@ -223,9 +279,8 @@ impl Ocp {
                 pr.push(col);
                 pv.push(2.0 * layout.r[(col - u_col) % NU]);
             } else {
-                let slot = (col - e_col) / 2;
                 pr.push(col);
-                pv.push(2.0 * layout.soft[soft_slots[slot].1].l2);
+                pv.push(2.0 * layout.soft[slots[col - e_col].row].l2);
             }
             pc[col + 1] = pr.len();
         }
@@ -239,18 +294,21 @@ impl Ocp {
             }
         }
         let mut q = vec![0.0; n_var];
-        for e in 0..ne {
-            q[e_col + e] = layout.soft[soft_slots[e / 2].1].l1;
+        for (e, slot) in slots.iter().enumerate() {
+            q[e_col + e] = layout.soft[slot.row].l1;
         }
-        let cones = vec![SupportedConeT::ZeroConeT(NX * (n + 1)), SupportedConeT::NonnegativeConeT(n_row - NX * (n + 1))];
+        let grad = -2.0 * layout.m.transpose() * &layout.w;
+        let grad_terminal = -2.0 * layout.m.transpose() * &layout.w_terminal;
+        let cones = vec![SupportedConeT::ZeroConeT(nx * (n + 1)), SupportedConeT::NonnegativeConeT(n_row - nx * (n + 1))];
         Ok(Ocp {
             layout,
+            nx,
             ny,
-            n_var,
             x_col,
             u_col,
             e_col,
-            soft_slots,
+            slots,
+            slot_nz,
             row_dyn,
             row_soft,
             a,
@@ -258,9 +316,12 @@ impl Ocp {
             pos_b,
             b,
             q,
+            grad,
+            grad_terminal,
             solver: None,
             p,
             cones,
+            pattern_violation: false,
             z: vec![0.0; n_var],
             iterations: 0,
             objective: 0.0,
@@ -268,58 +329,90 @@ impl Ocp {
     }
 
     pub fn n_var(&self) -> usize {
-        self.n_var
+        self.z.len()
     }
 
-    /// Write the linearisation of stage `j`: `x_(j+1) = f + A (x - xb) + B (u - ub)`.
-    pub fn set_dynamics(&mut self, j: usize, f: &X, a: &Ax, bm: &Bu, xb: &X, ub: &U) {
-        for r in 0..NX {
-            for c in 0..NX {
-                self.a.nzval[self.pos_a[(j * NX + r) * NX + c]] = -a[(r, c)];
+    /// Write the linearisation of stage `j`: `x_(j+1) = f + A (x - xb) + B (u - ub)`, with `a`
+    /// (nx x nx) and `bm` (nx x NU) column-major. A non-zero outside the declared pattern makes
+    /// the next solve fail (it would be dropped otherwise).
+    pub fn set_dynamics(&mut self, j: usize, f: &[f64], a: &[f64], bm: &[f64], xb: &[f64], ub: &[f64]) {
+        let nx = self.nx;
+        for r in 0..nx {
+            let mut c0 = f[r];
+            for c in 0..nx {
+                let v = a[c * nx + r];
+                c0 -= v * xb[c];
+                match self.pos_a[(j * nx + r) * nx + c] {
+                    usize::MAX => self.pattern_violation |= v != 0.0,
+                    p => self.a.nzval[p] = -v,
+                }
             }
             for c in 0..NU {
-                self.a.nzval[self.pos_b[(j * NX + r) * NU + c]] = -bm[(r, c)];
+                let v = bm[c * nx + r];
+                c0 -= v * ub[c];
+                match self.pos_b[(j * nx + r) * NU + c] {
+                    usize::MAX => self.pattern_violation |= v != 0.0,
+                    p => self.a.nzval[p] = -v,
+                }
             }
-        }
-        let c = f - a * xb - bm * ub;
-        for r in 0..NX {
-            self.b[self.row_dyn + j * NX + r] = c[r];
+            self.b[self.row_dyn + j * nx + r] = c0;
         }
     }
 
-    pub fn set_initial_state(&mut self, x0: &X) {
-        self.b[..NX].copy_from_slice(x0.as_slice());
+    pub fn set_initial_state(&mut self, x0: &[f64]) {
+        self.b[..self.nx].copy_from_slice(&x0[..self.nx]);
     }
 
-    /// Stage cost targets: `y_j` for `j = 0..=N` (ny each) and `u_ref,j` for `j < N`.
-    pub fn set_targets(&mut self, y: &[SVector<f64, 12>], u_ref: &[U]) {
-        let n = self.layout.horizon;
-        for j in 0..=n {
-            let w = if j == n { &self.layout.w_terminal } else { &self.layout.w };
-            let yj = y[j].rows(0, self.ny).clone_owned();
-            let g = -2.0 * self.layout.m.transpose() * (w * yj);
-            for c in 0..NX {
-                self.q[self.x_col + j * NX + c] = g[c];
+    /// Stage cost target `y_j` (its first ny entries are used) for `j = 0..=N`.
+    pub fn set_target(&mut self, j: usize, y: &[f64]) {
+        let g = if j == self.layout.horizon { &self.grad_terminal } else { &self.grad };
+        for c in 0..self.nx {
+            let mut v = 0.0;
+            for i in 0..self.ny {
+                v += g[(c, i)] * y[i];
             }
+            self.q[self.x_col + j * self.nx + c] = v;
         }
-        for j in 0..n {
-            for c in 0..NU {
-                self.q[self.u_col + j * NU + c] = -2.0 * self.layout.r[c] * u_ref[j][c];
-            }
+    }
+
+    /// Input reference `u_ref,j` for `j < N`.
+    pub fn set_input_reference(&mut self, j: usize, u_ref: &U) {
+        for c in 0..NU {
+            self.q[self.u_col + j * NU + c] = -2.0 * self.layout.r[c] * u_ref[c];
         }
     }
 
     /// Bounds of the soft rows: `bounds(stage, soft index) -> (lo, hi)`.
-    pub fn set_soft_bounds(&mut self, bounds: impl Fn(usize, usize) -> (f64, f64)) {
-        for (i, &(j, k, _)) in self.soft_slots.iter().enumerate() {
-            let (lo, hi) = bounds(j, k);
+    pub fn set_soft_bounds(&mut self, mut bounds: impl FnMut(usize, usize) -> (f64, f64)) {
+        for (i, slot) in self.slots.iter().enumerate() {
+            let (lo, hi) = bounds(slot.stage, slot.row);
             self.b[self.row_soft + 2 * i] = hi;
             self.b[self.row_soft + 2 * i + 1] = -lo;
         }
     }
 
+    /// Rewrite the coefficients of soft row `k` on `stage` (`c(state index)`, called for the
+    /// row's pattern entries only) and its bounds.
+    pub fn set_soft_row(&mut self, stage: usize, k: usize, c: impl Fn(usize) -> f64, lo: f64, hi: f64) {
+        let per_stage = self.layout.soft.iter().filter(|s| !s.terminal_only).count();
+        // slots are stage-major; find this one by a short scan from the stage's first slot
+        let start = (stage - 1) * per_stage;
+        let Some(i) = (start..self.slots.len()).find(|&i| self.slots[i].stage == stage && self.slots[i].row == k) else { return };
+        let slot = self.slots[i];
+        for &(s, up, low) in &self.slot_nz[slot.nz_start..slot.nz_start + slot.nz_count] {
+            let v = c(s);
+            self.a.nzval[up] = v;
+            self.a.nzval[low] = -v;
+        }
+        self.b[self.row_soft + 2 * i] = hi;
+        self.b[self.row_soft + 2 * i + 1] = -lo;
+    }
+
     /// Solve the QP with the current data.
     pub fn solve(&mut self) -> QpStatus {
+        if std::mem::take(&mut self.pattern_violation) {
+            return QpStatus::Failed;
+        }
         let ok = match &mut self.solver {
             Some(s) => s.update_A(&self.a.nzval).is_ok() && s.update_b(&self.b).is_ok() && s.update_q(&self.q).is_ok(),
             None => false,
@@ -349,8 +442,9 @@ impl Ocp {
         status
     }
 
-    pub fn x(&self, j: usize) -> X {
-        X::from_column_slice(&self.z[self.x_col + j * NX..self.x_col + (j + 1) * NX])
+    /// The planned state of stage `j` (nx values).
+    pub fn x(&self, j: usize) -> &[f64] {
+        &self.z[self.x_col + j * self.nx..self.x_col + (j + 1) * self.nx]
     }
 
     pub fn u(&self, j: usize) -> U {
@@ -362,6 +456,11 @@ impl Ocp {
         self.z[self.e_col..].iter().copied().fold(0.0, f64::max)
     }
 
+    /// The slack of soft row `k` on `stage` in the last solution (0 if the row is not there).
+    pub fn slack(&self, stage: usize, k: usize) -> f64 {
+        self.slots.iter().find(|s| s.stage == stage && s.row == k).map_or(0.0, |s| self.z[s.slack])
+    }
+
     /// Drop the solver (the next solve builds it anew): for clones and tests.
     pub fn reset_solver(&mut self) {
         self.solver = None;
@@ -370,7 +469,7 @@ impl Ocp {
 
 impl std::fmt::Debug for Ocp {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Ocp {{ horizon: {}, variables: {}, rows: {} }}", self.layout.horizon, self.n_var, self.b.len())
+        write!(f, "Ocp {{ horizon: {}, variables: {}, rows: {}, A non-zeros: {} }}", self.layout.horizon, self.z.len(), self.b.len(), self.a.nzval.len())
     }
 }
 
@@ -378,12 +477,13 @@ impl Clone for Ocp {
     fn clone(&self) -> Ocp {
         Ocp {
             layout: self.layout.clone(),
+            nx: self.nx,
             ny: self.ny,
-            n_var: self.n_var,
             x_col: self.x_col,
             u_col: self.u_col,
             e_col: self.e_col,
-            soft_slots: self.soft_slots.clone(),
+            slots: self.slots.clone(),
+            slot_nz: self.slot_nz.clone(),
             row_dyn: self.row_dyn,
             row_soft: self.row_soft,
             a: self.a.clone(),
@@ -391,10 +491,13 @@ impl Clone for Ocp {
             pos_b: self.pos_b.clone(),
             b: self.b.clone(),
             q: self.q.clone(),
+            grad: self.grad.clone(),
+            grad_terminal: self.grad_terminal.clone(),
             // a Clarabel solver cannot be cloned: the copy builds its own on its first solve
             solver: None,
             p: self.p.clone(),
             cones: self.cones.clone(),
+            pattern_violation: self.pattern_violation,
             z: self.z.clone(),
             iterations: self.iterations,
             objective: self.objective,

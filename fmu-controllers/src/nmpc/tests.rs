@@ -45,7 +45,11 @@ fn the_qp_equals_the_unconstrained_lq_solution_on_a_linear_model() {
     let q = DMatrix::<f64>::from_diagonal(&nalgebra::DVector::from_row_slice(&[150.0, 150.0, 100.0, 19.0, 19.0, 10.0, 1.0, 2.0, 2.0, 2.0, 0.2, 0.2]));
     let qn = &q * 10.0;
     let r = U::from_element(1e-2);
+    let (a_pattern, b_pattern) = EulerModel::jacobian_pattern();
     let layout = Layout {
+        nx: NX,
+        a_pattern,
+        b_pattern,
         horizon: n,
         m: DMatrix::identity(NX, NX),
         w: q.clone(),
@@ -59,10 +63,12 @@ fn the_qp_equals_the_unconstrained_lq_solution_on_a_linear_model() {
     let x0 = X::from_column_slice(&[0.1, -0.2, 0.05, 0.0, 0.1, 0.0, 0.02, -0.01, 0.05, 0.0, 0.0, 0.1]);
     // deviation coordinates: the model is linear about 0 with zero offset
     for j in 0..n {
-        ocp.set_dynamics(j, &X::zeros(), &a, &b, &X::zeros(), &U::zeros());
+        ocp.set_dynamics(j, X::zeros().as_slice(), a.as_slice(), b.as_slice(), X::zeros().as_slice(), U::zeros().as_slice());
     }
-    ocp.set_initial_state(&x0);
-    ocp.set_targets(&vec![X::zeros(); n + 1], &vec![U::zeros(); n]);
+    ocp.set_initial_state(x0.as_slice());
+    for j in 0..=n {
+        ocp.set_target(j, X::zeros().as_slice());
+    }
     assert_eq!(ocp.solve(), QpStatus::Solved);
     // backward Riccati recursion of the same finite-horizon problem
     let a = DMatrix::from_column_slice(NX, NX, a.as_slice());
@@ -204,3 +210,80 @@ fn psmc_tracks_the_helix_within_the_rotor_limits() {
 }
 
 
+
+/// Counts heap allocations per thread, for the no-allocation test below.
+mod counting_allocator {
+    use std::alloc::{GlobalAlloc, Layout, System};
+    use std::cell::Cell;
+
+    thread_local! {
+        static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
+    }
+
+    pub struct Counting;
+
+    fn count() {
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
+    }
+
+    unsafe impl GlobalAlloc for Counting {
+        unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+            count();
+            unsafe { System.alloc(layout) }
+        }
+        unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+            count();
+            unsafe { System.alloc_zeroed(layout) }
+        }
+        unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+            count();
+            unsafe { System.realloc(ptr, layout, new_size) }
+        }
+        unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+            unsafe { System.dealloc(ptr, layout) }
+        }
+    }
+
+    #[global_allocator]
+    static GLOBAL: Counting = Counting;
+
+    /// Allocations made by this thread so far.
+    pub fn allocations() -> u64 {
+        ALLOCATIONS.with(|c| c.get())
+    }
+}
+
+/// Our per-step path allocates nothing after the first steps. Clarabel's `solve` makes exactly
+/// one small allocation per QP (its timer tree re-creates a sub-timer map; clarabel 0.11.1,
+/// `Timers::start_as_current`), so a step may allocate once per QP it solves, and no more.
+#[test]
+fn the_per_step_path_does_not_allocate_after_the_first_step() {
+    for settings in [settings(Mode::Rti), settings(Mode::Sqp), psmc_settings(Mode::Rti)] {
+        let label = format!("{:?} {:?}", settings.mode, std::mem::discriminant(&settings.cost));
+        let mut c = Nmpc::new(settings).unwrap();
+        let tr = Trajectory::new(Shape::Helix);
+        let mut x = state_at(Vector3::new(0.5, 0.0, 0.0), Vector3::zeros());
+        let (mut counted, mut qps) = (0, 0);
+        for k in 0..60 {
+            let t = k as f64 * 0.01;
+            let before = counting_allocator::allocations();
+            let cmd = c.command(t, &x, &tr);
+            c.advance(t, 0.01, &x, &tr);
+            let made = counting_allocator::allocations() - before;
+            assert!(cmd.wrench.iter().all(|v| v.is_finite()));
+            // move the state along the plan's prediction
+            let p = c.stats.predicted;
+            x.pos = Vector3::new(p[0], p[1], p[2]);
+            x.vel = Vector3::new(p[3], p[4], p[5]);
+            x.euler = Vector3::new(p[6], p[7], p[8]);
+            x.euler_rates = Vector3::new(p[9], p[10], p[11]);
+            if k >= 2 {
+                counted += made;
+                qps += c.stats.sqp_iterations as u64;
+            }
+        }
+        assert_eq!(c.stats.failures, 0, "{label}");
+        assert!(counted <= qps, "{label}: {counted} allocations in steps 2..60 for {qps} QPs");
+        println!("{label}: {counted} allocations in steps 2..60, {qps} QPs");
+    }
+}
