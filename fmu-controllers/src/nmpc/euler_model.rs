@@ -20,6 +20,8 @@
 use nalgebra::{DMatrix, SMatrix, SVector, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
+pub use super::integrate::Dynamics;
+use super::integrate;
 pub use super::ocp::{NU, U};
 
 pub const NX: usize = 12;
@@ -39,8 +41,8 @@ pub struct EulerModel {
     pub drag: Vector3<f64>,
 }
 
-impl EulerModel {
-    pub fn f(&self, x: &X, u: &U) -> X {
+impl Dynamics<NX> for EulerModel {
+    fn f(&self, x: &X, u: &U) -> X {
         let (m, j, k) = (self.mass, self.inertia, self.drag);
         let (sf, cf) = x[6].sin_cos();
         let (st, ct) = x[7].sin_cos();
@@ -64,7 +66,7 @@ impl EulerModel {
     }
 
     /// `(df/dx, df/du)` at `(x, u)`.
-    pub fn jacobians(&self, x: &X, u: &U) -> (Ax, Bu) {
+    fn jacobians(&self, x: &X, u: &U) -> (Ax, Bu) {
         let (m, j, k) = (self.mass, self.inertia, self.drag);
         let (sf, cf) = x[6].sin_cos();
         let (st, ct) = x[7].sin_cos();
@@ -101,37 +103,17 @@ impl EulerModel {
         b[(11, 3)] = 1.0 / j.z;
         (a, b)
     }
+}
 
+impl EulerModel {
     /// One RK4 step of length `h` with `u` held, and its exact Jacobians.
     pub fn rk4(&self, x: &X, u: &U, h: f64) -> (X, Ax, Bu) {
-        let id = Ax::identity();
-        let k1 = self.f(x, u);
-        let (a1, b1) = self.jacobians(x, u);
-        let x2 = x + k1 * (h / 2.0);
-        let (a2, b2) = self.jacobians(&x2, u);
-        let k2 = self.f(&x2, u);
-        let k2x = a2 * (id + a1 * (h / 2.0));
-        let k2u = a2 * b1 * (h / 2.0) + b2;
-        let x3 = x + k2 * (h / 2.0);
-        let (a3, b3) = self.jacobians(&x3, u);
-        let k3 = self.f(&x3, u);
-        let k3x = a3 * (id + k2x * (h / 2.0));
-        let k3u = a3 * k2u * (h / 2.0) + b3;
-        let x4 = x + k3 * h;
-        let (a4, b4) = self.jacobians(&x4, u);
-        let k4 = self.f(&x4, u);
-        let k4x = a4 * (id + k3x * h);
-        let k4u = a4 * k3u * h + b4;
-        let next = x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
-        let ax = id + (a1 + k2x * 2.0 + k3x * 2.0 + k4x) * (h / 6.0);
-        let bu = (b1 + k2u * 2.0 + k3u * 2.0 + k4u) * (h / 6.0);
-        (next, ax, bu)
+        integrate::rk4(self, x, u, h)
     }
 
     /// One forward-Euler step and its Jacobians (the thesis' PSMC prediction, eq. 4.23c).
     pub fn euler(&self, x: &X, u: &U, h: f64) -> (X, Ax, Bu) {
-        let (a, b) = self.jacobians(x, u);
-        (x + self.f(x, u) * h, Ax::identity() + a * h, b * h)
+        integrate::euler(self, x, u, h)
     }
 
     /// The structural non-zeros of the RK4 (and forward-Euler) step's Jacobians `(A, B)`.
@@ -171,60 +153,24 @@ mod tests {
         let m = model();
         let x = X::from_column_slice(&[0.3, -0.2, 1.1, 0.4, -0.3, 0.2, 0.3, -0.4, 0.9, 0.7, -0.5, 0.6]);
         let u = U::new(5.3, 0.02, -0.03, 0.004);
-        let h = 0.01;
-        let (_, a, b) = m.rk4(&x, &u, h);
-        let eps = 1e-6;
-        let mut worst: f64 = 0.0;
-        for c in 0..NX {
-            let mut xp = x;
-            let mut xm = x;
-            xp[c] += eps;
-            xm[c] -= eps;
-            let d = (m.rk4(&xp, &u, h).0 - m.rk4(&xm, &u, h).0) / (2.0 * eps);
-            for r in 0..NX {
-                let err = (d[r] - a[(r, c)]).abs() / (1.0 + a[(r, c)].abs());
-                worst = worst.max(err);
-            }
+        for (name, worst) in [("rk4", integrate::worst_jacobian_error(|x, u| m.rk4(x, u, 0.01), &x, &u)), ("euler", integrate::worst_jacobian_error(|x, u| m.euler(x, u, 0.01), &x, &u))] {
+            assert!(worst < 1e-6, "{name}: worst relative Jacobian error {worst}");
         }
-        for c in 0..NU {
-            let mut up = u;
-            let mut um = u;
-            up[c] += eps;
-            um[c] -= eps;
-            let d = (m.rk4(&x, &up, h).0 - m.rk4(&x, &um, h).0) / (2.0 * eps);
-            for r in 0..NX {
-                let err = (d[r] - b[(r, c)]).abs() / (1.0 + b[(r, c)].abs());
-                worst = worst.max(err);
-            }
-        }
-        assert!(worst < 1e-6, "worst relative Jacobian error {worst}");
     }
 
     #[test]
     fn the_jacobians_vanish_outside_the_declared_pattern() {
         let m = model();
-        let (pa, pb) = EulerModel::jacobian_pattern();
+        let pattern = EulerModel::jacobian_pattern();
         // the pattern has 66 of 144 entries of A and 42 of 48 of B
-        assert_eq!((pa.iter().filter(|v| **v).count(), pb.iter().filter(|v| **v).count()), (66, 42));
+        assert_eq!((pattern.0.iter().filter(|v| **v).count(), pattern.1.iter().filter(|v| **v).count()), (66, 42));
         let mut seed = 7u64;
-        let mut rnd = || {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
-        for _ in 0..20 {
-            let x = X::from_fn(|_, _| 2.0 * rnd());
-            let u = U::new(5.0 + rnd(), rnd(), rnd(), rnd());
-            for (_, a, b) in [m.rk4(&x, &u, 0.01), m.euler(&x, &u, 0.01)] {
-                for r in 0..NX {
-                    for c in 0..NX {
-                        assert!(pa[(r, c)] || a[(r, c)] == 0.0, "A[{r},{c}] = {} outside the pattern", a[(r, c)]);
-                    }
-                    for c in 0..NU {
-                        assert!(pb[(r, c)] || b[(r, c)] == 0.0, "B[{r},{c}] = {} outside the pattern", b[(r, c)]);
-                    }
-                }
-            }
-        }
+        let points: Vec<(X, U)> = (0..20)
+            .map(|_| (X::from_fn(|_, _| 2.0 * integrate::test_random(&mut seed)), U::new(5.0 + integrate::test_random(&mut seed), integrate::test_random(&mut seed), integrate::test_random(&mut seed), integrate::test_random(&mut seed))))
+            .collect();
+        let mut bad = integrate::outside_pattern(|x, u| m.rk4(x, u, 0.01), &pattern, &points);
+        bad.extend(integrate::outside_pattern(|x, u| m.euler(x, u, 0.01), &pattern, &points));
+        assert!(bad.is_empty(), "{bad:?}");
     }
 
     #[test]

@@ -17,7 +17,9 @@
 //! difference of successive stage references; `u_ref = [m |a_ref + g e3 + K v_ref/m|, 0, 0, 0]`.
 
 pub mod euler_model;
+pub mod integrate;
 pub mod ocp;
+pub mod plan;
 
 use std::time::Instant;
 
@@ -29,6 +31,7 @@ use crate::controller::{Command, Controller, State};
 use crate::trajectory::{Reference, Trajectory};
 use euler_model::{EulerModel, NX, X};
 use ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow, NU, U};
+use plan::Plan;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
@@ -118,10 +121,8 @@ pub struct Nmpc {
     pub settings: NmpcSettings,
     #[serde(skip)]
     ocp: Option<Ocp>,
-    /// The plan (states and inputs over the horizon) and whether it exists.
-    xs: Vec<X>,
-    us: Vec<U>,
-    have_plan: bool,
+    /// The plan (states and inputs over the horizon).
+    plan: Plan<NX>,
     /// Stage references of the current step (buffers kept between steps).
     #[serde(skip)]
     ys: Vec<X>,
@@ -216,9 +217,7 @@ impl Nmpc {
         Ok(Nmpc {
             settings,
             ocp: Some(ocp),
-            xs: vec![X::zeros(); n + 1],
-            us: vec![U::zeros(); n],
-            have_plan: false,
+            plan: Plan::new(n),
             ys: vec![X::zeros(); n + 1],
             urefs: vec![U::zeros(); n],
             stats: Stats::default(),
@@ -227,10 +226,10 @@ impl Nmpc {
         })
     }
 
-    fn step_model(&self, x: &X, u: &U) -> (X, euler_model::Ax, euler_model::Bu) {
-        match self.settings.integrator {
-            Integrator::Rk4 => self.settings.model.rk4(x, u, self.settings.h),
-            Integrator::Euler => self.settings.model.euler(x, u, self.settings.h),
+    fn step_model(s: &NmpcSettings, x: &X, u: &U) -> (X, euler_model::Ax, euler_model::Bu) {
+        match s.integrator {
+            Integrator::Rk4 => s.model.rk4(x, u, s.h),
+            Integrator::Euler => s.model.euler(x, u, s.h),
         }
     }
 
@@ -264,13 +263,7 @@ impl Nmpc {
         let x0 = to_x(state);
         self.references(t, &x0, traj);
         let n = self.settings.horizon;
-        if !self.have_plan {
-            for j in 0..=n {
-                self.xs[j] = x0;
-            }
-            self.us.copy_from_slice(&self.urefs);
-        }
-        self.xs[0] = x0;
+        self.plan.start(&x0, &self.urefs);
         let mut ocp = match self.ocp.take() {
             Some(o) => o,
             None => match Ocp::new(self.settings.layout()) {
@@ -318,49 +311,16 @@ impl Nmpc {
             }
         }
         let max_iter = if self.settings.mode == Mode::Rti { 1 } else { self.settings.sqp_max_iter.max(1) };
-        let mut qp_iters = 0;
-        let mut status = QpStatus::Failed;
-        let mut sqp = 0;
-        let mut converged = false;
-        for _ in 0..max_iter {
-            for j in 0..n {
-                let (f, a, b) = self.step_model(&self.xs[j], &self.us[j]);
-                ocp.set_dynamics(j, f.as_slice(), a.as_slice(), b.as_slice(), self.xs[j].as_slice(), self.us[j].as_slice());
-            }
-            status = if self.force_failure { QpStatus::Failed } else { ocp.solve() };
-            sqp += 1;
-            qp_iters += ocp.iterations;
-            if status == QpStatus::Failed {
-                break;
-            }
-            // a plan with non-finite values (an ill-conditioned QP "solved") is a failure too
-            if (0..n).any(|j| !ocp.u(j).iter().all(|v| v.is_finite())) || (0..=n).any(|j| !ocp.x(j).iter().all(|v| v.is_finite())) {
-                status = QpStatus::Failed;
-                break;
-            }
-            let mut change: f64 = 0.0;
-            for j in 0..n {
-                let u = ocp.u(j);
-                change = change.max((u - self.us[j]).amax());
-                self.us[j] = u;
-            }
-            for j in 0..=n {
-                self.xs[j] = X::from_column_slice(ocp.x(j));
-            }
-            self.xs[0] = x0;
-            if change < self.settings.sqp_tol {
-                converged = true;
-                break;
-            }
-        }
+        let settings = &self.settings;
+        let it = self.plan.iterate(&mut ocp, max_iter, settings.sqp_tol, self.force_failure, |x, u| Self::step_model(settings, x, u), |_, _| {});
+        let (status, qp_iters, sqp, converged) = (it.status, it.qp_iterations, it.sqp_iterations as usize, it.converged);
         let max_slack = ocp.max_slack();
         let cost = ocp.objective;
         self.ocp = Some(ocp);
         if status == QpStatus::Failed {
             return self.fallback(t, traj, started, qp_iters, sqp);
         }
-        self.have_plan = true;
-        let u0 = self.clamped(self.us[0]);
+        let u0 = self.clamped(self.plan.us[0]);
         let st = if status == QpStatus::Solved && (converged || self.settings.mode == Mode::Rti) { Status::Solved } else { Status::Inaccurate };
         self.stats = Stats {
             solve_seconds: started.elapsed().as_secs_f64(),
@@ -370,7 +330,7 @@ impl Nmpc {
             cost,
             failures: self.stats.failures,
             max_slack,
-            predicted: self.xs[1].into(),
+            predicted: self.plan.xs[1].into(),
             surface: self.stats.surface,
             surface_ref: self.stats.surface_ref,
         };
@@ -383,10 +343,10 @@ impl Nmpc {
     }
 
     fn fallback(&mut self, t: f64, traj: &Trajectory, started: Instant, qp: u32, sqp: usize) -> Command {
-        if !self.us[0].iter().all(|v| v.is_finite()) {
-            self.have_plan = false;
+        if !self.plan.us[0].iter().all(|v| v.is_finite()) {
+            self.plan.valid = false;
         }
-        let (u, status) = if self.have_plan { (self.us[0], Status::ShiftedPlan) } else { (self.settings.model.hover(), Status::Hover) };
+        let (u, status) = if self.plan.valid { (self.plan.us[0], Status::ShiftedPlan) } else { (self.settings.model.hover(), Status::Hover) };
         let (y0, _) = reference_state(&self.settings.model, &self.settings.limit, &traj.eval(t));
         self.stats = Stats {
             solve_seconds: started.elapsed().as_secs_f64(),
@@ -396,7 +356,7 @@ impl Nmpc {
             cost: 0.0,
             failures: self.stats.failures + 1,
             max_slack: 0.0,
-            predicted: if self.xs[1].iter().all(|v| v.is_finite()) { self.xs[1].into() } else { self.xs[0].into() },
+            predicted: if self.plan.xs[1].iter().all(|v| v.is_finite()) { self.plan.xs[1].into() } else { self.plan.xs[0].into() },
             surface: self.stats.surface,
             surface_ref: self.stats.surface_ref,
         };
@@ -425,19 +385,8 @@ impl Controller for Nmpc {
     fn advance(&mut self, t: f64, _h: f64, x: &State, trajectory: &Trajectory) {
         self.command_cached(t, x, trajectory);
         self.cache = None;
-        if self.have_plan {
-            let n = self.settings.horizon;
-            self.xs.rotate_left(1);
-            self.us.rotate_left(1);
-            if n >= 2 {
-                self.us[n - 1] = self.us[n - 2];
-            }
-            let (last, _, _) = self.step_model(&self.xs[n - 1], &self.us[n - 1]);
-            self.xs[n] = last;
-            if !self.xs.iter().all(|x| x.iter().all(|v| v.is_finite())) {
-                self.have_plan = false;
-            }
-        }
+        let settings = &self.settings;
+        self.plan.shift(|x, u| Self::step_model(settings, x, u));
     }
 }
 

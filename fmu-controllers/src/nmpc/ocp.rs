@@ -120,6 +120,13 @@ pub struct Ocp {
     /// `-2 M' W` and `-2 M' W_N` (nx x ny), for the linear cost term.
     grad: DMatrix<f64>,
     grad_terminal: DMatrix<f64>,
+    /// P's state-block entries: (nz index, row, column, terminal stage) and scratch for
+    /// `set_output_map`.
+    p_state: Vec<(usize, usize, usize, bool)>,
+    scratch_wm: DMatrix<f64>,
+    scratch_p: DMatrix<f64>,
+    p_changed: bool,
+    p_mask: DMatrix<bool>,
     solver: Option<DefaultSolver<f64>>,
     p: CscMatrix<f64>,
     cones: Vec<SupportedConeT<f64>>,
@@ -258,19 +265,25 @@ impl Ocp {
             colptr[c + 1] += colptr[c];
         }
         let a = CscMatrix::new(n_row, n_var, colptr, rowval, nzval);
-        // P: upper triangle of blockdiag(2 M'WM, ..., 2 M'WN M, 2R, ..., 2 l2 I)
+        // P: upper triangle of blockdiag(2 M'WM, ..., 2 M'WN M, 2R, ..., 2 l2 I); the state
+        // blocks' pattern is that of |M|'|W||M| (no cancellation), so that `set_output_map` can
+        // write any M of the same pattern
         let mtwm = 2.0 * layout.m.transpose() * &layout.w * &layout.m;
         let mtwnm = 2.0 * layout.m.transpose() * &layout.w_terminal * &layout.m;
+        let (ma, wa, wna) = (layout.m.abs(), layout.w.abs(), layout.w_terminal.abs());
+        let structural = ma.transpose() * (&wa + &wna) * &ma;
         let mut pc = vec![0usize; n_var + 1];
         let mut pr = Vec::new();
         let mut pv = Vec::new();
+        let mut p_state = Vec::new();
         for col in 0..n_var {
             if col < u_col {
                 let j = col / nx;
                 let c = col % nx;
                 let blk = if j == n { &mtwnm } else { &mtwm };
                 for r in 0..=c {
-                    if blk[(r, c)] != 0.0 || r == c {
+                    if structural[(r, c)] != 0.0 || r == c {
+                        p_state.push((pr.len(), r, c, j == n));
                         pr.push(j * nx + r);
                         pv.push(blk[(r, c)]);
                     }
@@ -318,6 +331,11 @@ impl Ocp {
             q,
             grad,
             grad_terminal,
+            p_state,
+            scratch_wm: DMatrix::zeros(ny, nx),
+            scratch_p: DMatrix::zeros(nx, nx),
+            p_changed: false,
+            p_mask: DMatrix::from_fn(nx, nx, |r, c| structural[(r, c)] != 0.0 || r == c),
             solver: None,
             p,
             cones,
@@ -375,6 +393,38 @@ impl Ocp {
         }
     }
 
+    /// Replace the output map `M` of the state cost (same shape, non-zeros within the pattern
+    /// of the one the problem was built with): updates `P` and the linear-term map in place.
+    /// Call before `set_target`.
+    pub fn set_output_map(&mut self, m: &DMatrix<f64>) -> Result<(), String> {
+        if m.shape() != self.layout.m.shape() {
+            return Err(format!("output map is {:?}, the problem has {:?}", m.shape(), self.layout.m.shape()));
+        }
+        self.layout.m.copy_from(m);
+        for terminal in [false, true] {
+            let w = if terminal { &self.layout.w_terminal } else { &self.layout.w };
+            self.scratch_wm.gemm(1.0, w, &self.layout.m, 0.0);
+            self.scratch_p.gemm_tr(2.0, &self.layout.m, &self.scratch_wm, 0.0);
+            let g = if terminal { &mut self.grad_terminal } else { &mut self.grad };
+            g.gemm_tr(-2.0, &self.layout.m, w, 0.0);
+            for &(k, r, c, t) in &self.p_state {
+                if t == terminal {
+                    self.p.nzval[k] = self.scratch_p[(r, c)];
+                }
+            }
+        }
+        // an entry outside the pattern would be lost: check that every dropped one is zero
+        for c in 0..self.nx {
+            for r in 0..=c {
+                if self.scratch_p[(r, c)] != 0.0 && !self.p_mask[(r, c)] {
+                    self.pattern_violation = true;
+                }
+            }
+        }
+        self.p_changed = true;
+        Ok(())
+    }
+
     /// Input reference `u_ref,j` for `j < N`.
     pub fn set_input_reference(&mut self, j: usize, u_ref: &U) {
         for c in 0..NU {
@@ -414,7 +464,9 @@ impl Ocp {
             return QpStatus::Failed;
         }
         let ok = match &mut self.solver {
-            Some(s) => s.update_A(&self.a.nzval).is_ok() && s.update_b(&self.b).is_ok() && s.update_q(&self.q).is_ok(),
+            Some(s) => {
+                (!self.p_changed || s.update_P(&self.p.nzval).is_ok()) && s.update_A(&self.a.nzval).is_ok() && s.update_b(&self.b).is_ok() && s.update_q(&self.q).is_ok()
+            }
             None => false,
         };
         if !ok {
@@ -423,6 +475,7 @@ impl Ocp {
                 Err(_) => return QpStatus::Failed,
             }
         }
+        self.p_changed = false;
         let Some(s) = self.solver.as_mut() else { return QpStatus::Failed };
         s.solve();
         let sol = &s.solution;
@@ -493,6 +546,11 @@ impl Clone for Ocp {
             q: self.q.clone(),
             grad: self.grad.clone(),
             grad_terminal: self.grad_terminal.clone(),
+            p_state: self.p_state.clone(),
+            scratch_wm: self.scratch_wm.clone(),
+            scratch_p: self.scratch_p.clone(),
+            p_changed: self.p_changed,
+            p_mask: self.p_mask.clone(),
             // a Clarabel solver cannot be cloned: the copy builds its own on its first solve
             solver: None,
             p: self.p.clone(),

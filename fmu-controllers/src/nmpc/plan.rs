@@ -1,0 +1,121 @@
+//! The plan over the horizon (states and inputs) and the Gauss–Newton SQP on it, shared by the
+//! Euler-model NMPC/PSMC and the quaternion NMPC.
+//!
+//! Real-time iteration: one linearisation along the plan (its first state replaced by the
+//! measurement) and one QP. Converged SQP: relinearise at each QP's solution until the largest
+//! input change is below `tol` or `max_iter` QPs ran. After the step, `shift` moves the plan one
+//! stage on (the last input repeated, the last state predicted with it): the warm start of the
+//! next linearisation.
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+use super::integrate::Step;
+use super::ocp::{Ocp, QpStatus, U};
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Plan<const N: usize> {
+    pub xs: Vec<SVector<f64, N>>,
+    pub us: Vec<U>,
+    /// Whether `xs`, `us` hold a solution (else they are re-initialised from the measurement).
+    pub valid: bool,
+}
+
+/// How the iteration of one control step ended.
+#[derive(Clone, Copy, Debug)]
+pub struct Iterated {
+    pub status: QpStatus,
+    pub qp_iterations: u32,
+    pub sqp_iterations: u32,
+    pub converged: bool,
+}
+
+impl<const N: usize> Plan<N> {
+    pub fn new(horizon: usize) -> Plan<N> {
+        Plan { xs: vec![SVector::zeros(); horizon + 1], us: vec![U::zeros(); horizon], valid: false }
+    }
+
+    pub fn horizon(&self) -> usize {
+        self.us.len()
+    }
+
+    /// Start a step from the measurement `x0`: without a valid plan, every stage at `x0` with
+    /// the reference inputs.
+    pub fn start(&mut self, x0: &SVector<f64, N>, urefs: &[U]) {
+        if !self.valid {
+            self.xs.iter_mut().for_each(|x| *x = *x0);
+            let n = self.us.len();
+            self.us.copy_from_slice(&urefs[..n]);
+        }
+        self.xs[0] = *x0;
+    }
+
+    /// Run the SQP: `prepare(ocp, plan)` writes the data that depend on the linearisation point
+    /// (e.g. the obstacles' tangent planes) before each QP; `fail` forces failures (tests).
+    pub fn iterate(
+        &mut self,
+        ocp: &mut Ocp,
+        max_iter: usize,
+        tol: f64,
+        fail: bool,
+        step: impl Fn(&SVector<f64, N>, &U) -> Step<N>,
+        mut prepare: impl FnMut(&mut Ocp, &Plan<N>),
+    ) -> Iterated {
+        let n = self.horizon();
+        let x0 = self.xs[0];
+        let mut out = Iterated { status: QpStatus::Failed, qp_iterations: 0, sqp_iterations: 0, converged: false };
+        for _ in 0..max_iter.max(1) {
+            for j in 0..n {
+                let (f, a, b) = step(&self.xs[j], &self.us[j]);
+                ocp.set_dynamics(j, f.as_slice(), a.as_slice(), b.as_slice(), self.xs[j].as_slice(), self.us[j].as_slice());
+            }
+            prepare(ocp, self);
+            out.status = if fail { QpStatus::Failed } else { ocp.solve() };
+            out.sqp_iterations += 1;
+            out.qp_iterations += ocp.iterations;
+            if out.status == QpStatus::Failed {
+                break;
+            }
+            // a plan with non-finite values (an ill-conditioned QP "solved") is a failure too
+            if (0..n).any(|j| !ocp.u(j).iter().all(|v| v.is_finite())) || (0..=n).any(|j| !ocp.x(j).iter().all(|v| v.is_finite())) {
+                out.status = QpStatus::Failed;
+                break;
+            }
+            let mut change: f64 = 0.0;
+            for j in 0..n {
+                let u = ocp.u(j);
+                change = change.max((u - self.us[j]).amax());
+                self.us[j] = u;
+            }
+            for j in 1..=n {
+                self.xs[j] = SVector::from_column_slice(ocp.x(j));
+            }
+            self.xs[0] = x0;
+            if change < tol {
+                out.converged = true;
+                break;
+            }
+        }
+        if out.status != QpStatus::Failed {
+            self.valid = true;
+        }
+        out
+    }
+
+    /// Move the plan one stage on; a plan that became non-finite is dropped.
+    pub fn shift(&mut self, step: impl Fn(&SVector<f64, N>, &U) -> Step<N>) {
+        if !self.valid {
+            return;
+        }
+        let n = self.horizon();
+        self.xs.rotate_left(1);
+        self.us.rotate_left(1);
+        if n >= 2 {
+            self.us[n - 1] = self.us[n - 2];
+        }
+        self.xs[n] = step(&self.xs[n - 1], &self.us[n - 1]).0;
+        if !self.xs.iter().all(|x| x.iter().all(|v| v.is_finite())) || !self.us.iter().all(|u| u.iter().all(|v| v.is_finite())) {
+            self.valid = false;
+        }
+    }
+}
