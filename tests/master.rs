@@ -304,7 +304,7 @@ fn every_thesis_scenario_runs_through_the_master_with_its_controllers() {
         assert!(!scn.controllers.is_empty(), "{name} lists no controllers");
         for c in &scn.controllers {
             let mut s = scn.with_controller("ctrl", c).unwrap();
-            let predictive = c == "nmpc" || c == "psmc";
+            let predictive = matches!(c.as_str(), "nmpc" | "psmc" | "qnmpc");
             if predictive {
                 // a QP per step: 3 s are enough to check the wiring (the report runs them in full)
                 s.stop = 3.0;

@@ -29,6 +29,9 @@ mod fmu_values {
 pub struct Trace {
     pub t: Vec<f64>,
     pub error: Vec<f64>,
+    pub pos: Vec<Vector3<f64>>,
+    /// Angle between body z and inertial z (rad).
+    pub tilt: Vec<f64>,
     pub wrench: Vec<Vector4<f64>>,
     pub surfaces: Vec<[f64; 6]>,
 }
@@ -58,7 +61,8 @@ pub fn simulate<L: Law>(
     })
 }
 
-/// The closed loop for any controller; `figures` records six numbers per step.
+/// The closed loop for any controller; `figures` records six numbers per step; `limited`
+/// applies the rotor limits of SPEC §2 (280 rad/s).
 pub fn fly<C: Controller>(
     c: &mut C,
     tr: &Trajectory,
@@ -67,15 +71,39 @@ pub fn fly<C: Controller>(
     limited: bool,
     figures: &dyn Fn(&C, f64, &State) -> [f64; 6],
 ) -> Trace {
+    fly_with(c, tr, init, seconds, &Flight { w_max: limited.then_some(280.0), scales: None }, figures)
+}
+
+/// Options of [`fly_with`].
+pub struct Flight<'a> {
+    /// Rotor speed limit (rad/s), or ideal actuators.
+    pub w_max: Option<f64>,
+    /// `(mass_scale, inertia_scale)` of the plant over time.
+    pub scales: Option<&'a dyn Fn(f64) -> (f64, f64)>,
+}
+
+pub fn fly_with<C: Controller>(
+    c: &mut C,
+    tr: &Trajectory,
+    init: &Initial,
+    seconds: f64,
+    flight: &Flight,
+    figures: &dyn Fn(&C, f64, &State) -> [f64; 6],
+) -> Trace {
     let body = Body::default();
     let rotors = Rotors::default();
     let mut plant = Plant::new(body.clone(), init, false, Integrator::Rk4, 1e-3, false);
     let h = 0.01;
     let n = (seconds / h).round() as usize;
-    let mut trace = Trace { t: vec![], error: vec![], wrench: vec![], surfaces: vec![] };
+    let mut trace = Trace { t: vec![], error: vec![], pos: vec![], tilt: vec![], wrench: vec![], surfaces: vec![] };
     let mut loads = Loads { mass: body.mass, inertia: body.inertia, ..Loads::default() };
     for k in 0..=n {
         let t = k as f64 * h;
+        if let Some(scales) = flight.scales {
+            let (ms, js) = scales(t);
+            loads.mass = body.mass * ms;
+            loads.inertia = body.inertia * js;
+        }
         let r = plant.report(&loads);
         let x = State {
             pos: r.position,
@@ -88,16 +116,20 @@ pub fn fly<C: Controller>(
         let cmd = c.command(t, &x, tr);
         trace.t.push(t);
         trace.error.push((cmd.reference.pos - x.pos).norm());
+        trace.pos.push(x.pos);
+        let q = r.attitude.normalize();
+        trace.tilt.push((1.0 - 2.0 * (q.i * q.i + q.j * q.j)).clamp(-1.0, 1.0).acos());
         trace.wrench.push(cmd.wrench);
         trace.surfaces.push(figures(c, t, &x));
         if k == n {
             break;
         }
-        let applied = if limited {
-            let w2 = clip_squared(&allocate(&rotors, &cmd.wrench), &Limits { min: 0.0, max: 280.0 }).0;
-            mix(&rotors, &w2)
-        } else {
-            cmd.wrench
+        let applied = match flight.w_max {
+            Some(w_max) => {
+                let w2 = clip_squared(&allocate(&rotors, &cmd.wrench), &Limits { min: 0.0, max: w_max }).0;
+                mix(&rotors, &w2)
+            }
+            None => cmd.wrench,
         };
         loads.thrust = applied[0];
         loads.torque = Vector3::new(applied[1], applied[2], applied[3]);

@@ -16,6 +16,7 @@ pub mod cascade_fmus;
 pub mod controller;
 pub mod nmpc;
 pub mod nmpc_fmus;
+pub mod qnmpc_fmu;
 pub mod shell;
 pub mod trajectory;
 

@@ -1,6 +1,6 @@
 //! `quadsim bench-mpc`: per-step solve time, iterations and tracking of NMPC and PSMC on the
-//! `ch3-compare-line` line and the `ch3-nominal` helix, in real-time-iteration and converged-SQP
-//! mode; with `--python`, the same OCP solved by CasADi + IPOPT (`tools/nmpc_ipopt.py`) on the
+//! `ch3-compare-line` line and the `ch3-nominal` helix, and of the quaternion NMPC on
+//! `ch4-qnmpc` (N = 30, three obstacles), in real-time-iteration and converged-SQP mode; with `--python`, the same OCP solved by CasADi + IPOPT (`tools/nmpc_ipopt.py`) on the
 //! helix in the same run, for the timing ratio and the quality comparison of SPEC §7.2.
 //!
 //! The quality comparison runs both on the thesis' Euler model as the plant (`plant.model = 1`)
@@ -76,6 +76,14 @@ pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds:
         }
     }
     let mut out = format!("NMPC/PSMC per control step (N = 20, one thread):\n\n{}", table(&rows));
+    // the quaternion NMPC in its scenario: N = 30, three obstacles, 600 rad/s rotors
+    let q = Scenario::load("ch4-qnmpc")?;
+    let mut qrows = Vec::new();
+    for mode in [0, 1] {
+        eprintln!("bench-mpc: ch4-qnmpc qnmpc mode {mode}");
+        qrows.push(run_one(&q, fmu_dir, "qnmpc", mode, vec![])?);
+    }
+    out.push_str(&format!("\nQuaternion NMPC per control step (N = 30, three obstacles, one thread):\n\n{}", table(&qrows)));
     // the same OCP on the Euler-model plant: ours in both modes, and IPOPT
     let mut scn = Scenario::load("ch3-nominal")?;
     scn.stop = quality_seconds;

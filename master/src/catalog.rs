@@ -33,6 +33,7 @@ pub fn all() -> Vec<Entry> {
         entry::<fmu_controllers::cascade_fmus::PidFmu>(),
         entry::<fmu_controllers::nmpc_fmus::NmpcFmu>(),
         entry::<fmu_controllers::nmpc_fmus::PsmcFmu>(),
+        entry::<fmu_controllers::qnmpc_fmu::QnmpcFmu>(),
     ]
 }
 

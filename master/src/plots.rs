@@ -180,3 +180,182 @@ pub fn run_plots(o: &Outcome, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf
     }
     Ok(written)
 }
+
+/// A sphere in the obstacle plots: centre (m), radius of the obstacle (m) and of its safety
+/// sphere (obstacle radius plus eps, m), which the vehicle's body (the swept tube) must not enter.
+#[derive(Clone, Copy, Debug)]
+pub struct Sphere {
+    pub centre: [f64; 3],
+    pub radius: f64,
+    pub safety: f64,
+}
+
+fn ring(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
+    (0..=32).map(|k| {
+        let a = k as f64 / 32.0 * std::f64::consts::TAU;
+        (c[0] + r * a.cos(), c[1] + r * a.sin())
+    }).collect()
+}
+
+/// The obstacle scenario's plots: the 3D trajectory with the obstacles (wireframe spheres) and
+/// the swept tube of the vehicle (rings of its radius across the path), the top view with the
+/// obstacles, their safety circles and the swept band, the clearance over time against eps, the
+/// error quaternion and the rotor speeds with their limit. `pos` are the plant's position
+/// columns; `clearance`, `qe` (4), `rotors` (4) the controller's and motors' columns.
+#[allow(clippy::too_many_arguments)]
+pub fn obstacle_plots(
+    o: &Outcome,
+    pos: &[String; 3],
+    reference: &[String; 3],
+    spheres: &[Sphere],
+    vehicle_radius: f64,
+    eps: f64,
+    clearance: &str,
+    qe: &[String; 4],
+    rotors: &[String; 4],
+    w_max: f64,
+    out: &Path,
+) -> Result<Vec<PathBuf>, String> {
+    let t = &o.series.time;
+    let mut written = Vec::new();
+    if t.len() < 2 {
+        return Ok(written);
+    }
+    let p: Vec<Vec<f64>> = pos.iter().map(|n| column(o, n, 1.0)).collect();
+    let r: Vec<Vec<f64>> = reference.iter().map(|n| column(o, n, 1.0)).collect();
+    if p.iter().any(|v| v.len() != t.len()) {
+        return Err(format!("plot: the position columns {pos:?} were not recorded"));
+    }
+    let k = stride(t.len());
+    let span = |i: usize| {
+        let mut v: Vec<&[f64]> = vec![&p[i]];
+        if r[i].len() == t.len() {
+            v.push(&r[i]);
+        }
+        let (mut lo, mut hi) = range(&v);
+        for s in spheres {
+            lo = lo.min(s.centre[i] - s.safety);
+            hi = hi.max(s.centre[i] + s.safety);
+        }
+        (lo - vehicle_radius, hi + vehicle_radius)
+    };
+    let (xr, yr, zr) = (span(0), span(1), span(2));
+    // 3D
+    let path = out.join("obstacles_3d.svg");
+    {
+        let root = SVGBackend::new(&path, (900, 800)).into_drawing_area();
+        root.fill(&WHITE).map_err(e)?;
+        let mut chart = ChartBuilder::on(&root).caption("trajectory, obstacles and the swept tube", ("sans-serif", 18)).margin(20).build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1).map_err(e)?;
+        chart.with_projection(|mut pb| {
+            pb.pitch = 0.5;
+            pb.yaw = 0.6;
+            pb.scale = 0.8;
+            pb.into_matrix()
+        });
+        chart.configure_axes().draw().map_err(e)?;
+        for s in spheres {
+            let c = s.centre;
+            for (rad, colour) in [(s.radius, RED.mix(1.0)), (s.safety, RED.mix(0.35))] {
+                for plane in 0..3 {
+                    let pts = ring([0.0, 0.0], rad).into_iter().map(|(a, b)| match plane {
+                        0 => (c[0] + a, c[2], c[1] + b),
+                        1 => (c[0] + a, c[2] + b, c[1]),
+                        _ => (c[0], c[2] + a, c[1] + b),
+                    });
+                    chart.draw_series(LineSeries::new(pts, colour.stroke_width(1))).map_err(e)?;
+                }
+            }
+        }
+        // the tube: a ring of the vehicle's radius across the path every few samples
+        for i in (k..t.len()).step_by(k * 4) {
+            let d = [p[0][i] - p[0][i - k], p[1][i] - p[1][i - k], p[2][i] - p[2][i - k]];
+            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            if n < 1e-9 {
+                continue;
+            }
+            let d = [d[0] / n, d[1] / n, d[2] / n];
+            // two unit vectors across the direction
+            let a = if d[2].abs() < 0.9 { [d[1], -d[0], 0.0] } else { [0.0, d[2], -d[1]] };
+            let na = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+            let a = [a[0] / na, a[1] / na, a[2] / na];
+            let b = [d[1] * a[2] - d[2] * a[1], d[2] * a[0] - d[0] * a[2], d[0] * a[1] - d[1] * a[0]];
+            let pts = ring([0.0, 0.0], vehicle_radius).into_iter().map(|(u, v)| {
+                let q = [p[0][i] + u * a[0] + v * b[0], p[1][i] + u * a[1] + v * b[1], p[2][i] + u * a[2] + v * b[2]];
+                (q[0], q[2], q[1])
+            });
+            chart.draw_series(LineSeries::new(pts, RGBColor(128, 80, 200).mix(0.4).stroke_width(1))).map_err(e)?;
+        }
+        let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(k).map(|j| (v[0][j], v[2][j], v[1][j])).collect::<Vec<_>>();
+        chart.draw_series(LineSeries::new(pts(&p), BLUE.stroke_width(2))).map_err(e)?.label("vehicle").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
+        if r[0].len() == t.len() {
+            chart.draw_series(LineSeries::new(pts(&r), BLACK.stroke_width(1))).map_err(e)?.label("reference").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
+        }
+        chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE).border_style(BLACK).draw().map_err(e)?;
+        root.present().map_err(e)?;
+    }
+    written.push(path);
+    // top view (x, y) and side view (y, z)
+    for (file, a, b, title) in [("obstacles_top.svg", 0, 1, "top view"), ("obstacles_side.svg", 1, 2, "side view")] {
+        let path = out.join(file);
+        let names = ["x (m)", "y (m)", "z (m)"];
+        let ranges = [xr, yr, zr];
+        {
+            let root = SVGBackend::new(&path, (900, 700)).into_drawing_area();
+            root.fill(&WHITE).map_err(e)?;
+            let mut chart = ChartBuilder::on(&root)
+                .caption(format!("{title}: obstacles (red), their eps circles, the swept band (purple)"), ("sans-serif", 16))
+                .margin(10)
+                .x_label_area_size(30)
+                .y_label_area_size(50)
+                .build_cartesian_2d(ranges[a].0..ranges[a].1, ranges[b].0..ranges[b].1)
+                .map_err(e)?;
+            chart.configure_mesh().x_desc(names[a]).y_desc(names[b]).draw().map_err(e)?;
+            for i in (0..t.len()).step_by(k) {
+                chart.draw_series(std::iter::once(Polygon::new(ring([p[a][i], p[b][i]], vehicle_radius), RGBColor(128, 80, 200).mix(0.04).filled()))).map_err(e)?;
+            }
+            for s in spheres {
+                chart.draw_series(std::iter::once(Polygon::new(ring([s.centre[a], s.centre[b]], s.radius), RED.mix(0.8).filled()))).map_err(e)?;
+                chart.draw_series(LineSeries::new(ring([s.centre[a], s.centre[b]], s.safety), RED.stroke_width(1))).map_err(e)?;
+            }
+            chart.draw_series(LineSeries::new((0..t.len()).step_by(k).map(|j| (p[a][j], p[b][j])), BLUE.stroke_width(2))).map_err(e)?;
+            if r[0].len() == t.len() {
+                chart.draw_series(LineSeries::new((0..t.len()).step_by(k).map(|j| (r[a][j], r[b][j])), BLACK.stroke_width(1))).map_err(e)?;
+            }
+            root.present().map_err(e)?;
+        }
+        written.push(path);
+    }
+    // clearance, error quaternion, rotor speeds
+    let path = out.join("clearance.svg");
+    {
+        let root = SVGBackend::new(&path, (1000, 300)).into_drawing_area();
+        root.fill(&WHITE).map_err(e)?;
+        let c: Vec<f64> = column(o, clearance, 1.0).into_iter().map(|v| v.min(1.0)).collect();
+        panel(&root, t, "clearance |xi - c_i| - (d_q + d_i)/2 (capped at 1 m) against eps (red)", "m", &[("clearance", c, BLUE, false)], &[eps])?;
+        root.present().map_err(e)?;
+    }
+    written.push(path);
+    let path = out.join("quaternion_error.svg");
+    {
+        let root = SVGBackend::new(&path, (1000, 400)).into_drawing_area();
+        root.fill(&WHITE).map_err(e)?;
+        let colours = [BLACK, BLUE, GREEN, MAGENTA];
+        let names = ["q_e0", "q_e1", "q_e2", "q_e3"];
+        let lines: Vec<(&str, Vec<f64>, RGBColor, bool)> = (0..4).map(|i| (names[i], column(o, &qe[i], 1.0), colours[i], false)).collect();
+        panel(&root, t, "error quaternion q_d* x q (sign-fixed)", "1", &lines, &[])?;
+        root.present().map_err(e)?;
+    }
+    written.push(path);
+    let path = out.join("rotor_speeds.svg");
+    {
+        let root = SVGBackend::new(&path, (1000, 400)).into_drawing_area();
+        root.fill(&WHITE).map_err(e)?;
+        let colours = [BLACK, BLUE, GREEN, MAGENTA];
+        let names = ["w1", "w2", "w3", "w4"];
+        let lines: Vec<(&str, Vec<f64>, RGBColor, bool)> = (0..4).map(|i| (names[i], column(o, &rotors[i], 1.0), colours[i], false)).collect();
+        panel(&root, t, "rotor speeds with the limits [0, w_max] (red)", "rad/s", &lines, &[0.0, w_max])?;
+        root.present().map_err(e)?;
+    }
+    written.push(path);
+    Ok(written)
+}

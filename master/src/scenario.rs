@@ -194,6 +194,9 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("ch4-nominal", include_str!("../scenarios/ch4-nominal.toml")),
     ("ch4-wind", include_str!("../scenarios/ch4-wind.toml")),
     ("ch4-mismatch", include_str!("../scenarios/ch4-mismatch.toml")),
+    ("ch4-qnmpc", include_str!("../scenarios/ch4-qnmpc.toml")),
+    ("ch4-qnmpc-nominal", include_str!("../scenarios/ch4-qnmpc-nominal.toml")),
+    ("recovery", include_str!("../scenarios/recovery.toml")),
 ];
 
 /// Controller parameters every controller FMU has (the shell's), kept when swapping controllers.

@@ -5,7 +5,7 @@ import pathlib
 import pytest
 
 EXPECTED_FMUS = ["quadrotor", "motors", "dryden_wind"]
-CONTROLLER_FMUS = ["ibc", "smc", "dsmc", "pid", "nmpc", "psmc"]
+CONTROLLER_FMUS = ["ibc", "smc", "dsmc", "pid", "nmpc", "psmc", "qnmpc"]
 ALL_FMUS = EXPECTED_FMUS + CONTROLLER_FMUS
 
 

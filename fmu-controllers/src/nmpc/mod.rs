@@ -20,6 +20,8 @@ pub mod euler_model;
 pub mod integrate;
 pub mod ocp;
 pub mod plan;
+pub mod qnmpc;
+pub mod quat_model;
 
 use std::time::Instant;
 
@@ -176,7 +178,7 @@ impl NmpcSettings {
         if let Cost::Sliding { lambda, .. } = &self.cost {
             let sm = Self::surface_map(lambda);
             for i in 0..6 {
-                soft.push(SoftRow { c: (0..NX).map(|k| sm[(i, k)]).collect(), terminal_only: true, l1: self.band_l1, l2: 0.0 });
+                soft.push(SoftRow { c: (0..NX).map(|k| sm[(i, k)]).collect(), terminal_only: true, lower_only: false, l1: self.band_l1, l2: 0.0 });
             }
         }
         let (a_pattern, b_pattern) = EulerModel::jacobian_pattern();

@@ -44,6 +44,8 @@ pub struct InputRow {
 pub struct SoftRow {
     pub c: Vec<f64>,
     pub terminal_only: bool,
+    /// Only `lo <= c . x_j` (no upper side: one row less, e.g. an obstacle's half-space).
+    pub lower_only: bool,
     /// Slack penalties of this row: linear and quadratic.
     pub l1: f64,
     pub l2: f64,
@@ -54,7 +56,7 @@ impl SoftRow {
     pub fn state(nx: usize, i: usize, l1: f64, l2: f64) -> SoftRow {
         let mut c = vec![0.0; nx];
         c[i] = 1.0;
-        SoftRow { c, terminal_only: false, l1, l2 }
+        SoftRow { c, terminal_only: false, lower_only: false, l1, l2 }
     }
 }
 
@@ -92,7 +94,11 @@ pub enum QpStatus {
 #[derive(Clone, Copy, Debug)]
 struct SoftSlot {
     stage: usize,
+    /// Index of the row template in `Layout::soft`.
     row: usize,
+    /// Its first constraint row (the upper side, then the lower; the lower alone if one-sided).
+    base: usize,
+    two_sided: bool,
     slack: usize,
     nz_start: usize,
     nz_count: usize,
@@ -180,7 +186,7 @@ impl Ocp {
             for (k, s) in layout.soft.iter().enumerate() {
                 if !s.terminal_only || j == n {
                     let slack = e_col + slots.len();
-                    slots.push(SoftSlot { stage: j, row: k, slack, nz_start: 0, nz_count: 0 });
+                    slots.push(SoftSlot { stage: j, row: k, base: 0, two_sided: !s.lower_only, slack, nz_start: 0, nz_count: 0 });
                 }
             }
         }
@@ -189,7 +195,12 @@ impl Ocp {
         let row_dyn = nx;
         let row_in = nx * (n + 1);
         let row_soft = row_in + 2 * layout.inputs.len() * n;
-        let row_e = row_soft + 2 * ne;
+        let mut next_row = row_soft;
+        for slot in slots.iter_mut() {
+            slot.base = next_row;
+            next_row += 1 + slot.two_sided as usize;
+        }
+        let row_e = next_row;
         let n_row = row_e + ne;
         // triplets (row, col, value, tag, slot); tags: 0 = constant, 1 = A entry, 2 = B entry,
         // 3 = upper soft coefficient, 4 = lower soft coefficient (slot = index into slot_nz)
@@ -226,19 +237,24 @@ impl Ocp {
         }
         let mut slot_nz = Vec::new();
         for (i, slot) in slots.iter_mut().enumerate() {
-            let row = row_soft + 2 * i;
+            let _ = i;
             let c = &layout.soft[slot.row].c;
+            let lower = slot.base + slot.two_sided as usize;
             slot.nz_start = slot_nz.len();
             for s in 0..nx {
                 if c[s] != 0.0 {
-                    trip.push((row, x_col + slot.stage * nx + s, c[s], 3, slot_nz.len()));
-                    trip.push((row + 1, x_col + slot.stage * nx + s, -c[s], 4, slot_nz.len()));
-                    slot_nz.push((s, 0, 0));
+                    if slot.two_sided {
+                        trip.push((slot.base, x_col + slot.stage * nx + s, c[s], 3, slot_nz.len()));
+                    }
+                    trip.push((lower, x_col + slot.stage * nx + s, -c[s], 4, slot_nz.len()));
+                    slot_nz.push((s, usize::MAX, 0));
                 }
             }
             slot.nz_count = slot_nz.len() - slot.nz_start;
-            trip.push((row, slot.slack, -1.0, 0, 0));
-            trip.push((row + 1, slot.slack, -1.0, 0, 0));
+            if slot.two_sided {
+                trip.push((slot.base, slot.slack, -1.0, 0, 0));
+            }
+            trip.push((lower, slot.slack, -1.0, 0, 0));
         }
         for e in 0..ne {
             trip.push((row_e + e, e_col + e, -1.0, 0, 0));
@@ -403,10 +419,24 @@ impl Ocp {
         self.layout.m.copy_from(m);
         for terminal in [false, true] {
             let w = if terminal { &self.layout.w_terminal } else { &self.layout.w };
-            self.scratch_wm.gemm(1.0, w, &self.layout.m, 0.0);
-            self.scratch_p.gemm_tr(2.0, &self.layout.m, &self.scratch_wm, 0.0);
+            // plain loops: nalgebra's gemm on dynamic matrices allocates packing buffers
+            let (ny, nx, m) = (self.ny, self.nx, &self.layout.m);
+            for i in 0..ny {
+                for c in 0..nx {
+                    self.scratch_wm[(i, c)] = (0..ny).map(|k| w[(i, k)] * m[(k, c)]).sum();
+                }
+            }
+            for r in 0..nx {
+                for c in 0..nx {
+                    self.scratch_p[(r, c)] = 2.0 * (0..ny).map(|k| m[(k, r)] * self.scratch_wm[(k, c)]).sum::<f64>();
+                }
+            }
             let g = if terminal { &mut self.grad_terminal } else { &mut self.grad };
-            g.gemm_tr(-2.0, &self.layout.m, w, 0.0);
+            for c in 0..nx {
+                for i in 0..ny {
+                    g[(c, i)] = -2.0 * (0..ny).map(|k| m[(k, c)] * w[(k, i)]).sum::<f64>();
+                }
+            }
             for &(k, r, c, t) in &self.p_state {
                 if t == terminal {
                     self.p.nzval[k] = self.scratch_p[(r, c)];
@@ -434,15 +464,23 @@ impl Ocp {
 
     /// Bounds of the soft rows: `bounds(stage, soft index) -> (lo, hi)`.
     pub fn set_soft_bounds(&mut self, mut bounds: impl FnMut(usize, usize) -> (f64, f64)) {
-        for (i, slot) in self.slots.iter().enumerate() {
+        for slot in &self.slots {
             let (lo, hi) = bounds(slot.stage, slot.row);
-            self.b[self.row_soft + 2 * i] = hi;
-            self.b[self.row_soft + 2 * i + 1] = -lo;
+            Self::write_bounds(&mut self.b, slot, lo, hi);
+        }
+    }
+
+    fn write_bounds(b: &mut [f64], slot: &SoftSlot, lo: f64, hi: f64) {
+        if slot.two_sided {
+            b[slot.base] = hi;
+            b[slot.base + 1] = -lo;
+        } else {
+            b[slot.base] = -lo;
         }
     }
 
     /// Rewrite the coefficients of soft row `k` on `stage` (`c(state index)`, called for the
-    /// row's pattern entries only) and its bounds.
+    /// row's pattern entries only) and its bounds (`hi` is ignored for a one-sided row).
     pub fn set_soft_row(&mut self, stage: usize, k: usize, c: impl Fn(usize) -> f64, lo: f64, hi: f64) {
         let per_stage = self.layout.soft.iter().filter(|s| !s.terminal_only).count();
         // slots are stage-major; find this one by a short scan from the stage's first slot
@@ -451,11 +489,12 @@ impl Ocp {
         let slot = self.slots[i];
         for &(s, up, low) in &self.slot_nz[slot.nz_start..slot.nz_start + slot.nz_count] {
             let v = c(s);
-            self.a.nzval[up] = v;
+            if up != usize::MAX {
+                self.a.nzval[up] = v;
+            }
             self.a.nzval[low] = -v;
         }
-        self.b[self.row_soft + 2 * i] = hi;
-        self.b[self.row_soft + 2 * i + 1] = -lo;
+        Self::write_bounds(&mut self.b, &slot, lo, hi);
     }
 
     /// Solve the QP with the current data.

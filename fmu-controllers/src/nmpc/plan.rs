@@ -28,6 +28,8 @@ pub struct Iterated {
     pub qp_iterations: u32,
     pub sqp_iterations: u32,
     pub converged: bool,
+    /// Wall time inside Clarabel (s).
+    pub qp_seconds: f64,
 }
 
 impl<const N: usize> Plan<N> {
@@ -63,14 +65,16 @@ impl<const N: usize> Plan<N> {
     ) -> Iterated {
         let n = self.horizon();
         let x0 = self.xs[0];
-        let mut out = Iterated { status: QpStatus::Failed, qp_iterations: 0, sqp_iterations: 0, converged: false };
+        let mut out = Iterated { status: QpStatus::Failed, qp_iterations: 0, sqp_iterations: 0, converged: false, qp_seconds: 0.0 };
         for _ in 0..max_iter.max(1) {
             for j in 0..n {
                 let (f, a, b) = step(&self.xs[j], &self.us[j]);
                 ocp.set_dynamics(j, f.as_slice(), a.as_slice(), b.as_slice(), self.xs[j].as_slice(), self.us[j].as_slice());
             }
             prepare(ocp, self);
+            let qp_started = std::time::Instant::now();
             out.status = if fail { QpStatus::Failed } else { ocp.solve() };
+            out.qp_seconds += qp_started.elapsed().as_secs_f64();
             out.sqp_iterations += 1;
             out.qp_iterations += ocp.iterations;
             if out.status == QpStatus::Failed {

@@ -212,7 +212,7 @@ fn psmc_tracks_the_helix_within_the_rotor_limits() {
 
 
 /// Counts heap allocations per thread, for the no-allocation test below.
-mod counting_allocator {
+pub(crate) mod counting_allocator {
     use std::alloc::{GlobalAlloc, Layout, System};
     use std::cell::Cell;
 

@@ -1,0 +1,196 @@
+//! The FMU declaration of `qnmpc` (SPEC §7.4): the quaternion NMPC with its PD outer loop and
+//! obstacle avoidance ([`crate::nmpc::qnmpc`]) in the common controller shell. The defaults are
+//! the thesis' (§4.4.3); see the module docs of `qnmpc` for the choices the thesis leaves open.
+
+use fmi2_export::{ModelError, Values, Variable};
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use crate::cascade::CascadeSettings;
+use crate::controller::State;
+use crate::nmpc::qnmpc::{Obstacle, Qnmpc, QnmpcSettings, Rotors};
+use crate::nmpc::quat_model::QuatModel;
+use crate::nmpc::Mode;
+use crate::shell::{ControllerFmu, Declaration};
+use crate::trajectory::Trajectory;
+
+/// Obstacle slots in the table; `n_obstacles` says how many are used.
+pub const OBSTACLE_SLOTS: usize = 8;
+
+pub mod qnmpc_vars {
+    crate::controller_variables! {
+        HORIZON = V::parameter("N", 30.0, "", "Prediction horizon (stages of h)").integer().range(1.0, 200.0),
+        MODE = V::parameter("mode", 0.0, "", "0 = real-time iteration (one QP per step), 1 = converged SQP").integer().range(0.0, 1.0),
+        SQP_MAX_ITER = V::parameter("sqp_max_iter", 10.0, "", "SQP iterations at most (mode 1)").integer().range(1.0, 100.0),
+        SQP_TOL = V::parameter("sqp_tol", 1e-6, "1", "SQP stops when no input changes by more than this (N or N.m)").min(0.0),
+        QP_MAX_ITER = V::parameter("qp_max_iter", 50.0, "", "Clarabel iterations at most per QP").integer().range(1.0, 1000.0),
+        KP_X = V::parameter("kp_x", 3.0, "1/s2", "Outer PD position gain K_p, x (eq. 4.28)").min(0.0),
+        KP_Y = V::parameter("kp_y", 3.0, "1/s2", "Outer PD position gain K_p, y").min(0.0),
+        KP_Z = V::parameter("kp_z", 5.0, "1/s2", "Outer PD position gain K_p, z").min(0.0),
+        KD_X = V::parameter("kd_x", 0.3, "1/s", "Outer PD velocity gain K_d, x").min(0.0),
+        KD_Y = V::parameter("kd_y", 0.3, "1/s", "Outer PD velocity gain K_d, y").min(0.0),
+        KD_Z = V::parameter("kd_z", 0.5, "1/s", "Outer PD velocity gain K_d, z").min(0.0),
+        Q_X = V::parameter("q_x", 150.0, "1/m2", "State weight Q, x").min(0.0),
+        Q_Y = V::parameter("q_y", 150.0, "1/m2", "State weight Q, y").min(0.0),
+        Q_Z = V::parameter("q_z", 100.0, "1/m2", "State weight Q, z").min(0.0),
+        Q_VX = V::parameter("q_vx", 19.0, "s2/m2", "State weight Q, v_x").min(0.0),
+        Q_VY = V::parameter("q_vy", 19.0, "s2/m2", "State weight Q, v_y").min(0.0),
+        Q_VZ = V::parameter("q_vz", 10.0, "s2/m2", "State weight Q, v_z").min(0.0),
+        Q_QW = V::parameter("q_qw", 1.0, "1", "State weight Q, error quaternion q_e0 - 1").min(0.0),
+        Q_QX = V::parameter("q_qx", 2.0, "1", "State weight Q, error quaternion q_e1").min(0.0),
+        Q_QY = V::parameter("q_qy", 2.0, "1", "State weight Q, error quaternion q_e2").min(0.0),
+        Q_QZ = V::parameter("q_qz", 2.0, "1", "State weight Q, error quaternion q_e3").min(0.0),
+        Q_P = V::parameter("q_p", 0.2, "s2/rad2", "State weight Q, body rate p").min(0.0),
+        Q_Q = V::parameter("q_q", 0.2, "s2/rad2", "State weight Q, body rate q").min(0.0),
+        Q_R = V::parameter("q_r", 0.05, "s2/rad2", "State weight Q, body rate r").min(0.0),
+        QT_X = V::parameter("qt_x", 75.0, "1/m2", "Terminal weight Q_T, x (thesis)").min(0.0),
+        QT_Y = V::parameter("qt_y", 75.0, "1/m2", "Terminal weight Q_T, y (thesis)").min(0.0),
+        QT_Z = V::parameter("qt_z", 50.0, "1/m2", "Terminal weight Q_T, z (missing in the thesis: Q/2)").min(0.0),
+        QT_VX = V::parameter("qt_vx", 9.5, "s2/m2", "Terminal weight Q_T, v_x (missing in the thesis: Q/2)").min(0.0),
+        QT_VY = V::parameter("qt_vy", 9.5, "s2/m2", "Terminal weight Q_T, v_y (missing in the thesis: Q/2)").min(0.0),
+        QT_VZ = V::parameter("qt_vz", 10.0, "s2/m2", "Terminal weight Q_T, v_z (thesis)").min(0.0),
+        QT_QW = V::parameter("qt_qw", 1.0, "1", "Terminal weight Q_T, q_e0 - 1 (thesis)").min(0.0),
+        QT_QX = V::parameter("qt_qx", 2.0, "1", "Terminal weight Q_T, q_e1 (thesis)").min(0.0),
+        QT_QY = V::parameter("qt_qy", 2.0, "1", "Terminal weight Q_T, q_e2 (thesis)").min(0.0),
+        QT_QZ = V::parameter("qt_qz", 2.0, "1", "Terminal weight Q_T, q_e3 (thesis)").min(0.0),
+        QT_P = V::parameter("qt_p", 0.2, "s2/rad2", "Terminal weight Q_T, p (thesis)").min(0.0),
+        QT_Q = V::parameter("qt_q", 0.2, "s2/rad2", "Terminal weight Q_T, q (thesis)").min(0.0),
+        QT_R = V::parameter("qt_r", 0.05, "s2/rad2", "Terminal weight Q_T, r (thesis)").min(0.0),
+        R_T = V::parameter("r_T", 1e-5, "1/N2", "Input weight R, thrust").min(0.0),
+        R_TAU_X = V::parameter("r_tau_x", 1e-5, "1/(N.m)2", "Input weight R, tau_x").min(0.0),
+        R_TAU_Y = V::parameter("r_tau_y", 1e-5, "1/(N.m)2", "Input weight R, tau_y").min(0.0),
+        R_TAU_Z = V::parameter("r_tau_z", 1e-5, "1/(N.m)2", "Input weight R, tau_z").min(0.0),
+        B = V::parameter("b", 2.9842e-5, "N.s2/rad2", "Rotor thrust coefficient b of the allocation").min(0.0),
+        D = V::parameter("d", 3.232e-7, "N.m.s2/rad2", "Rotor drag-torque coefficient d of the allocation").min(0.0),
+        L = V::parameter("l", 0.25, "m", "Arm length l of the allocation").min(0.0),
+        W_MAX = V::parameter("w_max", 600.0, "rad/s", "Largest rotor speed: 0 <= w_i <= w_max, linear rows on M^-1 u (600 in the thesis' scenario)").min(0.0),
+        N_OBSTACLES = V::parameter("n_obstacles", 3.0, "", "Obstacles used (the first n of the slots)").integer().range(0.0, 8.0),
+        OBS_X = V::parameter("obstacle_x[1]", 0.0, "m", "Obstacle 1 centre x (thesis: (0, 0.8, 0))"),
+        OBS_X2 = V::parameter("obstacle_x[2]", 0.0, "m", "Obstacle 2 centre x (thesis: (0, 0, 0))"),
+        OBS_X3 = V::parameter("obstacle_x[3]", 0.0, "m", "Obstacle 3 centre x (thesis: (0, -0.8, 0))"),
+        OBS_X4 = V::parameter("obstacle_x[4]", 0.0, "m", "Obstacle 4 centre x"),
+        OBS_X5 = V::parameter("obstacle_x[5]", 0.0, "m", "Obstacle 5 centre x"),
+        OBS_X6 = V::parameter("obstacle_x[6]", 0.0, "m", "Obstacle 6 centre x"),
+        OBS_X7 = V::parameter("obstacle_x[7]", 0.0, "m", "Obstacle 7 centre x"),
+        OBS_X8 = V::parameter("obstacle_x[8]", 0.0, "m", "Obstacle 8 centre x"),
+        OBS_Y = V::parameter("obstacle_y[1]", 0.8, "m", "Obstacle 1 centre y"),
+        OBS_Y2 = V::parameter("obstacle_y[2]", 0.0, "m", "Obstacle 2 centre y"),
+        OBS_Y3 = V::parameter("obstacle_y[3]", -0.8, "m", "Obstacle 3 centre y"),
+        OBS_Y4 = V::parameter("obstacle_y[4]", 0.0, "m", "Obstacle 4 centre y"),
+        OBS_Y5 = V::parameter("obstacle_y[5]", 0.0, "m", "Obstacle 5 centre y"),
+        OBS_Y6 = V::parameter("obstacle_y[6]", 0.0, "m", "Obstacle 6 centre y"),
+        OBS_Y7 = V::parameter("obstacle_y[7]", 0.0, "m", "Obstacle 7 centre y"),
+        OBS_Y8 = V::parameter("obstacle_y[8]", 0.0, "m", "Obstacle 8 centre y"),
+        OBS_Z = V::parameter("obstacle_z[1]", 0.0, "m", "Obstacle 1 centre z"),
+        OBS_Z2 = V::parameter("obstacle_z[2]", 0.0, "m", "Obstacle 2 centre z"),
+        OBS_Z3 = V::parameter("obstacle_z[3]", 0.0, "m", "Obstacle 3 centre z"),
+        OBS_Z4 = V::parameter("obstacle_z[4]", 0.0, "m", "Obstacle 4 centre z"),
+        OBS_Z5 = V::parameter("obstacle_z[5]", 0.0, "m", "Obstacle 5 centre z"),
+        OBS_Z6 = V::parameter("obstacle_z[6]", 0.0, "m", "Obstacle 6 centre z"),
+        OBS_Z7 = V::parameter("obstacle_z[7]", 0.0, "m", "Obstacle 7 centre z"),
+        OBS_Z8 = V::parameter("obstacle_z[8]", 0.0, "m", "Obstacle 8 centre z"),
+        OBS_D = V::parameter("obstacle_d[1]", 0.1, "m", "Obstacle 1 diameter (thesis: 0.1)").min(0.0),
+        OBS_D2 = V::parameter("obstacle_d[2]", 0.15, "m", "Obstacle 2 diameter (thesis: 0.15)").min(0.0),
+        OBS_D3 = V::parameter("obstacle_d[3]", 0.1, "m", "Obstacle 3 diameter (thesis: 0.1)").min(0.0),
+        OBS_D4 = V::parameter("obstacle_d[4]", 0.0, "m", "Obstacle 4 diameter").min(0.0),
+        OBS_D5 = V::parameter("obstacle_d[5]", 0.0, "m", "Obstacle 5 diameter").min(0.0),
+        OBS_D6 = V::parameter("obstacle_d[6]", 0.0, "m", "Obstacle 6 diameter").min(0.0),
+        OBS_D7 = V::parameter("obstacle_d[7]", 0.0, "m", "Obstacle 7 diameter").min(0.0),
+        OBS_D8 = V::parameter("obstacle_d[8]", 0.0, "m", "Obstacle 8 diameter").min(0.0),
+        VEHICLE_D = V::parameter("vehicle_d", 0.2, "m", "Vehicle diameter d_q (eq. 4.38)").min(0.0),
+        EPS = V::parameter("eps", 0.05, "m", "Safety distance eps between vehicle and obstacle spheres (eq. 4.38)").min(0.0),
+        BACKOFF = V::parameter("backoff", 0.003, "m", "Added to eps inside the controller (absorbs model mismatch)").min(0.0),
+        FIRST_STAGE = V::parameter("first_stage", 2.0, "", "First prediction stage with obstacle constraints").integer().range(1.0, 200.0),
+        OBS_L1 = V::parameter("obstacle_l1", 1e4, "1/m", "Linear penalty on the obstacle slack").min(0.0),
+        OBS_L2 = V::parameter("obstacle_l2", 5e3, "1/m2", "Quadratic penalty on the obstacle slack").min(0.0),
+        SOLVE_TIME = V::output("solve_time", "s", "Wall time of the last solve (all its QPs)").feedthrough(),
+        QP_ITERATIONS = V::output("qp_iterations", "", "Clarabel iterations of the last solve").integer().feedthrough(),
+        SQP_ITERATIONS = V::output("sqp_iterations", "", "QPs of the last solve").integer().feedthrough(),
+        STATUS = V::output("status", "", "0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover").integer().feedthrough(),
+        COST = V::output("cost", "1", "QP objective of the last solve").feedthrough(),
+        FAILURES = V::output("failures", "", "Failed solves so far").integer().feedthrough(),
+        SLACK = V::output("slack", "m", "Largest obstacle slack of the last solve").feedthrough(),
+        CLEARANCE = V::output("clearance", "m", "Clearance now: smallest |xi - c_i| - (d_q + d_i)/2 over the obstacles (1e9 without obstacles)").feedthrough(),
+        MIN_CLEARANCE = V::output("min_clearance", "m", "Smallest clearance over the predicted plan (1e9 without obstacles)").feedthrough(),
+        ACTIVE_OBSTACLES = V::output("active_obstacles", "", "Obstacles whose half-space is active (within 1 mm) somewhere on the horizon").integer().feedthrough(),
+        QE_W = V::output("qe_w", "1", "Error quaternion q_d* x q, scalar part (sign-fixed, >= 0)").feedthrough(),
+        QE_X = V::output("qe_x", "1", "Error quaternion, x part").feedthrough(),
+        QE_Y = V::output("qe_y", "1", "Error quaternion, y part").feedthrough(),
+        QE_Z = V::output("qe_z", "1", "Error quaternion, z part").feedthrough(),
+        W_CMD1 = V::output("w_cmd[1]", "rad/s", "Rotor speed 1 of the command (allocation)").feedthrough(),
+        W_CMD2 = V::output("w_cmd[2]", "rad/s", "Rotor speed 2 of the command").feedthrough(),
+        W_CMD3 = V::output("w_cmd[3]", "rad/s", "Rotor speed 3 of the command").feedthrough(),
+        W_CMD4 = V::output("w_cmd[4]", "rad/s", "Rotor speed 4 of the command").feedthrough(),
+        PRED_X = V::output("pred_x", "m", "Predicted x one step ahead").feedthrough(),
+        PRED_Y = V::output("pred_y", "m", "Predicted y one step ahead").feedthrough(),
+        PRED_Z = V::output("pred_z", "m", "Predicted z one step ahead").feedthrough(),
+    }
+}
+
+/// The settings from a value table of `qnmpc` (also used by the tests: the table is the one
+/// source of the defaults).
+pub fn settings(v: &Values, s: &CascadeSettings) -> Result<QnmpcSettings, ModelError> {
+    use qnmpc_vars::*;
+    let n_obs = v.int(N_OBSTACLES) as usize;
+    let (xs, ys, zs, ds) = (v.reals::<OBSTACLE_SLOTS>(OBS_X), v.reals::<OBSTACLE_SLOTS>(OBS_Y), v.reals::<OBSTACLE_SLOTS>(OBS_Z), v.reals::<OBSTACLE_SLOTS>(OBS_D));
+    let obstacles = (0..n_obs.min(OBSTACLE_SLOTS)).map(|i| Obstacle { centre: Vector3::new(xs[i], ys[i], zs[i]), diameter: ds[i] }).collect();
+    let settings = QnmpcSettings {
+        model: QuatModel { mass: s.model.mass, gravity: s.model.gravity, inertia: s.model.inertia, drag: s.model.drag },
+        rotors: Rotors { b: v.real(B), d: v.real(D), l: v.real(L), w_max: v.real(W_MAX) },
+        h: s.h,
+        horizon: v.int(HORIZON) as usize,
+        mode: if v.int(MODE) == 1 { Mode::Sqp } else { Mode::Rti },
+        sqp_max_iter: v.int(SQP_MAX_ITER) as usize,
+        sqp_tol: v.real(SQP_TOL),
+        max_qp_iter: v.int(QP_MAX_ITER) as u32,
+        kp: Vector3::from(v.reals::<3>(KP_X)),
+        kd: Vector3::from(v.reals::<3>(KD_X)),
+        limit: s.limit,
+        q: v.reals::<13>(Q_X),
+        q_terminal: v.reals::<13>(QT_X),
+        r: v.reals::<4>(R_T),
+        obstacles,
+        vehicle_diameter: v.real(VEHICLE_D),
+        eps: v.real(EPS),
+        backoff: v.real(BACKOFF),
+        first_stage: v.int(FIRST_STAGE) as usize,
+        slack_l1: v.real(OBS_L1),
+        slack_l2: v.real(OBS_L2),
+    };
+    Ok(settings)
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct QnmpcDecl;
+
+impl Declaration for QnmpcDecl {
+    type C = Qnmpc;
+    const IDENTIFIER: &'static str = "qnmpc";
+    const DESCRIPTION: &'static str = "Quaternion NMPC with PD outer loop and obstacle avoidance (SPEC 7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel";
+    const VARIABLES: &'static [Variable] = qnmpc_vars::VARIABLES;
+
+    fn build(v: &Values, s: CascadeSettings) -> Result<Qnmpc, ModelError> {
+        Qnmpc::new(settings(v, &s)?).map_err(ModelError::new)
+    }
+
+    fn diagnostics(c: &mut Qnmpc, _t: f64, _x: &State, _tr: &Trajectory, v: &mut Values) {
+        use qnmpc_vars::*;
+        let st = &c.stats;
+        v.set_real(SOLVE_TIME, st.solve_seconds);
+        v.set_int(QP_ITERATIONS, st.qp_iterations as i32);
+        v.set_int(SQP_ITERATIONS, st.sqp_iterations as i32);
+        v.set_int(STATUS, st.status as i32);
+        v.set_real(COST, if st.cost.is_finite() { st.cost } else { 0.0 });
+        v.set_int(FAILURES, st.failures as i32);
+        v.set_real(SLACK, st.max_slack);
+        let finite = |x: f64| if x.is_finite() { x } else { 1e9 };
+        v.set_real(CLEARANCE, finite(st.clearance));
+        v.set_real(MIN_CLEARANCE, finite(st.min_clearance_horizon));
+        v.set_int(ACTIVE_OBSTACLES, st.active_obstacles as i32);
+        v.set_reals(QE_W, &st.q_error);
+        v.set_reals(W_CMD1, &st.rotor_speeds);
+        v.set_reals(PRED_X, &st.predicted[0..3]);
+    }
+}
+
+pub type QnmpcFmu = ControllerFmu<QnmpcDecl>;
