@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{460822c6-da9f-5ca9-b14e-89a72c77b631}" description="Predictive sliding-mode control (SPEC 7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{75d03c35-f329-51e0-bf72-c761c4c61e65}" description="Predictive sliding-mode control (SPEC 7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="psmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -269,64 +269,64 @@
       <Real unit="1" min="0.0" start="1e-6"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="integrator" valueReference="60" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 62 -->
-    <ScalarVariable name="state_set" valueReference="61" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="u_T_min" valueReference="62" description="Input box: smallest thrust" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="u_T_max" valueReference="63" description="Input box: largest thrust (rotor limit, eq. 2.23)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="9.3585"/>
-    </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="u_tau_xy" valueReference="64" description="Input box: largest |tau_x|, |tau_y|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.5849"/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="u_tau_z" valueReference="65" description="Input box: largest |tau_z|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0507"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="slack_l1" valueReference="66" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1000.0"/>
-    </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="slack_l2" valueReference="67" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10000.0"/>
-    </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="qp_max_iter" valueReference="68" description="Clarabel iterations at most per QP" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qp_max_iter" valueReference="60" description="Clarabel iterations at most per QP" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="50"/>
     </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="solve_time" valueReference="69" description="Wall time of the last solve (all its QPs)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 62 -->
+    <ScalarVariable name="solve_time" valueReference="61" description="Wall time of the last solve (references, linearisation and all its QPs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="qp_iterations" valueReference="70" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
+    <!-- index 63 -->
+    <ScalarVariable name="qp_iterations" valueReference="62" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="sqp_iterations" valueReference="71" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
+    <!-- index 64 -->
+    <ScalarVariable name="sqp_iterations" valueReference="63" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="status" valueReference="72" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
+    <!-- index 65 -->
+    <ScalarVariable name="status" valueReference="64" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="cost" valueReference="73" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
+    <!-- index 66 -->
+    <ScalarVariable name="cost" valueReference="65" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 75 -->
-    <ScalarVariable name="failures" valueReference="74" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+    <!-- index 67 -->
+    <ScalarVariable name="failures" valueReference="66" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="integrator" valueReference="67" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="state_set" valueReference="68" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="u_T_min" valueReference="69" description="Input box: smallest thrust" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="u_T_max" valueReference="70" description="Input box: largest thrust (rotor limit, eq. 2.23)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="9.3585"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="u_tau_xy" valueReference="71" description="Input box: largest |tau_x|, |tau_y|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.5849"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="u_tau_z" valueReference="72" description="Input box: largest |tau_z|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0507"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="slack_l1" valueReference="73" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1000.0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="slack_l2" valueReference="74" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 76 -->
     <ScalarVariable name="slack" valueReference="75" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
@@ -548,12 +548,12 @@
       <Unknown index="54" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="55" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="56" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="70" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="71" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="72" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="73" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="74" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="75" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="62" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="63" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="64" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="65" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="66" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="67" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="76" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="77" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="78" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
@@ -592,12 +592,12 @@
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
       <Unknown index="76"/>
       <Unknown index="77"/>
       <Unknown index="78"/>

@@ -40,9 +40,54 @@ pub struct Command {
     pub desired: Vector3<f64>,
 }
 
+/// The command computed for one `(t, state)`: the FMU shell reads the outputs and then steps
+/// with the same inputs, and the step reuses the command instead of solving again.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct CommandCache(Option<(f64, State, Command)>);
+
+impl CommandCache {
+    pub fn get(&self, t: f64, x: &State) -> Option<Command> {
+        self.0.filter(|(tc, xc, _)| *tc == t && xc == x).map(|(_, _, c)| c)
+    }
+
+    pub fn put(&mut self, t: f64, x: &State, c: Command) -> Command {
+        self.0 = Some((t, *x, c));
+        c
+    }
+
+    pub fn clear(&mut self) {
+        self.0 = None;
+    }
+}
+
 pub trait Controller {
     fn command(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command;
     fn advance(&mut self, t: f64, h: f64, x: &State, trajectory: &Trajectory);
+}
+
+/// A controller that solves once per `(t, state)` and moves its own state on after the step
+/// (the predictive controllers); [`Controller`] follows from it.
+pub trait SolveOnce {
+    fn solve(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command;
+    fn cache(&mut self) -> &mut CommandCache;
+    /// After the command for `(t, x)` was applied over a step (e.g. shift the plan).
+    fn after_step(&mut self);
+}
+
+impl<C: SolveOnce> Controller for C {
+    fn command(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command {
+        if let Some(c) = self.cache().get(t, x) {
+            return c;
+        }
+        let c = self.solve(t, x, trajectory);
+        self.cache().put(t, x, c)
+    }
+
+    fn advance(&mut self, t: f64, _h: f64, x: &State, trajectory: &Trajectory) {
+        self.command(t, x, trajectory);
+        self.cache().clear();
+        self.after_step();
+    }
 }
 
 /// Quadrotor constants the controllers' design model uses (SPEC §2, §3.2).

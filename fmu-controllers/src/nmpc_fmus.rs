@@ -11,15 +11,36 @@ use crate::nmpc::{Cost, Integrator, Mode, Nmpc, NmpcSettings};
 use crate::shell::{ControllerFmu, Declaration};
 use crate::trajectory::Trajectory;
 
-/// The entries both predictive controllers add to the shell (one macro so that the two tables
-/// cannot drift apart); `$($rest)*` are the controller's own.
-macro_rules! predictive_variables {
-    ($($rest:tt)*) => {
+/// The entries every controller on the NMPC engine adds to the shell, right after the common
+/// table (so their value references are the same in `nmpc`, `psmc` and `qnmpc`: one
+/// [`write_engine_stats`] serves all three); `horizon` is the default of `N`, `$($rest)*` the
+/// controller's own entries.
+#[macro_export]
+macro_rules! engine_variables {
+    (horizon = $n:expr; $($rest:tt)*) => {
         $crate::controller_variables! {
-            HORIZON = V::parameter("N", 20.0, "", "Prediction horizon (stages of h)").integer().range(1.0, 200.0),
+            HORIZON = V::parameter("N", $n, "", "Prediction horizon (stages of h)").integer().range(1.0, 200.0),
             MODE = V::parameter("mode", 0.0, "", "0 = real-time iteration (one QP per step), 1 = converged SQP").integer().range(0.0, 1.0),
             SQP_MAX_ITER = V::parameter("sqp_max_iter", 10.0, "", "SQP iterations at most (mode 1)").integer().range(1.0, 100.0),
             SQP_TOL = V::parameter("sqp_tol", 1e-6, "1", "SQP stops when no input changes by more than this (N or N.m)").min(0.0),
+            QP_MAX_ITER = V::parameter("qp_max_iter", 50.0, "", "Clarabel iterations at most per QP").integer().range(1.0, 1000.0),
+            SOLVE_TIME = V::output("solve_time", "s", "Wall time of the last solve (references, linearisation and all its QPs)").feedthrough(),
+            QP_ITERATIONS = V::output("qp_iterations", "", "Clarabel iterations of the last solve").integer().feedthrough(),
+            SQP_ITERATIONS = V::output("sqp_iterations", "", "QPs of the last solve").integer().feedthrough(),
+            STATUS = V::output("status", "", "0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover").integer().feedthrough(),
+            COST = V::output("cost", "1", "QP objective of the last solve").feedthrough(),
+            FAILURES = V::output("failures", "", "Failed solves so far").integer().feedthrough(),
+            $($rest)*
+        }
+    };
+}
+
+/// The entries both Euler-model predictive controllers add (one macro so that the two tables
+/// cannot drift apart); `$($rest)*` are the controller's own.
+macro_rules! predictive_variables {
+    ($($rest:tt)*) => {
+        $crate::engine_variables! {
+            horizon = 20.0;
             INTEGRATOR = V::parameter("integrator", 0.0, "", "Prediction: 0 = RK4, 1 = forward Euler").integer().range(0.0, 1.0),
             STATE_SET = V::parameter("state_set", 0.0, "", "Soft state set: 0 = |phi|, |theta| <= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])").integer().range(0.0, 1.0),
             U_T_MIN = V::parameter("u_T_min", 0.0, "N", "Input box: smallest thrust").min(0.0),
@@ -28,13 +49,6 @@ macro_rules! predictive_variables {
             U_TAU_Z = V::parameter("u_tau_z", 0.0507, "N.m", "Input box: largest |tau_z|").min(0.0),
             SLACK_L1 = V::parameter("slack_l1", 1e3, "1", "Linear penalty on the state-constraint slack").min(0.0),
             SLACK_L2 = V::parameter("slack_l2", 1e4, "1", "Quadratic penalty on the state-constraint slack").min(0.0),
-            QP_MAX_ITER = V::parameter("qp_max_iter", 50.0, "", "Clarabel iterations at most per QP").integer().range(1.0, 1000.0),
-            SOLVE_TIME = V::output("solve_time", "s", "Wall time of the last solve (all its QPs)").feedthrough(),
-            QP_ITERATIONS = V::output("qp_iterations", "", "Clarabel iterations of the last solve").integer().feedthrough(),
-            SQP_ITERATIONS = V::output("sqp_iterations", "", "QPs of the last solve").integer().feedthrough(),
-            STATUS = V::output("status", "", "0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover").integer().feedthrough(),
-            COST = V::output("cost", "1", "QP objective of the last solve").feedthrough(),
-            FAILURES = V::output("failures", "", "Failed solves so far").integer().feedthrough(),
             SLACK = V::output("slack", "1", "Largest state-constraint slack of the last solve").feedthrough(),
             PRED_X = V::output("pred_x", "m", "Predicted x one step ahead").feedthrough(),
             PRED_Y = V::output("pred_y", "m", "Predicted y one step ahead").feedthrough(),
@@ -153,15 +167,21 @@ fn base(v: &Values, s: &CascadeSettings, cost: Cost, r: [f64; 4], q: [f64; 12], 
     })
 }
 
+/// The engine's outputs (same value references in every table built by `engine_variables!`).
+pub fn write_engine_stats(v: &mut Values, solve_seconds: f64, qp_iterations: u32, sqp_iterations: u32, status: u8, cost: f64, failures: u32) {
+    use nmpc_vars as n;
+    v.set_real(n::SOLVE_TIME, solve_seconds);
+    v.set_int(n::QP_ITERATIONS, qp_iterations as i32);
+    v.set_int(n::SQP_ITERATIONS, sqp_iterations as i32);
+    v.set_int(n::STATUS, status as i32);
+    v.set_real(n::COST, if cost.is_finite() { cost } else { 0.0 });
+    v.set_int(n::FAILURES, failures as i32);
+}
+
 fn write_stats(c: &Nmpc, v: &mut Values) {
     use nmpc_vars as n;
     let st = &c.stats;
-    v.set_real(n::SOLVE_TIME, st.solve_seconds);
-    v.set_int(n::QP_ITERATIONS, st.qp_iterations as i32);
-    v.set_int(n::SQP_ITERATIONS, st.sqp_iterations as i32);
-    v.set_int(n::STATUS, st.status as i32);
-    v.set_real(n::COST, if st.cost.is_finite() { st.cost } else { 0.0 });
-    v.set_int(n::FAILURES, st.failures as i32);
+    write_engine_stats(v, st.solve_seconds, st.qp_iterations, st.sqp_iterations, st.status, st.cost, st.failures);
     v.set_real(n::SLACK, st.max_slack);
     v.set_reals(n::PRED_X, &st.predicted[0..3]);
     v.set_reals(n::PRED_PHI, &st.predicted[6..9]);
@@ -240,5 +260,11 @@ mod tests {
         for i in 0..crate::shell::common::VARIABLES.len() {
             assert_eq!(a[i].name, crate::shell::common::VARIABLES[i].name);
         }
+        // the engine's entries sit at the same value references in qnmpc's table
+        let q = crate::qnmpc_fmu::qnmpc_vars::VARIABLES;
+        for i in 0..=super::nmpc_vars::FAILURES as usize {
+            assert_eq!(a[i].name, q[i].name);
+        }
+        assert_eq!(super::nmpc_vars::FAILURES, crate::qnmpc_fmu::qnmpc_vars::FAILURES);
     }
 }

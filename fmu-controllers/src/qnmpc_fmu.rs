@@ -18,12 +18,8 @@ use crate::trajectory::Trajectory;
 pub const OBSTACLE_SLOTS: usize = 8;
 
 pub mod qnmpc_vars {
-    crate::controller_variables! {
-        HORIZON = V::parameter("N", 30.0, "", "Prediction horizon (stages of h)").integer().range(1.0, 200.0),
-        MODE = V::parameter("mode", 0.0, "", "0 = real-time iteration (one QP per step), 1 = converged SQP").integer().range(0.0, 1.0),
-        SQP_MAX_ITER = V::parameter("sqp_max_iter", 10.0, "", "SQP iterations at most (mode 1)").integer().range(1.0, 100.0),
-        SQP_TOL = V::parameter("sqp_tol", 1e-6, "1", "SQP stops when no input changes by more than this (N or N.m)").min(0.0),
-        QP_MAX_ITER = V::parameter("qp_max_iter", 50.0, "", "Clarabel iterations at most per QP").integer().range(1.0, 1000.0),
+    crate::engine_variables! {
+        horizon = 30.0;
         KP_X = V::parameter("kp_x", 3.0, "1/s2", "Outer PD position gain K_p, x (eq. 4.28)").min(0.0),
         KP_Y = V::parameter("kp_y", 3.0, "1/s2", "Outer PD position gain K_p, y").min(0.0),
         KP_Z = V::parameter("kp_z", 5.0, "1/s2", "Outer PD position gain K_p, z").min(0.0),
@@ -103,12 +99,6 @@ pub mod qnmpc_vars {
         FIRST_STAGE = V::parameter("first_stage", 2.0, "", "First prediction stage with obstacle constraints").integer().range(1.0, 200.0),
         OBS_L1 = V::parameter("obstacle_l1", 1e4, "1/m", "Linear penalty on the obstacle slack").min(0.0),
         OBS_L2 = V::parameter("obstacle_l2", 5e3, "1/m2", "Quadratic penalty on the obstacle slack").min(0.0),
-        SOLVE_TIME = V::output("solve_time", "s", "Wall time of the last solve (all its QPs)").feedthrough(),
-        QP_ITERATIONS = V::output("qp_iterations", "", "Clarabel iterations of the last solve").integer().feedthrough(),
-        SQP_ITERATIONS = V::output("sqp_iterations", "", "QPs of the last solve").integer().feedthrough(),
-        STATUS = V::output("status", "", "0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover").integer().feedthrough(),
-        COST = V::output("cost", "1", "QP objective of the last solve").feedthrough(),
-        FAILURES = V::output("failures", "", "Failed solves so far").integer().feedthrough(),
         SLACK = V::output("slack", "m", "Largest obstacle slack of the last solve").feedthrough(),
         CLEARANCE = V::output("clearance", "m", "Clearance now: smallest |xi - c_i| - (d_q + d_i)/2 over the obstacles (1e9 without obstacles)").feedthrough(),
         MIN_CLEARANCE = V::output("min_clearance", "m", "Smallest clearance over the predicted plan (1e9 without obstacles)").feedthrough(),
@@ -176,12 +166,7 @@ impl Declaration for QnmpcDecl {
     fn diagnostics(c: &mut Qnmpc, _t: f64, _x: &State, _tr: &Trajectory, v: &mut Values) {
         use qnmpc_vars::*;
         let st = &c.stats;
-        v.set_real(SOLVE_TIME, st.solve_seconds);
-        v.set_int(QP_ITERATIONS, st.qp_iterations as i32);
-        v.set_int(SQP_ITERATIONS, st.sqp_iterations as i32);
-        v.set_int(STATUS, st.status as i32);
-        v.set_real(COST, if st.cost.is_finite() { st.cost } else { 0.0 });
-        v.set_int(FAILURES, st.failures as i32);
+        crate::nmpc_fmus::write_engine_stats(v, st.solve_seconds, st.qp_iterations, st.sqp_iterations, st.status, st.cost, st.failures);
         v.set_real(SLACK, st.max_slack);
         let finite = |x: f64| if x.is_finite() { x } else { 1e9 };
         v.set_real(CLEARANCE, finite(st.clearance));

@@ -78,6 +78,23 @@ fn column(o: &Outcome, name: &str, scale: f64) -> Vec<f64> {
     o.series.get(name).map(|v| v.iter().map(|x| x * scale).collect()).unwrap_or_default()
 }
 
+type Chart3d<'a, 'b> = ChartContext<'a, SVGBackend<'b>, plotters::coord::ranged3d::Cartesian3d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+
+/// A 3D chart with x, y horizontal and z up (plotters' second axis is the vertical one, so
+/// points are `(x, z, y)`), the view used by every 3D plot.
+fn chart_3d<'a, 'b>(root: &'a Area<'b>, title: &str, xr: (f64, f64), yr: (f64, f64), zr: (f64, f64)) -> Result<Chart3d<'a, 'b>, String> {
+    root.fill(&WHITE).map_err(e)?;
+    let mut chart = ChartBuilder::on(root).caption(title, ("sans-serif", 18)).margin(20).build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1).map_err(e)?;
+    chart.with_projection(|mut pb| {
+        pb.pitch = 0.5;
+        pb.yaw = 0.6;
+        pb.scale = 0.8;
+        pb.into_matrix()
+    });
+    chart.configure_axes().draw().map_err(e)?;
+    Ok(chart)
+}
+
 /// Draw every plot the metrics spec allows; returns the files written.
 pub fn run_plots(o: &Outcome, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
@@ -147,19 +164,7 @@ pub fn run_plots(o: &Outcome, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf
             }
             let (xr, yr, zr) = (range(&all[0]), range(&all[1]), range(&all[2]));
             let root = SVGBackend::new(&path, (900, 800)).into_drawing_area();
-            root.fill(&WHITE).map_err(e)?;
-            let mut chart = ChartBuilder::on(&root)
-                .caption("trajectory", ("sans-serif", 18))
-                .margin(20)
-                .build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1)
-                .map_err(e)?;
-            chart.with_projection(|mut pb| {
-                pb.pitch = 0.5;
-                pb.yaw = 0.6;
-                pb.scale = 0.8;
-                pb.into_matrix()
-            });
-            chart.configure_axes().draw().map_err(e)?;
+            let mut chart = chart_3d(&root, "trajectory", xr, yr, zr)?;
             let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(stride(v[0].len())).map(|k| (v[0][k], v[2][k], v[1][k])).collect::<Vec<_>>();
             chart
                 .draw_series(LineSeries::new(pts(&p), BLUE.stroke_width(2)))
@@ -244,15 +249,7 @@ pub fn obstacle_plots(
     let path = out.join("obstacles_3d.svg");
     {
         let root = SVGBackend::new(&path, (900, 800)).into_drawing_area();
-        root.fill(&WHITE).map_err(e)?;
-        let mut chart = ChartBuilder::on(&root).caption("trajectory, obstacles and the swept tube", ("sans-serif", 18)).margin(20).build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1).map_err(e)?;
-        chart.with_projection(|mut pb| {
-            pb.pitch = 0.5;
-            pb.yaw = 0.6;
-            pb.scale = 0.8;
-            pb.into_matrix()
-        });
-        chart.configure_axes().draw().map_err(e)?;
+        let mut chart = chart_3d(&root, "trajectory, obstacles and the swept tube", xr, yr, zr)?;
         for s in spheres {
             let c = s.centre;
             for (rad, colour) in [(s.radius, RED.mix(1.0)), (s.safety, RED.mix(0.35))] {
@@ -335,27 +332,22 @@ pub fn obstacle_plots(
         root.present().map_err(e)?;
     }
     written.push(path);
-    let path = out.join("quaternion_error.svg");
-    {
-        let root = SVGBackend::new(&path, (1000, 400)).into_drawing_area();
-        root.fill(&WHITE).map_err(e)?;
-        let colours = [BLACK, BLUE, GREEN, MAGENTA];
-        let names = ["q_e0", "q_e1", "q_e2", "q_e3"];
-        let lines: Vec<(&str, Vec<f64>, RGBColor, bool)> = (0..4).map(|i| (names[i], column(o, &qe[i], 1.0), colours[i], false)).collect();
-        panel(&root, t, "error quaternion q_d* x q (sign-fixed)", "1", &lines, &[])?;
-        root.present().map_err(e)?;
-    }
-    written.push(path);
-    let path = out.join("rotor_speeds.svg");
-    {
-        let root = SVGBackend::new(&path, (1000, 400)).into_drawing_area();
-        root.fill(&WHITE).map_err(e)?;
-        let colours = [BLACK, BLUE, GREEN, MAGENTA];
-        let names = ["w1", "w2", "w3", "w4"];
-        let lines: Vec<(&str, Vec<f64>, RGBColor, bool)> = (0..4).map(|i| (names[i], column(o, &rotors[i], 1.0), colours[i], false)).collect();
-        panel(&root, t, "rotor speeds with the limits [0, w_max] (red)", "rad/s", &lines, &[0.0, w_max])?;
-        root.present().map_err(e)?;
-    }
-    written.push(path);
+    written.push(four_lines(o, out, "quaternion_error.svg", "error quaternion q_d* x q (sign-fixed)", "1", ["q_e0", "q_e1", "q_e2", "q_e3"], qe, &[])?);
+    written.push(four_lines(o, out, "rotor_speeds.svg", "rotor speeds with the limits [0, w_max] (red)", "rad/s", ["w1", "w2", "w3", "w4"], rotors, &[0.0, w_max])?);
     Ok(written)
+}
+
+/// One panel with four series over time.
+#[allow(clippy::too_many_arguments)]
+fn four_lines(o: &Outcome, out: &Path, file: &str, title: &str, unit: &str, names: [&str; 4], columns: &[String; 4], limits: &[f64]) -> Result<PathBuf, String> {
+    let path = out.join(file);
+    {
+        let root = SVGBackend::new(&path, (1000, 400)).into_drawing_area();
+        root.fill(&WHITE).map_err(e)?;
+        let colours = [BLACK, BLUE, GREEN, MAGENTA];
+        let lines: Vec<(&str, Vec<f64>, RGBColor, bool)> = (0..4).map(|i| (names[i], column(o, &columns[i], 1.0), colours[i], false)).collect();
+        panel(&root, &o.series.time, title, unit, &lines, limits)?;
+        root.present().map_err(e)?;
+    }
+    Ok(path)
 }

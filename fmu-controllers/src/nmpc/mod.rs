@@ -29,7 +29,7 @@ use nalgebra::{DMatrix, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::attitude::{thrust_and_attitude, wrap_pi, TiltLimit};
-use crate::controller::{Command, Controller, State};
+use crate::controller::{Command, CommandCache, SolveOnce, State};
 use crate::trajectory::{Reference, Trajectory};
 use euler_model::{EulerModel, NX, X};
 use ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow, NU, U};
@@ -132,7 +132,7 @@ pub struct Nmpc {
     urefs: Vec<U>,
     pub stats: Stats,
     #[serde(skip)]
-    cache: Option<(f64, State, Command)>,
+    cache: CommandCache,
     /// Force every QP to fail (tests of the fallback).
     #[serde(skip)]
     pub force_failure: bool,
@@ -223,7 +223,7 @@ impl Nmpc {
             ys: vec![X::zeros(); n + 1],
             urefs: vec![U::zeros(); n],
             stats: Stats::default(),
-            cache: None,
+            cache: CommandCache::default(),
             force_failure: false,
         })
     }
@@ -260,7 +260,7 @@ impl Nmpc {
     }
 
     /// Solve at `(t, x)`; returns the input to apply and the stage-0 reference.
-    fn solve(&mut self, t: f64, state: &State, traj: &Trajectory) -> Command {
+    fn solve_at(&mut self, t: f64, state: &State, traj: &Trajectory) -> Command {
         let started = Instant::now();
         let x0 = to_x(state);
         self.references(t, &x0, traj);
@@ -365,28 +365,19 @@ impl Nmpc {
         self.stats.cost = 0.0;
         Command { wrench: self.clamped(u), reference: traj.eval(t), desired: Vector3::new(y0[6], y0[7], y0[8]) }
     }
-
-    fn command_cached(&mut self, t: f64, x: &State, traj: &Trajectory) -> Command {
-        if let Some((tc, xc, c)) = &self.cache {
-            if *tc == t && xc == x {
-                return *c;
-            }
-        }
-        let c = self.solve(t, x, traj);
-        self.cache = Some((t, *x, c));
-        c
-    }
 }
 
-impl Controller for Nmpc {
-    fn command(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command {
-        self.command_cached(t, x, trajectory)
+impl SolveOnce for Nmpc {
+    fn solve(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command {
+        self.solve_at(t, x, trajectory)
+    }
+
+    fn cache(&mut self) -> &mut CommandCache {
+        &mut self.cache
     }
 
     /// Shift the plan by one stage (warm start of the next linearisation).
-    fn advance(&mut self, t: f64, _h: f64, x: &State, trajectory: &Trajectory) {
-        self.command_cached(t, x, trajectory);
-        self.cache = None;
+    fn after_step(&mut self) {
         let settings = &self.settings;
         self.plan.shift(|x, u| Self::step_model(settings, x, u));
     }

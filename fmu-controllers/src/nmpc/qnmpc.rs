@@ -45,7 +45,7 @@ use super::plan::Plan;
 use super::quat_model::{QuatModel, Xq, NQ};
 use super::{Mode, Status};
 use crate::attitude::{limited_thrust_and_attitude, TiltLimit};
-use crate::controller::{Command, Controller, State};
+use crate::controller::{Command, CommandCache, SolveOnce, State};
 use crate::trajectory::Trajectory;
 
 /// A spherical obstacle.
@@ -163,7 +163,7 @@ pub struct Qnmpc {
     #[serde(skip)]
     output_map: Option<DMatrix<f64>>,
     #[serde(skip)]
-    cache: Option<(f64, State, Command)>,
+    cache: CommandCache,
     #[serde(skip)]
     pub force_failure: bool,
 }
@@ -276,7 +276,7 @@ impl Qnmpc {
             ys: vec![Xq::zeros(); n + 1],
             urefs: vec![U::zeros(); n],
             output_map: Some(DMatrix::zeros(NQ, NQ)),
-            cache: None,
+            cache: CommandCache::default(),
             force_failure: false,
             settings,
         })
@@ -299,7 +299,7 @@ impl Qnmpc {
         (r.mix(&w2), std::array::from_fn(|i| w2[i].sqrt()))
     }
 
-    fn solve(&mut self, t: f64, state: &State, traj: &Trajectory) -> Command {
+    fn solve_at(&mut self, t: f64, state: &State, traj: &Trajectory) -> Command {
         let started = Instant::now();
         let s = &self.settings;
         let (_, desired, qd) = s.desired(state, traj, t);
@@ -420,27 +420,19 @@ impl Qnmpc {
         self.stats.cost = 0.0;
         Command { wrench: u, reference: traj.eval(t), desired }
     }
-
-    fn command_cached(&mut self, t: f64, x: &State, traj: &Trajectory) -> Command {
-        if let Some((tc, xc, c)) = &self.cache {
-            if *tc == t && xc == x {
-                return *c;
-            }
-        }
-        let c = self.solve(t, x, traj);
-        self.cache = Some((t, *x, c));
-        c
-    }
 }
 
-impl Controller for Qnmpc {
-    fn command(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command {
-        self.command_cached(t, x, trajectory)
+impl SolveOnce for Qnmpc {
+    fn solve(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command {
+        self.solve_at(t, x, trajectory)
     }
 
-    fn advance(&mut self, t: f64, _h: f64, x: &State, trajectory: &Trajectory) {
-        self.command_cached(t, x, trajectory);
-        self.cache = None;
+    fn cache(&mut self) -> &mut CommandCache {
+        &mut self.cache
+    }
+
+    /// Shift the plan by one stage (warm start of the next linearisation).
+    fn after_step(&mut self) {
         let (model, h) = (self.settings.model, self.settings.h);
         self.plan.shift(|x, u| model.step(x, u, h));
     }

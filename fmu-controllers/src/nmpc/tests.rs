@@ -6,6 +6,7 @@ use nalgebra::{DMatrix, Vector3};
 use super::euler_model::{EulerModel, NU, NX, U, X};
 use super::ocp::{InputRow, Layout, Ocp, QpStatus};
 use super::*;
+use crate::controller::Controller;
 use crate::trajectory::{Shape, Trajectory};
 
 pub fn thesis_model() -> EulerModel {

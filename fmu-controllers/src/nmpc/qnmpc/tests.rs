@@ -5,6 +5,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 use super::*;
+use crate::controller::Controller;
 use crate::closed_loop_tests::{fly_with, Flight, Trace};
 use crate::trajectory::{Shape, Trajectory};
 use fmu_plant::plant::Initial;
