@@ -318,7 +318,7 @@ fn every_thesis_scenario_runs_through_the_master_with_its_controllers() {
             }
             let p = m.prmse_cm.unwrap();
             // the start-up transients dominate (the runs start up to 1.7 m away); the worst of
-            // these runs is SMC on the 25 m disturbed spiral at 121 cm (docs/results/RESULTS.md)
+            // these runs is SMC on the 25 m disturbed spiral at 121 cm (docs/RESULTS.md)
             assert!(p < 150.0, "{name} with {c}: PRMSE {p} cm");
             assert!(column(&o, "plant.z").len() > 1000);
         }
@@ -373,4 +373,25 @@ fn our_fmus_pass_our_validator() {
     }, &[]);
     let problems = quadsim::inspect::structural_problems(&bad);
     assert!(problems.iter().any(|p| p.contains("unit 'rad/s'")), "{problems:?}");
+}
+
+#[test]
+fn the_committed_results_document_is_current() {
+    // rerun a subset of `quadsim report`'s runs and compare with the committed metrics and the
+    // committed docs/RESULTS.md (every run is deterministic; regenerate with `quadsim report`)
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let doc = std::fs::read_to_string(root.join("docs/RESULTS.md")).expect("docs/RESULTS.md is committed");
+    for (scenario, controller) in [("ch4-nominal", "dsmc"), ("ch4-wind", "pid"), ("ch4-mismatch", "pid")] {
+        let scn = Scenario::load(scenario).unwrap().with_controller("ctrl", controller).unwrap();
+        let o = run(&scn, &opts(None)).unwrap_or_else(|e| panic!("{scenario} with {controller}: {e}"));
+        let m = quadsim::metrics::compute(&o, &scn.metrics);
+        let path = root.join(format!("docs/results/{scenario}-{controller}/metrics.json"));
+        let committed: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        for (name, now) in [("prmse_cm", m.prmse_cm.unwrap()), ("armse_deg", m.armse_deg.unwrap())] {
+            let then = committed[name].as_f64().unwrap_or_else(|| panic!("{}: no {name}", path.display()));
+            assert!((now - then).abs() <= 1e-9 * then.abs().max(1.0), "{scenario} with {controller}: {name} is {now} now, {then} in {} (rerun quadsim report)", path.display());
+        }
+        let row = format!("| {} | {:.3} | {:.3} |", controller.to_uppercase(), m.prmse_cm.unwrap(), m.armse_deg.unwrap());
+        assert!(doc.contains(&row), "docs/RESULTS.md lacks the row '{row}' (rerun quadsim report)");
+    }
 }

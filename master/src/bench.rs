@@ -8,7 +8,7 @@
 //!   master adds (signals, schedule, bus copies, NaN checks, recording, the clock reads
 //!   themselves);
 //! - **speed-up** = the fmpy loop's step-loop time / ours, with
-//!   `tests/python/closed_loop.py` (embedded in the binary) driving the same FMUs with fmpy's
+//!   `examples/fmpy_closed_loop.py` (embedded in the binary) driving the same FMUs with fmpy's
 //!   `FMU2Slave` from Python in the same Gauss-Seidel order.
 
 use std::path::{Path, PathBuf};
@@ -17,7 +17,7 @@ use crate::metrics::time_stats;
 use crate::scenario::Scenario;
 use crate::sim::{run, RunOptions};
 
-pub const FMPY_LOOP: &str = include_str!("../../tests/python/closed_loop.py");
+pub const FMPY_LOOP: &str = include_str!("../../examples/fmpy_closed_loop.py");
 
 pub struct BenchReport {
     pub steps: u64,
@@ -78,7 +78,9 @@ pub fn bench(fmu_dir: Option<&Path>, repeat: usize, python: Option<&Path>) -> Re
             let out = std::process::Command::new(py)
                 .arg(&script)
                 .arg(&fmus)
+                .arg("--bench")
                 .arg(format!("{}", scn.stop - scn.start))
+                .arg("--repeat")
                 .arg(format!("{}", repeat.max(1)))
                 .output()
                 .map_err(|e| format!("{}: {e}", py.display()))?;

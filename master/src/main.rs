@@ -61,8 +61,15 @@ enum Command {
     Report {
         #[arg(long)]
         fmu_dir: Option<PathBuf>,
-        #[arg(long, default_value = "docs/results")]
+        /// Writes OUT/RESULTS.md and the runs' folders in OUT/results/.
+        #[arg(long, default_value = "docs")]
         out: PathBuf,
+        /// Monte-Carlo seeds of ch4-wind and ch4-mismatch: `0..50` or `1,2,7`; `none` skips them.
+        #[arg(long, default_value = "0..50")]
+        seeds: String,
+        /// Threads of the Monte-Carlo sweeps (default: all cores).
+        #[arg(long)]
+        jobs: Option<usize>,
     },
     /// Benchmark NMPC and PSMC: per-step solve time, iterations, tracking, both modes; with --python, against CasADi + IPOPT.
     BenchMpc {
@@ -257,10 +264,12 @@ fn run(cli: Cli) -> Result<(), String> {
             }
             Ok(())
         }
-        Command::Report { fmu_dir, out } => {
+        Command::Report { fmu_dir, out, seeds, jobs } => {
             logging::init(true);
             let t0 = std::time::Instant::now();
-            let path = quadsim::report::report(fmu_dir.as_deref(), &out)?;
+            let seeds = if seeds == "none" { Vec::new() } else { quadsim::sweep::parse_seeds(&seeds)? };
+            let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+            let path = quadsim::report::report(fmu_dir.as_deref(), &out, &seeds, jobs)?;
             println!("wrote {} in {:.1} s", path.display(), t0.elapsed().as_secs_f64());
             Ok(())
         }

@@ -351,3 +351,40 @@ fn four_lines(o: &Outcome, out: &Path, file: &str, title: &str, unit: &str, name
     }
     Ok(path)
 }
+
+/// Box plots of one figure per group (e.g. PRMSE per controller over the seeds of a sweep):
+/// median, quartiles and whiskers at 1.5 IQR (plotters' `Quartiles`).
+pub fn box_plot(path: &Path, title: &str, unit: &str, groups: &[(String, Vec<f64>)]) -> Result<(), String> {
+    let groups: Vec<(String, Vec<f64>)> = groups.iter().map(|(n, v)| (n.clone(), v.iter().copied().filter(|x| x.is_finite()).collect::<Vec<f64>>())).filter(|(_, v)| !v.is_empty()).collect();
+    if groups.is_empty() {
+        return Ok(());
+    }
+    let all: Vec<&[f64]> = groups.iter().map(|(_, v)| v.as_slice()).collect();
+    let (lo, hi) = range(&all);
+    let root = SVGBackend::new(path, (200 + 160 * groups.len() as u32, 500)).into_drawing_area();
+    root.fill(&WHITE).map_err(e)?;
+    let n = groups.len() as i32;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 16))
+        .margin(10)
+        .x_label_area_size(30)
+        .y_label_area_size(60)
+        .build_cartesian_2d((0..n).into_segmented(), (lo as f32)..(hi as f32))
+        .map_err(e)?;
+    let names: Vec<String> = groups.iter().map(|(g, _)| g.clone()).collect();
+    chart
+        .configure_mesh()
+        .y_desc(unit)
+        .x_label_formatter(&|v| match v {
+            SegmentValue::CenterOf(i) | SegmentValue::Exact(i) => names.get(*i as usize).cloned().unwrap_or_default(),
+            SegmentValue::Last => String::new(),
+        })
+        .draw()
+        .map_err(e)?;
+    for (i, (_, v)) in groups.iter().enumerate() {
+        let q = Quartiles::new(v);
+        chart.draw_series(std::iter::once(Boxplot::new_vertical(SegmentValue::CenterOf(i as i32), &q).width(30).style(BLUE))).map_err(e)?;
+    }
+    root.present().map_err(e)?;
+    Ok(())
+}

@@ -1,23 +1,28 @@
 """Our master against two independent FMI masters on the same closed loop (plant + motors +
-Dryden wind + PID on the helix, the built-in `default` scenario):
+Dryden wind + a controller on the helix, the built-in `default` scenario):
 
-- an fmpy FMU2Slave loop in Gauss-Seidel order gives the same results as `quadsim run` to 1e-12;
-- libcosimpy (libcosim, Jacobi: every slave steps on the previous outputs) gives the same
-  results as `quadsim run --jacobi` to 1e-12.
+- the fmpy example (`examples/fmpy_closed_loop.py`, Gauss-Seidel order) gives the same results
+  as `quadsim run default --controller C` to 1e-12, for a cascade and a predictive controller;
+- libcosimpy (libcosim, Jacobi: every slave steps on the previous outputs, one step of delay per
+  connection) gives the same results as `quadsim run --jacobi` to 1e-12, and its tracking error
+  is compared with our Gauss-Seidel run's.
 """
 import csv
 import os
 import pathlib
 import subprocess
+import sys
 
 import fmpy
+import pytest
 from libcosimpy.CosimExecution import CosimExecution
 from libcosimpy.CosimObserver import CosimObserver
 from libcosimpy.CosimSlave import CosimLocalSlave
 
-import closed_loop as cl
-
 ROOT = pathlib.Path(__file__).parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+import fmpy_closed_loop as cl  # noqa: E402
+
 QUADSIM = os.environ.get("QUADSIM", str(ROOT / "target" / "release" / "quadsim"))
 TOL = 1e-12
 
@@ -37,18 +42,35 @@ def worst_difference(a, b):
     return max(abs(x - y) / max(1.0, abs(x)) for x, y in zip(a, b))
 
 
-def test_fmpy_gauss_seidel_loop_equals_quadsim_run(fmus, tmp_path):
-    ours = quadsim_run(fmus, tmp_path)
-    times, series, _ = cl.run(fmus, stop=30.0)
+def prmse_cm(series, rows):
+    e2 = [sum((series[f"plant.{a}"][k] - series[f"ctrl.{a}_ref"][k]) ** 2 for a in "xyz") for k in rows]
+    return 100 * (sum(e2) / len(e2)) ** 0.5
+
+
+@pytest.mark.parametrize("controller", ["pid", "ibc", "nmpc"])
+def test_the_fmpy_example_equals_quadsim_run(fmus, tmp_path, controller):
+    ours = quadsim_run(fmus, tmp_path, "--controller", controller)
+    times, series, _ = cl.run(fmus, stop=30.0, controller=controller)
     assert len(times) == len(ours["time"]) == 3001
     assert worst_difference(times, ours["time"]) == 0.0
     for col, values in series.items():
         d = worst_difference(values, ours[col])
-        assert d <= TOL, f"{col}: differs by {d}"
+        assert d <= TOL, f"{controller}: {col} differs by {d}"
     # and the loop really flew the helix
     err = [((ours["plant.x"][k] - ours["ctrl.x_ref"][k]) ** 2 + (ours["plant.y"][k] - ours["ctrl.y_ref"][k]) ** 2) ** 0.5
            for k in range(2500, 3001)]
-    assert max(err) < 0.1
+    assert max(err) < 0.1, f"{controller}: error {max(err)} m at the end"
+
+
+def test_the_fmpy_example_runs_as_a_script(fmus, tmp_path):
+    out = tmp_path / "loop.csv"
+    r = subprocess.run([sys.executable, str(ROOT / "examples" / "fmpy_closed_loop.py"), str(fmus), "--stop", "2", "--csv", str(out)],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "PRMSE" in r.stdout
+    with open(out) as f:
+        rows = list(csv.reader(f))
+    assert rows[0][0] == "time" and len(rows) == 202
 
 
 def vrs(path):
@@ -83,15 +105,24 @@ def test_libcosim_jacobi_equals_quadsim_jacobi(fmus, tmp_path):
     connect("plant", "wind", cl.WIND_IN)
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
-    watch = {"plant": ["x", "y", "z", "phi", "theta", "psi"], "ctrl": cl.WRENCH + ["x_ref", "z_ref"]}
+    watch = {"plant": ["x", "y", "z", "phi", "theta", "psi"], "ctrl": cl.WRENCH + ["x_ref", "y_ref", "z_ref"]}
+    theirs = {f"{name}.{n}": [] for name, names in watch.items() for n in names}
     compared = 0
-    for k in range(1, int(stop / 0.5) + 1):
-        assert ex.step(step_count=50)
-        row = k * 50
+    for row in range(1, int(round(stop / 0.01)) + 1):
+        assert ex.step(step_count=1)
         for name, names in watch.items():
             values = obs.last_real_values(idx[name], [var[name][n].valueReference for n in names])
             for n, v in zip(names, values):
                 ref = ours[f"{name}.{n}"][row]
                 assert abs(v - ref) <= TOL * max(1.0, abs(ref)), f"{name}.{n} at t = {row * 0.01}: libcosim {v}, quadsim {ref}"
+                theirs[f"{name}.{n}"].append(v)
                 compared += 1
-    assert compared == 20 * 12
+    assert compared == 1000 * 13
+    # the tracking error of the Jacobi loop (one step of delay per connection) against ours
+    # (Gauss-Seidel, no delay) over the same 10 s: the delay costs a little, not the helix
+    gs = quadsim_run(fmus, tmp_path / "gs")
+    rows = range(1, 1001)
+    jacobi = prmse_cm(theirs, range(0, 1000))
+    ours_gs = prmse_cm(gs, rows)
+    print(f"PRMSE over 10 s: libcosim (Jacobi) {jacobi:.3f} cm, quadsim (Gauss-Seidel) {ours_gs:.3f} cm")
+    assert abs(jacobi - ours_gs) <= 0.25 * ours_gs, f"Jacobi {jacobi} cm against Gauss-Seidel {ours_gs} cm"

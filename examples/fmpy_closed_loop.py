@@ -1,13 +1,25 @@
-"""The default closed loop (plant + motors + Dryden wind + PID on the helix) driven by fmpy's
-FMU2Slave in a plain Python Gauss-Seidel loop: the same FMUs, parameters, connections and call
-sequence as `quadsim run default`, so both give the same numbers.
+"""The bundle from Python: fmpy loads the packed FMUs and a plain Gauss-Seidel loop connects
+plant + motors + Dryden wind + a controller of your choice on the helix. It is the built-in
+`default` scenario (same FMUs, parameters, connections and call sequence as
+`quadsim run default --controller NAME`), so both give the same numbers (the interop test checks
+them to 1e-12).
 
-Used by the interop test (results equal to 1e-12) and by `quadsim bench --python` (timing).
-Run it directly to time it:  python closed_loop.py FMU_DIR [SECONDS]
+    python examples/fmpy_closed_loop.py FMU_DIR [--controller pid] [--stop 30] [--csv out.csv] [--plot out.png]
+    python examples/fmpy_closed_loop.py FMU_DIR --bench SECONDS [--repeat 3]     # timing (quadsim bench)
+
+FMU_DIR is where `quadsim pack --out DIR` put the FMUs. `--plot` needs matplotlib.
+
+Gauss-Seidel by feedthrough: at each communication point the plant's outputs (no feedthrough)
+go to the wind and the controller, their outputs (feedthrough) to the plant and the motors, the
+motors' rotor speeds to the plant; then every FMU steps. The controller therefore acts on the
+current state without a step of delay. A Jacobi master (libcosim) steps every FMU on the previous
+outputs instead: one step of delay per connection.
 """
+import argparse
+import csv
+import pathlib
 import sys
 import time
-import pathlib
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
@@ -29,9 +41,14 @@ PARAMETERS = {
 FILES = {"plant": "quadrotor.fmu", "motors": "motors.fmu", "wind": "dryden_wind.fmu", "ctrl": "pid.fmu"}
 
 
+def files(controller="pid"):
+    """The FMU files with `controller` (ibc, smc, dsmc, pid, nmpc, psmc, qnmpc) in the loop."""
+    return {**FILES, "ctrl": f"{controller}.fmu"}
+
+
 class Instance:
-    def __init__(self, fmu_dir, name):
-        path = str(pathlib.Path(fmu_dir) / FILES[name])
+    def __init__(self, fmu_dir, name, file):
+        path = str(pathlib.Path(fmu_dir) / file)
         self.md = read_model_description(path)
         self.dir = extract(path)
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
@@ -53,10 +70,10 @@ class Instance:
                 self.slave.setBoolean([var.valueReference], [bool(v)])
 
 
-def run(fmu_dir, stop=30.0, h=0.01, record=True):
+def run(fmu_dir, stop=30.0, h=0.01, record=True, controller="pid"):
     """Returns (times, {"instance.variable": [values]}, step-loop seconds), the series like
     quadsim's results.csv."""
-    inst = {n: Instance(fmu_dir, n) for n in FILES}
+    inst = {n: Instance(fmu_dir, n, f) for n, f in files(controller).items()}
     plant, motors, wind, ctrl = inst["plant"], inst["motors"], inst["wind"], inst["ctrl"]
     for i in inst.values():
         i.slave.instantiate()
@@ -111,14 +128,63 @@ def run(fmu_dir, stop=30.0, h=0.01, record=True):
     return times, series, loop_seconds
 
 
+def write_csv(path, times, series):
+    cols = list(series)
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time"] + cols)
+        for k, t in enumerate(times):
+            w.writerow([repr(t)] + [repr(series[c][k]) for c in cols])
+
+
+def plot(path, times, series):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("plot: matplotlib is not installed (pip install matplotlib); skipped", file=sys.stderr)
+        return False
+    fig, axes = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    for ax, a in zip(axes[:3], "xyz"):
+        ax.plot(times, series[f"plant.{a}"], label=a)
+        ax.plot(times, series[f"ctrl.{a}_ref"], "k--", lw=0.8, label="reference")
+        ax.set_ylabel(f"{a} (m)")
+        ax.legend(loc="upper right")
+    axes[3].plot(times, series["ctrl.T"], label="T (N)")
+    axes[3].set_ylabel("thrust (N)")
+    axes[3].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(path)
+    return True
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description="plant + motors + wind + a controller, with fmpy (the default scenario)")
+    ap.add_argument("fmu_dir")
+    ap.add_argument("--controller", default="pid")
+    ap.add_argument("--stop", type=float, default=30.0)
+    ap.add_argument("--csv")
+    ap.add_argument("--plot")
+    ap.add_argument("--bench", type=float, metavar="SECONDS", help="time the loop over SECONDS of simulation instead")
+    ap.add_argument("--repeat", type=int, default=3)
+    a = ap.parse_args(argv)
+    if a.bench is not None:
+        best = min(run(a.fmu_dir, stop=a.bench, record=False, controller=a.controller)[2] for _ in range(max(1, a.repeat)))
+        steps = round(a.bench / 0.01)
+        print(f"fmpy_loop_seconds {best:.6f}")
+        print(f"fmpy_us_per_step {best / steps * 1e6:.3f}")
+        return
+    times, series, seconds = run(a.fmu_dir, stop=a.stop, controller=a.controller)
+    err = [((series["plant.x"][k] - series["ctrl.x_ref"][k]) ** 2 + (series["plant.y"][k] - series["ctrl.y_ref"][k]) ** 2
+            + (series["plant.z"][k] - series["ctrl.z_ref"][k]) ** 2) ** 0.5 for k in range(len(times))]
+    print(f"{a.controller}: {len(times)} samples, {a.stop} s in {seconds:.2f} s; PRMSE {100 * (sum(e * e for e in err) / len(err)) ** 0.5:.3f} cm")
+    if a.csv:
+        write_csv(a.csv, times, series)
+        print(f"wrote {a.csv}")
+    if a.plot and plot(a.plot, times, series):
+        print(f"wrote {a.plot}")
+
+
 if __name__ == "__main__":
-    d = sys.argv[1]
-    seconds = float(sys.argv[2]) if len(sys.argv) > 2 else 60.0
-    repeat = int(sys.argv[3]) if len(sys.argv) > 3 else 3
-    best = None
-    for _ in range(repeat):
-        dt = run(d, stop=seconds, record=False)[2]
-        best = dt if best is None else min(best, dt)
-    steps = round(seconds / 0.01)
-    print(f"fmpy_loop_seconds {best:.6f}")
-    print(f"fmpy_us_per_step {best / steps * 1e6:.3f}")
+    main()
