@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 use crate::cascade::CascadeSettings;
 use crate::controller::State;
 use crate::nmpc::euler_model::EulerModel;
+use crate::nmpc::plan::SolveStats;
 use crate::nmpc::{Cost, Integrator, Mode, Nmpc, NmpcSettings};
 use crate::shell::{ControllerFmu, Declaration};
 use crate::trajectory::Trajectory;
@@ -168,20 +169,20 @@ fn base(v: &Values, s: &CascadeSettings, cost: Cost, r: [f64; 4], q: [f64; 12], 
 }
 
 /// The engine's outputs (same value references in every table built by `engine_variables!`).
-pub fn write_engine_stats(v: &mut Values, solve_seconds: f64, qp_iterations: u32, sqp_iterations: u32, status: u8, cost: f64, failures: u32) {
+pub fn write_engine_stats(v: &mut Values, s: &SolveStats) {
     use nmpc_vars as n;
-    v.set_real(n::SOLVE_TIME, solve_seconds);
-    v.set_int(n::QP_ITERATIONS, qp_iterations as i32);
-    v.set_int(n::SQP_ITERATIONS, sqp_iterations as i32);
-    v.set_int(n::STATUS, status as i32);
-    v.set_real(n::COST, if cost.is_finite() { cost } else { 0.0 });
-    v.set_int(n::FAILURES, failures as i32);
+    v.set_real(n::SOLVE_TIME, s.solve_seconds);
+    v.set_int(n::QP_ITERATIONS, s.qp_iterations as i32);
+    v.set_int(n::SQP_ITERATIONS, s.sqp_iterations as i32);
+    v.set_int(n::STATUS, s.status as i32);
+    v.set_real(n::COST, if s.cost.is_finite() { s.cost } else { 0.0 });
+    v.set_int(n::FAILURES, s.failures as i32);
 }
 
 fn write_stats(c: &Nmpc, v: &mut Values) {
     use nmpc_vars as n;
     let st = &c.stats;
-    write_engine_stats(v, st.solve_seconds, st.qp_iterations, st.sqp_iterations, st.status, st.cost, st.failures);
+    write_engine_stats(v, &st.solve);
     v.set_real(n::SLACK, st.max_slack);
     v.set_reals(n::PRED_X, &st.predicted[0..3]);
     v.set_reals(n::PRED_PHI, &st.predicted[6..9]);

@@ -166,7 +166,7 @@ impl Declaration for QnmpcDecl {
     fn diagnostics(c: &mut Qnmpc, _t: f64, _x: &State, _tr: &Trajectory, v: &mut Values) {
         use qnmpc_vars::*;
         let st = &c.stats;
-        crate::nmpc_fmus::write_engine_stats(v, st.solve_seconds, st.qp_iterations, st.sqp_iterations, st.status, st.cost, st.failures);
+        crate::nmpc_fmus::write_engine_stats(v, &st.solve);
         v.set_real(SLACK, st.max_slack);
         let finite = |x: f64| if x.is_finite() { x } else { 1e9 };
         v.set_real(CLEARANCE, finite(st.clearance));

@@ -33,7 +33,7 @@ use crate::controller::{Command, CommandCache, SolveOnce, State};
 use crate::trajectory::{Reference, Trajectory};
 use euler_model::{EulerModel, NX, X};
 use ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow, NU, U};
-use plan::Plan;
+use plan::{Plan, SolveStats};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
@@ -105,12 +105,7 @@ pub struct NmpcSettings {
 /// Figures of the last solve.
 #[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct Stats {
-    pub solve_seconds: f64,
-    pub qp_iterations: u32,
-    pub sqp_iterations: u32,
-    pub status: u8,
-    pub cost: f64,
-    pub failures: u32,
+    pub solve: SolveStats,
     pub max_slack: f64,
     pub predicted: [f64; NX],
     /// PSMC: the measured sliding variables and the reaching law's next reference.
@@ -315,22 +310,15 @@ impl Nmpc {
         let max_iter = if self.settings.mode == Mode::Rti { 1 } else { self.settings.sqp_max_iter.max(1) };
         let settings = &self.settings;
         let it = self.plan.iterate(&mut ocp, max_iter, settings.sqp_tol, self.force_failure, |x, u| Self::step_model(settings, x, u), |_, _| {});
-        let (status, qp_iters, sqp, converged) = (it.status, it.qp_iterations, it.sqp_iterations as usize, it.converged);
         let max_slack = ocp.max_slack();
         let cost = ocp.objective;
         self.ocp = Some(ocp);
-        if status == QpStatus::Failed {
-            return self.fallback(t, traj, started, qp_iters, sqp);
+        if it.status == QpStatus::Failed {
+            return self.fallback(t, traj, started, it.qp_iterations, it.sqp_iterations);
         }
         let u0 = self.clamped(self.plan.us[0]);
-        let st = if status == QpStatus::Solved && (converged || self.settings.mode == Mode::Rti) { Status::Solved } else { Status::Inaccurate };
         self.stats = Stats {
-            solve_seconds: started.elapsed().as_secs_f64(),
-            qp_iterations: qp_iters,
-            sqp_iterations: sqp as u32,
-            status: st as u8,
-            cost,
-            failures: self.stats.failures,
+            solve: SolveStats::solved(started, &it, self.settings.mode == Mode::Rti, cost, self.stats.solve.failures),
             max_slack,
             predicted: self.plan.xs[1].into(),
             surface: self.stats.surface,
@@ -344,25 +332,19 @@ impl Nmpc {
         U::from_fn(|k, _| u[k].clamp(self.settings.u_min[k], self.settings.u_max[k]))
     }
 
-    fn fallback(&mut self, t: f64, traj: &Trajectory, started: Instant, qp: u32, sqp: usize) -> Command {
+    fn fallback(&mut self, t: f64, traj: &Trajectory, started: Instant, qp: u32, sqp: u32) -> Command {
         if !self.plan.us[0].iter().all(|v| v.is_finite()) {
             self.plan.valid = false;
         }
         let (u, status) = if self.plan.valid { (self.plan.us[0], Status::ShiftedPlan) } else { (self.settings.model.hover(), Status::Hover) };
         let (y0, _) = reference_state(&self.settings.model, &self.settings.limit, &traj.eval(t));
         self.stats = Stats {
-            solve_seconds: started.elapsed().as_secs_f64(),
-            qp_iterations: qp,
-            sqp_iterations: sqp as u32,
-            status: status as u8,
-            cost: 0.0,
-            failures: self.stats.failures + 1,
+            solve: self.stats.solve.failed(started, qp, sqp, status),
             max_slack: 0.0,
             predicted: if self.plan.xs[1].iter().all(|v| v.is_finite()) { self.plan.xs[1].into() } else { self.plan.xs[0].into() },
             surface: self.stats.surface,
             surface_ref: self.stats.surface_ref,
         };
-        self.stats.cost = 0.0;
         Command { wrench: self.clamped(u), reference: traj.eval(t), desired: Vector3::new(y0[6], y0[7], y0[8]) }
     }
 }

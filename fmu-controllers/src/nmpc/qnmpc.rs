@@ -41,7 +41,7 @@ use nalgebra::{DMatrix, UnitQuaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
 use super::ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow, NU, U};
-use super::plan::Plan;
+use super::plan::{Plan, SolveStats};
 use super::quat_model::{QuatModel, Xq, NQ};
 use super::{Mode, Status};
 use crate::attitude::{limited_thrust_and_attitude, TiltLimit};
@@ -125,14 +125,9 @@ pub struct QnmpcSettings {
 /// Figures of the last solve.
 #[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct QnmpcStats {
-    pub solve_seconds: f64,
-    /// Of which inside the QP solver (s).
+    pub solve: SolveStats,
+    /// Of the solve time, inside the QP solver (s).
     pub qp_seconds: f64,
-    pub qp_iterations: u32,
-    pub sqp_iterations: u32,
-    pub status: u8,
-    pub cost: f64,
-    pub failures: u32,
     /// Largest obstacle slack of the solution (m).
     pub max_slack: f64,
     /// Smallest clearance `|xi - c| - (d_q + d_i)/2` over the obstacles: now, and over the plan.
@@ -380,16 +375,10 @@ impl Qnmpc {
             }
             active += is_active as u32;
         }
-        let st = if it.status == QpStatus::Solved && (it.converged || s.mode == Mode::Rti) { Status::Solved } else { Status::Inaccurate };
         let qe = qe * self.sign;
         self.stats = QnmpcStats {
-            solve_seconds: started.elapsed().as_secs_f64(),
+            solve: SolveStats::solved(started, &it, s.mode == Mode::Rti, cost, self.stats.solve.failures),
             qp_seconds: it.qp_seconds,
-            qp_iterations: it.qp_iterations,
-            sqp_iterations: it.sqp_iterations,
-            status: st as u8,
-            cost,
-            failures: self.stats.failures,
             max_slack,
             clearance: s.clearance(&state.pos),
             min_clearance_horizon: min_h,
@@ -408,16 +397,11 @@ impl Qnmpc {
         let (u, status) = if self.plan.valid { (self.plan.us[0], Status::ShiftedPlan) } else { (self.settings.model.hover(), Status::Hover) };
         let (u, speeds) = self.feasible(&u);
         self.stats = QnmpcStats {
-            solve_seconds: started.elapsed().as_secs_f64(),
-            qp_iterations: qp,
-            sqp_iterations: sqp,
-            status: status as u8,
-            failures: self.stats.failures + 1,
+            solve: self.stats.solve.failed(started, qp, sqp, status),
             clearance: self.settings.clearance(&state.pos),
             rotor_speeds: speeds,
             ..self.stats
         };
-        self.stats.cost = 0.0;
         Command { wrench: u, reference: traj.eval(t), desired }
     }
 }

@@ -101,7 +101,7 @@ fn an_infeasible_state_constraint_produces_slack_not_a_failure() {
     let mut c = Nmpc::new(s).unwrap();
     let tr = Trajectory::new(Shape::Line);
     let cmd = c.command(0.0, &state_at(Vector3::new(1.0, 1.0, 1.0), Vector3::new(0.3, 0.0, 1.0)), &tr);
-    assert_eq!(c.stats.status, Status::Solved as u8, "{:?}", c.stats);
+    assert_eq!(c.stats.solve.status, Status::Solved as u8, "{:?}", c.stats);
     assert!(c.stats.max_slack > 0.1, "slack {}", c.stats.max_slack);
     assert!(cmd.wrench.iter().all(|v| v.is_finite()));
 }
@@ -113,18 +113,18 @@ fn a_failed_qp_falls_back_and_says_so() {
     let x = state_at(Vector3::new(1.0, 1.0, 1.0), Vector3::new(0.0, 0.0, std::f64::consts::PI / 3.0));
     c.force_failure = true;
     let cmd = c.command(0.0, &x, &tr);
-    assert_eq!(c.stats.status, Status::Hover as u8);
+    assert_eq!(c.stats.solve.status, Status::Hover as u8);
     assert_eq!(cmd.wrench, c.settings.model.hover());
-    assert_eq!(c.stats.failures, 1);
+    assert_eq!(c.stats.solve.failures, 1);
     c.advance(0.0, 0.01, &x, &tr);
     c.force_failure = false;
     let _ = c.command(0.01, &x, &tr);
-    assert_eq!(c.stats.status, Status::Solved as u8);
+    assert_eq!(c.stats.solve.status, Status::Solved as u8);
     c.advance(0.01, 0.01, &x, &tr);
     c.force_failure = true;
     let cmd = c.command(0.02, &x, &tr);
-    assert_eq!(c.stats.status, Status::ShiftedPlan as u8);
-    assert_eq!(c.stats.failures, 2);
+    assert_eq!(c.stats.solve.status, Status::ShiftedPlan as u8);
+    assert_eq!(c.stats.solve.failures, 2);
     assert!(cmd.wrench.iter().all(|v| v.is_finite()));
 }
 
@@ -140,7 +140,7 @@ fn closed_loop(mode: Mode, seconds: f64) -> (crate::closed_loop_tests::Trace, Ve
     let mut c = Nmpc::new(settings(mode)).unwrap();
     let tr = Trajectory::new(Shape::Helix);
     let trace = fly(&mut c, &tr, &initial_ch3(), seconds, true, &|c: &Nmpc, _, _| {
-        [c.stats.solve_seconds, c.stats.status as f64, c.stats.qp_iterations as f64, c.stats.sqp_iterations as f64, c.stats.max_slack, 0.0]
+        [c.stats.solve.solve_seconds, c.stats.solve.status as f64, c.stats.solve.qp_iterations as f64, c.stats.solve.sqp_iterations as f64, c.stats.max_slack, 0.0]
     });
     let times: Vec<f64> = trace.surfaces.iter().map(|s| s[0]).collect();
     (trace, times, c)
@@ -151,13 +151,13 @@ fn nmpc_tracks_the_helix_within_the_rotor_limits() {
     for mode in [Mode::Rti, Mode::Sqp] {
         let (trace, mut times, c) = closed_loop(mode, 20.0);
         let late = crate::closed_loop_tests::worst_after(&trace, 10.0);
-        println!("{mode:?}: helix error after 10 s up to {late:.4} m, RMS {:.4} m, failures {}", crate::closed_loop_tests::rms(&trace), c.stats.failures);
+        println!("{mode:?}: helix error after 10 s up to {late:.4} m, RMS {:.4} m, failures {}", crate::closed_loop_tests::rms(&trace), c.stats.solve.failures);
         timing(&format!("{mode:?}"), &mut times);
         let qp: f64 = trace.surfaces.iter().map(|s| s[2]).sum::<f64>() / trace.surfaces.len() as f64;
         let sqp: f64 = trace.surfaces.iter().map(|s| s[3]).sum::<f64>() / trace.surfaces.len() as f64;
         println!("{mode:?}: mean QP iterations per step {qp:.1}, SQP iterations {sqp:.2}");
         assert!(late < 0.02, "{mode:?}: error {late}");
-        assert_eq!(c.stats.failures, 0);
+        assert_eq!(c.stats.solve.failures, 0);
         // the commands never leave the wrench box
         let s = &c.settings;
         for w in &trace.wrench {
@@ -198,9 +198,9 @@ fn psmc_tracks_the_helix_within_the_rotor_limits() {
     let init = crate::closed_loop_tests::at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0);
     let trace = fly(&mut c, &tr, &init, 20.0, true, &|c: &Nmpc, _, _| c.stats.surface);
     let late = worst_after(&trace, 10.0);
-    let mut times: Vec<f64> = vec![c.stats.solve_seconds];
+    let mut times: Vec<f64> = vec![c.stats.solve.solve_seconds];
     timing("psmc", &mut times);
-    println!("psmc: helix error after 10 s up to {late:.4} m, failures {}", c.stats.failures);
+    println!("psmc: helix error after 10 s up to {late:.4} m, failures {}", c.stats.solve.failures);
     assert!(late < 0.05, "psmc error {late}");
     let s = &c.settings;
     for w in &trace.wrench {
@@ -280,10 +280,10 @@ fn the_per_step_path_does_not_allocate_after_the_first_step() {
             x.euler_rates = Vector3::new(p[9], p[10], p[11]);
             if k >= 2 {
                 counted += made;
-                qps += c.stats.sqp_iterations as u64;
+                qps += c.stats.solve.sqp_iterations as u64;
             }
         }
-        assert_eq!(c.stats.failures, 0, "{label}");
+        assert_eq!(c.stats.solve.failures, 0, "{label}");
         assert!(counted <= qps, "{label}: {counted} allocations in steps 2..60 for {qps} QPs");
         println!("{label}: {counted} allocations in steps 2..60, {qps} QPs");
     }

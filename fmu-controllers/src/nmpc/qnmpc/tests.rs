@@ -23,7 +23,7 @@ fn no_obstacles() -> QnmpcSettings {
 
 fn figures(c: &Qnmpc, _t: f64, _x: &State) -> [f64; 6] {
     let s = &c.stats;
-    [s.solve_seconds, s.rotor_speeds.iter().copied().fold(0.0, f64::max), s.rotor_speeds.iter().copied().fold(f64::INFINITY, f64::min), s.status as f64, s.max_slack, s.failures as f64]
+    [s.solve.solve_seconds, s.rotor_speeds.iter().copied().fold(0.0, f64::max), s.rotor_speeds.iter().copied().fold(f64::INFINITY, f64::min), s.solve.status as f64, s.max_slack, s.solve.failures as f64]
 }
 
 fn run(settings: QnmpcSettings, shape: Shape, init: &Initial, seconds: f64, scales: Option<&dyn Fn(f64) -> (f64, f64)>) -> (Trace, Qnmpc) {
@@ -77,10 +77,10 @@ fn recovers_from_attitudes_near_and_past_the_euler_singularity() {
         let (tr, c) = run(no_obstacles(), Shape::Line, &at_hover_point(angles), 5.0, None);
         let (t_tilt, t_pos) = settle_times(&tr, 2.0 * deg, 0.01);
         let drop = tr.pos.iter().map(|p| 1.0 - p.z).fold(0.0, f64::max);
-        println!("{name}: tilt < 2° from {t_tilt:.2} s, position within 1 cm from {t_pos:.2} s, largest drop {drop:.3} m, failures {}", c.stats.failures);
+        println!("{name}: tilt < 2° from {t_tilt:.2} s, position within 1 cm from {t_pos:.2} s, largest drop {drop:.3} m, failures {}", c.stats.solve.failures);
         assert!(t_tilt <= 1.0, "{name}: tilt above 2° until {t_tilt} s");
         assert!(t_pos <= 3.0, "{name}: position error above 1 cm until {t_pos} s");
-        assert_eq!(c.stats.failures, 0, "{name}");
+        assert_eq!(c.stats.solve.failures, 0, "{name}");
     }
 }
 
@@ -110,11 +110,11 @@ fn avoids_the_thesis_obstacles_with_the_clearance_and_within_the_rotor_limits() 
         println!(
             "ch4-qnmpc, gamma {gamma:?}: clearance - eps >= {margin:.4} m, rotor speeds in [{w_lo:.1}, {w_hi:.1}] rad/s, solve median {:.3} ms, failures {}",
             times[times.len() / 2] * 1e3,
-            c.stats.failures
+            c.stats.solve.failures
         );
         assert!(margin >= 0.0, "gamma {gamma:?}: the clearance dropped {:.4} m below eps", -margin);
         assert!(w_lo >= 0.0 && w_hi <= c.settings.rotors.w_max * (1.0 + 1e-9), "rotor speeds [{w_lo}, {w_hi}]");
-        assert_eq!(c.stats.failures, 0);
+        assert_eq!(c.stats.solve.failures, 0);
     }
 }
 
@@ -125,7 +125,7 @@ fn tracks_the_eight_without_obstacles() {
     let late: Vec<f64> = tr.t.iter().zip(&tr.error).filter(|(t, _)| **t >= 5.0).map(|(_, e)| *e).collect();
     let rms = (late.iter().map(|e| e * e).sum::<f64>() / late.len() as f64).sqrt();
     let worst = late.iter().copied().fold(0.0, f64::max);
-    println!("eight without obstacles, after 5 s: RMS {:.2} mm, worst {:.2} mm, failures {}", rms * 1e3, worst * 1e3, c.stats.failures);
+    println!("eight without obstacles, after 5 s: RMS {:.2} mm, worst {:.2} mm, failures {}", rms * 1e3, worst * 1e3, c.stats.solve.failures);
     assert!(worst < 0.01, "tracking error up to {worst} m");
 }
 
@@ -136,22 +136,22 @@ fn a_failed_qp_falls_back_to_hover_thrust_then_to_the_shifted_plan() {
     let x = State { pos: Vector3::new(1.0, 1.0, 1.0), quat: nalgebra::Vector4::new(1.0, 0.0, 0.0, 0.0), ..Default::default() };
     c.force_failure = true;
     let cmd = c.command(0.0, &x, &tr);
-    assert_eq!(c.stats.status, Status::Hover as u8);
+    assert_eq!(c.stats.solve.status, Status::Hover as u8);
     assert!((cmd.wrench - c.settings.model.hover()).amax() < 1e-12);
     c.advance(0.0, 0.01, &x, &tr);
     c.force_failure = false;
     c.command(0.01, &x, &tr);
-    assert_eq!(c.stats.status, Status::Solved as u8);
+    assert_eq!(c.stats.solve.status, Status::Solved as u8);
     c.advance(0.01, 0.01, &x, &tr);
     c.force_failure = true;
     c.command(0.02, &x, &tr);
-    assert_eq!((c.stats.status, c.stats.failures), (Status::ShiftedPlan as u8, 2));
+    assert_eq!((c.stats.solve.status, c.stats.solve.failures), (Status::ShiftedPlan as u8, 2));
     // a degenerate quaternion is a failure too, not a NaN
     c.force_failure = false;
     let bad = State { quat: nalgebra::Vector4::zeros(), ..x };
     let cmd = c.command(0.03, &bad, &tr);
     assert!(cmd.wrench.iter().all(|v| v.is_finite()));
-    assert_eq!(c.stats.failures, 3);
+    assert_eq!(c.stats.solve.failures, 3);
 }
 
 #[test]
@@ -186,10 +186,10 @@ fn the_per_step_path_allocates_only_inside_clarabel() {
         x.body_rates = Vector3::new(p[10], p[11], p[12]);
         if k >= 2 {
             counted += made;
-            qps += c.stats.sqp_iterations as u64;
+            qps += c.stats.solve.sqp_iterations as u64;
         }
     }
-    assert_eq!(c.stats.failures, 0);
+    assert_eq!(c.stats.solve.failures, 0);
     assert!(counted <= qps, "{counted} allocations in steps 2..60 for {qps} QPs");
 }
 
