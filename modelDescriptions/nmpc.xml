@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{f7f8538d-8fc6-5307-9049-5cb61258eefe}" description="NMPC on the Euler model (SPEC 7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{d468b465-b7b8-5333-8d3c-e4eaac737f43}" description="NMPC on the Euler model (SPEC 7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="nmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -277,151 +277,155 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="qp_iterations" valueReference="62" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="qp_time" valueReference="62" description="Of solve_time, the time inside the QP solver (Clarabel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="sqp_iterations" valueReference="63" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="qp_iterations" valueReference="63" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="status" valueReference="64" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sqp_iterations" valueReference="64" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="cost" valueReference="65" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="failures" valueReference="66" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="status" valueReference="65" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="cost" valueReference="66" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="integrator" valueReference="67" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="failures" valueReference="67" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="state_set" valueReference="68" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="integrator" valueReference="68" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="u_T_min" valueReference="69" description="Input box: smallest thrust" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="0.0"/>
+    <ScalarVariable name="state_set" valueReference="69" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="u_T_max" valueReference="70" description="Input box: largest thrust (rotor limit, eq. 2.23)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="9.3585"/>
+    <ScalarVariable name="u_T_min" valueReference="70" description="Input box: smallest thrust" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="u_tau_xy" valueReference="71" description="Input box: largest |tau_x|, |tau_y|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.5849"/>
+    <ScalarVariable name="u_T_max" valueReference="71" description="Input box: largest thrust (rotor limit, eq. 2.23)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="9.3585"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="u_tau_z" valueReference="72" description="Input box: largest |tau_z|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0507"/>
+    <ScalarVariable name="u_tau_xy" valueReference="72" description="Input box: largest |tau_x|, |tau_y|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.5849"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="slack_l1" valueReference="73" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1000.0"/>
+    <ScalarVariable name="u_tau_z" valueReference="73" description="Input box: largest |tau_z|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0507"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="slack_l2" valueReference="74" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10000.0"/>
+    <ScalarVariable name="slack_l1" valueReference="74" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="slack" valueReference="75" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="slack_l2" valueReference="75" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="pred_x" valueReference="76" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="slack" valueReference="76" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="pred_y" valueReference="77" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_x" valueReference="77" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="pred_z" valueReference="78" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_y" valueReference="78" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="pred_phi" valueReference="79" description="Predicted roll one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="pred_z" valueReference="79" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="pred_theta" valueReference="80" description="Predicted pitch one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_phi" valueReference="80" description="Predicted roll one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="pred_psi" valueReference="81" description="Predicted yaw one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_theta" valueReference="81" description="Predicted pitch one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="q_x" valueReference="82" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="150.0"/>
+    <ScalarVariable name="pred_psi" valueReference="82" description="Predicted yaw one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="q_y" valueReference="83" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_x" valueReference="83" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="q_z" valueReference="84" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="100.0"/>
+    <ScalarVariable name="q_y" valueReference="84" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="q_vx" valueReference="85" description="State weight Q, x&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="19.0"/>
+    <ScalarVariable name="q_z" valueReference="85" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="q_vy" valueReference="86" description="State weight Q, y&apos;" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_vx" valueReference="86" description="State weight Q, x&apos;" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="19.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="q_vz" valueReference="87" description="State weight Q, z&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="10.0"/>
+    <ScalarVariable name="q_vy" valueReference="87" description="State weight Q, y&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="19.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="q_phi" valueReference="88" description="State weight Q, phi" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad2" min="0.0" start="1.0"/>
+    <ScalarVariable name="q_vz" valueReference="88" description="State weight Q, z&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="q_theta" valueReference="89" description="State weight Q, theta" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad2" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_phi" valueReference="89" description="State weight Q, phi" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad2" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="q_psi" valueReference="90" description="State weight Q, psi" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_theta" valueReference="90" description="State weight Q, theta" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="q_phi_dot" valueReference="91" description="State weight Q, phi&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_psi" valueReference="91" description="State weight Q, psi" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="q_theta_dot" valueReference="92" description="State weight Q, theta&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.2"/>
+    <ScalarVariable name="q_phi_dot" valueReference="92" description="State weight Q, phi&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="q_psi_dot" valueReference="93" description="State weight Q, psi&apos;" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_theta_dot" valueReference="93" description="State weight Q, theta&apos;" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="terminal" valueReference="94" description="Terminal weight H = terminal Q" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10.0"/>
+    <ScalarVariable name="q_psi_dot" valueReference="94" description="State weight Q, psi&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="r_T" valueReference="95" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/N2" min="0.0" start="0.0001"/>
+    <ScalarVariable name="terminal" valueReference="95" description="Terminal weight H = terminal Q" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="r_tau_x" valueReference="96" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
+    <ScalarVariable name="r_T" valueReference="96" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="r_tau_y" valueReference="97" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_x" valueReference="97" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="r_tau_z" valueReference="98" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_y" valueReference="98" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="r_tau_z" valueReference="99" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
     </ScalarVariable>
   </ModelVariables>
@@ -450,13 +454,14 @@
       <Unknown index="65" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="66" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="67" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="76" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="68" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="77" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="78" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="79" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="80" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="81" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="82" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="83" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="40"/>
@@ -482,13 +487,14 @@
       <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
-      <Unknown index="76"/>
+      <Unknown index="68"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
+      <Unknown index="83"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

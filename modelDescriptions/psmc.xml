@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{75d03c35-f329-51e0-bf72-c761c4c61e65}" description="Predictive sliding-mode control (SPEC 7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{fe73d08a-4737-5b33-a4d3-d707484671a5}" description="Predictive sliding-mode control (SPEC 7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="psmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -277,255 +277,259 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="qp_iterations" valueReference="62" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="qp_time" valueReference="62" description="Of solve_time, the time inside the QP solver (Clarabel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="sqp_iterations" valueReference="63" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="qp_iterations" valueReference="63" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="status" valueReference="64" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sqp_iterations" valueReference="64" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="cost" valueReference="65" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="failures" valueReference="66" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="status" valueReference="65" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="cost" valueReference="66" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="integrator" valueReference="67" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="failures" valueReference="67" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="state_set" valueReference="68" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="integrator" valueReference="68" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="u_T_min" valueReference="69" description="Input box: smallest thrust" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="0.0"/>
+    <ScalarVariable name="state_set" valueReference="69" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="u_T_max" valueReference="70" description="Input box: largest thrust (rotor limit, eq. 2.23)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="9.3585"/>
+    <ScalarVariable name="u_T_min" valueReference="70" description="Input box: smallest thrust" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="u_tau_xy" valueReference="71" description="Input box: largest |tau_x|, |tau_y|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.5849"/>
+    <ScalarVariable name="u_T_max" valueReference="71" description="Input box: largest thrust (rotor limit, eq. 2.23)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="9.3585"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="u_tau_z" valueReference="72" description="Input box: largest |tau_z|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0507"/>
+    <ScalarVariable name="u_tau_xy" valueReference="72" description="Input box: largest |tau_x|, |tau_y|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.5849"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="slack_l1" valueReference="73" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1000.0"/>
+    <ScalarVariable name="u_tau_z" valueReference="73" description="Input box: largest |tau_z|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0507"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="slack_l2" valueReference="74" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10000.0"/>
+    <ScalarVariable name="slack_l1" valueReference="74" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="slack" valueReference="75" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="slack_l2" valueReference="75" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="pred_x" valueReference="76" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="slack" valueReference="76" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="pred_y" valueReference="77" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_x" valueReference="77" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="pred_z" valueReference="78" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_y" valueReference="78" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="pred_phi" valueReference="79" description="Predicted roll one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="pred_z" valueReference="79" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="pred_theta" valueReference="80" description="Predicted pitch one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_phi" valueReference="80" description="Predicted roll one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="pred_psi" valueReference="81" description="Predicted yaw one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_theta" valueReference="81" description="Predicted pitch one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="lambda_x" valueReference="82" description="Surface slope lambda of s = e&apos; + lambda e, x (DSMC&apos;s, Table 4.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="71.0"/>
+    <ScalarVariable name="pred_psi" valueReference="82" description="Predicted yaw one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="lambda_y" valueReference="83" description="Surface slope, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_x" valueReference="83" description="Surface slope lambda of s = e&apos; + lambda e, x (DSMC&apos;s, Table 4.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="71.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="lambda_z" valueReference="84" description="Surface slope, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="18.5"/>
+    <ScalarVariable name="lambda_y" valueReference="84" description="Surface slope, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="71.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="lambda_phi" valueReference="85" description="Surface slope, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="10.0"/>
+    <ScalarVariable name="lambda_z" valueReference="85" description="Surface slope, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="18.5"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="lambda_theta" valueReference="86" description="Surface slope, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_phi" valueReference="86" description="Surface slope, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="lambda_psi" valueReference="87" description="Surface slope, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="25.0"/>
+    <ScalarVariable name="lambda_theta" valueReference="87" description="Surface slope, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="sigma_x" valueReference="88" description="Reaching-law rate sigma, x (SPEC 7.3: 20 on every channel)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="lambda_psi" valueReference="88" description="Surface slope, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="25.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="sigma_y" valueReference="89" description="Reaching-law rate sigma, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_x" valueReference="89" description="Reaching-law rate sigma, x (SPEC 7.3: 20 on every channel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="sigma_z" valueReference="90" description="Reaching-law rate sigma, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_y" valueReference="90" description="Reaching-law rate sigma, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="sigma_phi" valueReference="91" description="Reaching-law rate sigma, roll" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_z" valueReference="91" description="Reaching-law rate sigma, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="sigma_theta" valueReference="92" description="Reaching-law rate sigma, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_phi" valueReference="92" description="Reaching-law rate sigma, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="sigma_psi" valueReference="93" description="Reaching-law rate sigma, yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_theta" valueReference="93" description="Reaching-law rate sigma, pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="mu_x" valueReference="94" description="Reaching-law gain mu, x (Table 4.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="7.9"/>
+    <ScalarVariable name="sigma_psi" valueReference="94" description="Reaching-law rate sigma, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="mu_y" valueReference="95" description="Reaching-law gain mu, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_x" valueReference="95" description="Reaching-law gain mu, x (Table 4.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="7.9"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="mu_z" valueReference="96" description="Reaching-law gain mu, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="0.9"/>
+    <ScalarVariable name="mu_y" valueReference="96" description="Reaching-law gain mu, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="7.9"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="mu_phi" valueReference="97" description="Reaching-law gain mu, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="1.9"/>
+    <ScalarVariable name="mu_z" valueReference="97" description="Reaching-law gain mu, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.9"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="mu_theta" valueReference="98" description="Reaching-law gain mu, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_phi" valueReference="98" description="Reaching-law gain mu, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.9"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="mu_psi" valueReference="99" description="Reaching-law gain mu, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="6.9"/>
+    <ScalarVariable name="mu_theta" valueReference="99" description="Reaching-law gain mu, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="1.9"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="w_x" valueReference="100" description="Cost weight Lambda on s_pred - s_ref, x (Table 4.1&apos;s PSMC &apos;lambda&apos; row)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="0.05"/>
+    <ScalarVariable name="mu_psi" valueReference="100" description="Reaching-law gain mu, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="6.9"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="w_y" valueReference="101" description="Cost weight Lambda, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_x" valueReference="101" description="Cost weight Lambda on s_pred - s_ref, x (Table 4.1&apos;s PSMC &apos;lambda&apos; row)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="w_z" valueReference="102" description="Cost weight Lambda, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="18.5"/>
+    <ScalarVariable name="w_y" valueReference="102" description="Cost weight Lambda, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="w_phi" valueReference="103" description="Cost weight Lambda, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="10.0"/>
+    <ScalarVariable name="w_z" valueReference="103" description="Cost weight Lambda, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="18.5"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="w_theta" valueReference="104" description="Cost weight Lambda, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_phi" valueReference="104" description="Cost weight Lambda, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="w_psi" valueReference="105" description="Cost weight Lambda, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="11.0"/>
+    <ScalarVariable name="w_theta" valueReference="105" description="Cost weight Lambda, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="terminal" valueReference="106" description="Terminal weight Eta = terminal Lambda" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10.0"/>
+    <ScalarVariable name="w_psi" valueReference="106" description="Cost weight Lambda, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="11.0"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="eta_pos" valueReference="107" description="Boundary layer eta of psign in the reaching law, position channels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.0" start="0.05"/>
+    <ScalarVariable name="terminal" valueReference="107" description="Terminal weight Eta = terminal Lambda" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="eta_att" valueReference="108" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" start="0.05"/>
+    <ScalarVariable name="eta_pos" valueReference="108" description="Boundary layer eta of psign in the reaching law, position channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="r_T" valueReference="109" description="Input weight R, thrust (Table 4.1, legible part)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/N2" min="0.0" start="1.0"/>
+    <ScalarVariable name="eta_att" valueReference="109" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="r_tau_x" valueReference="110" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
+    <ScalarVariable name="r_T" valueReference="110" description="Input weight R, thrust (Table 4.1, legible part)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="r_tau_y" valueReference="111" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_x" valueReference="111" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="r_tau_z" valueReference="112" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.001"/>
+    <ScalarVariable name="r_tau_y" valueReference="112" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="s_x" valueReference="113" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="r_tau_z" valueReference="113" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="s_y" valueReference="114" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_x" valueReference="114" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="s_z" valueReference="115" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_y" valueReference="115" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="s_phi" valueReference="116" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="s_z" valueReference="116" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="s_theta" valueReference="117" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_phi" valueReference="117" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="s_psi" valueReference="118" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_theta" valueReference="118" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="s_ref_x" valueReference="119" description="Reaching-law reference of s one step ahead, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="s_psi" valueReference="119" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="s_ref_y" valueReference="120" description="Reaching-law reference, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_x" valueReference="120" description="Reaching-law reference of s one step ahead, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="s_ref_z" valueReference="121" description="Reaching-law reference, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_y" valueReference="121" description="Reaching-law reference, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="s_ref_phi" valueReference="122" description="Reaching-law reference, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="s_ref_z" valueReference="122" description="Reaching-law reference, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="s_ref_theta" valueReference="123" description="Reaching-law reference, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_phi" valueReference="123" description="Reaching-law reference, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="s_ref_psi" valueReference="124" description="Reaching-law reference, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_theta" valueReference="124" description="Reaching-law reference, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="s_ref_psi" valueReference="125" description="Reaching-law reference, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -554,14 +558,14 @@
       <Unknown index="65" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="66" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="67" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="76" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="68" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="77" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="78" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="79" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="80" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="81" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="82" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="114" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="83" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="115" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="116" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="117" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
@@ -573,6 +577,7 @@
       <Unknown index="123" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="124" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="125" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="126" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="40"/>
@@ -598,14 +603,14 @@
       <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
-      <Unknown index="76"/>
+      <Unknown index="68"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
       <Unknown index="79"/>
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
-      <Unknown index="114"/>
+      <Unknown index="83"/>
       <Unknown index="115"/>
       <Unknown index="116"/>
       <Unknown index="117"/>
@@ -617,6 +622,7 @@
       <Unknown index="123"/>
       <Unknown index="124"/>
       <Unknown index="125"/>
+      <Unknown index="126"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

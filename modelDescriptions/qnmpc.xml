@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{59bd88bd-d413-5e74-a8f7-1b3c3eac1eea}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (SPEC 7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{38db90fe-e4e7-5ec4-bee5-a7a30baa0d8c}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (SPEC 7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="qnmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -281,399 +281,403 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="qp_iterations" valueReference="62" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="qp_time" valueReference="62" description="Of solve_time, the time inside the QP solver (Clarabel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="sqp_iterations" valueReference="63" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="qp_iterations" valueReference="63" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="status" valueReference="64" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sqp_iterations" valueReference="64" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="cost" valueReference="65" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="failures" valueReference="66" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="status" valueReference="65" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="cost" valueReference="66" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="kp_x" valueReference="67" description="Outer PD position gain K_p, x (eq. 4.28)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="3.0"/>
+    <ScalarVariable name="failures" valueReference="67" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="kp_y" valueReference="68" description="Outer PD position gain K_p, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_x" valueReference="68" description="Outer PD position gain K_p, x (eq. 4.28)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="kp_z" valueReference="69" description="Outer PD position gain K_p, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="5.0"/>
+    <ScalarVariable name="kp_y" valueReference="69" description="Outer PD position gain K_p, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="kd_x" valueReference="70" description="Outer PD velocity gain K_d, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="0.3"/>
+    <ScalarVariable name="kp_z" valueReference="70" description="Outer PD position gain K_p, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="kd_y" valueReference="71" description="Outer PD velocity gain K_d, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_x" valueReference="71" description="Outer PD velocity gain K_d, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="kd_z" valueReference="72" description="Outer PD velocity gain K_d, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="0.5"/>
+    <ScalarVariable name="kd_y" valueReference="72" description="Outer PD velocity gain K_d, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="q_x" valueReference="73" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="150.0"/>
+    <ScalarVariable name="kd_z" valueReference="73" description="Outer PD velocity gain K_d, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="q_y" valueReference="74" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_x" valueReference="74" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="q_z" valueReference="75" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="100.0"/>
+    <ScalarVariable name="q_y" valueReference="75" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="q_vx" valueReference="76" description="State weight Q, v_x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="19.0"/>
+    <ScalarVariable name="q_z" valueReference="76" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="q_vy" valueReference="77" description="State weight Q, v_y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_vx" valueReference="77" description="State weight Q, v_x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="19.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="q_vz" valueReference="78" description="State weight Q, v_z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="10.0"/>
+    <ScalarVariable name="q_vy" valueReference="78" description="State weight Q, v_y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="19.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="q_qw" valueReference="79" description="State weight Q, error quaternion q_e0 - 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1.0"/>
+    <ScalarVariable name="q_vz" valueReference="79" description="State weight Q, v_z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="q_qx" valueReference="80" description="State weight Q, error quaternion q_e1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_qw" valueReference="80" description="State weight Q, error quaternion q_e0 - 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="q_qy" valueReference="81" description="State weight Q, error quaternion q_e2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_qx" valueReference="81" description="State weight Q, error quaternion q_e1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="q_qz" valueReference="82" description="State weight Q, error quaternion q_e3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_qy" valueReference="82" description="State weight Q, error quaternion q_e2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="q_p" valueReference="83" description="State weight Q, body rate p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.2"/>
+    <ScalarVariable name="q_qz" valueReference="83" description="State weight Q, error quaternion q_e3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="q_q" valueReference="84" description="State weight Q, body rate q" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_p" valueReference="84" description="State weight Q, body rate p" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="q_r" valueReference="85" description="State weight Q, body rate r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.05"/>
+    <ScalarVariable name="q_q" valueReference="85" description="State weight Q, body rate q" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="qt_x" valueReference="86" description="Terminal weight Q_T, x (thesis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="75.0"/>
+    <ScalarVariable name="q_r" valueReference="86" description="State weight Q, body rate r" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="qt_y" valueReference="87" description="Terminal weight Q_T, y (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qt_x" valueReference="87" description="Terminal weight Q_T, x (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="75.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="qt_z" valueReference="88" description="Terminal weight Q_T, z (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="50.0"/>
+    <ScalarVariable name="qt_y" valueReference="88" description="Terminal weight Q_T, y (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="75.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="qt_vx" valueReference="89" description="Terminal weight Q_T, v_x (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="9.5"/>
+    <ScalarVariable name="qt_z" valueReference="89" description="Terminal weight Q_T, z (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="qt_vy" valueReference="90" description="Terminal weight Q_T, v_y (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qt_vx" valueReference="90" description="Terminal weight Q_T, v_x (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="9.5"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="qt_vz" valueReference="91" description="Terminal weight Q_T, v_z (thesis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="10.0"/>
+    <ScalarVariable name="qt_vy" valueReference="91" description="Terminal weight Q_T, v_y (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="9.5"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="qt_qw" valueReference="92" description="Terminal weight Q_T, q_e0 - 1 (thesis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1.0"/>
+    <ScalarVariable name="qt_vz" valueReference="92" description="Terminal weight Q_T, v_z (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="qt_qx" valueReference="93" description="Terminal weight Q_T, q_e1 (thesis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="2.0"/>
+    <ScalarVariable name="qt_qw" valueReference="93" description="Terminal weight Q_T, q_e0 - 1 (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="qt_qy" valueReference="94" description="Terminal weight Q_T, q_e2 (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qt_qx" valueReference="94" description="Terminal weight Q_T, q_e1 (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="qt_qz" valueReference="95" description="Terminal weight Q_T, q_e3 (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qt_qy" valueReference="95" description="Terminal weight Q_T, q_e2 (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="qt_p" valueReference="96" description="Terminal weight Q_T, p (thesis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.2"/>
+    <ScalarVariable name="qt_qz" valueReference="96" description="Terminal weight Q_T, q_e3 (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="qt_q" valueReference="97" description="Terminal weight Q_T, q (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qt_p" valueReference="97" description="Terminal weight Q_T, p (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="qt_r" valueReference="98" description="Terminal weight Q_T, r (thesis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.05"/>
+    <ScalarVariable name="qt_q" valueReference="98" description="Terminal weight Q_T, q (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="r_T" valueReference="99" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/N2" min="0.0" start="1e-5"/>
+    <ScalarVariable name="qt_r" valueReference="99" description="Terminal weight Q_T, r (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="r_tau_x" valueReference="100" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
+    <ScalarVariable name="r_T" valueReference="100" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="r_tau_y" valueReference="101" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_x" valueReference="101" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="r_tau_z" valueReference="102" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_y" valueReference="102" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="b" valueReference="103" description="Rotor thrust coefficient b of the allocation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s2/rad2" min="0.0" start="2.9842e-5"/>
+    <ScalarVariable name="r_tau_z" valueReference="103" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="d" valueReference="104" description="Rotor drag-torque coefficient d of the allocation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s2/rad2" min="0.0" start="3.232e-7"/>
+    <ScalarVariable name="b" valueReference="104" description="Rotor thrust coefficient b of the allocation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/rad2" min="0.0" start="2.9842e-5"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="l" valueReference="105" description="Arm length l of the allocation" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.25"/>
+    <ScalarVariable name="d" valueReference="105" description="Rotor drag-torque coefficient d of the allocation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2/rad2" min="0.0" start="3.232e-7"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="w_max" valueReference="106" description="Largest rotor speed: 0 &lt;= w_i &lt;= w_max, linear rows on M^-1 u (600 in the thesis&apos; scenario)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" start="600.0"/>
+    <ScalarVariable name="l" valueReference="106" description="Arm length l of the allocation" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.25"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="n_obstacles" valueReference="107" description="Obstacles used (the first n of the slots)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="8" start="3"/>
+    <ScalarVariable name="w_max" valueReference="107" description="Largest rotor speed: 0 &lt;= w_i &lt;= w_max, linear rows on M^-1 u (600 in the thesis&apos; scenario)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="600.0"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="obstacle_x[1]" valueReference="108" description="Obstacle 1 centre x (thesis: (0, 0.8, 0))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="n_obstacles" valueReference="108" description="Obstacles used (the first n of the slots)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="8" start="3"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="obstacle_x[2]" valueReference="109" description="Obstacle 2 centre x (thesis: (0, 0, 0))" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[1]" valueReference="109" description="Obstacle 1 centre x (thesis: (0, 0.8, 0))" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="obstacle_x[3]" valueReference="110" description="Obstacle 3 centre x (thesis: (0, -0.8, 0))" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[2]" valueReference="110" description="Obstacle 2 centre x (thesis: (0, 0, 0))" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="obstacle_x[4]" valueReference="111" description="Obstacle 4 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[3]" valueReference="111" description="Obstacle 3 centre x (thesis: (0, -0.8, 0))" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="obstacle_x[5]" valueReference="112" description="Obstacle 5 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[4]" valueReference="112" description="Obstacle 4 centre x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="obstacle_x[6]" valueReference="113" description="Obstacle 6 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[5]" valueReference="113" description="Obstacle 5 centre x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="obstacle_x[7]" valueReference="114" description="Obstacle 7 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[6]" valueReference="114" description="Obstacle 6 centre x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="obstacle_x[8]" valueReference="115" description="Obstacle 8 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[7]" valueReference="115" description="Obstacle 7 centre x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="obstacle_y[1]" valueReference="116" description="Obstacle 1 centre y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.8"/>
+    <ScalarVariable name="obstacle_x[8]" valueReference="116" description="Obstacle 8 centre x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="obstacle_y[2]" valueReference="117" description="Obstacle 2 centre y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="obstacle_y[1]" valueReference="117" description="Obstacle 1 centre y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.8"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="obstacle_y[3]" valueReference="118" description="Obstacle 3 centre y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-0.8"/>
-    </ScalarVariable>
-    <!-- index 120 -->
-    <ScalarVariable name="obstacle_y[4]" valueReference="119" description="Obstacle 4 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[2]" valueReference="118" description="Obstacle 2 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="obstacle_y[3]" valueReference="119" description="Obstacle 3 centre y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.8"/>
+    </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="obstacle_y[5]" valueReference="120" description="Obstacle 5 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[4]" valueReference="120" description="Obstacle 4 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="obstacle_y[6]" valueReference="121" description="Obstacle 6 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[5]" valueReference="121" description="Obstacle 5 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="obstacle_y[7]" valueReference="122" description="Obstacle 7 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[6]" valueReference="122" description="Obstacle 6 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="obstacle_y[8]" valueReference="123" description="Obstacle 8 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[7]" valueReference="123" description="Obstacle 7 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="obstacle_z[1]" valueReference="124" description="Obstacle 1 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[8]" valueReference="124" description="Obstacle 8 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="obstacle_z[2]" valueReference="125" description="Obstacle 2 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[1]" valueReference="125" description="Obstacle 1 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="obstacle_z[3]" valueReference="126" description="Obstacle 3 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[2]" valueReference="126" description="Obstacle 2 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="obstacle_z[4]" valueReference="127" description="Obstacle 4 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[3]" valueReference="127" description="Obstacle 3 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="obstacle_z[5]" valueReference="128" description="Obstacle 5 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[4]" valueReference="128" description="Obstacle 4 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="obstacle_z[6]" valueReference="129" description="Obstacle 6 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[5]" valueReference="129" description="Obstacle 5 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="obstacle_z[7]" valueReference="130" description="Obstacle 7 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[6]" valueReference="130" description="Obstacle 6 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="obstacle_z[8]" valueReference="131" description="Obstacle 8 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[7]" valueReference="131" description="Obstacle 7 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="obstacle_d[1]" valueReference="132" description="Obstacle 1 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.1"/>
+    <ScalarVariable name="obstacle_z[8]" valueReference="132" description="Obstacle 8 centre z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="obstacle_d[2]" valueReference="133" description="Obstacle 2 diameter (thesis: 0.15)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.15"/>
-    </ScalarVariable>
-    <!-- index 135 -->
-    <ScalarVariable name="obstacle_d[3]" valueReference="134" description="Obstacle 3 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_d[1]" valueReference="133" description="Obstacle 1 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.1"/>
     </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="obstacle_d[2]" valueReference="134" description="Obstacle 2 diameter (thesis: 0.15)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.15"/>
+    </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="obstacle_d[4]" valueReference="135" description="Obstacle 4 diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.0"/>
+    <ScalarVariable name="obstacle_d[3]" valueReference="135" description="Obstacle 3 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="obstacle_d[5]" valueReference="136" description="Obstacle 5 diameter" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_d[4]" valueReference="136" description="Obstacle 4 diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="obstacle_d[6]" valueReference="137" description="Obstacle 6 diameter" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_d[5]" valueReference="137" description="Obstacle 5 diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="obstacle_d[7]" valueReference="138" description="Obstacle 7 diameter" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_d[6]" valueReference="138" description="Obstacle 6 diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="obstacle_d[8]" valueReference="139" description="Obstacle 8 diameter" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_d[7]" valueReference="139" description="Obstacle 7 diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="vehicle_d" valueReference="140" description="Vehicle diameter d_q (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.2"/>
+    <ScalarVariable name="obstacle_d[8]" valueReference="140" description="Obstacle 8 diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="eps" valueReference="141" description="Safety distance eps between vehicle and obstacle spheres (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.05"/>
+    <ScalarVariable name="vehicle_d" valueReference="141" description="Vehicle diameter d_q (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="backoff" valueReference="142" description="Added to eps inside the controller (absorbs model mismatch)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.003"/>
+    <ScalarVariable name="eps" valueReference="142" description="Safety distance eps between vehicle and obstacle spheres (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="first_stage" valueReference="143" description="First prediction stage with obstacle constraints" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="200" start="2"/>
+    <ScalarVariable name="backoff" valueReference="143" description="Added to eps inside the controller (absorbs model mismatch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.003"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="obstacle_l1" valueReference="144" description="Linear penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m" min="0.0" start="10000.0"/>
+    <ScalarVariable name="first_stage" valueReference="144" description="First prediction stage with obstacle constraints" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="200" start="2"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="obstacle_l2" valueReference="145" description="Quadratic penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="5000.0"/>
+    <ScalarVariable name="obstacle_l1" valueReference="145" description="Linear penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="slack" valueReference="146" description="Largest obstacle slack of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="obstacle_l2" valueReference="146" description="Quadratic penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="5000.0"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="clearance" valueReference="147" description="Clearance now: smallest |xi - c_i| - (d_q + d_i)/2 over the obstacles (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="slack" valueReference="147" description="Largest obstacle slack of the last solve" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="min_clearance" valueReference="148" description="Smallest clearance over the predicted plan (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="clearance" valueReference="148" description="Clearance now: smallest |xi - c_i| - (d_q + d_i)/2 over the obstacles (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="active_obstacles" valueReference="149" description="Obstacles whose half-space is active (within 1 mm) somewhere on the horizon" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="min_clearance" valueReference="149" description="Smallest clearance over the predicted plan (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="qe_w" valueReference="150" description="Error quaternion q_d* x q, scalar part (sign-fixed, &gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="active_obstacles" valueReference="150" description="Obstacles whose half-space is active (within 1 mm) somewhere on the horizon" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="qe_x" valueReference="151" description="Error quaternion, x part" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qe_w" valueReference="151" description="Error quaternion q_d* x q, scalar part (sign-fixed, &gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="qe_y" valueReference="152" description="Error quaternion, y part" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qe_x" valueReference="152" description="Error quaternion, x part" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="qe_z" valueReference="153" description="Error quaternion, z part" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qe_y" valueReference="153" description="Error quaternion, y part" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="w_cmd[1]" valueReference="154" description="Rotor speed 1 of the command (allocation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="qe_z" valueReference="154" description="Error quaternion, z part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="w_cmd[2]" valueReference="155" description="Rotor speed 2 of the command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w_cmd[1]" valueReference="155" description="Rotor speed 1 of the command (allocation)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="w_cmd[3]" valueReference="156" description="Rotor speed 3 of the command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w_cmd[2]" valueReference="156" description="Rotor speed 2 of the command" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="w_cmd[4]" valueReference="157" description="Rotor speed 4 of the command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w_cmd[3]" valueReference="157" description="Rotor speed 3 of the command" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="pred_x" valueReference="158" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="w_cmd[4]" valueReference="158" description="Rotor speed 4 of the command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="pred_y" valueReference="159" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_x" valueReference="159" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="pred_z" valueReference="160" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_y" valueReference="160" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="pred_z" valueReference="161" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -702,7 +706,7 @@
       <Unknown index="65" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="66" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="67" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="147" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="68" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="148" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="149" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="150" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
@@ -717,6 +721,7 @@
       <Unknown index="159" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="160" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
       <Unknown index="161" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="162" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="40"/>
@@ -742,7 +747,7 @@
       <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
-      <Unknown index="147"/>
+      <Unknown index="68"/>
       <Unknown index="148"/>
       <Unknown index="149"/>
       <Unknown index="150"/>
@@ -757,6 +762,7 @@
       <Unknown index="159"/>
       <Unknown index="160"/>
       <Unknown index="161"/>
+      <Unknown index="162"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -26,6 +26,7 @@ macro_rules! engine_variables {
             SQP_TOL = V::parameter("sqp_tol", 1e-6, "1", "SQP stops when no input changes by more than this (N or N.m)").min(0.0),
             QP_MAX_ITER = V::parameter("qp_max_iter", 50.0, "", "Clarabel iterations at most per QP").integer().range(1.0, 1000.0),
             SOLVE_TIME = V::output("solve_time", "s", "Wall time of the last solve (references, linearisation and all its QPs)").feedthrough(),
+            QP_TIME = V::output("qp_time", "s", "Of solve_time, the time inside the QP solver (Clarabel)").feedthrough(),
             QP_ITERATIONS = V::output("qp_iterations", "", "Clarabel iterations of the last solve").integer().feedthrough(),
             SQP_ITERATIONS = V::output("sqp_iterations", "", "QPs of the last solve").integer().feedthrough(),
             STATUS = V::output("status", "", "0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover").integer().feedthrough(),
@@ -172,6 +173,7 @@ fn base(v: &Values, s: &CascadeSettings, cost: Cost, r: [f64; 4], q: [f64; 12], 
 pub fn write_engine_stats(v: &mut Values, s: &SolveStats) {
     use nmpc_vars as n;
     v.set_real(n::SOLVE_TIME, s.solve_seconds);
+    v.set_real(n::QP_TIME, s.qp_seconds);
     v.set_int(n::QP_ITERATIONS, s.qp_iterations as i32);
     v.set_int(n::SQP_ITERATIONS, s.sqp_iterations as i32);
     v.set_int(n::STATUS, s.status as i32);

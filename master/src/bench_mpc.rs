@@ -25,18 +25,21 @@ pub struct Row {
     pub prmse_cm: f64,
     pub armse_deg: f64,
     pub failures: f64,
+    /// Share of the solve time inside Clarabel.
+    pub qp_share: f64,
 }
 
 fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, set: Vec<(String, Value)>) -> Result<Row, String> {
     let s = scn.with_controller("ctrl", controller)?;
     let mut set = set;
     set.push(("ctrl.mode".into(), Value::Int(mode)));
-    let keep = ["ctrl.solve_time", "ctrl.qp_iterations", "ctrl.sqp_iterations", "ctrl.failures"].map(String::from).to_vec();
+    let keep = ["ctrl.solve_time", "ctrl.qp_time", "ctrl.qp_iterations", "ctrl.sqp_iterations", "ctrl.failures"].map(String::from).to_vec();
     let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), set, keep, minimal_record: true, ..Default::default() };
     let o = run(&s, &opts)?;
     let m = compute(&o, &s.metrics);
     let col = |n: &str| o.series.get(n).map(|v| v[1..].to_vec()).unwrap_or_default();
     let mut t = col("ctrl.solve_time");
+    let qp_share = col("ctrl.qp_time").iter().sum::<f64>() / t.iter().sum::<f64>().max(1e-300);
     t.sort_by(f64::total_cmp);
     let mean = |v: Vec<f64>| v.iter().sum::<f64>() / v.len().max(1) as f64;
     Ok(Row {
@@ -49,15 +52,16 @@ fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, 
         prmse_cm: m.prmse_cm.unwrap_or(f64::NAN),
         armse_deg: m.armse_deg.unwrap_or(f64::NAN),
         failures: col("ctrl.failures").last().copied().unwrap_or(0.0),
+        qp_share,
     })
 }
 
 pub fn table(rows: &[Row]) -> String {
-    let mut s = String::from("| scenario | controller | mode | median ms | p95 ms | p99 ms | max ms | QP iterations | SQP iterations | PRMSE cm | ARMSE deg | failed solves |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    let mut s = String::from("| scenario | controller | mode | median ms | p95 ms | p99 ms | max ms | QP iterations | SQP iterations | in Clarabel | PRMSE cm | ARMSE deg | failed solves |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for r in rows {
         s.push_str(&format!(
-            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.2} | {:.3} | {:.3} | {} |\n",
-            r.scenario, r.controller, r.mode, r.solve_ms[0], r.solve_ms[1], r.solve_ms[2], r.solve_ms[3], r.qp_iterations, r.sqp_iterations, r.prmse_cm, r.armse_deg, r.failures
+            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.2} | {:.0}% | {:.3} | {:.3} | {} |\n",
+            r.scenario, r.controller, r.mode, r.solve_ms[0], r.solve_ms[1], r.solve_ms[2], r.solve_ms[3], r.qp_iterations, r.sqp_iterations, 100.0 * r.qp_share, r.prmse_cm, r.armse_deg, r.failures
         ));
     }
     s

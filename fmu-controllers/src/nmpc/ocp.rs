@@ -115,7 +115,6 @@ pub struct Ocp {
     /// (state index, nz index of the upper row's entry, nz index of the lower row's entry)
     slot_nz: Vec<(usize, usize, usize)>,
     row_dyn: usize,
-    row_soft: usize,
     a: CscMatrix<f64>,
     /// nz index of -A_j[r, c] at [(j * nx + r) * nx + c] and of -B_j[r, c] at
     /// [(j * nx + r) * NU + c]; `usize::MAX` outside the pattern.
@@ -339,7 +338,6 @@ impl Ocp {
             slots,
             slot_nz,
             row_dyn,
-            row_soft,
             a,
             pos_a,
             pos_b,
@@ -360,10 +358,6 @@ impl Ocp {
             iterations: 0,
             objective: 0.0,
         })
-    }
-
-    pub fn n_var(&self) -> usize {
-        self.z.len()
     }
 
     /// Write the linearisation of stage `j`: `x_(j+1) = f + A (x - xb) + B (u - ub)`, with `a`
@@ -547,16 +541,6 @@ impl Ocp {
     pub fn max_slack(&self) -> f64 {
         self.z[self.e_col..].iter().copied().fold(0.0, f64::max)
     }
-
-    /// The slack of soft row `k` on `stage` in the last solution (0 if the row is not there).
-    pub fn slack(&self, stage: usize, k: usize) -> f64 {
-        self.slots.iter().find(|s| s.stage == stage && s.row == k).map_or(0.0, |s| self.z[s.slack])
-    }
-
-    /// Drop the solver (the next solve builds it anew): for clones and tests.
-    pub fn reset_solver(&mut self) {
-        self.solver = None;
-    }
 }
 
 impl std::fmt::Debug for Ocp {
@@ -577,7 +561,6 @@ impl Clone for Ocp {
             slots: self.slots.clone(),
             slot_nz: self.slot_nz.clone(),
             row_dyn: self.row_dyn,
-            row_soft: self.row_soft,
             a: self.a.clone(),
             pos_a: self.pos_a.clone(),
             pos_b: self.pos_b.clone(),

@@ -15,11 +15,13 @@ use super::ocp::{Ocp, QpStatus, U};
 use super::Status;
 
 /// How a control step's solve went: every controller on the engine reports these (the FMU
-/// outputs `solve_time`, `qp_iterations`, `sqp_iterations`, `status`, `cost`, `failures`).
+/// outputs `solve_time`, `qp_time`, `qp_iterations`, `sqp_iterations`, `status`, `cost`,
+/// `failures`).
 #[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct SolveStats {
-    /// Wall time of the step's solve (s).
+    /// Wall time of the step's solve (s), and of it inside the QP solver (s).
     pub solve_seconds: f64,
+    pub qp_seconds: f64,
     pub qp_iterations: u32,
     pub sqp_iterations: u32,
     /// [`Status`] as a number.
@@ -33,12 +35,20 @@ impl SolveStats {
     /// A step whose QPs succeeded (`it`), started at `started`.
     pub fn solved(started: std::time::Instant, it: &Iterated, rti: bool, cost: f64, failures: u32) -> SolveStats {
         let status = if it.status == QpStatus::Solved && (it.converged || rti) { Status::Solved } else { Status::Inaccurate };
-        SolveStats { solve_seconds: started.elapsed().as_secs_f64(), qp_iterations: it.qp_iterations, sqp_iterations: it.sqp_iterations, status: status as u8, cost, failures }
+        SolveStats {
+            solve_seconds: started.elapsed().as_secs_f64(),
+            qp_seconds: it.qp_seconds,
+            qp_iterations: it.qp_iterations,
+            sqp_iterations: it.sqp_iterations,
+            status: status as u8,
+            cost,
+            failures,
+        }
     }
 
     /// A step that fell back to `status` (shifted plan or hover): one failure more than `self`.
     pub fn failed(&self, started: std::time::Instant, qp_iterations: u32, sqp_iterations: u32, status: Status) -> SolveStats {
-        SolveStats { solve_seconds: started.elapsed().as_secs_f64(), qp_iterations, sqp_iterations, status: status as u8, cost: 0.0, failures: self.failures + 1 }
+        SolveStats { solve_seconds: started.elapsed().as_secs_f64(), qp_seconds: 0.0, qp_iterations, sqp_iterations, status: status as u8, cost: 0.0, failures: self.failures + 1 }
     }
 }
 

@@ -126,8 +126,6 @@ pub struct QnmpcSettings {
 #[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct QnmpcStats {
     pub solve: SolveStats,
-    /// Of the solve time, inside the QP solver (s).
-    pub qp_seconds: f64,
     /// Largest obstacle slack of the solution (m).
     pub max_slack: f64,
     /// Smallest clearance `|xi - c| - (d_q + d_i)/2` over the obstacles: now, and over the plan.
@@ -378,7 +376,6 @@ impl Qnmpc {
         let qe = qe * self.sign;
         self.stats = QnmpcStats {
             solve: SolveStats::solved(started, &it, s.mode == Mode::Rti, cost, self.stats.solve.failures),
-            qp_seconds: it.qp_seconds,
             max_slack,
             clearance: s.clearance(&state.pos),
             min_clearance_horizon: min_h,
