@@ -231,3 +231,42 @@ fn wind_guard_warning_at_initialization_reaches_the_master() {
     assert!(i.messages().iter().any(|m| m.contains("pi V T / (4 b)") && m.contains("> 0.25")), "{:?}", i.messages());
     assert_eq!(i.do_step(0.0, 0.03), fmi2OK, "a warning does not stop the instance");
 }
+
+#[test]
+fn predictive_controller_state_survives_serialization() {
+    // nmpc, psmc and qnmpc keep their plan (and qnmpc its error-quaternion sign) in the FMU
+    // state; the QP solver itself is rebuilt after a restore, so the continuation agrees to the
+    // QP tolerance rather than bit for bit
+    use fmu_controllers::nmpc_fmus::{nmpc_vars as nv, NmpcFmu, PsmcFmu};
+    use fmu_controllers::qnmpc_fmu::QnmpcFmu;
+    for (id, guid) in [("nmpc", xml::guid::<NmpcFmu>()), ("psmc", xml::guid::<PsmcFmu>()), ("qnmpc", xml::guid::<QnmpcFmu>())] {
+        let fmu = Fmu::load(id, guid);
+        let steps = |i: &integration_tests::Instance, from: usize, to: usize| -> Vec<f64> {
+            (from..to)
+                .flat_map(|k| {
+                    // a vehicle drifting past the helix' start: the command changes every step
+                    let t = k as f64 * 0.01;
+                    assert_eq!(i.set_reals(&[(nv::X, 0.5 + 0.1 * t), (nv::Y, 0.05 * t), (nv::Z, 0.02 * t)]), fmi2OK);
+                    let out = i.get_reals(&[nv::T_CMD, nv::TAUX_CMD, nv::TAUY_CMD, nv::TAUZ_CMD]).unwrap();
+                    assert_eq!(i.do_step(t, 0.01), fmi2OK, "{id} at t = {t}");
+                    out
+                })
+                .collect()
+        };
+        let i = fmu.instantiate("c", &fmu.guid);
+        i.initialize(&[]);
+        steps(&i, 0, 20);
+        let s = i.get_state();
+        let bytes = i.serialize(s);
+        let continued = steps(&i, 20, 40);
+        let j = fmu.instantiate("d", &fmu.guid);
+        let d = j.deserialize(&bytes).unwrap();
+        assert_eq!(j.set_state(d), fmi2OK);
+        let restored = steps(&j, 20, 40);
+        let worst = continued.iter().zip(&restored).map(|(a, b)| (a - b).abs() / (1.0 + a.abs())).fold(0.0, f64::max);
+        assert!(restored.iter().all(|v| v.is_finite()), "{id}: {restored:?}");
+        assert!(worst < 1e-4, "{id}: the restored controller differs by {worst}");
+        j.free_state(d);
+        i.free_state(s);
+    }
+}

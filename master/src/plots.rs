@@ -369,7 +369,8 @@ pub fn box_plot(path: &Path, title: &str, unit: &str, groups: &[(String, Vec<f64
         .margin(10)
         .x_label_area_size(30)
         .y_label_area_size(60)
-        .build_cartesian_2d((0..n).into_segmented(), (lo as f32)..(hi as f32))
+        // segments 0 ..= n - 1: one per group (the range's end is a segment of its own)
+        .build_cartesian_2d((0..(n - 1).max(1)).into_segmented(), (lo as f32)..(hi as f32))
         .map_err(e)?;
     let names: Vec<String> = groups.iter().map(|(g, _)| g.clone()).collect();
     chart

@@ -307,6 +307,9 @@ impl Qnmpc {
             self.sign = qe[0].signum();
         }
         let g = Vector3::new(0.0, 0.0, s.model.gravity);
+        // the buffers are not serialised (FMU state): sized here, allocated only once
+        self.ys.resize(n + 1, Xq::zeros());
+        self.urefs.resize(n, U::zeros());
         for j in 0..=n {
             let r = traj.eval(t + j as f64 * s.h);
             let mut y = Xq::zeros();
