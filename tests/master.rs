@@ -356,7 +356,7 @@ fn our_fmus_pass_our_validator() {
         let path = packed_fmus().join(format!("{}.fmu", e.identifier));
         let problems = quadsim::inspect::structural_problems(&path);
         assert!(problems.is_empty(), "{}: {problems:?}", e.identifier);
-        let f = quadsim::fmu::FmuFile::open(&path).unwrap();
+        let f = quadsim::import::FmuFile::open(&path).unwrap();
         let text = quadsim::inspect::info_text(&f.info);
         assert!(text.contains(&f.info.guid) && text.lines().count() > f.info.variables.len());
     }

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The project's test command: builds and packs the FMUs, runs every Rust test, then the
 # interop tests with real FMI masters (fmpy, libcosimpy) from a pinned virtualenv.
-# Installs its own Python needs; the system needs cargo, python3 (with venv) and, once the
-# master imports FMUs through the `fmi` crate, libclang-dev (.ci/run installs it).
+# Installs its own Python needs; the system needs cargo, a C compiler and python3 (with venv).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

@@ -450,19 +450,46 @@ macro_rules! export_fmu {
             #[no_mangle] pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status { unsafe { abi::get_integer_status::<M>(c, k, v) } }
             #[no_mangle] pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status { unsafe { abi::get_boolean_status::<M>(c, k, v) } }
             #[no_mangle] pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status { unsafe { abi::get_string_status::<M>(c, k, v) } }
+            // every stamped function has the shared declaration's signature
+            const _: () = {
+                let _: fmi2GetTypesPlatformTYPE = fmi2GetTypesPlatform;
+                let _: fmi2GetVersionTYPE = fmi2GetVersion;
+                let _: fmi2SetDebugLoggingTYPE = fmi2SetDebugLogging;
+                let _: fmi2InstantiateTYPE = fmi2Instantiate;
+                let _: fmi2FreeInstanceTYPE = fmi2FreeInstance;
+                let _: fmi2SetupExperimentTYPE = fmi2SetupExperiment;
+                let _: fmi2EnterInitializationModeTYPE = fmi2EnterInitializationMode;
+                let _: fmi2ExitInitializationModeTYPE = fmi2ExitInitializationMode;
+                let _: fmi2TerminateTYPE = fmi2Terminate;
+                let _: fmi2ResetTYPE = fmi2Reset;
+                let _: fmi2GetRealTYPE = fmi2GetReal;
+                let _: fmi2GetIntegerTYPE = fmi2GetInteger;
+                let _: fmi2GetBooleanTYPE = fmi2GetBoolean;
+                let _: fmi2GetStringTYPE = fmi2GetString;
+                let _: fmi2SetRealTYPE = fmi2SetReal;
+                let _: fmi2SetIntegerTYPE = fmi2SetInteger;
+                let _: fmi2SetBooleanTYPE = fmi2SetBoolean;
+                let _: fmi2SetStringTYPE = fmi2SetString;
+                let _: fmi2GetFMUstateTYPE = fmi2GetFMUstate;
+                let _: fmi2SetFMUstateTYPE = fmi2SetFMUstate;
+                let _: fmi2FreeFMUstateTYPE = fmi2FreeFMUstate;
+                let _: fmi2SerializedFMUstateSizeTYPE = fmi2SerializedFMUstateSize;
+                let _: fmi2SerializeFMUstateTYPE = fmi2SerializeFMUstate;
+                let _: fmi2DeSerializeFMUstateTYPE = fmi2DeSerializeFMUstate;
+                let _: fmi2GetDirectionalDerivativeTYPE = fmi2GetDirectionalDerivative;
+                let _: fmi2SetRealInputDerivativesTYPE = fmi2SetRealInputDerivatives;
+                let _: fmi2GetRealOutputDerivativesTYPE = fmi2GetRealOutputDerivatives;
+                let _: fmi2DoStepTYPE = fmi2DoStep;
+                let _: fmi2CancelStepTYPE = fmi2CancelStep;
+                let _: fmi2GetStatusTYPE = fmi2GetStatus;
+                let _: fmi2GetRealStatusTYPE = fmi2GetRealStatus;
+                let _: fmi2GetIntegerStatusTYPE = fmi2GetIntegerStatus;
+                let _: fmi2GetBooleanStatusTYPE = fmi2GetBooleanStatus;
+                let _: fmi2GetStringStatusTYPE = fmi2GetStringStatus;
+            };
         }
     };
 }
 
 /// The names of the 34 functions [`export_fmu!`] stamps (checked against the binaries in tests).
-pub const FUNCTION_NAMES: [&str; 34] = [
-    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate",
-    "fmi2FreeInstance", "fmi2SetupExperiment", "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal", "fmi2GetInteger",
-    "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean",
-    "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate", "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus", "fmi2GetStringStatus",
-];
+pub use fmi2_sys::FUNCTION_NAMES;

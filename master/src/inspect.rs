@@ -5,7 +5,8 @@
 //! 1. the archive opens, no entry escapes the folder, `modelDescription.xml` parses,
 //!    `fmiVersion="2.0"`, `<CoSimulation>` present, `binaries/linux64/<id>.so` present
 //!    ([`FmuFile::open`]);
-//! 2. the binary exports all 34 FMI 2.0 functions of the Co-Simulation interface;
+//! 2. the binary loads and exports all 34 FMI 2.0 functions of the Co-Simulation interface,
+//!    with version "2.0" and types platform "default" (also [`FmuFile::open`]);
 //! 3. every output is listed in ModelStructure/Outputs and nothing else is;
 //! 4. every unit used by a variable is declared in UnitDefinitions;
 //! 5. value references are unique per type; inputs and parameters have start values;
@@ -14,45 +15,10 @@
 use std::collections::HashSet;
 use std::path::Path;
 
-use crate::fmu::{Causality, FmuFile, ModelInfo, VarType};
+use crate::import::{Causality, FmuFile, ModelInfo, VarType};
 
 /// The 34 functions of the FMI 2.0 Co-Simulation interface (common + CS).
-pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
+pub use fmi2_sys::FUNCTION_NAMES as FMI2_CS_FUNCTIONS;
 
 pub fn info_text(info: &ModelInfo) -> String {
     let mut s = format!(
@@ -92,21 +58,6 @@ pub fn structural_problems(path: &Path) -> Vec<String> {
     };
     let mut p = Vec::new();
     let info = &f.info;
-    match f.library_path() {
-        Ok(lib) => match unsafe { libloading::Library::new(&lib) } {
-            // SAFETY: loading the FMU's binary runs its initialisers, as every master does.
-            Ok(l) => {
-                for name in FMI2_CS_FUNCTIONS {
-                    // SAFETY: only the presence of the symbol is checked; it is not called.
-                    if unsafe { l.get::<*const ()>(name.as_bytes()) }.is_err() {
-                        p.push(format!("the binary does not export {name}"));
-                    }
-                }
-            }
-            Err(e) => p.push(format!("{}: cannot load the binary: {e}", lib.display())),
-        },
-        Err(e) => p.push(e),
-    }
     let listed: HashSet<usize> = info.structure_outputs.iter().copied().collect();
     for (i, v) in info.variables.iter().enumerate() {
         if v.causality == Causality::Output && !listed.contains(&i) {

@@ -326,7 +326,7 @@ fn run(cli: Cli) -> Result<(), String> {
         }
         Command::Info { fmu } => {
             logging::init(false);
-            let f = quadsim::fmu::FmuFile::open(&fmu)?;
+            let f = quadsim::import::FmuFile::open(&fmu)?;
             print!("{}", quadsim::inspect::info_text(&f.info));
             Ok(())
         }

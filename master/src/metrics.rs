@@ -243,6 +243,7 @@ mod tests {
             columns: vec![],
             warnings: vec![],
             fmu_call_seconds: None,
+            terminated: None,
         }
     }
 

@@ -14,7 +14,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::fmu::VarType;
+use crate::import::VarType;
 use crate::scenario::Order;
 
 /// A variable of an instance: (slave index, variable index in its ModelInfo).

@@ -13,7 +13,7 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use crate::fmu::{Causality, FmuFile, Slave, VarType};
+use crate::import::{Causality, FmuFile, Slave, StepEnd, VarType};
 use crate::results::CsvWriter;
 use crate::scenario::{split_name, Order, Scenario, Value};
 use crate::schedule::{self, Dir, Op, VarId};
@@ -80,6 +80,15 @@ pub struct Outcome {
     pub warnings: Vec<String>,
     /// With `profile_calls`: wall time spent inside FMU functions during the step loop (s).
     pub fmu_call_seconds: Option<f64>,
+    /// An FMU ended the simulation before the stop time (fmi2Discard with fmi2Terminated).
+    pub terminated: Option<Terminated>,
+}
+
+/// Which instance ended the run early, and at which communication point (s).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Terminated {
+    pub instance: String,
+    pub time: f64,
 }
 
 /// Every exchanged value, one f64 slot each (Integer and Boolean values are exact in an f64).
@@ -280,7 +289,6 @@ impl Progress {
 /// variable or time; rows recorded before an error stay in `results.csv`.
 pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
     let wall = Instant::now();
-    crate::logging::ensure();
     let order = opts.order.unwrap_or(scn.order);
     let seed = opts.seed.unwrap_or(scn.seed);
 
@@ -526,6 +534,7 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
     // --- the step loop
     let loop_start = Instant::now();
     let mut outcome_err = None;
+    let mut terminated: Option<Terminated> = None;
     let mut call_seconds = 0.0f64;
     for n in 0..=steps {
         let t = scn.start + n as f64 * h;
@@ -544,9 +553,17 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
         let mut failed = None;
         for (k, s) in slaves.iter_mut().enumerate() {
             let t0 = Instant::now();
-            if let Err(e) = s.do_step(t, h) {
-                failed = Some(e);
-                break;
+            match s.do_step(t, h) {
+                Ok(StepEnd::Completed) => {}
+                Ok(StepEnd::Terminated) => {
+                    if terminated.is_none() {
+                        terminated = Some(Terminated { instance: s.name.clone(), time: t + h });
+                    }
+                }
+                Err(e) => {
+                    failed = Some(e);
+                    break;
+                }
             }
             let dt = t0.elapsed().as_secs_f64();
             step_times[k].seconds.push(dt);
@@ -554,6 +571,15 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
         }
         if let Some(e) = failed {
             outcome_err = Some(e);
+            break;
+        }
+        if terminated.is_some() {
+            // the FMU asked to end the simulation: record the last communication point and stop
+            let t_end = scn.start + (n + 1) as f64 * h;
+            let clock = if opts.profile_calls { Some(&mut call_seconds) } else { None };
+            if let Err(e) = exchange(&mut slaves, &mut ops, &mut bus, &driven, t_end, clock).and_then(|_| record_row(t_end, &bus, &mut csv, &mut series)) {
+                outcome_err = Some(e);
+            }
             break;
         }
         progress.tick(n + 1);
@@ -588,6 +614,7 @@ pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
         columns,
         warnings,
         fmu_call_seconds: opts.profile_calls.then_some(call_seconds),
+        terminated,
     })
 }
 

@@ -1,27 +1,8 @@
-//! Importing any FMI 2.0 Co-Simulation FMU: unpack safely, read the model description, check it,
-//! and instantiate slaves through the `fmi` crate.
-//!
-//! What is checked before any code of the FMU runs (each failure is one error naming the file):
-//! - the file exists and is a zip archive;
-//! - no entry escapes the extraction folder (`../x`, absolute paths; "zip slip");
-//! - `modelDescription.xml` exists, parses, says `fmiVersion="2.0"` and has `<CoSimulation>`;
-//! - `binaries/linux64/<modelIdentifier>.so` exists.
-//!
-//! At instantiation `fmi2GetVersion` must be "2.0" and `fmi2GetTypesPlatform` "default"; the FMU
-//! itself checks the GUID and returns NULL on a mismatch, which is reported with its log message.
-//!
-//! The unpacked folder is owned by [`FmuFile`]; every [`Slave`] borrows it, so the folder cannot
-//! be deleted while an instance still runs (the `fmi` crate would delete it on drop).
+//! The model description: what the master reads from `modelDescription.xml` (FMI 2.0), with
+//! quick-xml (units, ranges, start values and the ModelStructure dependencies, where an absent
+//! `dependencies` attribute means "every input" and an empty one "none").
 
 use std::collections::HashMap;
-use std::fs::File;
-use std::path::{Path, PathBuf};
-
-use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
-use fmi::traits::{FmiImport, FmiInstance};
-
-use crate::logging;
 
 /// Data type of a scalar variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -102,17 +83,6 @@ impl ModelInfo {
             Some(None) | None => all_inputs(),
         }
     }
-}
-
-/// An FMU unpacked into a temporary folder, with its parsed description.
-pub struct FmuFile {
-    pub path: PathBuf,
-    pub info: ModelInfo,
-    import: Fmi2Import,
-}
-
-fn err(path: &Path, msg: impl std::fmt::Display) -> String {
-    format!("{}: {msg}", path.display())
 }
 
 /// Causality of a scalar variable (FMI 2.0 §2.2.7).
@@ -311,145 +281,3 @@ pub fn parse_model_description(xml: &str) -> Result<ModelInfo, String> {
     })
 }
 
-/// A zip entry name that stays inside the extraction folder: relative, no `..` component, no
-/// drive letter or backslash tricks. (The zip crate's own `enclosed_name` turns an absolute path
-/// into a relative one; such an archive is refused here instead.)
-pub fn safe_entry_name(name: &str) -> bool {
-    !name.is_empty()
-        && !name.starts_with('/')
-        && !name.starts_with('\\')
-        && !name.contains('\0')
-        && !name.as_bytes().get(1).is_some_and(|&b| b == b':')
-        && !name.split(['/', '\\']).any(|c| c == "..")
-}
-
-/// The platform folder this master loads binaries from.
-pub const PLATFORM: &str = "linux64";
-
-impl FmuFile {
-    /// Open, check and unpack `path`.
-    pub fn open(path: &Path) -> Result<FmuFile, String> {
-        let file = File::open(path).map_err(|e| err(path, format!("cannot open the FMU: {e}")))?;
-        let mut archive = zip::ZipArchive::new(file).map_err(|e| err(path, format!("not a zip archive (an FMU must be one): {e}")))?;
-        for i in 0..archive.len() {
-            let entry = archive.by_index_raw(i).map_err(|e| err(path, format!("corrupt zip entry {i}: {e}")))?;
-            if !safe_entry_name(entry.name()) || entry.enclosed_name().is_none() {
-                return Err(err(path, format!("zip entry '{}' escapes the extraction folder; refusing to unpack", entry.name())));
-            }
-        }
-        let xml = {
-            let mut f = archive
-                .by_name("modelDescription.xml")
-                .map_err(|_| err(path, "no modelDescription.xml at the top of the archive"))?;
-            let mut s = String::new();
-            std::io::Read::read_to_string(&mut f, &mut s).map_err(|e| err(path, format!("modelDescription.xml: {e}")))?;
-            s
-        };
-        let info = parse_model_description(&xml).map_err(|e| err(path, e))?;
-        let binary = format!("binaries/{PLATFORM}/{}.so", info.identifier);
-        if archive.by_name(&binary).is_err() {
-            let found: Vec<String> =
-                archive.file_names().filter(|n| n.starts_with("binaries/")).map(String::from).collect();
-            return Err(err(
-                path,
-                format!("no {binary} in the archive (binaries found: {})", if found.is_empty() { "none".into() } else { found.join(", ") }),
-            ));
-        }
-        let dir = tempfile::Builder::new().prefix("quadsim-fmu").tempdir().map_err(|e| err(path, format!("temporary folder: {e}")))?;
-        archive.extract(dir.path()).map_err(|e| err(path, format!("unpacking: {e}")))?;
-        let import = <Fmi2Import as FmiImport>::new(dir, &xml).map_err(|e| err(path, e))?;
-        Ok(FmuFile { path: path.to_path_buf(), info, import })
-    }
-
-    /// The unpacked binary.
-    pub fn library_path(&self) -> Result<PathBuf, String> {
-        Ok(self.import.archive_path().join("binaries").join(PLATFORM).join(format!("{}.so", self.info.identifier)))
-    }
-
-    /// Create a Co-Simulation instance and check the binary's version strings.
-    pub fn instantiate(&self, instance_name: &str) -> Result<Slave<'_>, String> {
-        logging::clear_last_error(instance_name);
-        let inst = self.import.instantiate_cs(instance_name, false, false).map_err(|e| {
-            let why = logging::take_last_error(instance_name).map(|m| format!(": {m}")).unwrap_or_default();
-            format!("{}: instance '{instance_name}': fmi2Instantiate failed ({e}){why}", self.path.display())
-        })?;
-        let version = Common::get_version(&inst).to_string();
-        if version != "2.0" {
-            return Err(err(&self.path, format!("fmi2GetVersion returned \"{version}\", expected \"2.0\"")));
-        }
-        let platform = Common::get_types_platform(&inst).to_string();
-        if platform != "default" {
-            return Err(err(&self.path, format!("fmi2GetTypesPlatform returned \"{platform}\", expected \"default\"")));
-        }
-        Ok(Slave { file: self, name: instance_name.to_string(), inst })
-    }
-}
-
-/// One running instance of an FMU.
-pub struct Slave<'a> {
-    pub file: &'a FmuFile,
-    pub name: String,
-    inst: InstanceCS,
-}
-
-/// The call that failed, for error messages.
-fn status_error(slave: &Slave<'_>, call: &str, e: fmi::fmi2::Fmi2Error, t: f64) -> String {
-    let why = logging::take_last_error(&slave.name).map(|m| format!(": {m}")).unwrap_or_default();
-    format!(
-        "{}: instance '{}': {call} returned {} at t = {t} s{why}",
-        slave.file.path.display(),
-        slave.name,
-        match e {
-            fmi::fmi2::Fmi2Error::Discard => "fmi2Discard".to_string(),
-            fmi::fmi2::Fmi2Error::Error => "fmi2Error".to_string(),
-            fmi::fmi2::Fmi2Error::Fatal => "fmi2Fatal".to_string(),
-            other => other.to_string(),
-        }
-    )
-}
-
-impl Slave<'_> {
-    pub fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
-        FmiInstance::enter_initialization_mode(&mut self.inst, None, start, stop)
-            .map(|_| ())
-            .map_err(|e| status_error(self, "fmi2SetupExperiment/fmi2EnterInitializationMode", e, start))
-    }
-
-    pub fn exit_initialization(&mut self, t: f64) -> Result<(), String> {
-        FmiInstance::exit_initialization_mode(&mut self.inst)
-            .map(|_| ())
-            .map_err(|e| status_error(self, "fmi2ExitInitializationMode", e, t))
-    }
-
-    pub fn terminate(&mut self) -> Result<(), String> {
-        FmiInstance::terminate(&mut self.inst).map(|_| ()).map_err(|e| status_error(self, "fmi2Terminate", e, f64::NAN))
-    }
-
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        CoSimulation::do_step(&self.inst, t, h, true).map(|_| ()).map_err(|e| status_error(self, "fmi2DoStep", e, t))
-    }
-
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64], t: f64) -> Result<(), String> {
-        Common::get_real(&mut self.inst, vrs, out).map(|_| ()).map_err(|e| status_error(self, "fmi2GetReal", e, t))
-    }
-
-    pub fn set_real(&mut self, vrs: &[u32], v: &[f64], t: f64) -> Result<(), String> {
-        Common::set_real(&mut self.inst, vrs, v).map(|_| ()).map_err(|e| status_error(self, "fmi2SetReal", e, t))
-    }
-
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32], t: f64) -> Result<(), String> {
-        Common::get_integer(&mut self.inst, vrs, out).map(|_| ()).map_err(|e| status_error(self, "fmi2GetInteger", e, t))
-    }
-
-    pub fn set_integer(&mut self, vrs: &[u32], v: &[i32], t: f64) -> Result<(), String> {
-        Common::set_integer(&mut self.inst, vrs, v).map(|_| ()).map_err(|e| status_error(self, "fmi2SetInteger", e, t))
-    }
-
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32], t: f64) -> Result<(), String> {
-        Common::get_boolean(&mut self.inst, vrs, out).map(|_| ()).map_err(|e| status_error(self, "fmi2GetBoolean", e, t))
-    }
-
-    pub fn set_boolean(&mut self, vrs: &[u32], v: &[i32], t: f64) -> Result<(), String> {
-        Common::set_boolean(&mut self.inst, vrs, v).map(|_| ()).map_err(|e| status_error(self, "fmi2SetBoolean", e, t))
-    }
-}
