@@ -31,12 +31,14 @@ ROTORS = [f"omega[{i}]" for i in range(1, 5)]
 WIND = ["wind_vx", "wind_vy", "wind_vz", "wind_p", "wind_q", "wind_r"]
 WIND_IN = ["z", "vx", "vy", "vz"]
 
-# the parameters of master/scenarios/default.toml
+# the parameters of master/scenarios/default.toml (with its bases loop, rotor-speeds and wind:
+# `quadsim scenarios --show default`); every other parameter is the FMUs' default, which comes
+# from the one vehicle description (rotor limits 0..280 rad/s for the motors and the controller)
 PARAMETERS = {
-    "plant": {"Kx": 0.2, "Ky": 0.2, "Kz": 0.2},
+    "plant": {"K_x": 0.2, "K_y": 0.2, "K_z": 0.2},
     "motors": {},
     "wind": {"seed": 1, "W20": 5.0, "altitude_from_input": True},
-    "ctrl": {"trajectory": 1, "K_x": 0.2, "K_y": 0.2, "K_z": 0.2, "T_max": 7.5, "tau_max_xy": 0.3, "tau_max_z": 0.03},
+    "ctrl": {"trajectory": 1, "K_x": 0.2, "K_y": 0.2, "K_z": 0.2},
 }
 FILES = {"plant": "quadrotor.fmu", "motors": "motors.fmu", "wind": "dryden_wind.fmu", "ctrl": "pid.fmu"}
 
@@ -128,6 +130,32 @@ def run(fmu_dir, stop=30.0, h=0.01, record=True, controller="pid"):
     return times, series, loop_seconds
 
 
+def position_errors(series):
+    """|xi_d - xi| per sample (m)."""
+    return [sum((series[f"plant.{a}"][k] - series[f"ctrl.{a}_ref"][k]) ** 2 for a in "xyz") ** 0.5
+            for k in range(len(series["plant.x"]))]
+
+
+def lost_at(times, series, error_m=1.0, duration_s=2.0):
+    """quadsim's loss criterion: the time from which the position error stayed above `error_m`
+    for `duration_s` (None: not lost)."""
+    since = None
+    for t, e in list(zip(times, position_errors(series)))[1:]:
+        if e > error_m:
+            since = t if since is None else since
+            if t - since >= duration_s - 1e-9:
+                return since
+        else:
+            since = None
+    return None
+
+
+def prmse_cm(series):
+    """PRMSE over k = 1..n (the sample at t0 is not counted), as quadsim's metrics.json."""
+    e = position_errors(series)[1:]
+    return 100 * (sum(x * x for x in e) / len(e)) ** 0.5
+
+
 def write_csv(path, times, series):
     cols = list(series)
     with open(path, "w", newline="") as f:
@@ -176,9 +204,11 @@ def main(argv=None):
         print(f"fmpy_us_per_step {best / steps * 1e6:.3f}")
         return
     times, series, seconds = run(a.fmu_dir, stop=a.stop, controller=a.controller)
-    err = [((series["plant.x"][k] - series["ctrl.x_ref"][k]) ** 2 + (series["plant.y"][k] - series["ctrl.y_ref"][k]) ** 2
-            + (series["plant.z"][k] - series["ctrl.z_ref"][k]) ** 2) ** 0.5 for k in range(len(times))]
-    print(f"{a.controller}: {len(times)} samples, {a.stop} s in {seconds:.2f} s; PRMSE {100 * (sum(e * e for e in err) / len(err)) ** 0.5:.3f} cm")
+    p = prmse_cm(series)
+    worst = max(position_errors(series)[1:], default=0.0)
+    lost = lost_at(times, series)
+    status = "ok" if lost is None else f"LOST (position error above 1 m for 2 s from t = {lost:.2f} s)"
+    print(f"{a.controller}: {len(times)} samples, {a.stop} s in {seconds:.2f} s; status {status}; PRMSE {p:.3f} cm, worst error {worst:.3f} m")
     if a.csv:
         write_csv(a.csv, times, series)
         print(f"wrote {a.csv}")

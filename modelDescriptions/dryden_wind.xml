@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="dryden_wind" guid="{65dd1e20-36b1-548c-ba53-b9177951724f}" description="Dryden wind turbulence (MIL-F-8785C, WIND.md): seeded linear and angular gusts, exact or Simulink-discrete filters, mean wind, active window" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="dryden_wind" guid="{f63624d2-8bfd-5c62-a6b3-3e68f81c6a60}" description="Dryden wind turbulence (MIL-F-8785C, WIND.md): seeded linear and angular gusts, exact or Simulink-discrete filters, mean wind, active window" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="dryden_wind" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
@@ -49,8 +49,8 @@
       <Real unit="m" start="20.0"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="b" valueReference="8" description="Vehicle span b, rotor tip to tip (2 l + 2 r_p), for the rate filters" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.72"/>
+    <ScalarVariable name="span" valueReference="8" description="Vehicle span b of the rate filters, rotor tip to tip (2 l + 2 r_p)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.72"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="T" valueReference="9" description="Sample time of the discrete filters; the communication step must be a multiple of it" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ibc" guid="{4f401b50-fbbe-5ce2-af9d-37fac67d5b53}" description="Integral backstepping cascade controller (SPEC 7.1, thesis 3.3)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ibc" guid="{2e9e8f06-a4fe-5976-b275-3f68f01fcae2}" description="Integral backstepping cascade controller (SPEC 7.1, thesis 3.3)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ibc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -8,12 +8,14 @@
     <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
     <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="N.s2/rad2"><BaseUnit kg="1" m="1" rad="-2"/></Unit>
+    <Unit name="N.m.s2/rad2"><BaseUnit kg="1" m="2" rad="-2"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
-    <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
-    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
     <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="m.s"><BaseUnit m="1" s="1"/></Unit>
@@ -71,315 +73,333 @@
       <Real unit="N.s/m" min="0.0" start="0.0006354"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="h" valueReference="11" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.01"/>
+    <ScalarVariable name="b" valueReference="11" description="Rotor thrust coefficient b of the vehicle&apos;s mixer (the motors&apos;)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/rad2" min="0.0" start="2.9842e-5"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="delay" valueReference="12" description="One sample of computation delay: output at t_k the command computed at t_(k-1)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="d" valueReference="12" description="Rotor drag-torque coefficient d of the mixer" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2/rad2" min="0.0" start="3.232e-7"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="tilt_max" valueReference="13" description="Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
+    <ScalarVariable name="l" valueReference="13" description="Arm length l of the mixer" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.25"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="v3_min" valueReference="14" description="Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="0.9806"/>
+    <ScalarVariable name="w_min" valueReference="14" description="Smallest rotor speed (the motors&apos; limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="rate_filter" valueReference="15" description="Time constant of the filtered backward difference giving the rates of phi_d, theta_d" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.02"/>
+    <ScalarVariable name="w_max" valueReference="15" description="Largest rotor speed (the motors&apos; limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="280.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="desired_rates" valueReference="16" description="Use the filtered rates of phi_d, theta_d as rate references (else zero)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="input_set" valueReference="16" description="Limits of the command: 0 = none (ideal actuators, the thesis&apos; chapter 3); 1 = the rotor set w_min^2 &lt;= M^-1 u &lt;= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set&apos;s bounding box (the thesis&apos; formulation)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="T_max" valueReference="17" description="Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors&apos; 9.36 N it leaves room for the torques" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="0.0"/>
+    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="tau_max_xy" valueReference="18" description="Largest roll and pitch torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0"/>
+    <ScalarVariable name="delay" valueReference="18" description="One sample of computation delay: output at t_k the command computed at t_(k-1)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="tau_max_z" valueReference="19" description="Largest yaw torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0"/>
+    <ScalarVariable name="tilt_max" valueReference="19" description="Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="x" valueReference="20" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="v3_min" valueReference="20" description="Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.9806"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="y" valueReference="21" description="Position y" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="rate_filter" valueReference="21" description="Time constant of the filtered backward difference giving the rates of phi_d, theta_d" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.02"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="z" valueReference="22" description="Position z (up)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="desired_rates" valueReference="22" description="Use the filtered rates of phi_d, theta_d as rate references (else zero)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="vx" valueReference="23" description="Velocity x (inertial)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="T_max" valueReference="23" description="Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors&apos; 9.36 N it leaves room for the torques" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="vy" valueReference="24" description="Velocity y" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="tau_max_xy" valueReference="24" description="Largest roll and pitch torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="vz" valueReference="25" description="Velocity z" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="tau_max_z" valueReference="25" description="Largest yaw torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="qw" valueReference="26" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="x" valueReference="26" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="qx" valueReference="27" description="Attitude quaternion q1" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="y" valueReference="27" description="Position y" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="qy" valueReference="28" description="Attitude quaternion q2" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="z" valueReference="28" description="Position z (up)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="qz" valueReference="29" description="Attitude quaternion q3" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="vx" valueReference="29" description="Velocity x (inertial)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="phi" valueReference="30" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="vy" valueReference="30" description="Velocity y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="theta" valueReference="31" description="Pitch theta" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="vz" valueReference="31" description="Velocity z" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="psi" valueReference="32" description="Yaw psi" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="qw" valueReference="32" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="phi_dot" valueReference="33" description="Roll rate phi&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="qx" valueReference="33" description="Attitude quaternion q1" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="theta_dot" valueReference="34" description="Pitch rate theta&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="qy" valueReference="34" description="Attitude quaternion q2" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="psi_dot" valueReference="35" description="Yaw rate psi&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="qz" valueReference="35" description="Attitude quaternion q3" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="p" valueReference="36" description="Body rate p" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="phi" valueReference="36" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="q" valueReference="37" description="Body rate q" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="theta" valueReference="37" description="Pitch theta" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="r" valueReference="38" description="Body rate r" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="psi" valueReference="38" description="Yaw psi" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="T" valueReference="39" description="Thrust command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="phi_dot" valueReference="39" description="Roll rate phi&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="tau_x" valueReference="40" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="theta_dot" valueReference="40" description="Pitch rate theta&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="tau_y" valueReference="41" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="psi_dot" valueReference="41" description="Yaw rate psi&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="tau_z" valueReference="42" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="p" valueReference="42" description="Body rate p" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="x_ref" valueReference="43" description="Reference position x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="q" valueReference="43" description="Body rate q" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="y_ref" valueReference="44" description="Reference position y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="r" valueReference="44" description="Body rate r" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="z_ref" valueReference="45" description="Reference position z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="T" valueReference="45" description="Thrust command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="vx_ref" valueReference="46" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tau_x" valueReference="46" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="vy_ref" valueReference="47" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tau_y" valueReference="47" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="vz_ref" valueReference="48" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tau_z" valueReference="48" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="ax_ref" valueReference="49" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="x_ref" valueReference="49" description="Reference position x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="ay_ref" valueReference="50" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="y_ref" valueReference="50" description="Reference position y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="az_ref" valueReference="51" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="z_ref" valueReference="51" description="Reference position z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="psi_ref" valueReference="52" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="vx_ref" valueReference="52" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="phi_d" valueReference="53" description="Desired roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="vy_ref" valueReference="53" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="theta_d" valueReference="54" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="vz_ref" valueReference="54" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="psi_d" valueReference="55" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="ax_ref" valueReference="55" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="beta_x" valueReference="56" description="IBC integral gain beta, x (Table 3.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="3.61"/>
+    <ScalarVariable name="ay_ref" valueReference="56" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="beta_y" valueReference="57" description="IBC integral gain beta, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="3.61"/>
+    <ScalarVariable name="az_ref" valueReference="57" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="beta_z" valueReference="58" description="IBC integral gain beta, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="10.0"/>
+    <ScalarVariable name="psi_ref" valueReference="58" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="beta_phi" valueReference="59" description="IBC integral gain beta, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="180.0"/>
+    <ScalarVariable name="phi_d" valueReference="59" description="Desired roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="beta_theta" valueReference="60" description="IBC integral gain beta, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="180.0"/>
+    <ScalarVariable name="theta_d" valueReference="60" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="beta_psi" valueReference="61" description="IBC integral gain beta, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="24.0"/>
+    <ScalarVariable name="psi_d" valueReference="61" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="alpha1_x" valueReference="62" description="IBC gain alpha1, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="3.35"/>
+    <ScalarVariable name="beta_x" valueReference="62" description="IBC integral gain beta, x (Table 3.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="3.61"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="alpha1_y" valueReference="63" description="IBC gain alpha1, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="3.35"/>
+    <ScalarVariable name="beta_y" valueReference="63" description="IBC integral gain beta, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="3.61"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="alpha1_z" valueReference="64" description="IBC gain alpha1, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="6.0"/>
+    <ScalarVariable name="beta_z" valueReference="64" description="IBC integral gain beta, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="alpha1_phi" valueReference="65" description="IBC gain alpha1, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="27.0"/>
+    <ScalarVariable name="beta_phi" valueReference="65" description="IBC integral gain beta, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="180.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="alpha1_theta" valueReference="66" description="IBC gain alpha1, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="27.0"/>
+    <ScalarVariable name="beta_theta" valueReference="66" description="IBC integral gain beta, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="180.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="alpha1_psi" valueReference="67" description="IBC gain alpha1, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="10.0"/>
+    <ScalarVariable name="beta_psi" valueReference="67" description="IBC integral gain beta, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="24.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="alpha2_x" valueReference="68" description="IBC gain alpha2, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="4.15"/>
+    <ScalarVariable name="alpha1_x" valueReference="68" description="IBC gain alpha1, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="3.35"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="alpha2_y" valueReference="69" description="IBC gain alpha2, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="4.15"/>
+    <ScalarVariable name="alpha1_y" valueReference="69" description="IBC gain alpha1, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="3.35"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="alpha2_z" valueReference="70" description="IBC gain alpha2, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="alpha1_z" valueReference="70" description="IBC gain alpha1, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="alpha2_phi" valueReference="71" description="IBC gain alpha2, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="10.0"/>
+    <ScalarVariable name="alpha1_phi" valueReference="71" description="IBC gain alpha1, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="27.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="alpha2_theta" valueReference="72" description="IBC gain alpha2, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="10.0"/>
+    <ScalarVariable name="alpha1_theta" valueReference="72" description="IBC gain alpha1, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="27.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="alpha2_psi" valueReference="73" description="IBC gain alpha2, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="5.0"/>
+    <ScalarVariable name="alpha1_psi" valueReference="73" description="IBC gain alpha1, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="p_x" valueReference="74" description="Integral of the x error" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m.s"/>
+    <ScalarVariable name="alpha2_x" valueReference="74" description="IBC gain alpha2, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="4.15"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="p_y" valueReference="75" description="Integral of the y error" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m.s"/>
+    <ScalarVariable name="alpha2_y" valueReference="75" description="IBC gain alpha2, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="4.15"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="p_z" valueReference="76" description="Integral of the z error" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m.s"/>
+    <ScalarVariable name="alpha2_z" valueReference="76" description="IBC gain alpha2, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="p_phi" valueReference="77" description="Integral of the roll error" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad.s"/>
+    <ScalarVariable name="alpha2_phi" valueReference="77" description="IBC gain alpha2, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="p_theta" valueReference="78" description="Integral of the pitch error" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad.s"/>
+    <ScalarVariable name="alpha2_theta" valueReference="78" description="IBC gain alpha2, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="p_psi" valueReference="79" description="Integral of the yaw error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="alpha2_psi" valueReference="79" description="IBC gain alpha2, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="5.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="p_x" valueReference="80" description="Integral of the x error" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m.s"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="p_y" valueReference="81" description="Integral of the y error" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m.s"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="p_z" valueReference="82" description="Integral of the z error" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m.s"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="p_phi" valueReference="83" description="Integral of the roll error" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad.s"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="p_theta" valueReference="84" description="Integral of the pitch error" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad.s"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="p_psi" valueReference="85" description="Integral of the yaw error" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad.s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="40" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="41" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="42" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="43" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="44" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="45" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="46" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="47" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="48" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="49" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="50" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="51" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="52" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="53" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="54" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="55" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="56" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="75" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="76" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="77" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="78" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="79" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
-      <Unknown index="80" dependencies="21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39"/>
+      <Unknown index="46" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="47" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="48" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="49" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="50" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="51" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="52" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="53" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="54" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="55" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="56" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="57" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="58" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="59" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="60" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="61" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="62" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="81" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="82" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="83" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="84" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="85" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="86" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
@@ -391,12 +411,18 @@
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="motors" guid="{186d2730-d7d3-5431-a2a5-bbb5a1ff4128}" description="Quadrotor motors (SPEC 4): inverse-mixer allocation, rotor-speed saturation with flags, exact first-order lag, wrench/speed/PWM inputs, ideal-actuator option" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="motors" guid="{961571ca-94fc-52d9-a8e1-c4a71a2dd8f8}" description="Quadrotor motors (SPEC 4): inverse-mixer allocation, rotor-speed saturation with flags (or prioritised allocation), exact first-order lag, wrench/speed/PWM inputs, ideal-actuator option" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="motors" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.s2/rad2"><BaseUnit kg="1" m="1" rad="-2"/></Unit>
@@ -51,7 +51,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="attitude_priority" valueReference="8" description="When saturating, give up yaw torque first to keep thrust, roll and pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="attitude_priority" valueReference="8" description="When saturating, allocate by priority (roll/pitch, then thrust, then yaw: the controllers&apos; rule) instead of clipping each rotor" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 10 -->
@@ -147,7 +147,7 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="sat[1]" valueReference="32" description="Rotor 1 command outside [w_min, w_max]" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sat[1]" valueReference="32" description="Rotor 1 command outside [w_min, w_max] (beyond a relative 1e-9 of w_max^2, the mixer&apos;s rounding)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 34 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="quadrotor" guid="{7ab6448e-e375-5720-bc85-10d04a1f5a8f}" description="Quadrotor rigid-body plant (SPEC 3): full quaternion model or the thesis&apos; Euler model, RK4 or Crouch-Grossman sub-steps, wind and disturbance inputs" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="quadrotor" guid="{d29b9ca5-4402-5dd5-b8f5-67785d402651}" description="Quadrotor rigid-body plant (SPEC 3): full quaternion model or the thesis&apos; Euler model, RK4 or Crouch-Grossman sub-steps, wind and disturbance inputs" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
@@ -58,15 +58,15 @@
       <Real unit="kg.m2" min="0.0" start="0.0076566"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="Kx" valueReference="8" description="Translational drag K_ft along inertial x (on velocity relative to the air)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_x" valueReference="8" description="Translational drag K_ft along inertial x (on velocity relative to the air)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" start="0.0005567"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="Ky" valueReference="9" description="Translational drag K_ft along inertial y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_y" valueReference="9" description="Translational drag K_ft along inertial y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" start="0.0005567"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="Kz" valueReference="10" description="Translational drag K_ft along inertial z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="K_z" valueReference="10" description="Translational drag K_ft along inertial z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" start="0.0006354"/>
     </ScalarVariable>
     <!-- index 12 -->

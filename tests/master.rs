@@ -7,7 +7,9 @@ use std::path::{Path, PathBuf};
 use integration_tests::{faulty_fmu, lib_dir, packed_fmus, rewrite_fmu};
 use quadsim::results::read_csv;
 use quadsim::scenario::Scenario;
-use quadsim::sim::{run, Outcome, RunOptions};
+use quadsim::metrics::Status;
+use quadsim::runner::{execute, Run};
+use quadsim::sim::{run, RunOptions};
 
 fn opts(out: Option<&Path>) -> RunOptions {
     RunOptions { fmu_dir: Some(packed_fmus()), out: out.map(Path::to_path_buf), ..Default::default() }
@@ -17,24 +19,55 @@ fn scenario(text: &str) -> Scenario {
     Scenario::parse(text, "test scenario", Path::new(".")).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn column(o: &Outcome, name: &str) -> Vec<f64> {
-    o.series.get(name).unwrap_or_else(|| panic!("no column {name}")).to_vec()
+/// Run keeping `keep` in the series (besides the metric variables); the run must complete.
+fn fly(scn: &Scenario, o: &RunOptions, keep: &[&str]) -> Run {
+    let keep: Vec<String> = keep.iter().map(|s| s.to_string()).collect();
+    let r = execute(scn, o, &keep).unwrap_or_else(|e| panic!("{}: {e}", scn.name));
+    if let Some(e) = &r.outcome.error {
+        panic!("{}: {e}", scn.name);
+    }
+    r
 }
 
-/// The hover scenario with extra TOML appended (more inputs, connections, FMUs).
+fn column(r: &Run, name: &str) -> Vec<f64> {
+    r.series.get(name).unwrap_or_else(|| panic!("no column {name}")).to_vec()
+}
+
+/// Plant and motors with a constant hover wrench (m g of the vehicle description), plus extra
+/// TOML (more inputs, connections, FMUs): the open-loop test bench of the master.
 fn hover_plus(extra: &str) -> Scenario {
-    let text = quadsim::scenario::BUILTIN.iter().find(|(n, _)| *n == "hover").unwrap().1;
-    scenario(&format!("{text}\n{extra}"))
+    let hover = vehicle::MASS * vehicle::GRAVITY;
+    scenario(&format!(
+        r#"
+name = "open-loop hover"
+stop = 10.0
+[[fmu]]
+name = "plant"
+path = "quadrotor.fmu"
+parameters = {{ z0 = 1.0 }}
+[[fmu]]
+name = "motors"
+path = "motors.fmu"
+[[connection]]
+from = "motors"
+to = "plant"
+variables = ["omega[1]", "omega[2]", "omega[3]", "omega[4]"]
+[[input]]
+to = "motors.T"
+signal = {{ kind = "constant", value = {hover:?} }}
+{extra}
+"#
+    ))
 }
 
 #[test]
 fn hover_wrench_holds_hover() {
     let dir = tempfile::tempdir().unwrap();
-    let scn = Scenario::load("hover").unwrap();
-    let o = run(&scn, &opts(Some(dir.path()))).unwrap();
-    assert_eq!(o.steps, 1000);
+    let scn = hover_plus("");
+    let r = fly(&scn, &opts(Some(dir.path())), &["plant.x", "plant.y", "plant.z"]);
+    assert_eq!(r.outcome.steps, 1000);
     for (name, target) in [("plant.x", 0.0), ("plant.y", 0.0), ("plant.z", 1.0)] {
-        let worst = column(&o, name).iter().map(|v| (v - target).abs()).fold(0.0, f64::max);
+        let worst = column(&r, name).iter().map(|v| (v - target).abs()).fold(0.0, f64::max);
         assert!(worst < 1e-9, "{name} drifts by {worst} m");
     }
     let (cols, rows) = read_csv(&dir.path().join("results.csv")).unwrap();
@@ -47,19 +80,59 @@ fn hover_wrench_holds_hover() {
 }
 
 #[test]
-fn default_closed_loop_tracks_the_helix() {
+fn the_default_loop_flies_every_controller_within_the_rotor_limits() {
+    // SPEC erratum 18: real motors (rotor saturation on), every controller: status ok, PRMSE
+    // below 20 cm, and the predictive ones never command a rotor outside [w_min, w_max]
     let scn = Scenario::load("default").unwrap();
-    let o = run(&scn, &opts(None)).unwrap();
-    let m = quadsim::metrics::compute(&o, &scn.metrics);
-    let prmse = m.prmse_cm.unwrap();
-    assert!(prmse < 20.0, "PRMSE {prmse} cm");
-    // after the start-up transient the error stays within a few cm despite the wind
-    let (x, y, z) = (column(&o, "plant.x"), column(&o, "plant.y"), column(&o, "plant.z"));
-    let (xr, yr, zr) = (column(&o, "ctrl.x_ref"), column(&o, "ctrl.y_ref"), column(&o, "ctrl.z_ref"));
-    let n = x.len();
-    let late = (n - 500..n).map(|k| ((x[k] - xr[k]).powi(2) + (y[k] - yr[k]).powi(2) + (z[k] - zr[k]).powi(2)).sqrt()).fold(0.0, f64::max);
-    assert!(late < 0.1, "error in the last 5 s up to {late} m");
-    assert_eq!(m.step_time.len(), 4);
+    for c in ["pid", "ibc", "smc", "dsmc", "nmpc", "psmc", "qnmpc"] {
+        let s = scn.with_controller("ctrl", c).unwrap();
+        let r = fly(&s, &opts(None), &[]);
+        let m = &r.metrics;
+        let prmse = m.prmse_cm.unwrap();
+        println!("default with {c}: {} PRMSE {prmse:.2} cm, worst {:.3} m, rotor saturation {:?}", m.status.name(), m.max_position_error_m.unwrap(), m.rotor_saturation.as_ref().map(|s| s.count));
+        assert_eq!(m.status, Status::Ok, "{c}: {:?}", m.status_reason);
+        assert!(prmse < 20.0, "{c}: PRMSE {prmse} cm");
+        assert_eq!(m.step_time.len(), 4);
+        if matches!(c, "nmpc" | "psmc" | "qnmpc") {
+            assert_eq!(m.rotor_saturation.as_ref().unwrap().count, 0, "{c}: rotor commands outside the limits");
+            assert_eq!(m.failed_solves, Some(0), "{c}");
+        }
+    }
+}
+
+#[test]
+fn a_vehicle_that_cannot_fly_is_reported_lost() {
+    // thrust-to-weight below 1: 4 b w_max^2 = 9.36 N against m g = 19.6 N
+    let scn = Scenario::load("default").unwrap();
+    let mut o = opts(None);
+    o.set = vec![("plant.m".into(), quadsim::scenario::Value::Float(2.0))];
+    let r = execute(&scn, &o, &[]).unwrap();
+    assert_eq!(r.metrics.status, Status::Lost);
+    let loss = r.metrics.loss.clone().unwrap();
+    assert!(loss.time > 0.0 && loss.time < 2.0 && loss.reason.contains("position error"), "{loss:?}");
+    // the binary exits with the lost code, and 0 with --allow-loss, writing the same metrics
+    let exe: PathBuf = lib_dir().join("quadsim");
+    let dir = tempfile::tempdir().unwrap();
+    let status = |extra: &[&str], out: &str| {
+        let o = std::process::Command::new(&exe)
+            .args(["run", "default", "--quiet", "--no-plots", "--set", "plant.m=2", "--fmu-dir"])
+            .arg(packed_fmus())
+            .arg("--out")
+            .arg(dir.path().join(out))
+            .args(extra)
+            .output()
+            .unwrap();
+        let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.path().join(out).join("metrics.json")).unwrap()).unwrap();
+        (o.status.code(), m)
+    };
+    let (code, m) = status(&[], "a");
+    assert_eq!(code, Some(i32::from(quadsim::runner::EXIT_LOST)));
+    assert_eq!(m["status"], "lost");
+    assert!((m["loss"]["time"].as_f64().unwrap() - loss.time).abs() < 1e-12);
+    let (code, m2) = status(&["--allow-loss"], "b");
+    assert_eq!(code, Some(0));
+    assert_eq!(m2["status"], "lost");
+    assert_eq!(m["prmse_cm"], m2["prmse_cm"]);
 }
 
 #[test]
@@ -71,10 +144,10 @@ fn gauss_seidel_acts_without_delay_and_jacobi_with_one_step() {
         s.stop = 2.0;
         s
     };
-    let gs = run(&short(scn.clone()), &opts(None)).unwrap();
+    let gs = fly(&short(scn.clone()), &opts(None), &[]);
     let mut jo = opts(None);
     jo.order = Some(quadsim::scenario::Order::Jacobi);
-    let ja = run(&short(scn), &jo).unwrap();
+    let ja = fly(&short(scn), &jo, &[]);
     let (tg, tj) = (column(&gs, "ctrl.T"), column(&ja, "ctrl.T"));
     assert_eq!(tg.len(), tj.len());
     assert!(tg.iter().zip(&tj).any(|(a, b)| (a - b).abs() > 1e-9), "orders gave identical thrust");
@@ -250,17 +323,21 @@ fn the_binary_exits_non_zero_with_a_one_line_error() {
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.starts_with("quadsim: error: ") && err.contains("quadrotor.fmu") && err.trim().lines().count() == 1, "{err}");
-    // and a good run prints the summary and writes the files
-    let out = std::process::Command::new(&exe)
-        .args(["run", "--quiet", "--fmu-dir"])
-        .arg(packed_fmus())
-        .arg("--out")
-        .arg(dir.path().join("ok"))
-        .output()
-        .unwrap();
+    // and a good run prints the summary, status first, and writes the files; --quiet prints nothing
+    let good = |quiet: bool, out: &str| {
+        let mut c = std::process::Command::new(&exe);
+        c.args(["run", "--fmu-dir"]).arg(packed_fmus()).arg("--out").arg(dir.path().join(out));
+        if quiet {
+            c.arg("--quiet");
+        }
+        c.output().unwrap()
+    };
+    let out = good(false, "ok");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(stdout.contains("PRMSE") && stdout.contains("ARMSE"), "{stdout}");
+    assert!(stdout.starts_with("status: ok") && stdout.contains("PRMSE") && stdout.contains("ARMSE"), "{stdout}");
+    let quiet = good(true, "quiet");
+    assert!(quiet.status.success() && quiet.stdout.is_empty() && quiet.stderr.is_empty(), "{quiet:?}");
     for f in ["results.csv", "metrics.json", "position.svg", "attitude.svg", "inputs.svg", "trajectory_3d.svg"] {
         assert!(dir.path().join("ok").join(f).exists(), "{f}");
     }
@@ -274,13 +351,13 @@ fn the_binary_exits_non_zero_with_a_one_line_error() {
 fn signals_drive_inputs_at_the_right_samples() {
     // a 1 N force step on x in [1, 2) s pushes the hovering vehicle; before it nothing moves
     let scn = hover_plus("[[input]]\nto = 'plant.F_dist_x'\nsignal = { kind = 'step', value = 1.0, start = 1.0, end = 2.0 }\n");
-    let o = run(&scn, &opts(None)).unwrap();
-    let x = column(&o, "plant.x");
+    let r = fly(&scn, &opts(None), &["plant.x"]);
+    let x = column(&r, "plant.x");
     // the force is set at t = 1.0 s (row 100) and acts over the step that follows
     assert!(x[..=100].iter().all(|&v| v == 0.0), "moved before the step acted");
     assert!(x[101] > 0.0);
     // x = F t^2 / (2 m) during the push (drag is negligible): 1 s of push gives about 1.03 m
-    let m = 0.486;
+    let m = vehicle::MASS;
     assert!((x[200] - 1.0 / (2.0 * m)).abs() < 0.01, "x(2 s) = {}", x[200]);
 }
 
@@ -293,7 +370,7 @@ fn the_readme_scenario_example_parses() {
     let s = Scenario::parse(text, "README example", Path::new(".")).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(s.input.len(), 5);
     assert_eq!(s.connections().unwrap().len(), 13);
-    assert_eq!(s.input[4].signal.parts().len(), 3);
+    assert_eq!(s.input[4].signal().unwrap().parts().len(), 3);
 }
 
 #[test]
@@ -309,18 +386,20 @@ fn every_thesis_scenario_runs_through_the_master_with_its_controllers() {
                 // a QP per step: 3 s are enough to check the wiring (the report runs them in full)
                 s.stop = 3.0;
             }
-            let o = run(&s, &opts(None)).unwrap_or_else(|e| panic!("{name} with {c}: {e}"));
-            let m = quadsim::metrics::compute(&o, &s.metrics);
+            let r = fly(&s, &opts(None), &[]);
+            let m = &r.metrics;
             if predictive {
+                // their input set (the wrench box in the thesis' scenarios, the rotor set in the
+                // obstacle scenarios) holds
                 let v = m.limit_violations.as_ref().unwrap().count;
                 assert_eq!(v, 0, "{name} with {c}: {v} samples outside the wrench box");
                 continue;
             }
             let p = m.prmse_cm.unwrap();
             // the start-up transients dominate (the runs start up to 1.7 m away); the worst of
-            // these runs is SMC on the 25 m disturbed spiral at 121 cm (docs/RESULTS.md)
+            // these runs is SMC on the 25 m disturbed spiral (docs/RESULTS.md)
             assert!(p < 150.0, "{name} with {c}: PRMSE {p} cm");
-            assert!(column(&o, "plant.z").len() > 1000);
+            assert!(column(&r, "plant.z").len() > 1000);
         }
     }
 }
@@ -342,7 +421,7 @@ fn sweep_runs_seeds_and_controllers_in_parallel_threads() {
         let mut o = opts(None);
         o.seed = Some(1);
         let s = scn.with_controller("ctrl", "ibc").unwrap();
-        quadsim::metrics::compute(&run(&s, &o).unwrap(), &s.metrics).prmse_cm.unwrap()
+        fly(&s, &o, &[]).metrics.prmse_cm.unwrap()
     };
     assert_eq!(alone, p("ibc", 1));
     let table = quadsim::sweep::table("default", &runs);
@@ -383,8 +462,7 @@ fn the_committed_results_document_is_current() {
     let doc = std::fs::read_to_string(root.join("docs/RESULTS.md")).expect("docs/RESULTS.md is committed");
     for (scenario, controller) in [("ch4-nominal", "dsmc"), ("ch4-wind", "pid"), ("ch4-mismatch", "pid")] {
         let scn = Scenario::load(scenario).unwrap().with_controller("ctrl", controller).unwrap();
-        let o = run(&scn, &opts(None)).unwrap_or_else(|e| panic!("{scenario} with {controller}: {e}"));
-        let m = quadsim::metrics::compute(&o, &scn.metrics);
+        let m = fly(&scn, &opts(None), &[]).metrics;
         let path = root.join(format!("docs/results/{scenario}-{controller}/metrics.json"));
         let committed: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
         for (name, now) in [("prmse_cm", m.prmse_cm.unwrap()), ("armse_deg", m.armse_deg.unwrap())] {

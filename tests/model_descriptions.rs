@@ -43,3 +43,46 @@ fn guids_are_unique_and_every_output_is_in_model_structure() {
         assert_eq!(outputs, listed, "{}: every output in ModelStructure", e.identifier);
     }
 }
+
+#[test]
+fn every_fmu_takes_the_vehicle_defaults_from_the_one_description() {
+    // parameter name -> the vehicle description's value; every FMU that has the parameter
+    // starts from it (read from the committed XML, as any tool would)
+    let constants: &[(&str, f64)] = &[
+        ("m", vehicle::MASS),
+        ("g", vehicle::GRAVITY),
+        ("Jx", vehicle::INERTIA[0]),
+        ("Jy", vehicle::INERTIA[1]),
+        ("Jz", vehicle::INERTIA[2]),
+        ("K_x", vehicle::TRANSLATIONAL_DRAG[0]),
+        ("K_y", vehicle::TRANSLATIONAL_DRAG[1]),
+        ("K_z", vehicle::TRANSLATIONAL_DRAG[2]),
+        ("b", vehicle::THRUST_COEFF),
+        ("d", vehicle::DRAG_COEFF),
+        ("l", vehicle::ARM),
+        ("w_min", vehicle::ROTOR_MIN),
+        ("w_max", vehicle::ROTOR_MAX),
+        ("r_p", vehicle::PROP_RADIUS),
+        ("span", vehicle::SPAN),
+        ("K_pwm", vehicle::ROTOR_MAX),
+    ];
+    let mut checked = 0;
+    for e in quadsim::catalog::all() {
+        let path = repo().join(format!("modelDescriptions/{}.xml", e.identifier));
+        let info = quadsim::import::parse_model_description(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        for (name, value) in constants {
+            if let Some(v) = info.variable(name) {
+                let start: f64 = v.start.as_deref().unwrap_or_else(|| panic!("{}: {name} has no start", e.identifier)).parse().unwrap();
+                assert_eq!(start, *value, "{}: parameter {name} starts at {start}, the vehicle description says {value}", e.identifier);
+                checked += 1;
+            }
+        }
+        // every controller knows the rotor limits it commands within
+        if info.variable("phi_d").is_some() {
+            for name in ["b", "d", "l", "w_min", "w_max", "m", "g", "Jx", "Jy", "Jz", "input_set"] {
+                assert!(info.variable(name).is_some(), "controller {} has no parameter {name}", e.identifier);
+            }
+        }
+    }
+    assert!(checked >= 7 * 13 + 2 * 6, "only {checked} parameters compared");
+}

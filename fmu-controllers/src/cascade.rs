@@ -14,16 +14,18 @@
 //! trajectory's `psi, psi', psi''`. Angle errors are wrapped to (-pi, pi].
 //!
 //! A [`Law`] gives one channel's virtual control from a [`Channel`]; the cascade does the rest.
-//! Optional command limits (`T_max`, `tau_max_xy`, `tau_max_z`; off by default, as in the
-//! thesis' ideal-actuator runs) clamp the wrench so that the rotors' allocation keeps its
-//! authority when the rotor limits are on.
+//! Limits: optional caps (`T_max`, `tau_max_xy`, `tau_max_z`; off by default) clamp the wrench;
+//! then the command is made admissible for the input set (`input_set`, by default the rotor set
+//! `w_min² <= M⁻¹ u <= w_max²` by the prioritised allocation of the `vehicle` crate: roll/pitch,
+//! then thrust, then yaw). Every channel whose command a limit changed stops integrating
+//! (anti-windup); a cut thrust counts for the three position channels.
 
 use nalgebra::{Vector3, Vector4};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 use crate::attitude::{limited_thrust_and_attitude, wrap_pi, TiltLimit};
-use crate::controller::{Command, Controller, DesignModel, State};
+use crate::controller::{Command, Controller, DesignModel, InputLimits, State};
 use crate::trajectory::Trajectory;
 
 /// Everything a channel law sees at one step.
@@ -67,6 +69,8 @@ pub struct CascadeSettings {
     pub desired_rates: bool,
     /// Largest commanded `T` (N), `|tau_x|, |tau_y|` and `|tau_z|` (N·m); 0 = no limit.
     pub command_limits: [f64; 3],
+    /// The set the command is finally made to lie in (by default the rotor set).
+    pub inputs: InputLimits,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -169,11 +173,14 @@ impl<L: Law> Cascade<L> {
         }
         let lim = s.command_limits;
         let cap = |x: f64, m: f64| if m > 0.0 { x.clamp(-m, m) } else { x };
-        let wrench = Vector4::new(cap(thrust, lim[0]), cap(torque.x, lim[1]), cap(torque.y, lim[1]), cap(torque.z, lim[2]));
+        let capped = Vector4::new(cap(thrust, lim[0]), cap(torque.x, lim[1]), cap(torque.y, lim[1]), cap(torque.z, lim[2]));
+        let (wrench, cut) = s.inputs.limit(&capped);
+        // a cut thrust limits all three position channels (it carries v1, v2, v3)
+        let thrust_cut = cut[0] || capped[0] != thrust;
         let limited = [
-            pos_limited[0],
-            pos_limited[1],
-            pos_limited[2],
+            pos_limited[0] || thrust_cut,
+            pos_limited[1] || thrust_cut,
+            pos_limited[2] || thrust_cut,
             wrench[1] != torque.x,
             wrench[2] != torque.y,
             wrench[3] != torque.z,

@@ -1,13 +1,12 @@
 //! Closed-loop tests of the cascade controllers against the plant library (no FMI): the full
 //! quaternion model, RK4 with 1 ms sub-steps, the controller at 10 ms with zero-order hold.
-//! Optionally the rotor limits of SPEC §2 (allocation, clipping to [0, 280] rad/s, mixer).
+//! Optionally the vehicle's rotor limits (allocation, clipping each rotor, mixer: the motors).
 
 use nalgebra::{Vector3, Vector4};
 
 use fmu_plant::dynamics::Loads;
-use fmu_plant::mixer::{allocate, mix};
-use fmu_plant::motors::{clip_squared, Limits};
-use fmu_plant::params::{Body, Rotors};
+use fmu_plant::params::Body;
+use vehicle::{RotorLimits, Rotors};
 use fmu_plant::plant::{Initial, Integrator, Plant};
 use fmu_values::default_settings;
 
@@ -62,7 +61,7 @@ pub fn simulate<L: Law>(
 }
 
 /// The closed loop for any controller; `figures` records six numbers per step; `limited`
-/// applies the rotor limits of SPEC §2 (280 rad/s).
+/// applies the vehicle's rotor limits (SPEC §2).
 pub fn fly<C: Controller>(
     c: &mut C,
     tr: &Trajectory,
@@ -71,7 +70,7 @@ pub fn fly<C: Controller>(
     limited: bool,
     figures: &dyn Fn(&C, f64, &State) -> [f64; 6],
 ) -> Trace {
-    fly_with(c, tr, init, seconds, &Flight { w_max: limited.then_some(280.0), scales: None }, figures)
+    fly_with(c, tr, init, seconds, &Flight { w_max: limited.then_some(vehicle::ROTOR_MAX), scales: None }, figures)
 }
 
 /// Options of [`fly_with`].
@@ -126,8 +125,8 @@ pub fn fly_with<C: Controller>(
         }
         let applied = match flight.w_max {
             Some(w_max) => {
-                let w2 = clip_squared(&allocate(&rotors, &cmd.wrench), &Limits { min: 0.0, max: w_max }).0;
-                mix(&rotors, &w2)
+                let w2 = RotorLimits { min: vehicle::ROTOR_MIN, max: w_max }.clip_squared(&rotors.allocate(&cmd.wrench)).0;
+                rotors.mix(&w2)
             }
             None => cmd.wrench,
         };

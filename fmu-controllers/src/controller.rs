@@ -11,6 +11,7 @@ use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::trajectory::{Reference, Trajectory};
+use vehicle::{Vehicle, Wrench};
 
 /// The measured state, as the plant outputs it (SI units, rad, Z-Y-X Euler angles).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -116,5 +117,65 @@ impl DesignModel {
             (j.z - j.x) / j.y * r.x * r.z,
             (j.x - j.y) / j.z * r.x * r.y,
         ]
+    }
+}
+
+/// Which wrenches a controller may command (SPEC §7, erratum 18).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum InputSet {
+    /// No limits: ideal actuators (the thesis' chapter 3).
+    None,
+    /// The rotor set `w_min² <= M⁻¹ u <= w_max²`: what the motors can produce.
+    RotorSet,
+    /// The wrench box, the rotor set's bounding box (the thesis' formulation, eq. 2.23).
+    WrenchBox,
+}
+
+/// A controller's input limits: the set and the vehicle it is taken from.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InputLimits {
+    pub set: InputSet,
+    pub vehicle: Vehicle,
+}
+
+impl InputLimits {
+    /// The command made admissible, and which of `T, tau_x, tau_y, tau_z` changed: the
+    /// prioritised allocation onto the rotor set ([`Vehicle::prioritised`]), a clamp to the
+    /// box, or nothing.
+    pub fn limit(&self, u: &Wrench) -> (Wrench, [bool; 4]) {
+        match self.set {
+            InputSet::None => (*u, [false; 4]),
+            InputSet::RotorSet => {
+                let a = self.vehicle.prioritised(u);
+                (a.wrench, a.cut)
+            }
+            InputSet::WrenchBox => {
+                let (lo, hi) = self.vehicle.wrench_box();
+                let c = Wrench::from_fn(|k, _| if u[k].is_finite() { u[k].clamp(lo[k], hi[k]) } else { 0.5 * (lo[k] + hi[k]) });
+                (c, std::array::from_fn(|k| c[k] != u[k]))
+            }
+        }
+    }
+
+    /// The set as linear rows `lo <= g . u <= hi`, scaled to order one (the rotor rows by
+    /// `1/w_max²`); none for [`InputSet::None`].
+    pub fn rows(&self) -> Vec<(Wrench, f64, f64)> {
+        match self.set {
+            InputSet::None => Vec::new(),
+            InputSet::RotorSet => {
+                let (lo, hi) = self.vehicle.limits.squared();
+                self.vehicle.rotors.allocation_rows().iter().map(|g| (g / hi, lo / hi, 1.0)).collect()
+            }
+            InputSet::WrenchBox => {
+                let (lo, hi) = self.vehicle.wrench_box();
+                (0..4)
+                    .map(|k| {
+                        let mut g = Wrench::zeros();
+                        g[k] = 1.0;
+                        (g, lo[k], hi[k])
+                    })
+                    .collect()
+            }
+        }
     }
 }

@@ -45,10 +45,6 @@ macro_rules! predictive_variables {
             horizon = 20.0;
             INTEGRATOR = V::parameter("integrator", 0.0, "", "Prediction: 0 = RK4, 1 = forward Euler").integer().range(0.0, 1.0),
             STATE_SET = V::parameter("state_set", 0.0, "", "Soft state set: 0 = |phi|, |theta| <= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])").integer().range(0.0, 1.0),
-            U_T_MIN = V::parameter("u_T_min", 0.0, "N", "Input box: smallest thrust").min(0.0),
-            U_T_MAX = V::parameter("u_T_max", 9.3585, "N", "Input box: largest thrust (rotor limit, eq. 2.23)").min(0.0),
-            U_TAU_XY = V::parameter("u_tau_xy", 0.5849, "N.m", "Input box: largest |tau_x|, |tau_y|").min(0.0),
-            U_TAU_Z = V::parameter("u_tau_z", 0.0507, "N.m", "Input box: largest |tau_z|").min(0.0),
             SLACK_L1 = V::parameter("slack_l1", 1e3, "1", "Linear penalty on the state-constraint slack").min(0.0),
             SLACK_L2 = V::parameter("slack_l2", 1e4, "1", "Quadratic penalty on the state-constraint slack").min(0.0),
             SLACK = V::output("slack", "1", "Largest state-constraint slack of the last solve").feedthrough(),
@@ -136,10 +132,6 @@ pub mod psmc_vars {
 /// The settings both share, from the common part of either table (same value references).
 fn base(v: &Values, s: &CascadeSettings, cost: Cost, r: [f64; 4], q: [f64; 12], terminal: f64) -> Result<NmpcSettings, ModelError> {
     use nmpc_vars as c;
-    let box_ = [v.real(c::U_T_MIN), v.real(c::U_T_MAX), v.real(c::U_TAU_XY), v.real(c::U_TAU_Z)];
-    if box_[0] > box_[1] {
-        return Err(ModelError::new(format!("'u_T_min' = {} is above 'u_T_max' = {}", box_[0], box_[1])));
-    }
     let deg = std::f64::consts::PI / 180.0;
     let state_bounds = if v.int(c::STATE_SET) == 1 {
         vec![(0, -2.0, 2.0), (1, -2.0, 2.0), (6, -10.0 * deg, 10.0 * deg), (7, -15.0 * deg, 35.0 * deg), (8, -std::f64::consts::PI, std::f64::consts::PI)]
@@ -158,8 +150,7 @@ fn base(v: &Values, s: &CascadeSettings, cost: Cost, r: [f64; 4], q: [f64; 12], 
         q,
         terminal,
         r,
-        u_min: [box_[0], -box_[2], -box_[2], -box_[3]],
-        u_max: [box_[1], box_[2], box_[2], box_[3]],
+        inputs: s.inputs,
         state_bounds,
         slack_l1: v.real(c::SLACK_L1),
         slack_l2: v.real(c::SLACK_L2),

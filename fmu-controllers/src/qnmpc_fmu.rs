@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::cascade::CascadeSettings;
 use crate::controller::State;
-use crate::nmpc::qnmpc::{Obstacle, Qnmpc, QnmpcSettings, Rotors};
+use crate::nmpc::qnmpc::{Obstacle, Qnmpc, QnmpcSettings};
 use crate::nmpc::quat_model::QuatModel;
 use crate::nmpc::Mode;
 use crate::shell::{ControllerFmu, Declaration};
@@ -56,10 +56,6 @@ pub mod qnmpc_vars {
         R_TAU_X = V::parameter("r_tau_x", 1e-5, "1/(N.m)2", "Input weight R, tau_x").min(0.0),
         R_TAU_Y = V::parameter("r_tau_y", 1e-5, "1/(N.m)2", "Input weight R, tau_y").min(0.0),
         R_TAU_Z = V::parameter("r_tau_z", 1e-5, "1/(N.m)2", "Input weight R, tau_z").min(0.0),
-        B = V::parameter("b", 2.9842e-5, "N.s2/rad2", "Rotor thrust coefficient b of the allocation").min(0.0),
-        D = V::parameter("d", 3.232e-7, "N.m.s2/rad2", "Rotor drag-torque coefficient d of the allocation").min(0.0),
-        L = V::parameter("l", 0.25, "m", "Arm length l of the allocation").min(0.0),
-        W_MAX = V::parameter("w_max", 600.0, "rad/s", "Largest rotor speed: 0 <= w_i <= w_max, linear rows on M^-1 u (600 in the thesis' scenario)").min(0.0),
         N_OBSTACLES = V::parameter("n_obstacles", 3.0, "", "Obstacles used (the first n of the slots)").integer().range(0.0, 8.0),
         OBS_X = V::parameter("obstacle_x[1]", 0.0, "m", "Obstacle 1 centre x (thesis: (0, 0.8, 0))"),
         OBS_X2 = V::parameter("obstacle_x[2]", 0.0, "m", "Obstacle 2 centre x (thesis: (0, 0, 0))"),
@@ -126,7 +122,7 @@ pub fn settings(v: &Values, s: &CascadeSettings) -> Result<QnmpcSettings, ModelE
     let obstacles = (0..n_obs.min(OBSTACLE_SLOTS)).map(|i| Obstacle { centre: Vector3::new(xs[i], ys[i], zs[i]), diameter: ds[i] }).collect();
     let settings = QnmpcSettings {
         model: QuatModel { mass: s.model.mass, gravity: s.model.gravity, inertia: s.model.inertia, drag: s.model.drag },
-        rotors: Rotors { b: v.real(B), d: v.real(D), l: v.real(L), w_max: v.real(W_MAX) },
+        inputs: s.inputs,
         h: s.h,
         horizon: v.int(HORIZON) as usize,
         mode: if v.int(MODE) == 1 { Mode::Sqp } else { Mode::Rti },

@@ -21,7 +21,8 @@ use fmi2_export::{Model, ModelError, Values, Variable};
 
 use crate::attitude::TiltLimit;
 use crate::cascade::CascadeSettings;
-use crate::controller::{Command, Controller, DesignModel, State};
+use crate::controller::{Command, Controller, DesignModel, InputLimits, InputSet, State};
+use vehicle::{RotorLimits, Rotors, Vehicle};
 use crate::trajectory::{Shape, Trajectory};
 
 /// The common variable table followed by a controller's own entries.
@@ -34,14 +35,20 @@ macro_rules! controller_variables {
             TRAJECTORY = V::parameter("trajectory", 1.0, "", "Reference: 0 line, 1 helix, 2 spiral, 3 inclined eight, 4 square, 5 eight (SPEC 6)").integer().range(0.0, 5.0),
             T_OFFSET = V::parameter("t_offset", 0.0, "s", "The trajectory is evaluated at t - t_offset"),
             SCALE = V::parameter("scale", 1.0, "1", "Position scale of the trajectory").min(0.0),
-            MASS = V::parameter("m", 0.486, "kg", "Design mass m").min(0.0),
-            GRAVITY = V::parameter("g", 9.806, "m/s2", "Gravity g").min(0.0),
-            JX = V::parameter("Jx", 3.8278e-3, "kg.m2", "Design inertia J_x").min(0.0),
-            JY = V::parameter("Jy", 3.8288e-3, "kg.m2", "Design inertia J_y").min(0.0),
-            JZ = V::parameter("Jz", 7.6566e-3, "kg.m2", "Design inertia J_z").min(0.0),
-            KX = V::parameter("K_x", 5.567e-4, "N.s/m", "Design translational drag K_x").min(0.0),
-            KY = V::parameter("K_y", 5.567e-4, "N.s/m", "Design translational drag K_y").min(0.0),
-            KZ = V::parameter("K_z", 6.354e-4, "N.s/m", "Design translational drag K_z").min(0.0),
+            MASS = V::parameter("m", ::vehicle::MASS, "kg", "Design mass m").min(0.0),
+            GRAVITY = V::parameter("g", ::vehicle::GRAVITY, "m/s2", "Gravity g").min(0.0),
+            JX = V::parameter("Jx", ::vehicle::INERTIA[0], "kg.m2", "Design inertia J_x").min(0.0),
+            JY = V::parameter("Jy", ::vehicle::INERTIA[1], "kg.m2", "Design inertia J_y").min(0.0),
+            JZ = V::parameter("Jz", ::vehicle::INERTIA[2], "kg.m2", "Design inertia J_z").min(0.0),
+            KX = V::parameter("K_x", ::vehicle::TRANSLATIONAL_DRAG[0], "N.s/m", "Design translational drag K_x").min(0.0),
+            KY = V::parameter("K_y", ::vehicle::TRANSLATIONAL_DRAG[1], "N.s/m", "Design translational drag K_y").min(0.0),
+            KZ = V::parameter("K_z", ::vehicle::TRANSLATIONAL_DRAG[2], "N.s/m", "Design translational drag K_z").min(0.0),
+            THRUST_COEFF = V::parameter("b", ::vehicle::THRUST_COEFF, "N.s2/rad2", "Rotor thrust coefficient b of the vehicle's mixer (the motors')").min(0.0),
+            DRAG_COEFF = V::parameter("d", ::vehicle::DRAG_COEFF, "N.m.s2/rad2", "Rotor drag-torque coefficient d of the mixer").min(0.0),
+            ARM = V::parameter("l", ::vehicle::ARM, "m", "Arm length l of the mixer").min(0.0),
+            W_MIN = V::parameter("w_min", ::vehicle::ROTOR_MIN, "rad/s", "Smallest rotor speed (the motors' limit)").min(0.0),
+            W_MAX = V::parameter("w_max", ::vehicle::ROTOR_MAX, "rad/s", "Largest rotor speed (the motors' limit)").min(0.0),
+            INPUT_SET = V::parameter("input_set", 1.0, "", "Limits of the command: 0 = none (ideal actuators, the thesis' chapter 3); 1 = the rotor set w_min^2 <= M^-1 u <= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set's bounding box (the thesis' formulation)").integer().range(0.0, 2.0),
             PERIOD = V::parameter("h", 0.01, "s", "Control period; the communication step must equal it").min(0.0),
             DELAY = V::parameter("delay", 0.0, "", "One sample of computation delay: output at t_k the command computed at t_(k-1)").boolean(),
             TILT_MAX = V::parameter("tilt_max", 0.7853981633974483, "rad", "Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)").range(0.0, 1.5707963267948966),
@@ -143,6 +150,13 @@ pub fn settings(v: &Values) -> Result<CascadeSettings, ModelError> {
         inertia: Vector3::new(positive(JX)?, positive(JY)?, positive(JZ)?),
         drag: Vector3::new(v.real(KX), v.real(KY), v.real(KZ)),
     };
+    let rotors = Rotors { thrust_coeff: positive(THRUST_COEFF)?, drag_coeff: positive(DRAG_COEFF)?, arm: positive(ARM)? };
+    let vehicle = Vehicle::new(rotors, RotorLimits { min: v.real(W_MIN), max: v.real(W_MAX) }).map_err(ModelError::new)?;
+    let set = match v.int(INPUT_SET) {
+        0 => InputSet::None,
+        2 => InputSet::WrenchBox,
+        _ => InputSet::RotorSet,
+    };
     let tilt_max = v.real(TILT_MAX);
     if !(tilt_max > 0.0 && tilt_max < std::f64::consts::FRAC_PI_2) {
         return Err(ModelError::new(format!("'tilt_max' = {tilt_max} must be in (0, pi/2)")));
@@ -154,6 +168,7 @@ pub fn settings(v: &Values) -> Result<CascadeSettings, ModelError> {
         rate_filter: v.real(RATE_FILTER),
         desired_rates: v.bool(DESIRED_RATES),
         command_limits: [v.real(THRUST_MAX), v.real(TAU_MAX_XY), v.real(TAU_MAX_Z)],
+        inputs: InputLimits { set, vehicle },
     })
 }
 

@@ -1,11 +1,11 @@
 //! # fmu-plant: the quadrotor plant and its motors
 //!
-//! Pure Rust physics (SPEC §1–§4) plus the FMU declarations of `quadrotor` and `motors`.
+//! Pure Rust physics (SPEC §1–§4; the vehicle's constants, mixer and allocation are the
+//! `vehicle` crate's) plus the FMU declarations of `quadrotor` and `motors`.
 //! The C symbols are stamped only by the leaf crates under `fmus/`.
 
 pub mod dynamics;
 pub mod integrate;
-pub mod mixer;
 pub mod motors;
 pub mod motors_fmu;
 pub mod params;

@@ -15,9 +15,9 @@ use fmi2_export::{Model, ModelError, Values, Variable};
 use nalgebra::Vector4;
 use serde::{Deserialize, Serialize};
 
-use crate::mixer::{allocate, mix, Wrench};
-use crate::motors::{allocate_attitude_first, clip_squared, lag, Limits};
-use crate::params::{self, Rotors};
+use crate::motors::lag;
+use crate::params;
+use vehicle::{RotorLimits, Rotors, Vehicle, Wrench};
 
 pub mod vars {
     use super::params as p;
@@ -31,7 +31,7 @@ pub mod vars {
         T_M = V::parameter("T_m", 0.0, "s", "Motor time constant of w/w_cmd = 1/(T_m s + 1); 0 = ideal (instantaneous) motors").min(0.0),
         INPUT_MODE = V::parameter("input_mode", 0.0, "", "0 = wrench T, tau_x, tau_y, tau_z through the allocation; 1 = rotor-speed commands omega_cmd[i]; 2 = PWM duty pwm[i]").integer().range(0.0, 2.0),
         IDEAL = V::parameter("ideal", 0.0, "", "Ideal actuator: pass the wrench through without limits or lag (input_mode 0 only)").boolean(),
-        ATTITUDE_FIRST = V::parameter("attitude_priority", 0.0, "", "When saturating, give up yaw torque first to keep thrust, roll and pitch").boolean(),
+        ATTITUDE_FIRST = V::parameter("attitude_priority", 0.0, "", "When saturating, allocate by priority (roll/pitch, then thrust, then yaw: the controllers' rule) instead of clipping each rotor").boolean(),
         K_PWM = V::parameter("K_pwm", p::ROTOR_MAX, "rad/s", "Steady-state rotor speed at full PWM duty (eq. 2.35)").min(0.0),
         INIT_STEADY = V::parameter("init_at_command", 1.0, "", "Start the rotors at the steady state of the initial command (else at omega_init)").boolean(),
         OMEGA_INIT = V::parameter("omega_init", 0.0, "rad/s", "Initial rotor speed when init_at_command is false").min(0.0),
@@ -55,7 +55,7 @@ pub mod vars {
         TAUX_REAL = V::output("tau_x_real", "N.m", "Roll torque the rotors produce").feedthrough(),
         TAUY_REAL = V::output("tau_y_real", "N.m", "Pitch torque the rotors produce").feedthrough(),
         TAUZ_REAL = V::output("tau_z_real", "N.m", "Yaw torque the rotors produce").feedthrough(),
-        SAT1 = V::output("sat[1]", "", "Rotor 1 command outside [w_min, w_max]").boolean().feedthrough(),
+        SAT1 = V::output("sat[1]", "", "Rotor 1 command outside [w_min, w_max] (beyond a relative 1e-9 of w_max^2, the mixer's rounding)").boolean().feedthrough(),
         SAT2 = V::output("sat[2]", "", "Rotor 2 command outside [w_min, w_max]").boolean().feedthrough(),
         SAT3 = V::output("sat[3]", "", "Rotor 3 command outside [w_min, w_max]").boolean().feedthrough(),
         SAT4 = V::output("sat[4]", "", "Rotor 4 command outside [w_min, w_max]").boolean().feedthrough(),
@@ -74,9 +74,7 @@ enum Mode {
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct MotorsFmu {
-    rotors: Rotors,
-    w_min: f64,
-    w_max: f64,
+    vehicle: Vehicle,
     time_constant: f64,
     mode: Mode,
     ideal: bool,
@@ -93,23 +91,19 @@ struct Target {
 }
 
 impl MotorsFmu {
-    fn limits(&self) -> Limits {
-        Limits { min: self.w_min, max: self.w_max }
-    }
-
     fn target(&self, v: &Values) -> Target {
-        let lim = self.limits();
+        let lim = self.vehicle.limits;
         match self.mode {
             Mode::Wrench => {
                 let u = Wrench::from(v.reals::<4>(T_CMD));
-                let raw = allocate(&self.rotors, &u);
-                let flags = clip_squared(&raw, &lim).1;
+                let raw = self.vehicle.rotors.allocate(&u);
+                let (clipped, flags) = lim.clip_squared(&raw);
                 let w2 = if self.ideal {
                     raw.map(|x| x.max(0.0))
                 } else if self.attitude_first {
-                    clip_squared(&allocate_attitude_first(&self.rotors, &u, &lim), &lim).0
+                    self.vehicle.prioritised(&u).squared_speeds
                 } else {
-                    clip_squared(&raw, &lim).0
+                    clipped
                 };
                 Target { speeds: w2.map(f64::sqrt), flags }
             }
@@ -119,8 +113,8 @@ impl MotorsFmu {
                 } else {
                     Vector4::from(v.reals::<4>(PWM1)).map(|d| self.k_pwm * d.clamp(0.0, 1.0))
                 };
-                let flags = std::array::from_fn(|i| cmd[i] < self.w_min || cmd[i] > self.w_max);
-                Target { speeds: cmd.map(|w| w.clamp(self.w_min, self.w_max)), flags }
+                let flags = std::array::from_fn(|i| !(cmd[i] >= lim.min && cmd[i] <= lim.max));
+                Target { speeds: cmd.map(|w| w.clamp(lim.min, lim.max)), flags }
             }
         }
     }
@@ -129,16 +123,13 @@ impl MotorsFmu {
 impl Model for MotorsFmu {
     const IDENTIFIER: &'static str = "motors";
     const DESCRIPTION: &'static str =
-        "Quadrotor motors (SPEC 4): inverse-mixer allocation, rotor-speed saturation with flags, exact first-order lag, wrench/speed/PWM inputs, ideal-actuator option";
+        "Quadrotor motors (SPEC 4): inverse-mixer allocation, rotor-speed saturation with flags (or prioritised allocation), exact first-order lag, wrench/speed/PWM inputs, ideal-actuator option";
     const VARIABLES: &'static [Variable] = VARIABLES;
 
     fn new(v: &mut Values, _start_time: f64) -> Result<Self, ModelError> {
         let positive = |vr: u32| fmi2_export::positive(VARIABLES, &*v, vr);
         let rotors = Rotors { thrust_coeff: positive(THRUST_COEFF)?, drag_coeff: positive(DRAG_COEFF)?, arm: positive(ARM)? };
-        let (w_min, w_max) = (v.real(W_MIN), v.real(W_MAX));
-        if w_min > w_max {
-            return Err(ModelError::new(format!("'w_min' ({w_min}) is above 'w_max' ({w_max})")));
-        }
+        let vehicle = Vehicle::new(rotors, RotorLimits { min: v.real(W_MIN), max: v.real(W_MAX) }).map_err(ModelError::new)?;
         let mode = match v.int(INPUT_MODE) {
             0 => Mode::Wrench,
             1 => Mode::Speed,
@@ -149,9 +140,7 @@ impl Model for MotorsFmu {
             return Err(ModelError::new("'ideal' = true needs 'input_mode' = 0 (wrench)"));
         }
         let mut m = MotorsFmu {
-            rotors,
-            w_min,
-            w_max,
+            vehicle,
             time_constant: v.real(T_M),
             mode,
             ideal,
@@ -168,7 +157,7 @@ impl Model for MotorsFmu {
     fn outputs(&mut self, _t: f64, v: &mut Values) -> Result<(), ModelError> {
         let target = self.target(v);
         let speeds = if self.ideal || self.time_constant <= 0.0 { target.speeds } else { Vector4::from(self.speeds) };
-        let wrench = if self.ideal { Wrench::from(v.reals::<4>(T_CMD)) } else { mix(&self.rotors, &speeds.component_mul(&speeds)) };
+        let wrench = if self.ideal { Wrench::from(v.reals::<4>(T_CMD)) } else { self.vehicle.rotors.mix(&speeds.component_mul(&speeds)) };
         v.set_reals(OMEGA1, speeds.as_slice());
         v.set_reals(T_REAL, wrench.as_slice());
         for (i, &f) in target.flags.iter().enumerate() {

@@ -1,45 +1,11 @@
-//! Vehicle parameters (SPEC §2, thesis Table 2.1). Every one is an FMU parameter with this
-//! default; nothing below is hard-coded elsewhere.
+//! The plant's parameters: the vehicle's constants come from the `vehicle` crate (SPEC §2, the
+//! one description of the quadrotor); [`Body`] adds what only the equations of motion need.
 
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-/// Mass (kg).
-pub const MASS: f64 = 0.486;
-/// Gravity (m/s²).
-pub const GRAVITY: f64 = 9.806;
-/// Arm length, centre to rotor axis (m).
-pub const ARM: f64 = 0.25;
-/// Thrust coefficient b (N/(rad/s)²).
-pub const THRUST_COEFF: f64 = 2.9842e-5;
-/// Drag-torque coefficient d (N·m/(rad/s)²).
-pub const DRAG_COEFF: f64 = 3.232e-7;
-/// Principal inertia J_x, J_y, J_z (kg·m²).
-pub const INERTIA: [f64; 3] = [3.8278e-3, 3.8288e-3, 7.6566e-3];
-/// Translational drag K_ft (N/(m/s)).
-pub const TRANSLATIONAL_DRAG: [f64; 3] = [5.567e-4, 5.567e-4, 6.354e-4];
-/// Rotor speed limits (rad/s).
-pub const ROTOR_MIN: f64 = 0.0;
-pub const ROTOR_MAX: f64 = 280.0;
-/// Propeller radius (m), for the ground effect.
-pub const PROP_RADIUS: f64 = 0.11;
-
-/// The rotor geometry the mixer needs.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Rotors {
-    /// b (N/(rad/s)²)
-    pub thrust_coeff: f64,
-    /// d (N·m/(rad/s)²)
-    pub drag_coeff: f64,
-    /// l (m)
-    pub arm: f64,
-}
-
-impl Default for Rotors {
-    fn default() -> Self {
-        Rotors { thrust_coeff: THRUST_COEFF, drag_coeff: DRAG_COEFF, arm: ARM }
-    }
-}
+pub use vehicle::constants::*;
+pub use vehicle::{hover_speed, Rotors};
 
 /// Everything the equations of motion need besides the state and the loads.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -75,9 +41,4 @@ impl Default for Body {
             ground_effect: false,
         }
     }
-}
-
-/// Hover rotor speed sqrt(m g / (4 b)) (rad/s): 199.8 rad/s with the defaults.
-pub fn hover_speed(mass: f64, gravity: f64, thrust_coeff: f64) -> f64 {
-    (mass * gravity / (4.0 * thrust_coeff)).sqrt()
 }

@@ -3,7 +3,7 @@
 use nalgebra::{Vector3, Vector4};
 
 use crate::dynamics::{ground_effect, Loads, RigidState};
-use crate::mixer::{mix, net_rotor_speed};
+use vehicle::net_rotor_speed;
 use crate::params::{hover_speed, Body, Rotors};
 use crate::plant::{Initial, Integrator, Plant, State};
 
@@ -14,7 +14,7 @@ fn nominal_loads(body: &Body) -> Loads {
 }
 
 fn rotor_loads(body: &Body, w: Vector4<f64>) -> Loads {
-    let u = mix(&Rotors::default(), &w.component_mul(&w));
+    let u = Rotors::default().mix(&w.component_mul(&w));
     Loads {
         thrust: u[0],
         torque: Vector3::new(u[1], u[2], u[3]),

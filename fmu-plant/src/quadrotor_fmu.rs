@@ -11,7 +11,7 @@ use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::Loads;
-use crate::mixer::{mix, net_rotor_speed};
+use vehicle::net_rotor_speed;
 use crate::params::{self, Body, Rotors};
 use crate::plant::{Initial, Integrator, Plant};
 
@@ -27,9 +27,9 @@ pub mod vars {
         JX = V::parameter("Jx", p::INERTIA[0], "kg.m2", "Nominal principal inertia about body x").min(0.0),
         JY = V::parameter("Jy", p::INERTIA[1], "kg.m2", "Nominal principal inertia about body y").min(0.0),
         JZ = V::parameter("Jz", p::INERTIA[2], "kg.m2", "Nominal principal inertia about body z").min(0.0),
-        KX = V::parameter("Kx", p::TRANSLATIONAL_DRAG[0], "N.s/m", "Translational drag K_ft along inertial x (on velocity relative to the air)").min(0.0),
-        KY = V::parameter("Ky", p::TRANSLATIONAL_DRAG[1], "N.s/m", "Translational drag K_ft along inertial y").min(0.0),
-        KZ = V::parameter("Kz", p::TRANSLATIONAL_DRAG[2], "N.s/m", "Translational drag K_ft along inertial z").min(0.0),
+        KX = V::parameter("K_x", p::TRANSLATIONAL_DRAG[0], "N.s/m", "Translational drag K_ft along inertial x (on velocity relative to the air)").min(0.0),
+        KY = V::parameter("K_y", p::TRANSLATIONAL_DRAG[1], "N.s/m", "Translational drag K_ft along inertial y").min(0.0),
+        KZ = V::parameter("K_z", p::TRANSLATIONAL_DRAG[2], "N.s/m", "Translational drag K_ft along inertial z").min(0.0),
         KPX = V::parameter("Krot_x", 0.0, "N.m.s/rad", "Rotational aerodynamic damping K_rot about body x (full model)").min(0.0),
         KPY = V::parameter("Krot_y", 0.0, "N.m.s/rad", "Rotational aerodynamic damping K_rot about body y (full model)").min(0.0),
         KPZ = V::parameter("Krot_z", 0.0, "N.m.s/rad", "Rotational aerodynamic damping K_rot about body z (full model)").min(0.0),
@@ -127,7 +127,7 @@ impl QuadrotorFmu {
             (Vector4::from(v.reals::<4>(T_IN)), 0.0)
         } else {
             let w = Vector4::from(v.reals::<4>(OMEGA1));
-            (mix(&self.rotors, &w.component_mul(&w)), net_rotor_speed(&w))
+            (self.rotors.mix(&w.component_mul(&w)), net_rotor_speed(&w))
         };
         Ok(Loads {
             thrust: wrench[0] + v.real(T_BIAS),

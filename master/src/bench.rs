@@ -13,7 +13,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::metrics::time_stats;
+use crate::metrics::TimeStats;
 use crate::scenario::Scenario;
 use crate::sim::{run, RunOptions};
 
@@ -96,7 +96,7 @@ pub fn bench(fmu_dir: Option<&Path>, repeat: usize, python: Option<&Path>) -> Re
         steps: best.steps,
         loop_seconds: best.loop_seconds,
         fmu_call_seconds: best.fmu_call_seconds.unwrap_or(0.0),
-        per_fmu: best.step_times.iter().map(|s| time_stats(&s.instance, &s.seconds)).collect(),
+        per_fmu: best.step_times.iter().map(|s| TimeStats::of(&s.instance, &s.seconds)).collect(),
         fmpy_loop_seconds,
     })
 }

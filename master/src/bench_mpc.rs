@@ -9,9 +9,9 @@
 
 use std::path::Path;
 
-use crate::metrics::{compute, percentile};
+use crate::metrics::percentile;
 use crate::scenario::{Scenario, Value};
-use crate::sim::{run, RunOptions};
+use crate::sim::RunOptions;
 
 pub const IPOPT_REFERENCE: &str = include_str!("../../tools/nmpc_ipopt.py");
 
@@ -34,10 +34,13 @@ fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, 
     let mut set = set;
     set.push(("ctrl.mode".into(), Value::Int(mode)));
     let keep = ["ctrl.solve_time", "ctrl.qp_time", "ctrl.qp_iterations", "ctrl.sqp_iterations", "ctrl.failures"].map(String::from).to_vec();
-    let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), set, keep, minimal_record: true, ..Default::default() };
-    let o = run(&s, &opts)?;
-    let m = compute(&o, &s.metrics);
-    let col = |n: &str| o.series.get(n).map(|v| v[1..].to_vec()).unwrap_or_default();
+    let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), set, minimal_record: true, ..Default::default() };
+    let r = crate::runner::execute(&s, &opts, &keep)?;
+    if let Some(e) = &r.outcome.error {
+        return Err(e.clone());
+    }
+    let m = &r.metrics;
+    let col = |n: &str| r.series.get(n).map(|v| v[1..].to_vec()).unwrap_or_default();
     let mut t = col("ctrl.solve_time");
     let qp_share = col("ctrl.qp_time").iter().sum::<f64>() / t.iter().sum::<f64>().max(1e-300);
     t.sort_by(f64::total_cmp);

@@ -1,13 +1,40 @@
-//! `quadsim`: pack the FMUs, write their modelDescriptions and variable tables.
+//! `quadsim`: run scenarios, sweeps and the report; pack the FMUs, write their model
+//! descriptions and variable tables.
+//!
+//! Exit codes: 0 ok; 1 an error (bad input, an FMU failure; the message names file, instance,
+//! variable and time); 2 a usage error; 3 a lost vehicle ([`runner::EXIT_LOST`]); 4 a run
+//! that completed with failed controller solves ([`runner::EXIT_SOLVER`]). `--allow-loss`
+//! turns 3 and 4 into 0 (the metrics still say so).
 
+use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::{Parser, Subcommand};
-use std::io::IsTerminal;
 
+use quadsim::metrics::Status;
 use quadsim::scenario::{self, Order, Scenario, Value};
-use quadsim::{catalog, logging, metrics, pack, plots, sim};
+use quadsim::{catalog, logging, pack, plots, runner, sim};
+
+/// Set when stdout is a closed pipe (`quadsim variables | head`): further output is dropped
+/// quietly instead of panicking.
+static STDOUT_GONE: AtomicBool = AtomicBool::new(false);
+
+/// Print to stdout; a broken pipe ends the output quietly.
+fn emit(text: &str) {
+    if STDOUT_GONE.load(Ordering::Relaxed) {
+        return;
+    }
+    let mut out = std::io::stdout().lock();
+    if out.write_all(text.as_bytes()).and_then(|_| out.flush()).is_err() {
+        STDOUT_GONE.store(true, Ordering::Relaxed);
+    }
+}
+
+macro_rules! say {
+    ($($arg:tt)*) => { emit(&format!("{}\n", format!($($arg)*))) };
+}
 
 #[derive(Parser)]
 #[command(name = "quadsim", version, about = "Quadrotor FMU bundle: co-simulation master and packer")]
@@ -30,12 +57,18 @@ enum Command {
         /// Do not draw plots.
         #[arg(long)]
         no_plots: bool,
-        /// Put this controller (`<name>.fmu`, e.g. smc) in the instance `ctrl`.
+        /// Put this controller (`<name>.fmu`, e.g. smc) in the instance `ctrl` (results go to results/<scenario>-<controller>).
         #[arg(long)]
         controller: Option<String>,
+        /// Exit 0 for a lost vehicle or failed solves (studies that expect them); metrics.json still says so.
+        #[arg(long)]
+        allow_loss: bool,
     },
-    /// List the built-in scenarios.
-    Scenarios,
+    /// List the built-in scenarios, or print one's TOML (merged with its bases) with --show NAME.
+    Scenarios {
+        #[arg(long, value_name = "NAME")]
+        show: Option<String>,
+    },
     /// Run a scenario over seeds and/or controllers in parallel threads; writes one metrics table (CSV).
     Sweep {
         scenario: String,
@@ -94,7 +127,10 @@ enum Command {
         python: Option<PathBuf>,
     },
     /// Check an FMU: our structural checks, then fmpy's validate_fmu if fmpy is installed.
-    Validate { fmu: Vec<PathBuf> },
+    Validate {
+        #[arg(required = true)]
+        fmu: Vec<PathBuf>,
+    },
     /// Print an FMU's model information and variables (causality, type, unit, start).
     Info { fmu: PathBuf },
     /// Zip the built FMU libraries into DIR/<modelIdentifier>.fmu (run `cargo build --release` first).
@@ -151,24 +187,20 @@ struct RunArgs {
     /// Set a parameter: --set instance.variable=value (repeatable).
     #[arg(long = "set", value_name = "INSTANCE.VAR=VALUE")]
     set: Vec<String>,
-    /// No progress bar and no FMU warnings.
+    /// Print nothing but errors (no summary, no progress bar, no FMU warnings).
     #[arg(long, short)]
     quiet: bool,
+    /// Stop time (s), overriding the scenario's.
+    #[arg(long)]
+    stop: Option<f64>,
 }
 
 impl RunArgs {
     fn options(&self) -> Result<sim::RunOptions, String> {
         let mut set = Vec::new();
         for s in &self.set {
-            let (k, v) = s.split_once('=').ok_or_else(|| format!("--set {s}: expected instance.variable=value"))?;
-            let v = v.trim();
-            let value = if v == "true" || v == "false" {
-                Value::Bool(v == "true")
-            } else if let Ok(i) = v.parse::<i64>() {
-                Value::Int(i)
-            } else {
-                Value::Float(v.parse::<f64>().map_err(|_| format!("--set {s}: '{v}' is not a number or boolean"))?)
-            };
+            let (k, v) = s.split_once('=').ok_or_else(|| format!("--set {s}: expected instance.variable=value (or variable=value for every instance that has it)"))?;
+            let value = Value::parse(v).ok_or_else(|| format!("--set {s}: '{}' is not a number or boolean", v.trim()))?;
             set.push((k.trim().to_string(), value));
         }
         Ok(sim::RunOptions {
@@ -177,6 +209,7 @@ impl RunArgs {
             seed: self.seed,
             set,
             progress: !self.quiet && std::io::stderr().is_terminal(),
+            stop: self.stop,
             ..Default::default()
         })
     }
@@ -220,32 +253,83 @@ impl WindArgs {
     }
 }
 
-fn run(cli: Cli) -> Result<(), String> {
-    match cli.command {
-        Command::Run { scenario, run, out, no_plots, controller } => {
-            logging::init(run.quiet);
-            let mut scn = Scenario::load(&scenario)?;
-            if let Some(c) = &controller {
-                scn = scn.with_controller("ctrl", c)?;
+/// Load a scenario by name or path; an unknown controller name gets a "did you mean".
+fn load(scenario: &str, controller: Option<&str>) -> Result<Scenario, String> {
+    let mut scn = Scenario::load(scenario)?;
+    if let Some(c) = controller {
+        if !scn.controllers.is_empty() && !scn.controllers.iter().any(|k| k == c) {
+            let known = ["ibc", "smc", "dsmc", "pid", "nmpc", "psmc", "qnmpc"];
+            if !known.contains(&c) {
+                return Err(format!("unknown controller '{c}'{}", quadsim::suggest::hint(c, known)));
             }
-            let out = out.unwrap_or_else(|| PathBuf::from("results").join(&scn.name));
+        }
+        scn = scn.with_controller("ctrl", c)?;
+    }
+    Ok(scn)
+}
+
+fn run(cli: Cli) -> Result<ExitCode, String> {
+    match cli.command {
+        Command::Run { scenario, run, out, no_plots, controller, allow_loss } => {
+            logging::init(run.quiet);
+            let started = std::time::SystemTime::now();
+            let scn = load(&scenario, controller.as_deref())?;
+            let out = out.unwrap_or_else(|| {
+                let name = match &controller {
+                    Some(c) => format!("{}-{c}", scn.name),
+                    None => scn.name.clone(),
+                };
+                PathBuf::from("results").join(name)
+            });
             let mut opts = run.options()?;
+            opts.fmu_dir = runner::locate_fmus(&scn, run.fmu_dir.as_deref())?;
             opts.out = Some(out.clone());
-            let outcome = sim::run(&scn, &opts)?;
-            let m = metrics::compute(&outcome, &scn.metrics);
+            let r = runner::execute(&scn, &opts, &[])?;
+            let mut m = r.metrics.clone();
+            let prov = runner::Provenance {
+                scenario: &scenario,
+                controller: controller.as_deref(),
+                seed: run.seed,
+                set: &run.set,
+                stop: run.stop,
+                jacobi: run.jacobi,
+                fmu_dir: opts.fmu_dir.as_deref(),
+                started,
+            };
+            m.provenance = Some(prov.json(&r, &scn));
             let json = serde_json::to_string_pretty(&m).map_err(|e| e.to_string())?;
             std::fs::write(out.join("metrics.json"), json + "\n").map_err(|e| format!("{}: {e}", out.display()))?;
-            print!("{}", m.summary());
-            for w in &outcome.warnings {
-                eprintln!("quadsim: warning: {w}");
-            }
-            if !no_plots {
-                for p in plots::run_plots(&outcome, &scn.metrics, &out)? {
-                    println!("  plot {}", p.display());
+            if !run.quiet {
+                emit(&m.summary());
+                for w in &r.outcome.warnings {
+                    eprintln!("quadsim: warning: {w}");
                 }
             }
-            println!("wrote {} and {}", out.join("results.csv").display(), out.join("metrics.json").display());
-            Ok(())
+            if !no_plots {
+                for p in plots::run_plots(&r.series, &scn.metrics, &out)? {
+                    if !run.quiet {
+                        say!("  plot {}", p.display());
+                    }
+                }
+            }
+            if !run.quiet {
+                say!("wrote {} and {}", out.join("results.csv").display(), out.join("metrics.json").display());
+            }
+            if let Some(e) = &r.outcome.error {
+                return Err(e.clone());
+            }
+            Ok(match m.status {
+                Status::Ok => ExitCode::SUCCESS,
+                _ if allow_loss => ExitCode::SUCCESS,
+                Status::Lost => {
+                    eprintln!("quadsim: the vehicle was lost: {}", m.status_reason.unwrap_or_default());
+                    ExitCode::from(runner::EXIT_LOST)
+                }
+                Status::Failed => {
+                    eprintln!("quadsim: {}", m.status_reason.unwrap_or_default());
+                    ExitCode::from(runner::EXIT_SOLVER)
+                }
+            })
         }
         Command::Sweep { scenario, run, seeds, controllers, controller_instance, jobs, out } => {
             logging::init(true);
@@ -253,16 +337,26 @@ fn run(cli: Cli) -> Result<(), String> {
             let seeds = quadsim::sweep::parse_seeds(&seeds)?;
             let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
             let t0 = std::time::Instant::now();
-            let runs = quadsim::sweep::sweep(&scn, &run.options()?, &seeds, &controllers, &controller_instance, jobs)?;
+            let mut opts = run.options()?;
+            let probe = match controllers.first() {
+                Some(c) => scn.with_controller(&controller_instance, c)?,
+                None => scn.clone(),
+            };
+            opts.fmu_dir = runner::locate_fmus(&probe, run.fmu_dir.as_deref())?;
+            let runs = quadsim::sweep::sweep(&scn, &opts, &seeds, &controllers, &controller_instance, jobs)?;
             quadsim::sweep::write_table(&out, &scn.name, &runs)?;
-            let failed = runs.iter().filter(|r| r.result.is_err()).count();
-            println!("{} runs ({failed} failed) in {:.2} s on {jobs} threads; wrote {}", runs.len(), t0.elapsed().as_secs_f64(), out.display());
-            for r in runs.iter().filter(|r| r.result.is_err()) {
-                if let Err(e) = &r.result {
-                    eprintln!("  seed {} {}: {e}", r.seed, r.controller.clone().unwrap_or_default());
-                }
+            let count = |st: Status| runs.iter().filter(|r| r.status() == st).count();
+            let (lost, failed) = (count(Status::Lost), count(Status::Failed));
+            if !run.quiet {
+                say!("{} runs: {} ok, {lost} lost, {failed} failed, in {:.2} s on {jobs} threads; wrote {}", runs.len(), count(Status::Ok), t0.elapsed().as_secs_f64(), out.display());
             }
-            Ok(())
+            for r in runs.iter().filter(|r| r.status() != Status::Ok) {
+                eprintln!("  seed {} {}: {}: {}", r.seed, r.controller.clone().unwrap_or_default(), r.status().name(), r.reason().unwrap_or_default());
+            }
+            if lost + failed > 0 {
+                return Err(format!("{} of {} runs did not end ok ({lost} lost, {failed} failed); the table has every row", lost + failed, runs.len()));
+            }
+            Ok(ExitCode::SUCCESS)
         }
         Command::Report { fmu_dir, out, seeds, jobs } => {
             logging::init(true);
@@ -270,26 +364,34 @@ fn run(cli: Cli) -> Result<(), String> {
             let seeds = if seeds == "none" { Vec::new() } else { quadsim::sweep::parse_seeds(&seeds)? };
             let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
             let path = quadsim::report::report(fmu_dir.as_deref(), &out, &seeds, jobs)?;
-            println!("wrote {} in {:.1} s", path.display(), t0.elapsed().as_secs_f64());
-            Ok(())
+            say!("wrote {} in {:.1} s", path.display(), t0.elapsed().as_secs_f64());
+            Ok(ExitCode::SUCCESS)
         }
         Command::BenchMpc { fmu_dir, python, seconds } => {
             logging::init(true);
-            print!("{}", quadsim::bench_mpc::bench_mpc(fmu_dir.as_deref(), python.as_deref(), seconds)?);
-            Ok(())
+            emit(&quadsim::bench_mpc::bench_mpc(fmu_dir.as_deref(), python.as_deref(), seconds)?);
+            Ok(ExitCode::SUCCESS)
         }
         Command::Bench { fmu_dir, repeat, python } => {
             logging::init(true);
             let report = quadsim::bench::bench(fmu_dir.as_deref(), repeat, python.as_deref())?;
-            print!("{}", report.text());
-            Ok(())
+            emit(&report.text());
+            Ok(ExitCode::SUCCESS)
         }
-        Command::Scenarios => {
-            for (name, _) in scenario::BUILTIN {
-                let s = Scenario::load(name)?;
-                println!("{name:<16} {:>6.1} s  {}", s.stop - s.start, s.description);
+        Command::Scenarios { show } => {
+            match show {
+                Some(name) => {
+                    let s = Scenario::load(&name)?;
+                    emit(&format!("# {name}: the built-in merged with its bases (extends); copy and edit it\n{}", s.source));
+                }
+                None => {
+                    for (name, _) in scenario::BUILTIN {
+                        let s = Scenario::load(name)?;
+                        say!("{name:<30} {:>6.1} s  {}", s.stop - s.start, s.description);
+                    }
+                }
             }
-            Ok(())
+            Ok(ExitCode::SUCCESS)
         }
         Command::Validate { fmu } => {
             let mut bad = 0;
@@ -309,26 +411,26 @@ fn run(cli: Cli) -> Result<(), String> {
                     }
                 };
                 if problems.is_empty() {
-                    println!("{}: ok ({fmpy_note})", f.display());
+                    say!("{}: ok ({fmpy_note})", f.display());
                 } else {
                     bad += 1;
-                    println!("{}: {} problem(s) ({fmpy_note})", f.display(), problems.len());
+                    say!("{}: {} problem(s) ({fmpy_note})", f.display(), problems.len());
                     for p in problems {
-                        println!("  - {p}");
+                        say!("  - {p}");
                     }
                 }
             }
             if bad > 0 {
                 Err(format!("{bad} of {} FMU(s) have problems", fmu.len()))
             } else {
-                Ok(())
+                Ok(ExitCode::SUCCESS)
             }
         }
         Command::Info { fmu } => {
             logging::init(false);
             let f = quadsim::import::FmuFile::open(&fmu)?;
-            print!("{}", quadsim::inspect::info_text(&f.info));
-            Ok(())
+            emit(&quadsim::inspect::info_text(&f.info));
+            Ok(ExitCode::SUCCESS)
         }
         Command::Pack { out, lib_dir } => {
             let lib_dir = match lib_dir {
@@ -341,40 +443,40 @@ fn run(cli: Cli) -> Result<(), String> {
             };
             for entry in catalog::all() {
                 let path = pack::pack_one(&entry, &lib_dir, &out)?;
-                println!("packed {}", path.display());
+                say!("packed {}", path.display());
             }
-            Ok(())
+            Ok(ExitCode::SUCCESS)
         }
         Command::ModelDescriptions { out } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
             for entry in catalog::all() {
                 let path = out.join(format!("{}.xml", entry.identifier));
                 std::fs::write(&path, (entry.model_description)()).map_err(|e| format!("{}: {e}", path.display()))?;
-                println!("wrote {}", path.display());
+                say!("wrote {}", path.display());
             }
-            Ok(())
+            Ok(ExitCode::SUCCESS)
         }
         Command::Variables => {
-            print!("{}", catalog::variables_markdown());
-            Ok(())
+            emit(&catalog::variables_markdown());
+            Ok(ExitCode::SUCCESS)
         }
-        Command::WindSeries { wind, seconds, out } => quadsim::wind_tools::write_series(&wind.case()?, seconds, &out),
+        Command::WindSeries { wind, seconds, out } => quadsim::wind_tools::write_series(&wind.case()?, seconds, &out).map(|_| ExitCode::SUCCESS),
         Command::WindPsd { wind, runs, seconds, out } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
             let path = out.join(format!("wind_psd_{}.svg", wind.mode));
             let errors = quadsim::wind_tools::plot_psd(&wind.case()?, runs, seconds, &path)?;
             for (i, lo, db, tol) in errors {
-                println!("{} band from {lo:.4} Hz: {db:+.3} dB (tolerance {tol} dB)", ["u", "v", "w"][i]);
+                say!("{} band from {lo:.4} Hz: {db:+.3} dB (tolerance {tol} dB)", ["u", "v", "w"][i]);
             }
-            println!("wrote {}", path.display());
-            Ok(())
+            say!("wrote {}", path.display());
+            Ok(ExitCode::SUCCESS)
         }
     }
 }
 
 fn main() -> ExitCode {
     match run(Cli::parse()) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("quadsim: error: {e}");
             ExitCode::FAILURE

@@ -1,22 +1,32 @@
-//! The metrics of SPEC §8 (thesis §3.6), computed from the recorded series of a run.
+//! The metrics of SPEC §8 (thesis §3.6) and the run's status, computed as the run goes (nothing
+//! is kept per sample, so memory does not grow with the run's length).
 //!
-//! Over the recorded samples `k = 1..n` (every communication point from `t0` to `t_end`):
+//! Over the recorded samples `k = 1..n` (every communication point after `t0`; SPEC erratum 21:
+//! the initial sample is not counted):
 //! - `cse[i] = sum_k u_i[k]^2` (eq. 3.47), `cee[i] = sum_k (u_i[k] - u_i[k-1])^2` (eq. 3.48);
 //! - `prmse_cm = 100 sqrt(mean_k ||xi_d - xi||^2)` (eq. 3.49);
 //! - `armse_deg = sqrt(mean_k (e_phi^2 + e_theta^2 + e_psi^2))` in degrees (eq. 3.50), with the
-//!   controller's own desired angles; each angle error is wrapped to `(-180°, 180°]` so that a
-//!   yaw of +179° against -179° counts as 2°;
+//!   controller's own desired angles; each angle error is wrapped to `(-180°, 180°]`;
 //! - per-axis `rmse_percent` (Table 3.2): `100 RMSE / RMS(reference)`, the normalisation the
 //!   thesis leaves undefined (an axis whose reference RMS is zero reports `null`);
-//! - input-limit violations: samples where any input is outside its limits by more than
+//! - wrench-box violations: samples where any input is outside the box (the vehicle's, from
+//!   the `vehicle` instance's b, d, l, w_min, w_max, or `input_min`/`input_max`) by more than
 //!   `1e-9 (1 + |limit|)`, and the worst excess per input;
-//! - per-instance `fmi2DoStep` time: mean, median, p95, max (µs); wall time; real-time factor
-//!   (simulated seconds per wall second of the step loop).
+//! - rotor saturation: samples where any rotor's command is outside `[w_min, w_max]` (the
+//!   motors' flags), and the count per rotor;
+//! - `max_position_error_m`, `failed_solves` (the controller's count at the end);
+//! - per-instance `fmi2DoStep` time: mean, median, p95, max (µs); wall time; real-time factor.
+//!
+//! **Status.** `ok`; `lost` when the position error stays above `loss.position_error_m` for
+//! `loss.duration_s`, or the tilt exceeds `loss.tilt_deg` (the time and the reason are kept);
+//! `failed` when the run stopped with an error, or a controller's solver failed (reason: the
+//! error, or the count). An error outranks a loss, a loss outranks failed solves.
 
 use serde::Serialize;
 
-use crate::scenario::MetricsSpec;
-use crate::sim::Outcome;
+use crate::scenario::{LossSpec, MetricsSpec};
+use crate::sim::{Outcome, Plan, Watch};
+use crate::timing::Histogram;
 
 #[derive(Clone, Debug, Serialize)]
 pub struct TimeStats {
@@ -25,6 +35,12 @@ pub struct TimeStats {
     pub median_us: f64,
     pub p95_us: f64,
     pub max_us: f64,
+}
+
+impl TimeStats {
+    pub fn of(instance: &str, h: &Histogram) -> TimeStats {
+        TimeStats { instance: instance.to_string(), mean_us: h.mean() * 1e6, median_us: h.percentile(50.0) * 1e6, p95_us: h.percentile(95.0) * 1e6, max_us: h.max() * 1e6 }
+    }
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -40,24 +56,86 @@ pub struct Violations {
     pub count: u64,
     /// Worst excess beyond the limit, per input (0 when none), same units as the inputs.
     pub worst_excess: Vec<f64>,
+    /// The limits checked.
+    pub min: Vec<f64>,
+    pub max: Vec<f64>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Saturation {
+    /// Samples where any rotor's command is outside `[w_min, w_max]`.
+    pub count: u64,
+    /// Samples per rotor.
+    pub per_rotor: Vec<u64>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Status {
+    Ok,
+    Lost,
+    Failed,
+}
+
+impl Status {
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Ok => "ok",
+            Status::Lost => "lost",
+            Status::Failed => "failed",
+        }
+    }
+}
+
+/// When and why the vehicle was lost.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Loss {
+    pub time: f64,
+    pub reason: String,
 }
 
 #[derive(Clone, Debug, Serialize)]
 pub struct Metrics {
+    pub status: Status,
+    /// Why the status is not `ok`.
+    pub status_reason: Option<String>,
     pub scenario: String,
-    pub samples: usize,
+    /// How the run was made (the CLI fills it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub provenance: Option<serde_json::Value>,
+    /// The first loss of control, if any (also when the run failed later).
+    pub loss: Option<Loss>,
+    /// The error that stopped the run.
+    pub error: Option<String>,
+    /// An FMU ended the run early (fmi2Discard + fmi2Terminated): instance and time.
+    pub terminated: Option<(String, f64)>,
+    /// Samples `k = 1..n` the figures are over.
+    pub samples: u64,
     pub prmse_cm: Option<f64>,
     pub armse_deg: Option<f64>,
+    pub max_position_error_m: Option<f64>,
     pub cse: Option<Vec<f64>>,
     pub cee: Option<Vec<f64>>,
     pub inputs: Vec<String>,
     pub rmse: Vec<AxisRmse>,
+    /// Wrench-box violations.
     pub limit_violations: Option<Violations>,
+    pub rotor_saturation: Option<Saturation>,
+    pub failed_solves: Option<u64>,
     pub step_time: Vec<TimeStats>,
     pub wall_seconds: f64,
     pub loop_seconds: f64,
     pub sim_seconds: f64,
     pub real_time_factor: f64,
+}
+
+fn wrap_pi(a: f64) -> f64 {
+    let w = (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+    if w == -std::f64::consts::PI {
+        std::f64::consts::PI
+    } else {
+        w
+    }
 }
 
 /// Percentile by linear interpolation between order statistics (`p` in [0, 100]).
@@ -70,128 +148,308 @@ pub fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[lo] + (sorted[hi] - sorted[lo]) * (r - lo as f64)
 }
 
-pub fn time_stats(instance: &str, seconds: &[f64]) -> TimeStats {
-    let mut s: Vec<f64> = seconds.iter().map(|x| x * 1e6).collect();
-    s.sort_by(f64::total_cmp);
-    let mean = if s.is_empty() { f64::NAN } else { s.iter().sum::<f64>() / s.len() as f64 };
-    TimeStats {
-        instance: instance.to_string(),
-        mean_us: mean,
-        median_us: percentile(&s, 50.0),
-        p95_us: percentile(&s, 95.0),
-        max_us: s.last().copied().unwrap_or(f64::NAN),
-    }
+/// Where each metric variable is in the watched values.
+#[derive(Clone, Debug, Default)]
+struct Index {
+    pos: Option<[usize; 3]>,
+    pos_ref: Option<[usize; 3]>,
+    att: Option<[usize; 3]>,
+    att_ref: Option<[usize; 3]>,
+    inputs: Vec<usize>,
+    saturation: Vec<usize>,
+    failures: Option<usize>,
 }
 
-fn wrap_pi(a: f64) -> f64 {
-    let w = (a + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
-    if w == -std::f64::consts::PI {
-        std::f64::consts::PI
-    } else {
-        w
-    }
+/// The running sums of one run.
+pub struct Accumulator {
+    spec: MetricsSpec,
+    loss_spec: LossSpec,
+    scenario: String,
+    idx: Index,
+    limits: Option<(Vec<f64>, Vec<f64>)>,
+    /// Rows seen (`t0` included).
+    rows: u64,
+    pos_e2: f64,
+    pos_axis: [f64; 3],
+    pos_ref_sq: [f64; 3],
+    att_e2: f64,
+    att_axis: [f64; 3],
+    att_ref_sq: [f64; 3],
+    max_error: f64,
+    cse: Vec<f64>,
+    cee: Vec<f64>,
+    previous_u: Vec<f64>,
+    violations: u64,
+    worst: Vec<f64>,
+    saturated: u64,
+    per_rotor: Vec<u64>,
+    failures: f64,
+    above_since: Option<f64>,
+    loss: Option<Loss>,
 }
 
-fn cols<'a>(o: &'a Outcome, names: &[String]) -> Option<Vec<&'a [f64]>> {
-    if names.is_empty() {
-        return None;
-    }
-    names.iter().map(|n| o.series.get(n)).collect()
+fn three(w: &mut Vec<Watch>, names: &[String]) -> Option<[usize; 3]> {
+    (names.len() == 3).then(|| {
+        std::array::from_fn(|i| {
+            w.push(Watch::required(&names[i]));
+            w.len() - 1
+        })
+    })
 }
 
-pub fn compute(o: &Outcome, spec: &MetricsSpec) -> Metrics {
-    let n = o.series.time.len();
-    let mean = |f: &dyn Fn(usize) -> f64| if n == 0 { f64::NAN } else { (0..n).map(f).sum::<f64>() / n as f64 };
-    let mut rmse = Vec::new();
-    let pos = cols(o, &spec.position);
-    let pos_ref = cols(o, &spec.position_ref);
-    let prmse_cm = match (&pos, &pos_ref) {
-        (Some(p), Some(r)) => {
-            for (i, axis) in ["x", "y", "z"].iter().enumerate() {
-                let e = mean(&|k| (r[i][k] - p[i][k]).powi(2)).sqrt();
-                let rms = mean(&|k| r[i][k].powi(2)).sqrt();
-                rmse.push(AxisRmse { axis: axis.to_string(), rmse: e, rmse_percent: (rms > 0.0).then(|| 100.0 * e / rms) });
-            }
-            Some(100.0 * mean(&|k| (0..3).map(|i| (r[i][k] - p[i][k]).powi(2)).sum()).sqrt())
+impl Accumulator {
+    /// The variables the metrics need, appended to `watch`, and the accumulator that reads them
+    /// at those positions. Call [`Accumulator::bind`] with the compiled plan before the run.
+    pub fn new(spec: &MetricsSpec, loss: &LossSpec, scenario: &str, watch: &mut Vec<Watch>) -> Accumulator {
+        let mut idx = Index { pos: three(watch, &spec.position), pos_ref: three(watch, &spec.position_ref), att: three(watch, &spec.attitude), att_ref: three(watch, &spec.attitude_ref), ..Index::default() };
+        for n in &spec.inputs {
+            watch.push(Watch::required(n));
+            idx.inputs.push(watch.len() - 1);
         }
-        _ => None,
-    };
-    let att = cols(o, &spec.attitude);
-    let att_ref = cols(o, &spec.attitude_ref);
-    let armse_deg = match (&att, &att_ref) {
-        (Some(a), Some(r)) => {
-            for (i, axis) in ["phi", "theta", "psi"].iter().enumerate() {
-                let e = mean(&|k| wrap_pi(r[i][k] - a[i][k]).powi(2)).sqrt();
-                let rms = mean(&|k| r[i][k].powi(2)).sqrt();
-                rmse.push(AxisRmse { axis: axis.to_string(), rmse: e, rmse_percent: (rms > 0.0).then(|| 100.0 * e / rms) });
-            }
-            Some(mean(&|k| (0..3).map(|i| wrap_pi(r[i][k] - a[i][k]).powi(2)).sum()).sqrt().to_degrees())
+        for n in &spec.rotor_saturation {
+            watch.push(Watch::optional(n));
+            idx.saturation.push(watch.len() - 1);
         }
-        _ => None,
-    };
-    let u = cols(o, &spec.inputs);
-    let cse = u.as_ref().map(|u| u.iter().map(|c| c.iter().map(|x| x * x).sum()).collect());
-    let cee = u.as_ref().map(|u| u.iter().map(|c| c.windows(2).map(|w| (w[1] - w[0]).powi(2)).sum()).collect());
-    let limit_violations = u.as_ref().filter(|_| !spec.input_min.is_empty() || !spec.input_max.is_empty()).map(|u| {
-        let mut count = 0;
-        let mut worst = vec![0.0f64; u.len()];
-        for k in 0..n {
-            let mut any = false;
-            for (i, c) in u.iter().enumerate() {
-                let x = c[k];
-                let mut excess = 0.0f64;
-                if let Some(&lo) = spec.input_min.get(i) {
-                    if x < lo - 1e-9 * (1.0 + lo.abs()) {
-                        excess = lo - x;
-                    }
+        if let Some(n) = &spec.solver_failures {
+            watch.push(Watch::optional(n));
+            idx.failures = Some(watch.len() - 1);
+        }
+        let ni = spec.inputs.len();
+        Accumulator {
+            spec: spec.clone(),
+            loss_spec: loss.clone(),
+            scenario: scenario.to_string(),
+            idx,
+            limits: None,
+            rows: 0,
+            pos_e2: 0.0,
+            pos_axis: [0.0; 3],
+            pos_ref_sq: [0.0; 3],
+            att_e2: 0.0,
+            att_axis: [0.0; 3],
+            att_ref_sq: [0.0; 3],
+            max_error: 0.0,
+            cse: vec![0.0; ni],
+            cee: vec![0.0; ni],
+            previous_u: vec![0.0; ni],
+            violations: 0,
+            worst: vec![0.0; ni],
+            saturated: 0,
+            per_rotor: vec![0; spec.rotor_saturation.len()],
+            failures: f64::NAN,
+            above_since: None,
+            loss: None,
+        }
+    }
+
+    /// Take the input limits from the plan: `input_min`/`input_max` if given, else the wrench
+    /// box of the `vehicle` instance's parameters.
+    pub fn bind(&mut self, plan: &Plan) -> Result<(), String> {
+        let ni = self.spec.inputs.len();
+        if !self.spec.input_min.is_empty() || !self.spec.input_max.is_empty() {
+            let lo = if self.spec.input_min.is_empty() { vec![f64::NEG_INFINITY; ni] } else { self.spec.input_min.clone() };
+            let hi = if self.spec.input_max.is_empty() { vec![f64::INFINITY; ni] } else { self.spec.input_max.clone() };
+            self.limits = Some((lo, hi));
+        } else if let Some(v) = &self.spec.vehicle {
+            if ni != 4 {
+                return Err(format!("metrics: the vehicle's wrench box needs the four inputs T, tau_x, tau_y, tau_z, got {ni}"));
+            }
+            let p = |name: &str| plan.parameter(&format!("{v}.{name}")).ok_or_else(|| format!("metrics.vehicle = '{v}': the instance has no parameter '{name}'"));
+            let rotors = vehicle::Rotors { thrust_coeff: p("b")?, drag_coeff: p("d")?, arm: p("l")? };
+            let limits = vehicle::RotorLimits { min: p("w_min")?, max: p("w_max")? };
+            let (lo, hi) = vehicle::Vehicle::new(rotors, limits).map_err(|e| format!("metrics.vehicle = '{v}': {e}"))?.wrench_box();
+            self.limits = Some((lo.iter().copied().collect(), hi.iter().copied().collect()));
+        }
+        Ok(())
+    }
+
+    /// One recorded row (`w`: the watched values in the order of `new`).
+    pub fn push(&mut self, t: f64, w: &[f64]) {
+        let first = self.rows == 0;
+        self.rows += 1;
+        // the index is moved out and back (no copy per row: nothing here allocates)
+        let ix = std::mem::take(&mut self.idx);
+        self.push_row(t, w, first, &ix);
+        self.idx = ix;
+    }
+
+    fn push_row(&mut self, t: f64, w: &[f64], first: bool, ix: &Index) {
+        if first {
+            for (k, &i) in ix.inputs.iter().enumerate() {
+                self.previous_u[k] = w[i];
+            }
+            return;
+        }
+        if let (Some(p), Some(r)) = (ix.pos, ix.pos_ref) {
+            let mut e2 = 0.0;
+            for a in 0..3 {
+                let e = w[r[a]] - w[p[a]];
+                self.pos_axis[a] += e * e;
+                self.pos_ref_sq[a] += w[r[a]] * w[r[a]];
+                e2 += e * e;
+            }
+            self.pos_e2 += e2;
+            let e = e2.sqrt();
+            if !(e <= self.max_error) {
+                self.max_error = if e.is_finite() { e } else { f64::INFINITY };
+            }
+            if !e.is_finite() {
+                self.lose(t, "the position is not finite".into());
+            } else if e > self.loss_spec.position_error_m {
+                let since = *self.above_since.get_or_insert(t);
+                if t - since >= self.loss_spec.duration_s - 1e-9 {
+                    let l = &self.loss_spec;
+                    self.lose(since, format!("position error above {} m for {} s", l.position_error_m, l.duration_s));
                 }
-                if let Some(&hi) = spec.input_max.get(i) {
-                    if x > hi + 1e-9 * (1.0 + hi.abs()) {
-                        excess = x - hi;
-                    }
-                }
+            } else {
+                self.above_since = None;
+            }
+        }
+        if let (Some(a), Some(r)) = (ix.att, ix.att_ref) {
+            let mut e2 = 0.0;
+            for k in 0..3 {
+                let e = wrap_pi(w[r[k]] - w[a[k]]);
+                self.att_axis[k] += e * e;
+                self.att_ref_sq[k] += w[r[k]] * w[r[k]];
+                e2 += e * e;
+            }
+            self.att_e2 += e2;
+            // Z-Y-X angles: the body z axis has an up component cos(phi) cos(theta)
+            let tilt = (w[a[0]].cos() * w[a[1]].cos()).clamp(-1.0, 1.0).acos().to_degrees();
+            if tilt > self.loss_spec.tilt_deg {
+                self.lose(t, format!("tilt {tilt:.0} deg beyond {} deg", self.loss_spec.tilt_deg));
+            }
+        }
+        let mut any = false;
+        for (k, &i) in ix.inputs.iter().enumerate() {
+            let x = w[i];
+            self.cse[k] += x * x;
+            self.cee[k] += (x - self.previous_u[k]).powi(2);
+            self.previous_u[k] = x;
+            if let Some((lo, hi)) = &self.limits {
+                let excess = if x < lo[k] - 1e-9 * (1.0 + lo[k].abs()) {
+                    lo[k] - x
+                } else if x > hi[k] + 1e-9 * (1.0 + hi[k].abs()) {
+                    x - hi[k]
+                } else {
+                    0.0
+                };
                 if excess > 0.0 {
                     any = true;
-                    worst[i] = worst[i].max(excess);
+                    self.worst[k] = self.worst[k].max(excess);
                 }
             }
-            count += any as u64;
         }
-        Violations { count, worst_excess: worst }
-    });
-    Metrics {
-        scenario: o.scenario.clone(),
-        samples: n,
-        prmse_cm,
-        armse_deg,
-        cse,
-        cee,
-        inputs: spec.inputs.clone(),
-        rmse,
-        limit_violations,
-        step_time: o.step_times.iter().map(|s| time_stats(&s.instance, &s.seconds)).collect(),
-        wall_seconds: o.wall_seconds,
-        loop_seconds: o.loop_seconds,
-        sim_seconds: o.sim_seconds,
-        real_time_factor: if o.loop_seconds > 0.0 { o.sim_seconds / o.loop_seconds } else { f64::INFINITY },
+        self.violations += any as u64;
+        let mut sat = false;
+        for (k, &i) in ix.saturation.iter().enumerate() {
+            if w[i] != 0.0 && !w[i].is_nan() {
+                self.per_rotor[k] += 1;
+                sat = true;
+            }
+        }
+        self.saturated += sat as u64;
+        if let Some(i) = ix.failures {
+            self.failures = w[i];
+        }
+    }
+
+    fn lose(&mut self, time: f64, reason: String) {
+        if self.loss.is_none() {
+            self.loss = Some(Loss { time, reason });
+        }
+    }
+
+    /// The metrics of the run so far, with the outcome's timing and error.
+    pub fn finish(&self, o: &Outcome) -> Metrics {
+        let n = self.rows.saturating_sub(1);
+        let mean = |s: f64| if n == 0 { f64::NAN } else { s / n as f64 };
+        let mut rmse = Vec::new();
+        let ix = &self.idx;
+        let prmse_cm = (ix.pos.is_some() && ix.pos_ref.is_some()).then(|| {
+            for (a, axis) in ["x", "y", "z"].iter().enumerate() {
+                let e = mean(self.pos_axis[a]).sqrt();
+                let r = mean(self.pos_ref_sq[a]).sqrt();
+                rmse.push(AxisRmse { axis: axis.to_string(), rmse: e, rmse_percent: (r > 0.0).then(|| 100.0 * e / r) });
+            }
+            100.0 * mean(self.pos_e2).sqrt()
+        });
+        let armse_deg = (ix.att.is_some() && ix.att_ref.is_some()).then(|| {
+            for (k, axis) in ["phi", "theta", "psi"].iter().enumerate() {
+                let e = mean(self.att_axis[k]).sqrt();
+                let r = mean(self.att_ref_sq[k]).sqrt();
+                rmse.push(AxisRmse { axis: axis.to_string(), rmse: e, rmse_percent: (r > 0.0).then(|| 100.0 * e / r) });
+            }
+            mean(self.att_e2).sqrt().to_degrees()
+        });
+        let has_inputs = !ix.inputs.is_empty();
+        let failed_solves = ix.failures.and_then(|_| self.failures.is_finite().then_some(self.failures.max(0.0) as u64));
+        let (status, status_reason) = if let Some(e) = &o.error {
+            (Status::Failed, Some(e.clone()))
+        } else if let Some(l) = &self.loss {
+            (Status::Lost, Some(format!("{} from t = {:.2} s", l.reason, l.time)))
+        } else if let Some(f) = failed_solves.filter(|&f| f > 0) {
+            (Status::Failed, Some(format!("{f} failed solves of the controller")))
+        } else {
+            (Status::Ok, None)
+        };
+        Metrics {
+            status,
+            status_reason,
+            scenario: self.scenario.clone(),
+            provenance: None,
+            loss: self.loss.clone(),
+            error: o.error.clone(),
+            terminated: o.terminated.as_ref().map(|t| (t.instance.clone(), t.time)),
+            samples: n,
+            prmse_cm,
+            armse_deg,
+            max_position_error_m: prmse_cm.map(|_| self.max_error),
+            cse: has_inputs.then(|| self.cse.clone()),
+            cee: has_inputs.then(|| self.cee.clone()),
+            inputs: self.spec.inputs.clone(),
+            rmse,
+            limit_violations: self.limits.as_ref().filter(|_| has_inputs).map(|(lo, hi)| Violations { count: self.violations, worst_excess: self.worst.clone(), min: lo.clone(), max: hi.clone() }),
+            rotor_saturation: (!ix.saturation.is_empty()).then(|| Saturation { count: self.saturated, per_rotor: self.per_rotor.clone() }),
+            failed_solves,
+            step_time: o.step_times.iter().map(|s| TimeStats::of(&s.instance, &s.seconds)).collect(),
+            wall_seconds: o.wall_seconds,
+            loop_seconds: o.loop_seconds,
+            sim_seconds: o.sim_seconds,
+            real_time_factor: if o.loop_seconds > 0.0 { o.sim_seconds / o.loop_seconds } else { f64::INFINITY },
+        }
     }
 }
 
 impl Metrics {
-    /// The human summary printed after a run.
+    /// The human summary printed after a run: the status first.
     pub fn summary(&self) -> String {
-        let mut s = format!("scenario {}: {} samples, {:.1} s simulated", self.scenario, self.samples, self.sim_seconds);
+        let mut s = match self.status {
+            Status::Ok => format!("status: ok — scenario {}\n", self.scenario),
+            st => format!("status: {} — {} (scenario {})\n", st.name().to_uppercase(), self.status_reason.as_deref().unwrap_or(""), self.scenario),
+        };
+        if let (Some(l), Status::Failed) = (&self.loss, self.status) {
+            s.push_str(&format!("  the vehicle was lost before: {} (t = {:.2} s)\n", l.reason, l.time));
+        }
+        if let Some((inst, t)) = &self.terminated {
+            s.push_str(&format!("  instance '{inst}' ended the simulation at t = {t} s (fmi2Terminated)\n"));
+        }
         s.push_str(&format!(
-            " in {:.3} s (step loop {:.3} s, {:.0}x real time)\n",
-            self.wall_seconds, self.loop_seconds, self.real_time_factor
+            "  {} samples, {:.2} s simulated in {:.3} s (step loop {:.3} s, {:.0}x real time)\n",
+            self.samples, self.sim_seconds, self.wall_seconds, self.loop_seconds, self.real_time_factor
         ));
+        let mut line = String::new();
         if let Some(p) = self.prmse_cm {
-            s.push_str(&format!("  PRMSE {p:.3} cm"));
+            line.push_str(&format!("  PRMSE {p:.3} cm"));
+        }
+        if let Some(e) = self.max_position_error_m {
+            line.push_str(&format!("  worst position error {e:.3} m"));
         }
         if let Some(a) = self.armse_deg {
-            s.push_str(&format!("  ARMSE {a:.3} deg"));
+            line.push_str(&format!("  ARMSE {a:.3} deg"));
         }
-        if self.prmse_cm.is_some() || self.armse_deg.is_some() {
+        if !line.is_empty() {
+            s.push_str(&line);
             s.push('\n');
         }
         if !self.rmse.is_empty() {
@@ -209,13 +467,17 @@ impl Metrics {
             s.push_str(&format!("  CSE [{}]\n  CEE [{}]\n", f(cse), f(cee)));
         }
         if let Some(v) = &self.limit_violations {
-            s.push_str(&format!("  input-limit violations: {} samples\n", v.count));
+            s.push_str(&format!("  wrench-box violations: {} of {} samples\n", v.count, self.samples));
+        }
+        if let Some(r) = &self.rotor_saturation {
+            let per: Vec<String> = r.per_rotor.iter().map(|c| c.to_string()).collect();
+            s.push_str(&format!("  rotor commands outside [w_min, w_max]: {} of {} samples (per rotor {})\n", r.count, self.samples, per.join(", ")));
+        }
+        if let Some(f) = self.failed_solves {
+            s.push_str(&format!("  failed solves: {f}\n"));
         }
         for t in &self.step_time {
-            s.push_str(&format!(
-                "  {:<10} fmi2DoStep mean {:.2} us, median {:.2} us, p95 {:.2} us, max {:.2} us\n",
-                t.instance, t.mean_us, t.median_us, t.p95_us, t.max_us
-            ));
+            s.push_str(&format!("  {:<10} fmi2DoStep mean {:.2} us, median {:.2} us, p95 {:.2} us, max {:.2} us\n", t.instance, t.mean_us, t.median_us, t.p95_us, t.max_us));
         }
         s
     }
@@ -224,47 +486,43 @@ impl Metrics {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::Series;
-
-    fn outcome(cols: &[(&str, Vec<f64>)]) -> Outcome {
-        let n = cols[0].1.len();
-        let mut series = Series { time: (0..n).map(|k| k as f64 * 0.01).collect(), ..Default::default() };
-        for (k, v) in cols {
-            series.columns.insert(k.to_string(), v.clone());
-        }
-        Outcome {
-            scenario: "t".into(),
-            steps: n as u64 - 1,
-            loop_seconds: 0.5,
-            wall_seconds: 1.0,
-            sim_seconds: 1.0,
-            step_times: vec![],
-            series,
-            columns: vec![],
-            warnings: vec![],
-            fmu_call_seconds: None,
-            terminated: None,
-        }
-    }
 
     fn names(v: &[&str]) -> Vec<String> {
         v.iter().map(|s| s.to_string()).collect()
     }
 
+    fn outcome() -> Outcome {
+        Outcome {
+            scenario: "t".into(),
+            steps: 3,
+            rows: 4,
+            loop_seconds: 0.5,
+            wall_seconds: 1.0,
+            sim_seconds: 1.0,
+            step_times: vec![],
+            columns: vec![],
+            warnings: vec![],
+            fmu_call_seconds: None,
+            terminated: None,
+            error: None,
+        }
+    }
+
+    /// Feed rows of named columns through an accumulator.
+    fn run(spec: &MetricsSpec, loss: &LossSpec, rows: &[(&str, Vec<f64>)]) -> Metrics {
+        let mut watch = Vec::new();
+        let mut acc = Accumulator::new(spec, loss, "t", &mut watch);
+        acc.limits = (!spec.input_max.is_empty()).then(|| (spec.input_min.clone(), spec.input_max.clone()));
+        let n = rows[0].1.len();
+        for k in 0..n {
+            let w: Vec<f64> = watch.iter().map(|w| rows.iter().find(|(c, _)| *c == w.name).map_or(f64::NAN, |(_, v)| v[k])).collect();
+            acc.push(k as f64 * 0.01, &w);
+        }
+        acc.finish(&outcome())
+    }
+
     #[test]
-    fn metrics_match_hand_computed_values() {
-        let o = outcome(&[
-            ("x", vec![0.0, 0.0, 0.0, 0.0]),
-            ("y", vec![0.0; 4]),
-            ("z", vec![1.0; 4]),
-            ("xr", vec![0.03, 0.04, 0.03, 0.04]),
-            ("yr", vec![0.0; 4]),
-            ("zr", vec![1.0; 4]),
-            ("T", vec![1.0, 2.0, 4.0, 12.0]),
-            ("psi", vec![179f64.to_radians(); 4]),
-            ("psid", vec![(-179f64).to_radians(); 4]),
-            ("zero", vec![0.0; 4]),
-        ]);
+    fn metrics_match_hand_computed_values_over_k_1_to_n() {
         let spec = MetricsSpec {
             position: names(&["x", "y", "z"]),
             position_ref: names(&["xr", "yr", "zr"]),
@@ -273,21 +531,81 @@ mod tests {
             inputs: names(&["T"]),
             input_min: vec![0.0],
             input_max: vec![9.3585],
+            ..MetricsSpec::default()
         };
-        let m = compute(&o, &spec);
+        let m = run(
+            &spec,
+            &LossSpec::default(),
+            &[
+                ("x", vec![0.0, 0.0, 0.0, 0.0, 0.0]),
+                ("y", vec![0.0; 5]),
+                ("z", vec![1.0; 5]),
+                // the first sample (t0) is not counted: its 1 m error does not enter
+                ("xr", vec![1.0, 0.03, 0.04, 0.03, 0.04]),
+                ("yr", vec![0.0; 5]),
+                ("zr", vec![1.0; 5]),
+                ("T", vec![0.5, 1.0, 2.0, 4.0, 12.0]),
+                ("psi", vec![179f64.to_radians(); 5]),
+                ("psid", vec![(-179f64).to_radians(); 5]),
+                ("zero", vec![0.0; 5]),
+            ],
+        );
+        assert_eq!(m.samples, 4);
         // mean of e^2 = (9 + 16 + 9 + 16)/4 cm^2 = 12.5
         assert!((m.prmse_cm.unwrap() - 12.5f64.sqrt()).abs() < 1e-12);
+        assert!((m.max_position_error_m.unwrap() - 0.04).abs() < 1e-15);
         // the yaw error wraps to 2 degrees
         assert!((m.armse_deg.unwrap() - 2.0).abs() < 1e-9);
-        assert_eq!(m.cse.unwrap(), vec![1.0 + 4.0 + 16.0 + 144.0]);
-        assert_eq!(m.cee.unwrap(), vec![1.0 + 4.0 + 64.0]);
-        let v = m.limit_violations.unwrap();
+        assert_eq!(m.cse.clone().unwrap(), vec![1.0 + 4.0 + 16.0 + 144.0]);
+        // CEE uses u[0] as the value before k = 1
+        assert_eq!(m.cee.clone().unwrap(), vec![0.25 + 1.0 + 4.0 + 64.0]);
+        let v = m.limit_violations.clone().unwrap();
         assert_eq!(v.count, 1);
         assert!((v.worst_excess[0] - (12.0 - 9.3585)).abs() < 1e-12);
-        // x axis: RMSE 0.0354 m over reference RMS 0.0354 m = 100 %; y has no reference: None
         assert!((m.rmse[0].rmse_percent.unwrap() - 100.0).abs() < 1e-9);
         assert!(m.rmse[1].rmse_percent.is_none());
+        assert_eq!(m.status, Status::Ok);
         assert_eq!(m.real_time_factor, 2.0);
+    }
+
+    #[test]
+    fn a_sustained_position_error_or_a_flip_is_a_loss() {
+        let spec = MetricsSpec {
+            position: names(&["x", "y", "z"]),
+            position_ref: names(&["r", "r", "r"]),
+            attitude: names(&["phi", "zero", "zero"]),
+            attitude_ref: names(&["zero", "zero", "zero"]),
+            ..MetricsSpec::default()
+        };
+        let loss = LossSpec { position_error_m: 1.0, duration_s: 0.02, tilt_deg: 90.0 };
+        let far = |k: usize| if k >= 2 { 5.0 } else { 0.0 };
+        let m = run(&spec, &loss, &[("x", (0..6).map(far).collect()), ("y", vec![0.0; 6]), ("z", vec![0.0; 6]), ("r", vec![0.0; 6]), ("phi", vec![0.0; 6]), ("zero", vec![0.0; 6])]);
+        assert_eq!(m.status, Status::Lost);
+        let l = m.loss.unwrap();
+        assert!((l.time - 0.02).abs() < 1e-12, "{l:?}");
+        // a short excursion is not a loss
+        let blip = |k: usize| if k == 2 { 5.0 } else { 0.0 };
+        let m = run(&spec, &loss, &[("x", (0..6).map(blip).collect()), ("y", vec![0.0; 6]), ("z", vec![0.0; 6]), ("r", vec![0.0; 6]), ("phi", vec![0.0; 6]), ("zero", vec![0.0; 6])]);
+        assert_eq!(m.status, Status::Ok);
+        // a roll of 100 deg is a loss at once
+        let m = run(&spec, &loss, &[("x", vec![0.0; 6]), ("y", vec![0.0; 6]), ("z", vec![0.0; 6]), ("r", vec![0.0; 6]), ("phi", vec![0.0, 0.0, 0.0, 100f64.to_radians(), 0.0, 0.0]), ("zero", vec![0.0; 6])]);
+        assert_eq!(m.status, Status::Lost);
+        assert!(m.status_reason.unwrap().contains("tilt 100 deg"));
+    }
+
+    #[test]
+    fn failed_solves_and_errors_set_the_status() {
+        let spec = MetricsSpec { solver_failures: Some("f".into()), rotor_saturation: names(&["s1", "s2"]), ..MetricsSpec::default() };
+        let m = run(&spec, &LossSpec::default(), &[("f", vec![0.0, 0.0, 2.0]), ("s1", vec![0.0, 1.0, 1.0]), ("s2", vec![0.0, 0.0, 1.0])]);
+        assert_eq!(m.failed_solves, Some(2));
+        assert_eq!(m.status, Status::Failed);
+        let r = m.rotor_saturation.unwrap();
+        assert_eq!((r.count, r.per_rotor.clone()), (2, vec![2, 1]));
+        let mut acc = Accumulator::new(&MetricsSpec::default(), &LossSpec::default(), "t", &mut Vec::new());
+        acc.push(0.0, &[]);
+        let o = Outcome { error: Some("boom".into()), ..outcome() };
+        let m = acc.finish(&o);
+        assert_eq!((m.status, m.status_reason.as_deref()), (Status::Failed, Some("boom")));
     }
 
     #[test]

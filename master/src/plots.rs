@@ -8,7 +8,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::scenario::MetricsSpec;
-use crate::sim::Outcome;
+use crate::series::Series;
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 
@@ -74,8 +74,8 @@ fn panel(area: &Area<'_>, t: &[f64], title: &str, unit: &str, lines: &[(&str, Ve
     Ok(())
 }
 
-fn column(o: &Outcome, name: &str, scale: f64) -> Vec<f64> {
-    o.series.get(name).map(|v| v.iter().map(|x| x * scale).collect()).unwrap_or_default()
+fn column(o: &Series, name: &str, scale: f64) -> Vec<f64> {
+    o.get(name).map(|v| v.iter().map(|x| x * scale).collect()).unwrap_or_default()
 }
 
 type Chart3d<'a, 'b> = ChartContext<'a, SVGBackend<'b>, plotters::coord::ranged3d::Cartesian3d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
@@ -96,9 +96,9 @@ fn chart_3d<'a, 'b>(root: &'a Area<'b>, title: &str, xr: (f64, f64), yr: (f64, f
 }
 
 /// Draw every plot the metrics spec allows; returns the files written.
-pub fn run_plots(o: &Outcome, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn run_plots(o: &Series, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
-    let t = &o.series.time;
+    let t = &o.time;
     if t.len() < 2 {
         return Ok(written);
     }
@@ -209,7 +209,7 @@ fn ring(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
 /// columns; `clearance`, `qe` (4), `rotors` (4) the controller's and motors' columns.
 #[allow(clippy::too_many_arguments)]
 pub fn obstacle_plots(
-    o: &Outcome,
+    o: &Series,
     pos: &[String; 3],
     reference: &[String; 3],
     spheres: &[Sphere],
@@ -221,7 +221,7 @@ pub fn obstacle_plots(
     w_max: f64,
     out: &Path,
 ) -> Result<Vec<PathBuf>, String> {
-    let t = &o.series.time;
+    let t = &o.time;
     let mut written = Vec::new();
     if t.len() < 2 {
         return Ok(written);
@@ -339,14 +339,14 @@ pub fn obstacle_plots(
 
 /// One panel with four series over time.
 #[allow(clippy::too_many_arguments)]
-fn four_lines(o: &Outcome, out: &Path, file: &str, title: &str, unit: &str, names: [&str; 4], columns: &[String; 4], limits: &[f64]) -> Result<PathBuf, String> {
+fn four_lines(o: &Series, out: &Path, file: &str, title: &str, unit: &str, names: [&str; 4], columns: &[String; 4], limits: &[f64]) -> Result<PathBuf, String> {
     let path = out.join(file);
     {
         let root = SVGBackend::new(&path, (1000, 400)).into_drawing_area();
         root.fill(&WHITE).map_err(e)?;
         let colours = [BLACK, BLUE, GREEN, MAGENTA];
         let lines: Vec<(&str, Vec<f64>, RGBColor, bool)> = (0..4).map(|i| (names[i], column(o, &columns[i], 1.0), colours[i], false)).collect();
-        panel(&root, &o.series.time, title, unit, &lines, limits)?;
+        panel(&root, &o.time, title, unit, &lines, limits)?;
         root.present().map_err(e)?;
     }
     Ok(path)

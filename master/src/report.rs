@@ -8,9 +8,9 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::metrics::{compute, Metrics};
+use crate::metrics::Metrics;
 use crate::scenario::{Scenario, Value};
-use crate::sim::{run, RunOptions};
+use crate::sim::RunOptions;
 
 /// One run of the report.
 struct Case {
@@ -105,8 +105,7 @@ fn settled(t: &[f64], bad: impl Fn(usize) -> bool) -> Option<f64> {
     }
 }
 
-fn extra_figures(o: &crate::sim::Outcome, scn: &Scenario) -> Extra {
-    let s = &o.series;
+fn extra_figures(s: &crate::series::Series, scn: &Scenario) -> Extra {
     let mut x = Extra::default();
     x.min_clearance = s.get("ctrl.clearance").map(|v| v.iter().copied().fold(f64::INFINITY, f64::min));
     let speeds: Vec<&[f64]> = (1..=4).filter_map(|i| s.get(&format!("motors.omega[{i}]"))).collect();
@@ -157,7 +156,7 @@ fn obstacles_of(scn: &Scenario) -> Result<(Vec<crate::plots::Sphere>, f64, f64, 
     let common = fmu_controllers::shell::settings(&v).map_err(|e| e.to_string())?;
     let s = settings(&v, &common).map_err(|e| e.to_string())?;
     let spheres = s.obstacles.iter().map(|o| crate::plots::Sphere { centre: o.centre.into(), radius: o.diameter / 2.0, safety: o.diameter / 2.0 + s.eps }).collect();
-    Ok((spheres, s.vehicle_diameter, s.eps, s.rotors.w_max))
+    Ok((spheres, s.vehicle_diameter, s.eps, s.inputs.vehicle.limits.max))
 }
 
 fn run_case(case: Case, fmu_dir: Option<&Path>, out: &Path) -> Done {
@@ -173,17 +172,18 @@ fn run_case(case: Case, fmu_dir: Option<&Path>, out: &Path) -> Done {
         } else if case.scenario == "recovery" {
             keep.extend(["plant.qx", "plant.qy", "ctrl.failures"].map(String::from));
         }
-        let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), out: Some(dir.clone()), set: case.set.clone(), keep, ..Default::default() };
-        let o = run(&scn, &opts)?;
-        if let Some(v) = o.series.get("ctrl.solve_time") {
+        let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), out: Some(dir.clone()), set: case.set.clone(), ..Default::default() };
+        let run = crate::runner::execute(&scn, &opts, &keep)?;
+        let o = &run.series;
+        if let Some(v) = o.get("ctrl.solve_time") {
             solve = v[1..].to_vec();
             solve.sort_by(f64::total_cmp);
         }
-        let m = compute(&o, &scn.metrics);
+        let m = run.metrics.clone();
         std::fs::write(dir.join("metrics.json"), serde_json::to_string_pretty(&m).map_err(|e| e.to_string())? + "\n")
             .map_err(|e| format!("{}: {e}", dir.display()))?;
-        crate::plots::run_plots(&o, &scn.metrics, &dir)?;
-        extra = extra_figures(&o, &scn);
+        crate::plots::run_plots(o, &scn.metrics, &dir)?;
+        extra = extra_figures(o, &scn);
         if case.controller == "qnmpc" && case.scenario != "recovery" {
             let mut with_set = scn.clone();
             for (k, val) in &case.set {
@@ -197,7 +197,7 @@ fn run_case(case: Case, fmu_dir: Option<&Path>, out: &Path) -> Done {
             let cols = |v: &[String]| -> [String; 3] { [v[0].clone(), v[1].clone(), v[2].clone()] };
             let qe = ["ctrl.qe_w", "ctrl.qe_x", "ctrl.qe_y", "ctrl.qe_z"].map(String::from);
             let rotors = [1, 2, 3, 4].map(|i| format!("motors.omega[{i}]"));
-            crate::plots::obstacle_plots(&o, &cols(&scn.metrics.position), &cols(&scn.metrics.position_ref), &spheres, d_q / 2.0, eps, "ctrl.clearance", &qe, &rotors, w_max, &dir)?;
+            crate::plots::obstacle_plots(o, &cols(&scn.metrics.position), &cols(&scn.metrics.position_ref), &spheres, d_q / 2.0, eps, "ctrl.clearance", &qe, &rotors, w_max, &dir)?;
         }
         Ok(m)
     })();

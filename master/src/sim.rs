@@ -1,15 +1,24 @@
-//! Running a scenario: import the FMUs, resolve the connections, build the schedule, initialise,
-//! and step at a fixed communication step with `t_n = t0 + n h`.
+//! Running a scenario in two steps:
 //!
-//! One communication point `t_n`: evaluate the input signals, run the scheduled gets and sets
-//! (see [`crate::schedule`]), check every Real read for NaN/inf, record a row; then every
-//! instance does `fmi2DoStep(t_n, h)`. Initialisation: instantiate, set parameters, enter
-//! initialization mode, one exchange at `t0`, exit initialization mode.
+//! - [`Plan::compile`] imports every FMU once (archive checks, model description, binary),
+//!   resolves the parameters (scenario-wide, per instance, `--set`), the connections, the input
+//!   signals, the recorded and the watched variables, and builds the schedule. No FMU code runs
+//!   but the loaders' version checks.
+//! - [`Plan::run`] instantiates, sets the parameters, initialises (one exchange at `t0`), and
+//!   steps at a fixed communication step with `t_n = t0 + n h`. At each communication point it
+//!   evaluates the input signals, runs the scheduled `fmi2Get*`/`fmi2Set*` calls, checks every
+//!   Real it reads for NaN/inf, writes a row of `results.csv` and hands the watched values to
+//!   the caller; then every instance does `fmi2DoStep(t_n, h)`.
 //!
-//! Nothing in the step loop allocates: the bus, the batch buffers and the timing arrays are
-//! sized before the first step.
+//! A failure during the loop does not lose the run: [`Outcome::error`] says what failed
+//! (file, instance, call, time), the rows so far stay in `results.csv`, and the caller's
+//! observers have seen every completed row. An FMU that asks to end the simulation
+//! (`fmi2Discard` with `fmi2Terminated`) ends it after the step: [`Outcome::terminated`].
+//!
+//! Nothing in the step loop allocates, and nothing grows with the run's length: the bus, the
+//! batch buffers and the per-instance step-time histograms are sized before the first step.
 
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -18,6 +27,7 @@ use crate::results::CsvWriter;
 use crate::scenario::{split_name, Order, Scenario, Value};
 use crate::schedule::{self, Dir, Op, VarId};
 use crate::signals::{Draws, Source};
+use crate::timing::Histogram;
 
 /// How to run (from the command line).
 #[derive(Clone, Debug, Default)]
@@ -28,60 +38,51 @@ pub struct RunOptions {
     pub out: Option<PathBuf>,
     pub order: Option<Order>,
     pub seed: Option<u64>,
-    /// Extra parameter settings `instance.variable = value`, after the scenario's.
+    /// Extra parameter settings after the scenario's: `instance.variable = value`, or a bare
+    /// `variable = value` for every instance that has that parameter.
     pub set: Vec<(String, Value)>,
     /// Replace the FMU file of an instance: (instance, path).
     pub replace: Vec<(String, PathBuf)>,
     /// Draw a progress bar (the caller decides whether stderr is a terminal).
     pub progress: bool,
-    /// Record only the metric variables (for benchmarks and sweeps).
+    /// Record only the watched variables (for benchmarks and sweeps).
     pub minimal_record: bool,
     /// Time every FMU call (get, set, doStep) to separate the master's own time (benchmarks).
     pub profile_calls: bool,
-    /// More variables to keep in memory in `Outcome::series` (besides the metric ones).
-    pub keep: Vec<String>,
+    /// Overrides the scenario's stop time (s).
+    pub stop: Option<f64>,
 }
 
-/// Per-instance step timing (seconds per `fmi2DoStep`).
-#[derive(Clone, Debug)]
-pub struct StepTimes {
-    pub instance: String,
-    pub seconds: Vec<f64>,
+/// A variable the caller wants each row of; `required = false` gives NaN when it is missing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Watch {
+    pub name: String,
+    pub required: bool,
 }
 
-/// The recorded metric series, in memory.
-#[derive(Clone, Debug, Default)]
-pub struct Series {
-    pub time: Vec<f64>,
-    /// Column name -> values per row.
-    pub columns: HashMap<String, Vec<f64>>,
-}
-
-impl Series {
-    pub fn get(&self, name: &str) -> Option<&[f64]> {
-        self.columns.get(name).map(|v| v.as_slice())
+impl Watch {
+    pub fn required(name: &str) -> Watch {
+        Watch { name: name.to_string(), required: true }
+    }
+    pub fn optional(name: &str) -> Watch {
+        Watch { name: name.to_string(), required: false }
     }
 }
 
-/// What a finished run hands back.
-#[derive(Debug)]
-pub struct Outcome {
-    pub scenario: String,
-    pub steps: u64,
-    /// Wall time of the step loop (s).
-    pub loop_seconds: f64,
-    /// Wall time of the whole run including import and initialisation (s).
-    pub wall_seconds: f64,
-    /// Simulated time (s).
-    pub sim_seconds: f64,
-    pub step_times: Vec<StepTimes>,
-    pub series: Series,
-    pub columns: Vec<String>,
-    pub warnings: Vec<String>,
-    /// With `profile_calls`: wall time spent inside FMU functions during the step loop (s).
-    pub fmu_call_seconds: Option<f64>,
-    /// An FMU ended the simulation before the stop time (fmi2Discard with fmi2Terminated).
-    pub terminated: Option<Terminated>,
+/// One recorded column of `results.csv`.
+#[derive(Clone, Debug)]
+pub struct Column {
+    pub name: String,
+    pub unit: Option<String>,
+    pub description: Option<String>,
+    slot: usize,
+}
+
+/// Per-instance `fmi2DoStep` wall time.
+#[derive(Clone, Debug)]
+pub struct StepTimes {
+    pub instance: String,
+    pub seconds: Histogram,
 }
 
 /// Which instance ended the run early, and at which communication point (s).
@@ -91,31 +92,73 @@ pub struct Terminated {
     pub time: f64,
 }
 
+/// What a run hands back (also when it failed part-way: see `error`).
+#[derive(Debug)]
+pub struct Outcome {
+    pub scenario: String,
+    /// Communication steps completed.
+    pub steps: u64,
+    /// Rows recorded (communication points, `t0` included).
+    pub rows: u64,
+    /// Wall time of the step loop (s).
+    pub loop_seconds: f64,
+    /// Wall time of the whole run including import and initialisation (s).
+    pub wall_seconds: f64,
+    /// Simulated time (s) up to the last recorded row.
+    pub sim_seconds: f64,
+    pub step_times: Vec<StepTimes>,
+    pub columns: Vec<String>,
+    pub warnings: Vec<String>,
+    /// With `profile_calls`: wall time spent inside FMU calls during the step loop (s).
+    pub fmu_call_seconds: Option<f64>,
+    /// An FMU ended the simulation before the stop time.
+    pub terminated: Option<Terminated>,
+    /// The run stopped here: file, instance, call, time, and the rows kept.
+    pub error: Option<String>,
+}
+
 /// Every exchanged value, one f64 slot each (Integer and Boolean values are exact in an f64).
 struct Bus {
     values: Vec<f64>,
+}
+
+/// A variable that is read: its bus slot and type.
+#[derive(Clone, Copy)]
+struct Get {
+    var: VarId,
+    slot: usize,
+    ty: VarType,
+}
+
+/// An input that is set: from which bus slot, and which get feeds it (a connection) if any.
+#[derive(Clone, Copy)]
+struct Set {
+    var: VarId,
+    slot: usize,
+    ty: VarType,
+    from: Option<usize>,
 }
 
 /// Bus slots of the variables that are read.
 #[derive(Default)]
 struct Slots {
     of: HashMap<VarId, usize>,
-    gets: Vec<(VarId, usize, VarType)>,
+    gets: Vec<Get>,
     n: usize,
 }
 
 impl Slots {
-    /// The slot of a variable that is read (added as a get node the first time); returns
+    /// The slot of a variable that is read (added as a get the first time); returns
     /// (slot, get index).
-    fn get(&mut self, id: VarId, ty: VarType) -> (usize, usize) {
-        if let Some(&s) = self.of.get(&id) {
-            let gi = self.gets.iter().position(|g| g.0 == id).unwrap_or(0);
+    fn get(&mut self, var: VarId, ty: VarType) -> (usize, usize) {
+        if let Some(&s) = self.of.get(&var) {
+            let gi = self.gets.iter().position(|g| g.var == var).unwrap_or(0);
             return (s, gi);
         }
-        let s = self.fresh();
-        self.of.insert(id, s);
-        self.gets.push((id, s, ty));
-        (s, self.gets.len() - 1)
+        let slot = self.fresh();
+        self.of.insert(var, slot);
+        self.gets.push(Get { var, slot, ty });
+        (slot, self.gets.len() - 1)
     }
 
     /// A slot written by the master (a signal).
@@ -131,24 +174,35 @@ struct Driven {
     parts: Vec<Source>,
 }
 
-fn value_of(instance: &str, var: &str, v: &Value, ty: VarType) -> Result<f64, String> {
+/// A parameter to set before initialisation.
+struct ParameterSet {
+    var: VarId,
+    value: f64,
+}
+
+fn value_of(full: &str, v: &Value, ty: VarType) -> Result<f64, String> {
     match (ty, v) {
-        (VarType::Real, _) => Ok(v.as_f64()),
-        (VarType::Integer | VarType::Enumeration, Value::Int(i)) => {
-            i32::try_from(*i).map(f64::from).map_err(|_| format!("{instance}.{var} = {i} does not fit an Integer"))
+        (VarType::Real, _) => {
+            let x = v.as_f64();
+            if x.is_finite() {
+                Ok(x)
+            } else {
+                Err(format!("{full} = {x} is not finite"))
+            }
         }
+        (VarType::Integer | VarType::Enumeration, Value::Int(i)) => i32::try_from(*i).map(f64::from).map_err(|_| format!("{full} = {i} does not fit an Integer")),
         (VarType::Boolean, Value::Bool(b)) => Ok(*b as i32 as f64),
         (VarType::Boolean, Value::Int(i @ (0 | 1))) => Ok(*i as f64),
-        (ty, v) => Err(format!("{instance}.{var} is a {} variable; {v:?} does not fit", ty.name())),
+        (ty, v) => Err(format!("{full} is a {} variable; {v} does not fit", ty.name())),
     }
 }
 
 /// Run the batched calls of one communication point.
-fn exchange(slaves: &mut [Slave<'_>], ops: &mut [Op], bus: &mut Bus, driven: &[Driven], t: f64, mut clock: Option<&mut f64>) -> Result<(), String> {
+fn exchange(slaves: &mut [Slave<'_>], ops: &[Op], bus: &mut Bus, driven: &[Driven], t: f64, mut clock: Option<&mut f64>) -> Result<(), String> {
     for d in driven {
         bus.values[d.slot] = d.parts.iter().map(|p| p.value(t)).sum();
     }
-    for op in ops.iter_mut() {
+    for op in ops {
         let slave = &mut slaves[op.slave];
         let n = op.vrs.len();
         match (op.dir, op.ty) {
@@ -199,11 +253,7 @@ fn exchange(slaves: &mut [Slave<'_>], ops: &mut [Op], bus: &mut Bus, driven: &[D
                                 timed(&mut clock, || slave.get_integer(vrs, &mut scratch[..m], t))?;
                             }
                             for k in 0..m {
-                                bus.values[op.slots[done + k]] = if ty == VarType::Boolean {
-                                    (scratch[k] != 0) as i32 as f64
-                                } else {
-                                    scratch[k] as f64
-                                };
+                                bus.values[op.slots[done + k]] = if ty == VarType::Boolean { (scratch[k] != 0) as i32 as f64 } else { scratch[k] as f64 };
                             }
                         }
                         Dir::Set => {
@@ -238,16 +288,6 @@ fn timed<T>(clock: &mut Option<&mut f64>, f: impl FnOnce() -> T) -> T {
     }
 }
 
-/// Resolve `instance.variable` to a VarId.
-fn resolve(files: &[&FmuFile], index: &HashMap<&str, usize>, full: &str) -> Result<VarId, String> {
-    let (inst, var) = split_name(full)?;
-    let &s = index.get(inst).ok_or_else(|| format!("'{full}': no instance named '{inst}'"))?;
-    let v = files[s].info.index(var).ok_or_else(|| {
-        format!("'{full}': FMU {} ({}) has no variable '{var}'", files[s].info.identifier, files[s].path.display())
-    })?;
-    Ok((s, v))
-}
-
 /// Progress bar shown only after the run has taken a second.
 struct Progress {
     bar: Option<indicatif::ProgressBar>,
@@ -268,8 +308,7 @@ impl Progress {
         if self.bar.is_none() && self.start.elapsed() > Duration::from_secs(1) {
             let bar = indicatif::ProgressBar::new(self.total);
             bar.set_style(
-                indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} steps ({eta} left)")
-                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+                indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} steps ({eta} left)").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
             );
             self.bar = Some(bar);
         }
@@ -285,337 +324,462 @@ impl Progress {
     }
 }
 
-/// Run `scn`. An error before or during the run is one message naming the file, instance,
-/// variable or time; rows recorded before an error stay in `results.csv`.
-pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
-    let wall = Instant::now();
-    let order = opts.order.unwrap_or(scn.order);
-    let seed = opts.seed.unwrap_or(scn.seed);
+/// An instance of the plan: its name and which file it runs.
+struct InstanceOf {
+    name: String,
+    file: usize,
+}
 
-    // --- import (each file once)
-    let mut paths: Vec<PathBuf> = Vec::new();
-    for spec in &scn.fmu {
-        let p = opts
-            .replace
-            .iter()
-            .find(|(i, _)| *i == spec.name)
-            .map(|(_, p)| p.clone())
-            .unwrap_or_else(|| scn.fmu_path(spec, opts.fmu_dir.as_deref()));
-        paths.push(p);
-    }
-    let mut unique: Vec<PathBuf> = Vec::new();
-    for p in &paths {
-        if !unique.contains(p) {
-            unique.push(p.clone());
-        }
-    }
-    let opened: Vec<FmuFile> = unique.iter().map(|p| FmuFile::open(p)).collect::<Result<_, _>>()?;
-    let files: Vec<&FmuFile> = paths.iter().map(|p| &opened[unique.iter().position(|u| u == p).unwrap()]).collect();
-    let index: HashMap<&str, usize> = scn.fmu.iter().enumerate().map(|(i, f)| (f.name.as_str(), i)).collect();
-    let name_of = |v: VarId| format!("{}.{}", scn.fmu[v.0].name, files[v.0].info.variables[v.1].name);
-    let info_of = |v: VarId| &files[v.0].info.variables[v.1];
+/// A compiled scenario, ready to run (any number of times).
+pub struct Plan {
+    pub scenario: String,
+    files: Vec<FmuFile>,
+    instances: Vec<InstanceOf>,
+    parameters: Vec<ParameterSet>,
+    /// Every parameter of every instance with the value it will run with (`instance.name`).
+    parameter_values: BTreeMap<String, f64>,
+    ops: Vec<Op>,
+    driven: Vec<Driven>,
+    bus_len: usize,
+    pub columns: Vec<Column>,
+    /// Bus slot of each watched variable (None: optional and not in the FMUs).
+    watched: Vec<Option<usize>>,
+    /// String outputs that are not recorded (the CSV holds numbers).
+    pub skipped_strings: Vec<String>,
+    start: f64,
+    stop: f64,
+    step: f64,
+    steps: u64,
+}
 
-    // --- parameters
-    let mut params: Vec<(VarId, f64)> = Vec::new();
-    let mut all_params: Vec<(String, Value)> = Vec::new();
-    for spec in &scn.fmu {
-        for (k, v) in &spec.parameters {
-            all_params.push((format!("{}.{k}", spec.name), v.clone()));
+impl Plan {
+    /// Import, resolve and schedule `scn` (module docs). `watch` are the variables the caller's
+    /// observer gets each row of, in that order.
+    pub fn compile(scn: &Scenario, opts: &RunOptions, watch: &[Watch]) -> Result<Plan, String> {
+        let order = opts.order.unwrap_or(scn.order);
+        let seed = opts.seed.unwrap_or(scn.seed);
+        let stop = opts.stop.unwrap_or(scn.stop);
+        if !(stop.is_finite() && stop >= scn.start) {
+            return Err(format!("stop time {stop} s must be finite and not before the start {} s", scn.start));
         }
-    }
-    if let Some(seed) = opts.seed {
-        // the run's seed also seeds every FMU that has an Integer parameter named `seed`
-        for (spec, f) in scn.fmu.iter().zip(&files) {
-            if f.info.variable("seed").is_some_and(|v| v.causality == Causality::Parameter && v.ty == VarType::Integer) {
-                let s = i64::try_from(seed % (i32::MAX as u64)).unwrap_or(0);
-                all_params.push((format!("{}.seed", spec.name), Value::Int(s)));
+        let steps_f = ((stop - scn.start) / scn.step).round();
+        if !(steps_f <= crate::scenario::MAX_STEPS) || (scn.start + steps_f * scn.step - stop).abs() > 1e-6 * scn.step + 8.0 * f64::EPSILON * stop.abs() {
+            return Err(format!("stop time {stop} s is not a whole number of steps of {} s from {} s (or too many of them)", scn.step, scn.start));
+        }
+
+        // --- import (each file once)
+        let mut paths: Vec<PathBuf> = Vec::new();
+        for spec in &scn.fmu {
+            let p = opts.replace.iter().find(|(i, _)| *i == spec.name).map(|(_, p)| p.clone()).unwrap_or_else(|| scn.fmu_path(spec, opts.fmu_dir.as_deref()));
+            paths.push(p);
+        }
+        let mut unique: Vec<PathBuf> = Vec::new();
+        for p in &paths {
+            if !unique.contains(p) {
+                unique.push(p.clone());
             }
         }
-    }
-    all_params.extend(opts.set.iter().cloned());
-    for (full, v) in &all_params {
-        let id = resolve(&files, &index, full)?;
-        let info = info_of(id);
-        if !matches!(info.causality, Causality::Parameter | Causality::Input) {
-            return Err(format!("'{full}' is a {} variable; only parameters and inputs can be set before the run", info.causality.name()));
-        }
-        if info.variability == "constant" {
-            return Err(format!("'{full}' is a constant and cannot be set"));
-        }
-        if info.ty == VarType::String {
-            return Err(format!("'{full}' is a String variable; this master does not set strings"));
-        }
-        let (inst, var) = split_name(full)?;
-        params.retain(|(p, _)| *p != id);
-        params.push((id, value_of(inst, var, v, info.ty)?));
-    }
+        let files: Vec<FmuFile> = unique.iter().map(|p| FmuFile::open(p)).collect::<Result<_, _>>()?;
+        let instances: Vec<InstanceOf> =
+            scn.fmu.iter().zip(&paths).map(|(spec, p)| InstanceOf { name: spec.name.clone(), file: unique.iter().position(|u| u == p).unwrap_or(0) }).collect();
+        let info = |v: VarId| &files[instances[v.0].file].info.variables[v.1];
+        let name_of = |v: VarId| format!("{}.{}", instances[v.0].name, info(v).name);
+        let index: HashMap<&str, usize> = instances.iter().enumerate().map(|(i, f)| (f.name.as_str(), i)).collect();
+        let resolve = |full: &str| -> Result<VarId, String> {
+            let (inst, var) = split_name(full)?;
+            let &s = index.get(inst).ok_or_else(|| format!("'{full}': no instance named '{inst}'{}", crate::suggest::hint(inst, index.keys().copied())))?;
+            let f = &files[instances[s].file];
+            let v = f.info.index(var).ok_or_else(|| {
+                format!(
+                    "'{full}': FMU {} ({}) has no variable '{var}'{}",
+                    f.info.identifier,
+                    f.path.display(),
+                    crate::suggest::closest(var, f.info.variables.iter().map(|v| v.name.as_str())).map(|c| format!("; did you mean '{c}'?")).unwrap_or_default()
+                )
+            })?;
+            Ok((s, v))
+        };
+        let is_parameter = |id: VarId| info(id).causality == Causality::Parameter && info(id).variability != "constant";
 
-    // --- connections and signals
-    let mut slots = Slots::default();
-    let mut sets: Vec<(VarId, usize, VarType, Option<usize>)> = Vec::new();
-    for (c_from, c_to) in scn.connections()? {
-        let c = crate::scenario::Connection { from: c_from, to: c_to, variables: None };
-        let from = resolve(&files, &index, &c.from)?;
-        let to = resolve(&files, &index, &c.to)?;
-        let (fi, ti) = (info_of(from), info_of(to));
-        if fi.causality != Causality::Output {
-            return Err(format!("connection {} -> {}: '{}' is a {}, not an output", c.from, c.to, c.from, fi.causality.name()));
+        // --- parameters: scenario-wide, per instance, the run's seed, then --set (last wins)
+        let mut assignments: Vec<(String, Value)> = Vec::new();
+        let global = |name: &str, v: &Value, origin: &str, out: &mut Vec<(String, Value)>| -> Result<(), String> {
+            let mut found = false;
+            for inst in &instances {
+                let f = &files[inst.file];
+                if f.info.variable(name).is_some_and(|x| x.causality == Causality::Parameter) {
+                    out.push((format!("{}.{name}", inst.name), v.clone()));
+                    found = true;
+                }
+            }
+            if found {
+                Ok(())
+            } else {
+                Err(format!("{origin} '{name}': no instance has a parameter of that name"))
+            }
+        };
+        for (k, v) in &scn.parameters {
+            global(k, v, "[parameters]", &mut assignments)?;
         }
-        if ti.causality != Causality::Input {
-            return Err(format!("connection {} -> {}: '{}' is a {}, not an input", c.from, c.to, c.to, ti.causality.name()));
-        }
-        if fi.ty != ti.ty {
-            return Err(format!("connection {} -> {}: type mismatch ({} -> {})", c.from, c.to, fi.ty.name(), ti.ty.name()));
-        }
-        if fi.ty == VarType::String {
-            return Err(format!("connection {} -> {}: String connections are not supported", c.from, c.to));
-        }
-        if let (Some(uf), Some(ut)) = (&fi.unit, &ti.unit) {
-            if uf != ut {
-                return Err(format!("connection {} -> {}: unit mismatch ({uf} -> {ut})", c.from, c.to));
+        for spec in &scn.fmu {
+            for (k, v) in &spec.parameters {
+                assignments.push((format!("{}.{k}", spec.name), v.clone()));
             }
         }
-        let (slot, gi) = slots.get(from, fi.ty);
-        sets.push((to, slot, ti.ty, Some(gi)));
-    }
-    let mut draws = Draws::new(seed);
-    let mut driven = Vec::new();
-    for i in &scn.input {
-        let to = resolve(&files, &index, &i.to)?;
-        let ti = info_of(to);
-        if ti.causality != Causality::Input {
-            return Err(format!("[[input]] '{}' is a {}, not an input (set parameters under [fmu.parameters])", i.to, ti.causality.name()));
+        if let Some(seed) = opts.seed {
+            // the run's seed also seeds every FMU that has an Integer parameter named `seed`
+            for inst in &instances {
+                if files[inst.file].info.variable("seed").is_some_and(|v| v.causality == Causality::Parameter && v.ty == VarType::Integer) {
+                    let s = i64::try_from(seed % (i32::MAX as u64)).unwrap_or(0);
+                    assignments.push((format!("{}.seed", inst.name), Value::Int(s)));
+                }
+            }
         }
-        if ti.ty == VarType::String {
-            return Err(format!("[[input]] '{}': String inputs are not supported", i.to));
+        for (k, v) in &opts.set {
+            if k.contains('.') {
+                assignments.push((k.clone(), v.clone()));
+            } else {
+                global(k, v, "--set", &mut assignments)?;
+            }
         }
-        let parts: Vec<Source> = i
-            .signal
-            .parts()
-            .iter()
-            .map(|s| Source::build(s, &scn.base_dir, &mut draws))
-            .collect::<Result<_, _>>()
-            .map_err(|e| format!("[[input]] '{}': {e}", i.to))?;
-        let slot = slots.fresh();
-        driven.push(Driven { slot, parts });
-        sets.push((to, slot, ti.ty, None));
-    }
+        let mut parameters: Vec<ParameterSet> = Vec::new();
+        for (full, v) in &assignments {
+            let id = resolve(full)?;
+            let vi = info(id);
+            if !matches!(vi.causality, Causality::Parameter | Causality::Input) {
+                return Err(format!("'{full}' is a {} variable; only parameters and inputs can be set before the run", vi.causality.name()));
+            }
+            if vi.variability == "constant" {
+                return Err(format!("'{full}' is a constant and cannot be set"));
+            }
+            if vi.ty == VarType::String {
+                return Err(format!("'{full}' is a String variable; this master does not set strings"));
+            }
+            let x = value_of(full, v, vi.ty)?;
+            if vi.min.is_some_and(|lo| x < lo) || vi.max.is_some_and(|hi| x > hi) {
+                return Err(format!("'{full}' = {v} is outside its declared range [{}, {}]", vi.min.map_or("-inf".into(), |m| m.to_string()), vi.max.map_or("inf".into(), |m| m.to_string())));
+            }
+            parameters.retain(|p| p.var != id);
+            parameters.push(ParameterSet { var: id, value: x });
+        }
+        let mut parameter_values = BTreeMap::new();
+        for (s, inst) in instances.iter().enumerate() {
+            for (v, vi) in files[inst.file].info.variables.iter().enumerate() {
+                if is_parameter((s, v)) && vi.ty != VarType::String {
+                    let start = vi.start.as_deref().and_then(|x| if vi.ty == VarType::Boolean { Some(f64::from(u8::from(x == "true" || x == "1"))) } else { x.trim().parse().ok() });
+                    if let Some(x) = parameters.iter().find(|p| p.var == (s, v)).map(|p| p.value).or(start) {
+                        parameter_values.insert(name_of((s, v)), x);
+                    }
+                }
+            }
+        }
 
-    // --- recorded variables: the scenario's list (default every output) plus the metric variables
-    let mut record: Vec<VarId> = Vec::new();
-    let m = &scn.metrics;
-    let metric_names: Vec<&String> =
-        m.position.iter().chain(&m.position_ref).chain(&m.attitude).chain(&m.attitude_ref).chain(&m.inputs).chain(&opts.keep).collect();
-    if !opts.minimal_record {
-        if scn.record.is_empty() {
-            for (s, f) in files.iter().enumerate() {
-                for (v, info) in f.info.variables.iter().enumerate() {
-                    if info.causality == Causality::Output && info.ty != VarType::String {
+        // --- connections and signals
+        let mut slots = Slots::default();
+        let mut sets: Vec<Set> = Vec::new();
+        for (from_name, to_name) in scn.connections()? {
+            let from = resolve(&from_name)?;
+            let to = resolve(&to_name)?;
+            let (fi, ti) = (info(from), info(to));
+            if fi.causality != Causality::Output {
+                return Err(format!("connection {from_name} -> {to_name}: '{from_name}' is a {}, not an output", fi.causality.name()));
+            }
+            if ti.causality != Causality::Input {
+                return Err(format!("connection {from_name} -> {to_name}: '{to_name}' is a {}, not an input", ti.causality.name()));
+            }
+            if fi.ty != ti.ty {
+                return Err(format!("connection {from_name} -> {to_name}: type mismatch ({} -> {})", fi.ty.name(), ti.ty.name()));
+            }
+            if fi.ty == VarType::String {
+                return Err(format!("connection {from_name} -> {to_name}: String connections are not supported"));
+            }
+            if let (Some(uf), Some(ut)) = (&fi.unit, &ti.unit) {
+                if uf != ut {
+                    return Err(format!("connection {from_name} -> {to_name}: unit mismatch ({uf} -> {ut})"));
+                }
+            }
+            let (slot, gi) = slots.get(from, fi.ty);
+            sets.push(Set { var: to, slot, ty: ti.ty, from: Some(gi) });
+        }
+        let mut draws = Draws::new(seed);
+        let mut driven = Vec::new();
+        for i in &scn.input {
+            let to = resolve(&i.to)?;
+            let ti = info(to);
+            if ti.causality != Causality::Input {
+                return Err(format!("[[input]] '{}' is a {}, not an input (set parameters under [fmu.parameters])", i.to, ti.causality.name()));
+            }
+            if ti.ty == VarType::String {
+                return Err(format!("[[input]] '{}': String inputs are not supported", i.to));
+            }
+            let spec = i.signal()?;
+            let parts: Vec<Source> =
+                spec.parts().iter().map(|s| Source::build(s, &scn.base_dir, &mut draws)).collect::<Result<_, _>>().map_err(|e| format!("[[input]] '{}': {e}", i.to))?;
+            let slot = slots.fresh();
+            driven.push(Driven { slot, parts });
+            sets.push(Set { var: to, slot, ty: ti.ty, from: None });
+        }
+
+        // --- recorded variables: the scenario's list (default every output), and the watched
+        let mut record: Vec<VarId> = Vec::new();
+        let mut skipped_strings = Vec::new();
+        let mut all_outputs = |s: usize, record: &mut Vec<VarId>| {
+            for (v, vi) in files[instances[s].file].info.variables.iter().enumerate() {
+                if vi.causality == Causality::Output {
+                    if vi.ty == VarType::String {
+                        skipped_strings.push(name_of((s, v)));
+                    } else {
                         record.push((s, v));
                     }
                 }
             }
-        } else {
-            for r in &scn.record {
-                if let Some(inst) = r.strip_suffix(".*") {
-                    let &s = index.get(inst).ok_or_else(|| format!("record '{r}': no instance named '{inst}'"))?;
-                    for (v, info) in files[s].info.variables.iter().enumerate() {
-                        if info.causality == Causality::Output && info.ty != VarType::String {
-                            record.push((s, v));
+        };
+        if !opts.minimal_record {
+            if scn.record.is_empty() {
+                for s in 0..instances.len() {
+                    all_outputs(s, &mut record);
+                }
+            } else {
+                for r in &scn.record {
+                    if let Some(inst) = r.strip_suffix(".*") {
+                        let &s = index.get(inst).ok_or_else(|| format!("record '{r}': no instance named '{inst}'"))?;
+                        all_outputs(s, &mut record);
+                    } else {
+                        let id = resolve(r)?;
+                        if info(id).ty == VarType::String {
+                            return Err(format!("record '{}': String variables cannot be recorded (results.csv holds numbers)", name_of(id)));
                         }
+                        record.push(id);
                     }
-                } else {
-                    record.push(resolve(&files, &index, r)?);
                 }
             }
         }
-    }
-    for name in &metric_names {
-        let id = resolve(&files, &index, name).map_err(|e| format!("metrics: {e}"))?;
-        if !record.contains(&id) {
-            record.push(id);
-        }
-    }
-    // a recorded input that is set from the bus is read from its slot; other variables are read
-    let mut record_slots = Vec::with_capacity(record.len());
-    for &id in &record {
-        let info = info_of(id);
-        if info.ty == VarType::String {
-            return Err(format!("record '{}': String variables cannot be recorded", name_of(id)));
-        }
-        if let Some(set) = sets.iter().find(|s| s.0 == id) {
-            record_slots.push(set.1);
-        } else {
-            record_slots.push(slots.get(id, info.ty).0);
-        }
-    }
-    let columns: Vec<String> = record.iter().map(|&id| name_of(id)).collect();
-
-    // --- schedule
-    let gets = slots.gets;
-    let set_index: HashMap<VarId, usize> = sets.iter().enumerate().map(|(i, s)| (s.0, i)).collect();
-    let feedthrough = |g: usize| -> Vec<usize> {
-        let (s, v) = gets[g].0;
-        let info = &files[s].info;
-        if info.variables[v].causality == Causality::Output {
-            info.feedthrough_inputs(v).into_iter().filter_map(|i| set_index.get(&(s, i)).copied()).collect()
-        } else {
-            sets.iter().enumerate().filter(|(_, x)| x.0 .0 == s).map(|(i, _)| i).collect()
-        }
-    };
-    let vr_of = |v: VarId| info_of(v).vr;
-    let graph = schedule::Graph { gets: gets.clone(), sets: sets.clone(), feedthrough: &feedthrough, name: &name_of, vr: &vr_of };
-    let mut ops = schedule::build(&graph, order).map_err(|e| format!("scenario '{}': {e}", scn.name))?;
-    let mut bus = Bus { values: vec![0.0; slots.n] };
-
-    // --- instantiate and initialise
-    let mut slaves: Vec<Slave<'_>> = Vec::with_capacity(files.len());
-    for (spec, f) in scn.fmu.iter().zip(&files) {
-        slaves.push(f.instantiate(&spec.name)?);
-    }
-    for &(id, x) in &params {
-        let info = info_of(id);
-        let s = &mut slaves[id.0];
-        let r = match info.ty {
-            VarType::Real => s.set_real(&[info.vr], &[x], scn.start),
-            VarType::Boolean => s.set_boolean(&[info.vr], &[x as i32], scn.start),
-            _ => s.set_integer(&[info.vr], &[x as i32], scn.start),
+        // a watched or recorded input that is set from the bus is read from its slot; other
+        // variables are read
+        let slot_of = |id: VarId, slots: &mut Slots| -> usize {
+            match sets.iter().find(|s| s.var == id) {
+                Some(set) => set.slot,
+                None => slots.get(id, info(id).ty).0,
+            }
         };
-        r.map_err(|e| format!("{e} (setting parameter '{}' = {x})", name_of(id)))?;
-    }
-    for s in slaves.iter_mut() {
-        s.enter_initialization(scn.start, Some(scn.stop))?;
-    }
-    exchange(&mut slaves, &mut ops, &mut bus, &driven, scn.start, None)?;
-    for s in slaves.iter_mut() {
-        s.exit_initialization(scn.start)?;
-    }
-
-    // --- results
-    let mut csv = match &opts.out {
-        Some(dir) => {
-            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-            Some(CsvWriter::create(&dir.join("results.csv"), &columns)?)
+        let mut watched = Vec::with_capacity(watch.len());
+        for w in watch {
+            match resolve(&w.name) {
+                Ok(id) if info(id).ty != VarType::String => watched.push(Some(slot_of(id, &mut slots))),
+                Ok(_) => return Err(format!("'{}' is a String variable and cannot be watched", w.name)),
+                Err(_) if !w.required => watched.push(None),
+                Err(e) => return Err(format!("metrics: {e}")),
+            }
         }
-        None => None,
-    };
-    let steps = scn.steps();
-    let h = scn.step;
-    let mut series = Series::default();
-    let metric_cols: Vec<(String, usize)> = metric_names
-        .iter()
-        .map(|n| {
-            let id = resolve(&files, &index, n).unwrap();
-            let k = record.iter().position(|r| *r == id).unwrap();
-            ((*n).clone(), record_slots[k])
+        let columns: Vec<Column> = record
+            .iter()
+            .map(|&id| {
+                let vi = info(id);
+                Column { name: name_of(id), unit: vi.unit.clone(), description: vi.description.clone(), slot: slot_of(id, &mut slots) }
+            })
+            .collect();
+
+        // --- schedule
+        let gets: Vec<(VarId, usize, VarType)> = slots.gets.iter().map(|g| (g.var, g.slot, g.ty)).collect();
+        let set_tuples: Vec<(VarId, usize, VarType, Option<usize>)> = sets.iter().map(|s| (s.var, s.slot, s.ty, s.from)).collect();
+        let set_index: HashMap<VarId, usize> = sets.iter().enumerate().map(|(i, s)| (s.var, i)).collect();
+        let feedthrough = |g: usize| -> Vec<usize> {
+            let (s, v) = slots.gets[g].var;
+            let fi = &files[instances[s].file].info;
+            if fi.variables[v].causality == Causality::Output {
+                fi.feedthrough_inputs(v).into_iter().filter_map(|i| set_index.get(&(s, i)).copied()).collect()
+            } else {
+                sets.iter().enumerate().filter(|(_, x)| x.var.0 == s).map(|(i, _)| i).collect()
+            }
+        };
+        let vr_of = |v: VarId| info(v).vr;
+        let graph = schedule::Graph { gets, sets: set_tuples, feedthrough: &feedthrough, name: &name_of, vr: &vr_of };
+        let ops = schedule::build(&graph, order).map_err(|e| format!("scenario '{}': {e}", scn.name))?;
+        let bus_len = slots.n;
+        Ok(Plan {
+            scenario: scn.name.clone(),
+            files,
+            instances,
+            parameters,
+            parameter_values,
+            ops,
+            driven,
+            bus_len,
+            columns,
+            watched,
+            skipped_strings,
+            start: scn.start,
+            stop,
+            step: scn.step,
+            steps: steps_f as u64,
         })
-        .collect();
-    for (n, _) in &metric_cols {
-        series.columns.insert(n.clone(), Vec::with_capacity(steps as usize + 1));
     }
-    series.time.reserve(steps as usize + 1);
-    let mut step_times: Vec<StepTimes> =
-        scn.fmu.iter().map(|f| StepTimes { instance: f.name.clone(), seconds: Vec::with_capacity(steps as usize) }).collect();
-    let mut progress = Progress::new(opts.progress, steps);
 
-    let record_row = |t: f64, bus: &Bus, csv: &mut Option<CsvWriter>, series: &mut Series| -> Result<(), String> {
-        if let Some(w) = csv {
-            w.row(t, record_slots.iter().map(|&s| bus.values[s]))?;
+    /// The value a parameter runs with (`instance.name`): set by the scenario or its start.
+    pub fn parameter(&self, full: &str) -> Option<f64> {
+        self.parameter_values.get(full).copied()
+    }
+
+    /// Every parameter with the value it runs with.
+    pub fn parameters(&self) -> &BTreeMap<String, f64> {
+        &self.parameter_values
+    }
+
+    /// The FMU files of the run: (path, model identifier, GUID).
+    pub fn fmus(&self) -> Vec<(PathBuf, String, String)> {
+        self.files.iter().map(|f| (f.path.clone(), f.info.identifier.clone(), f.info.guid.clone())).collect()
+    }
+
+    /// Communication steps from start to stop.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    pub fn step(&self) -> f64 {
+        self.step
+    }
+
+    /// Run the plan; `observe(t, watched)` sees every recorded row. `Err` only when the run could
+    /// not start (instantiation, parameters, initialisation, the output folder); a failure during
+    /// the step loop is [`Outcome::error`].
+    pub fn run(&self, opts: &RunOptions, observe: &mut dyn FnMut(f64, &[f64])) -> Result<Outcome, String> {
+        let wall = Instant::now();
+        let h = self.step;
+        let info = |v: VarId| &self.files[self.instances[v.0].file].info.variables[v.1];
+        let name_of = |v: VarId| format!("{}.{}", self.instances[v.0].name, info(v).name);
+        let mut bus = Bus { values: vec![0.0; self.bus_len] };
+        let mut watched = vec![f64::NAN; self.watched.len()];
+
+        // --- instantiate and initialise
+        let mut slaves: Vec<Slave<'_>> = Vec::with_capacity(self.instances.len());
+        for inst in &self.instances {
+            slaves.push(self.files[inst.file].instantiate(&inst.name)?);
         }
-        series.time.push(t);
-        for (n, s) in &metric_cols {
-            if let Some(col) = series.columns.get_mut(n) {
-                col.push(bus.values[*s]);
+        for p in &self.parameters {
+            let vi = info(p.var);
+            let s = &mut slaves[p.var.0];
+            let r = match vi.ty {
+                VarType::Real => s.set_real(&[vi.vr], &[p.value], self.start),
+                VarType::Boolean => s.set_boolean(&[vi.vr], &[p.value as i32], self.start),
+                _ => s.set_integer(&[vi.vr], &[p.value as i32], self.start),
+            };
+            r.map_err(|e| format!("{e} (setting parameter '{}' = {})", name_of(p.var), p.value))?;
+        }
+        for s in slaves.iter_mut() {
+            s.enter_initialization(self.start, Some(self.stop))?;
+        }
+        exchange(&mut slaves, &self.ops, &mut bus, &self.driven, self.start, None)?;
+        for s in slaves.iter_mut() {
+            s.exit_initialization(self.start)?;
+        }
+
+        // --- results
+        let mut csv = match &opts.out {
+            Some(dir) => {
+                std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+                Some(CsvWriter::create(&dir.join("results.csv"), &self.columns)?)
             }
-        }
-        Ok(())
-    };
+            None => None,
+        };
+        let mut step_times: Vec<StepTimes> = self.instances.iter().map(|f| StepTimes { instance: f.name.clone(), seconds: Histogram::default() }).collect();
+        let mut progress = Progress::new(opts.progress, self.steps);
+        let mut rows = 0u64;
+        let mut record_row = |t: f64, bus: &Bus, csv: &mut Option<CsvWriter>| -> Result<(), String> {
+            if let Some(w) = csv {
+                w.row(t, self.columns.iter().map(|c| bus.values[c.slot]))?;
+            }
+            for (w, slot) in watched.iter_mut().zip(&self.watched) {
+                *w = slot.map_or(f64::NAN, |s| bus.values[s]);
+            }
+            observe(t, &watched);
+            rows += 1;
+            Ok(())
+        };
 
-    // --- the step loop
-    let loop_start = Instant::now();
-    let mut outcome_err = None;
-    let mut terminated: Option<Terminated> = None;
-    let mut call_seconds = 0.0f64;
-    for n in 0..=steps {
-        let t = scn.start + n as f64 * h;
-        let clock = if opts.profile_calls { Some(&mut call_seconds) } else { None };
-        if let Err(e) = exchange(&mut slaves, &mut ops, &mut bus, &driven, t, clock) {
-            outcome_err = Some(e);
-            break;
-        }
-        if let Err(e) = record_row(t, &bus, &mut csv, &mut series) {
-            outcome_err = Some(e);
-            break;
-        }
-        if n == steps {
-            break;
-        }
-        let mut failed = None;
-        for (k, s) in slaves.iter_mut().enumerate() {
-            let t0 = Instant::now();
-            match s.do_step(t, h) {
-                Ok(StepEnd::Completed) => {}
-                Ok(StepEnd::Terminated) => {
-                    if terminated.is_none() {
-                        terminated = Some(Terminated { instance: s.name.clone(), time: t + h });
+        // --- the step loop
+        let loop_start = Instant::now();
+        let mut error = None;
+        let mut terminated: Option<Terminated> = None;
+        let mut call_seconds = 0.0f64;
+        let mut last_t = self.start;
+        let mut completed = 0u64;
+        for n in 0..=self.steps {
+            let t = self.start + n as f64 * h;
+            let clock = if opts.profile_calls { Some(&mut call_seconds) } else { None };
+            if let Err(e) = exchange(&mut slaves, &self.ops, &mut bus, &self.driven, t, clock).and_then(|_| record_row(t, &bus, &mut csv)) {
+                error = Some(e);
+                break;
+            }
+            last_t = t;
+            if n == self.steps || terminated.is_some() {
+                break;
+            }
+            for (k, s) in slaves.iter_mut().enumerate() {
+                let t0 = Instant::now();
+                let r = s.do_step(t, h);
+                let dt = t0.elapsed().as_secs_f64();
+                step_times[k].seconds.add(dt);
+                call_seconds += dt;
+                match r {
+                    Ok(StepEnd::Completed) => {}
+                    Ok(StepEnd::Terminated) => {
+                        terminated.get_or_insert(Terminated { instance: s.name.clone(), time: t + h });
+                    }
+                    Err(e) => {
+                        error = Some(e);
+                        break;
                     }
                 }
-                Err(e) => {
-                    failed = Some(e);
-                    break;
+            }
+            if error.is_some() {
+                break;
+            }
+            completed += 1;
+            progress.tick(n + 1);
+        }
+        let loop_seconds = loop_start.elapsed().as_secs_f64();
+        progress.finish();
+        let flushed = csv.as_mut().map_or(Ok(()), |w| w.flush());
+        if let (None, Err(e)) = (&error, flushed) {
+            error = Some(e);
+        }
+        if let (Some(e), Some(w)) = (&mut error, &csv) {
+            e.push_str(&format!(" ({} rows kept in {})", w.rows(), w.path().display()));
+        }
+        let mut warnings = Vec::new();
+        if error.is_none() {
+            for s in slaves.iter_mut() {
+                if let Err(e) = s.terminate() {
+                    warnings.push(e);
                 }
             }
-            let dt = t0.elapsed().as_secs_f64();
-            step_times[k].seconds.push(dt);
-            call_seconds += dt;
         }
-        if let Some(e) = failed {
-            outcome_err = Some(e);
-            break;
-        }
-        if terminated.is_some() {
-            // the FMU asked to end the simulation: record the last communication point and stop
-            let t_end = scn.start + (n + 1) as f64 * h;
-            let clock = if opts.profile_calls { Some(&mut call_seconds) } else { None };
-            if let Err(e) = exchange(&mut slaves, &mut ops, &mut bus, &driven, t_end, clock).and_then(|_| record_row(t_end, &bus, &mut csv, &mut series)) {
-                outcome_err = Some(e);
-            }
-            break;
-        }
-        progress.tick(n + 1);
+        drop(slaves);
+        Ok(Outcome {
+            scenario: self.scenario.clone(),
+            steps: completed,
+            rows,
+            loop_seconds,
+            wall_seconds: wall.elapsed().as_secs_f64(),
+            sim_seconds: last_t - self.start,
+            step_times,
+            columns: self.columns.iter().map(|c| c.name.clone()).collect(),
+            warnings,
+            fmu_call_seconds: opts.profile_calls.then_some(call_seconds),
+            terminated,
+            error,
+        })
     }
-    let loop_seconds = loop_start.elapsed().as_secs_f64();
-    progress.finish();
-    if let Some(w) = csv.as_mut() {
-        w.flush()?;
+}
+
+/// Compile and run `scn` with no observer; a failure during the loop is an `Err` too.
+pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
+    let plan = Plan::compile(scn, opts, &[])?;
+    let o = plan.run(opts, &mut |_, _| {})?;
+    match &o.error {
+        Some(e) => Err(e.clone()),
+        None => Ok(o),
     }
-    if let Some(e) = outcome_err {
-        let kept = match &opts.out {
-            Some(d) => format!(" ({} rows kept in {})", series.time.len(), d.join("results.csv").display()),
-            None => String::new(),
-        };
-        return Err(format!("{e}{kept}"));
-    }
-    let mut warnings = Vec::new();
-    for s in slaves.iter_mut() {
-        if let Err(e) = s.terminate() {
-            warnings.push(e);
-        }
-    }
-    drop(slaves);
-    Ok(Outcome {
-        scenario: scn.name.clone(),
-        steps,
-        loop_seconds,
-        wall_seconds: wall.elapsed().as_secs_f64(),
-        sim_seconds: scn.stop - scn.start,
-        step_times,
-        series,
-        columns,
-        warnings,
-        fmu_call_seconds: opts.profile_calls.then_some(call_seconds),
-        terminated,
-    })
 }
 
 /// Convenience for tests and tools: load a scenario and run it with results in `out`.

@@ -10,14 +10,34 @@ use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use crate::metrics::{compute, Metrics};
+use crate::metrics::{Metrics, Status};
 use crate::scenario::Scenario;
-use crate::sim::{run, RunOptions};
+use crate::sim::RunOptions;
+
+/// Seeds a sweep may have.
+pub const MAX_SEEDS: u64 = 1_000_000;
 
 pub struct SweepRun {
     pub controller: Option<String>,
     pub seed: u64,
+    /// The run's metrics (with its status: ok, lost, or failed part-way), or why it could not
+    /// start.
     pub result: Result<Metrics, String>,
+}
+
+impl SweepRun {
+    /// ok, lost or failed (a run that could not start is failed).
+    pub fn status(&self) -> Status {
+        self.result.as_ref().map_or(Status::Failed, |m| m.status)
+    }
+
+    /// Why the status is not ok.
+    pub fn reason(&self) -> Option<String> {
+        match &self.result {
+            Ok(m) => m.status_reason.clone(),
+            Err(e) => Some(e.clone()),
+        }
+    }
 }
 
 /// Parse `0..50` (end exclusive) or `1,2,7`.
@@ -28,9 +48,16 @@ pub fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
         if b <= a {
             return Err(format!("--seeds {s}: empty range"));
         }
+        if b - a > MAX_SEEDS {
+            return Err(format!("--seeds {s}: {} seeds, more than the {MAX_SEEDS} a sweep may have", b - a));
+        }
         return Ok((a..b).collect());
     }
-    s.split(',').map(|x| x.trim().parse().map_err(|_| format!("--seeds {s}: '{x}' is not a seed"))).collect()
+    let seeds: Vec<u64> = s.split(',').map(|x| x.trim().parse().map_err(|_| format!("--seeds {s}: '{x}' is not a seed"))).collect::<Result<_, _>>()?;
+    if seeds.len() as u64 > MAX_SEEDS {
+        return Err(format!("--seeds: more than {MAX_SEEDS} seeds"));
+    }
+    Ok(seeds)
 }
 
 pub fn sweep(
@@ -62,7 +89,7 @@ pub fn sweep(
                     Some(c) => scn.with_controller(controller_instance, c),
                     None => Ok(scn.clone()),
                 };
-                let result = scn_run.and_then(|s| run(&s, &opts)).map(|o| compute(&o, &scn.metrics));
+                let result = scn_run.and_then(|s| crate::runner::execute(&s, &opts, &[])).map(|r| r.metrics);
                 if let Ok(mut r) = results.lock() {
                     r[i] = Some(SweepRun { controller: ctrl, seed, result });
                 }
@@ -80,30 +107,34 @@ fn opt(x: Option<f64>) -> String {
 /// The sweep table (CSV).
 pub fn table(scenario: &str, runs: &[SweepRun]) -> String {
     let mut s = String::from(
-        "scenario,controller,seed,status,prmse_cm,armse_deg,cse_T,cse_tau_x,cse_tau_y,cse_tau_z,cee_T,cee_tau_x,cee_tau_y,cee_tau_z,violations,loop_seconds,real_time_factor,error\n",
+        "scenario,controller,seed,status,prmse_cm,armse_deg,max_position_error_m,cse_T,cse_tau_x,cse_tau_y,cse_tau_z,cee_T,cee_tau_x,cee_tau_y,cee_tau_z,violations,rotor_saturation,failed_solves,loop_seconds,real_time_factor,reason\n",
     );
     for r in runs {
         let ctrl = r.controller.clone().unwrap_or_default();
+        let reason = r.reason().map(|e| format!("\"{}\"", e.replace(['"', '\n', '\r'], "'"))).unwrap_or_default();
         match &r.result {
             Ok(m) => {
                 let four = |v: &Option<Vec<f64>>| {
                     (0..4).map(|i| v.as_ref().and_then(|v| v.get(i).copied()).map(|x| format!("{x}")).unwrap_or_default()).collect::<Vec<_>>().join(",")
                 };
                 s.push_str(&format!(
-                    "{scenario},{ctrl},{},ok,{},{},{},{},{},{},{},\n",
+                    "{scenario},{ctrl},{},{},{},{},{},{},{},{},{},{},{},{},{reason}\n",
                     r.seed,
+                    m.status.name(),
                     opt(m.prmse_cm),
                     opt(m.armse_deg),
+                    opt(m.max_position_error_m),
                     four(&m.cse),
                     four(&m.cee),
                     m.limit_violations.as_ref().map(|v| v.count.to_string()).unwrap_or_default(),
+                    m.rotor_saturation.as_ref().map(|v| v.count.to_string()).unwrap_or_default(),
+                    m.failed_solves.map(|v| v.to_string()).unwrap_or_default(),
                     m.loop_seconds,
                     m.real_time_factor
                 ));
             }
-            Err(e) => {
-                let e = e.replace(['"', '\n'], "'");
-                s.push_str(&format!("{scenario},{ctrl},{},error,,,,,,,,,,,,,,\"{e}\"\n", r.seed));
+            Err(_) => {
+                s.push_str(&format!("{scenario},{ctrl},{},failed,,,,,,,,,,,,,,,,,{reason}\n", r.seed));
             }
         }
     }
@@ -127,5 +158,6 @@ mod tests {
         assert_eq!(parse_seeds("4, 9").unwrap(), vec![4, 9]);
         assert!(parse_seeds("3..3").is_err());
         assert!(parse_seeds("a").is_err());
+        assert!(parse_seeds("0..18446744073709551615").unwrap_err().contains("more than"));
     }
 }

@@ -31,7 +31,7 @@ pub mod vars {
         MEAN_HEADING = V::parameter("mean_heading", 0.0, "rad", "Direction the mean wind blows towards, from inertial x towards y; also the turbulence u axis"),
         ALTITUDE_FROM_INPUT = V::parameter("altitude_from_input", 0.0, "", "Take the altitude from the input z (else the parameter altitude)").boolean(),
         ALTITUDE = V::parameter("altitude", 20.0, "m", "Altitude for the scale lengths and intensities (clamped to at least 10 ft; at most 1000 ft)"),
-        SPAN = V::parameter("b", 0.72, "m", "Vehicle span b, rotor tip to tip (2 l + 2 r_p), for the rate filters"),
+        SPAN = V::parameter("span", vehicle::SPAN, "m", "Vehicle span b of the rate filters, rotor tip to tip (2 l + 2 r_p)").min(0.0),
         SAMPLE_TIME = V::parameter("T", 0.01, "s", "Sample time of the discrete filters; the communication step must be a multiple of it"),
         SIGN_VARIANT = V::parameter("sign_variant", 0.0, "", "Rate-filter signs: 0 = +q -r (default), 1 = -q +r").integer().range(0.0, 1.0),
         AIRSPEED_MODE = V::parameter("airspeed_mode", 0.0, "", "Convection speed: 0 = max(|v_vehicle - W_mean|, V_min) from the inputs, 1 = the constant airspeed").integer().range(0.0, 1.0),

@@ -6,6 +6,10 @@
 //! - **Converged SQP** (`Mode::Sqp`): relinearise at each QP's solution until the largest input
 //!   change is below `tol` or `max_iter` QPs ran.
 //!
+//! Inputs: the rotor set `w_min² <= M⁻¹ u <= w_max²` (four rows per stage, SPEC erratum 18; the
+//! thesis' wrench box or no limit as options, `input_set`), the same rows and projection for
+//! every controller on the engine ([`input_rows`], [`InputLimits::limit`]).
+//!
 //! A QP that fails, hits its limit or returns non-finite values never stops the simulation: the
 //! controller applies the previous plan shifted by one step (or hover if there is none), reports
 //! the status, and counts the failure. State constraints are soft (slack with L1 and L2
@@ -29,7 +33,7 @@ use nalgebra::{DMatrix, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::attitude::{thrust_and_attitude, wrap_pi, TiltLimit};
-use crate::controller::{Command, CommandCache, SolveOnce, State};
+use crate::controller::{Command, CommandCache, InputLimits, SolveOnce, State};
 use crate::trajectory::{Reference, Trajectory};
 use euler_model::{EulerModel, NX, X};
 use ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow, NU, U};
@@ -87,9 +91,8 @@ pub struct NmpcSettings {
     /// Terminal weight factor: `H = terminal Q`.
     pub terminal: f64,
     pub r: [f64; NU],
-    /// Input box `[T, tau_x, tau_y, tau_z]`.
-    pub u_min: [f64; NU],
-    pub u_max: [f64; NU],
+    /// The input set: the rotor set (rows `w_min² <= M⁻¹ u <= w_max²`), the wrench box or none.
+    pub inputs: InputLimits,
     /// Soft state bounds `(state index, lo, hi)`.
     pub state_bounds: Vec<(usize, f64, f64)>,
     /// Slack penalties of the state bounds: linear and quadratic.
@@ -162,13 +165,7 @@ impl NmpcSettings {
                 (Self::surface_map(lambda), DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(weights)))
             }
         };
-        let inputs = (0..NU)
-            .map(|k| {
-                let mut g = U::zeros();
-                g[k] = 1.0;
-                InputRow { g, lo: self.u_min[k], hi: self.u_max[k] }
-            })
-            .collect();
+        let inputs = input_rows(&self.inputs);
         let mut soft: Vec<SoftRow> = self.state_bounds.iter().map(|&(i, _, _)| SoftRow::state(NX, i, self.slack_l1, self.slack_l2)).collect();
         if let Cost::Sliding { lambda, .. } = &self.cost {
             let sm = Self::surface_map(lambda);
@@ -191,6 +188,13 @@ impl NmpcSettings {
             max_qp_iter: self.max_qp_iter,
         }
     }
+}
+
+/// The QP's input rows of an input set (shared by every controller on the engine). The QP's
+/// solution meets them to its tolerance; the command applied is then made exactly admissible
+/// by [`InputLimits::limit`] (identity when it already is).
+pub fn input_rows(inputs: &InputLimits) -> Vec<InputRow> {
+    inputs.rows().into_iter().map(|(g, lo, hi)| InputRow { g, lo, hi }).collect()
 }
 
 /// The stage reference state and input from a trajectory reference.
@@ -316,7 +320,7 @@ impl Nmpc {
         if it.status == QpStatus::Failed {
             return self.fallback(t, traj, started, it.qp_iterations, it.sqp_iterations);
         }
-        let u0 = self.clamped(self.plan.us[0]);
+        let u0 = self.settings.inputs.limit(&self.plan.us[0]).0;
         self.stats = Stats {
             solve: SolveStats::solved(started, &it, self.settings.mode == Mode::Rti, cost, self.stats.solve.failures),
             max_slack,
@@ -325,11 +329,6 @@ impl Nmpc {
             surface_ref: self.stats.surface_ref,
         };
         Command { wrench: u0, reference: traj.eval(t), desired: Vector3::new(self.ys[0][6], self.ys[0][7], self.ys[0][8]) }
-    }
-
-    /// Inputs inside the box (the QP's solution is, up to its tolerance; this removes the rest).
-    fn clamped(&self, u: U) -> U {
-        U::from_fn(|k, _| u[k].clamp(self.settings.u_min[k], self.settings.u_max[k]))
     }
 
     fn fallback(&mut self, t: f64, traj: &Trajectory, started: Instant, qp: u32, sqp: u32) -> Command {
@@ -345,7 +344,7 @@ impl Nmpc {
             surface: self.stats.surface,
             surface_ref: self.stats.surface_ref,
         };
-        Command { wrench: self.clamped(u), reference: traj.eval(t), desired: Vector3::new(y0[6], y0[7], y0[8]) }
+        Command { wrench: self.settings.inputs.limit(&u).0, reference: traj.eval(t), desired: Vector3::new(y0[6], y0[7], y0[8]) }
     }
 }
 

@@ -20,8 +20,8 @@
 //! `x, y, v_z, q, Omega` and fill the three missing ones (`z, v_x, v_y`) with half of `Q`,
 //! i.e. `Q_T = diag(75, 75, 50, 9.5, 9.5, 10, 1, 2, 2, 2, 0.2, 0.2, 0.05)`.
 //!
-//! **Rotor limits**: `0 <= w_i² <= w_max²` with `w² = M^-1 u` (SPEC §1's allocation), four
-//! general linear input rows, scaled by `1/w_max²`.
+//! **Rotor limits**: `w_min² <= w_i² <= w_max²` with `w² = M^-1 u` (SPEC §1's allocation), the
+//! engine's rows of the input set ([`super::input_rows`]), scaled by `1/w_max²`.
 //!
 //! **Obstacles** (eq. 4.38): `|xi_j - c_i| - (d_q + d_i)/2 >= eps` is replaced, per stage `j >=
 //! first_stage` and obstacle `i`, by its tangent half-space at the current iterate `xb_j`:
@@ -40,12 +40,12 @@ use std::time::Instant;
 use nalgebra::{DMatrix, UnitQuaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
-use super::ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow, NU, U};
+use super::ocp::{Layout, Ocp, QpStatus, SoftRow, NU, U};
 use super::plan::{Plan, SolveStats};
 use super::quat_model::{QuatModel, Xq, NQ};
 use super::{Mode, Status};
 use crate::attitude::{limited_thrust_and_attitude, TiltLimit};
-use crate::controller::{Command, CommandCache, SolveOnce, State};
+use crate::controller::{Command, CommandCache, InputLimits, SolveOnce, State};
 use crate::trajectory::Trajectory;
 
 /// A spherical obstacle.
@@ -57,42 +57,11 @@ pub struct Obstacle {
     pub diameter: f64,
 }
 
-/// Rotor constants of the allocation (SPEC §1–2).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Rotors {
-    /// N/(rad/s)²
-    pub b: f64,
-    /// N·m/(rad/s)²
-    pub d: f64,
-    /// m
-    pub l: f64,
-    /// rad/s
-    pub w_max: f64,
-}
-
-impl Rotors {
-    /// Rows of `w² = G u` (SPEC §1's inverse mixer).
-    pub fn allocation(&self) -> [U; 4] {
-        let (t, xy, z) = (1.0 / (4.0 * self.b), 1.0 / (2.0 * self.l * self.b), 1.0 / (4.0 * self.d));
-        [U::new(t, 0.0, -xy, z), U::new(t, -xy, 0.0, -z), U::new(t, 0.0, xy, z), U::new(t, xy, 0.0, -z)]
-    }
-
-    /// The wrench of squared rotor speeds (SPEC §1's mixer).
-    pub fn mix(&self, w2: &Vector4<f64>) -> U {
-        U::new(self.b * w2.sum(), self.l * self.b * (w2[3] - w2[1]), self.l * self.b * (w2[2] - w2[0]), self.d * (w2[0] - w2[1] + w2[2] - w2[3]))
-    }
-
-    /// Squared rotor speeds of a wrench.
-    pub fn squared_speeds(&self, u: &U) -> Vector4<f64> {
-        let g = self.allocation();
-        Vector4::from_fn(|i, _| g[i].dot(u))
-    }
-}
-
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct QnmpcSettings {
     pub model: QuatModel,
-    pub rotors: Rotors,
+    /// The input set (by default the rotor set; the thesis' scenario has w_max = 600 rad/s).
+    pub inputs: InputLimits,
     /// s
     pub h: f64,
     pub horizon: usize,
@@ -181,10 +150,6 @@ impl QnmpcSettings {
         let positive = [
             ("h", self.h),
             ("mass", self.model.mass),
-            ("w_max", self.rotors.w_max),
-            ("b", self.rotors.b),
-            ("d", self.rotors.d),
-            ("l", self.rotors.l),
             ("v3_min", self.limit.v3_min),
             ("tilt_max", self.limit.tilt_max),
         ];
@@ -212,8 +177,7 @@ impl QnmpcSettings {
         let mut m = DMatrix::zeros(NQ, NQ);
         // a q_d with every component non-zero, so that the pattern covers any later one
         fill_output_map(&mut m, &Vector4::new(0.5, 0.5, 0.5, 0.5), 1.0);
-        let w2 = self.rotors.w_max * self.rotors.w_max;
-        let inputs = self.rotors.allocation().iter().map(|g| InputRow { g: g / w2, lo: 0.0, hi: 1.0 }).collect();
+        let inputs = super::input_rows(&self.inputs);
         let mut c = vec![0.0; NQ];
         c[..3].fill(1.0);
         let soft = self.obstacles.iter().map(|_| SoftRow { c: c.clone(), terminal_only: false, lower_only: true, l1: self.slack_l1, l2: self.slack_l2 }).collect();
@@ -285,11 +249,13 @@ impl Qnmpc {
         v.iter().all(|c| c.is_finite()).then_some(v)
     }
 
-    /// A wrench the rotors can produce: squared speeds clipped to `[0, w_max²]`, mixed back.
+    /// The command made admissible (identity for the QP's solution, up to its tolerance), and
+    /// the rotor speeds it needs.
     fn feasible(&self, u: &U) -> (U, [f64; 4]) {
-        let r = &self.settings.rotors;
-        let w2 = r.squared_speeds(u).map(|v| v.clamp(0.0, r.w_max * r.w_max));
-        (r.mix(&w2), std::array::from_fn(|i| w2[i].sqrt()))
+        let inputs = &self.settings.inputs;
+        let u = inputs.limit(u).0;
+        let w2 = inputs.vehicle.rotors.allocate(&u);
+        (u, std::array::from_fn(|i| w2[i].max(0.0).sqrt()))
     }
 
     fn solve_at(&mut self, t: f64, state: &State, traj: &Trajectory) -> Command {

@@ -10,7 +10,7 @@ use crate::controller::Controller;
 use crate::trajectory::{Shape, Trajectory};
 
 pub fn thesis_model() -> EulerModel {
-    EulerModel { mass: 0.486, gravity: 9.806, inertia: Vector3::new(3.8278e-3, 3.8288e-3, 7.6566e-3), drag: Vector3::new(5.567e-4, 5.567e-4, 6.354e-4) }
+    EulerModel { mass: vehicle::MASS, gravity: vehicle::GRAVITY, inertia: Vector3::from(vehicle::INERTIA), drag: Vector3::from(vehicle::TRANSLATIONAL_DRAG) }
 }
 
 pub fn settings(mode: Mode) -> NmpcSettings {
@@ -26,8 +26,7 @@ pub fn settings(mode: Mode) -> NmpcSettings {
         q: [150.0, 150.0, 100.0, 19.0, 19.0, 10.0, 1.0, 2.0, 2.0, 2.0, 0.2, 0.2],
         terminal: 10.0,
         r: [1e-4; 4],
-        u_min: [0.0, -0.5849, -0.5849, -0.0507],
-        u_max: [9.3585, 0.5849, 0.5849, 0.0507],
+        inputs: crate::controller::InputLimits { set: crate::controller::InputSet::RotorSet, vehicle: vehicle::Vehicle::default() },
         state_bounds: vec![(6, -1.4, 1.4), (7, -1.4, 1.4)],
         slack_l1: 1e3,
         slack_l2: 1e4,
@@ -158,12 +157,10 @@ fn nmpc_tracks_the_helix_within_the_rotor_limits() {
         println!("{mode:?}: mean QP iterations per step {qp:.1}, SQP iterations {sqp:.2}");
         assert!(late < 0.02, "{mode:?}: error {late}");
         assert_eq!(c.stats.solve.failures, 0);
-        // the commands never leave the wrench box
-        let s = &c.settings;
+        // the commands never leave the rotor set
+        let v = &c.settings.inputs.vehicle;
         for w in &trace.wrench {
-            for k in 0..4 {
-                assert!(w[k] >= s.u_min[k] && w[k] <= s.u_max[k], "{mode:?}: command {w:?} outside the box");
-            }
+            assert!(v.is_feasible(w), "{mode:?}: command {w:?} outside the rotor set");
         }
     }
 }
@@ -202,11 +199,9 @@ fn psmc_tracks_the_helix_within_the_rotor_limits() {
     timing("psmc", &mut times);
     println!("psmc: helix error after 10 s up to {late:.4} m, failures {}", c.stats.solve.failures);
     assert!(late < 0.05, "psmc error {late}");
-    let s = &c.settings;
+    let v = &c.settings.inputs.vehicle;
     for w in &trace.wrench {
-        for k in 0..4 {
-            assert!(w[k] >= s.u_min[k] && w[k] <= s.u_max[k]);
-        }
+        assert!(v.is_feasible(w), "psmc: command {w:?} outside the rotor set");
     }
 }
 

@@ -10,12 +10,17 @@ use crate::closed_loop_tests::{fly_with, Flight, Trace};
 use crate::trajectory::{Shape, Trajectory};
 use fmu_plant::plant::Initial;
 
-/// The FMU table's defaults (the one source of them) with a different trajectory-free setup.
+/// The thesis' setup (§4.4.3): the FMU table's defaults (the one source of them) with the
+/// scenario's rotor limit of 600 rad/s.
 pub fn default_settings() -> QnmpcSettings {
-    let v = fmi2_export::Values::from_start(crate::qnmpc_fmu::qnmpc_vars::VARIABLES);
+    let mut v = fmi2_export::Values::from_start(crate::qnmpc_fmu::qnmpc_vars::VARIABLES);
+    v.set_real(crate::qnmpc_fmu::qnmpc_vars::W_MAX, THESIS_W_MAX);
     let common = crate::shell::settings(&v).unwrap();
     crate::qnmpc_fmu::settings(&v, &common).unwrap()
 }
+
+/// The rotor limit of the thesis' quaternion NMPC scenario (SPEC §9, ch4-qnmpc), rad/s.
+const THESIS_W_MAX: f64 = 600.0;
 
 fn no_obstacles() -> QnmpcSettings {
     QnmpcSettings { obstacles: vec![], ..default_settings() }
@@ -27,7 +32,7 @@ fn figures(c: &Qnmpc, _t: f64, _x: &State) -> [f64; 6] {
 }
 
 fn run(settings: QnmpcSettings, shape: Shape, init: &Initial, seconds: f64, scales: Option<&dyn Fn(f64) -> (f64, f64)>) -> (Trace, Qnmpc) {
-    let w_max = settings.rotors.w_max;
+    let w_max = settings.inputs.vehicle.limits.max;
     let mut c = Qnmpc::new(settings).unwrap();
     let tr = Trajectory::new(shape);
     let trace = fly_with(&mut c, &tr, init, seconds, &Flight { w_max: Some(w_max), scales }, &figures);
@@ -46,10 +51,10 @@ fn the_desired_quaternion_reproduces_thrust_direction_and_heading_exactly() {
         let az = std::f64::consts::PI * 2.0 * rnd();
         let a = Vector3::new(tilt.sin() * az.cos(), tilt.sin() * az.sin(), tilt.cos()) * (5.0 + 10.0 * (rnd() + 0.5));
         let psi = std::f64::consts::PI * 2.0 * rnd();
-        let (thrust, _, qd) = desired_attitude(a, psi, 0.486, &limit);
+        let (thrust, _, qd) = desired_attitude(a, psi, vehicle::MASS, &limit);
         let axis = qd * Vector3::z();
         worst = worst.max((axis - a.normalize()).amax());
-        worst = worst.max((thrust - 0.486 * a.norm()).abs() / thrust);
+        worst = worst.max((thrust - vehicle::MASS * a.norm()).abs() / thrust);
         // the Z-Y-X heading of q_d is psi (compare on the circle)
         let (_, _, yaw) = qd.euler_angles();
         worst = worst.max(crate::attitude::wrap_pi(yaw - psi).abs());
@@ -113,7 +118,7 @@ fn avoids_the_thesis_obstacles_with_the_clearance_and_within_the_rotor_limits() 
             c.stats.solve.failures
         );
         assert!(margin >= 0.0, "gamma {gamma:?}: the clearance dropped {:.4} m below eps", -margin);
-        assert!(w_lo >= 0.0 && w_hi <= c.settings.rotors.w_max * (1.0 + 1e-9), "rotor speeds [{w_lo}, {w_hi}]");
+        assert!(w_lo >= 0.0 && w_hi <= c.settings.inputs.vehicle.limits.max * (1.0 + 1e-9), "rotor speeds [{w_lo}, {w_hi}]");
         assert_eq!(c.stats.solve.failures, 0);
     }
 }
@@ -157,12 +162,15 @@ fn a_failed_qp_falls_back_to_hover_thrust_then_to_the_shifted_plan() {
 #[test]
 fn bad_settings_are_refused_at_construction() {
     for (what, s) in [
-        ("w_max", QnmpcSettings { rotors: Rotors { w_max: 0.0, ..default_settings().rotors }, ..default_settings() }),
         ("first_stage", QnmpcSettings { first_stage: 0, ..default_settings() }),
         ("obstacle", QnmpcSettings { obstacles: vec![Obstacle { centre: Vector3::new(f64::NAN, 0.0, 0.0), diameter: 0.1 }], ..default_settings() }),
     ] {
         assert!(Qnmpc::new(s).is_err(), "{what} accepted");
     }
+    // the vehicle's constants are checked by the shell's common settings
+    let mut v = fmi2_export::Values::from_start(crate::qnmpc_fmu::qnmpc_vars::VARIABLES);
+    v.set_real(crate::qnmpc_fmu::qnmpc_vars::W_MAX, 0.0);
+    assert!(crate::shell::settings(&v).is_err(), "w_max = 0 accepted");
 }
 
 #[test]

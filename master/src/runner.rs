@@ -1,0 +1,160 @@
+//! One run of the quadrotor study: compile the scenario, run it with the metrics accumulator and
+//! an in-memory series of the metric variables (plus any `keep`), and hand back all three. A
+//! failure during the loop is in the metrics (`status: failed`) and the outcome; `Err` only when
+//! the run could not start.
+
+use crate::metrics::{Accumulator, Metrics};
+use crate::scenario::Scenario;
+use crate::series::{Series, MAX_ROWS};
+use crate::sim::{Outcome, Plan, RunOptions, Watch};
+
+pub struct Run {
+    pub outcome: Outcome,
+    pub metrics: Metrics,
+    pub series: Series,
+    /// Every parameter with the value it ran with, and the FMU files (path, identifier, GUID).
+    pub parameters: std::collections::BTreeMap<String, f64>,
+    pub fmus: Vec<(std::path::PathBuf, String, String)>,
+}
+
+/// The variables of the metrics spec (for the series).
+fn metric_names(scn: &Scenario) -> Vec<String> {
+    let m = &scn.metrics;
+    m.position.iter().chain(&m.position_ref).chain(&m.attitude).chain(&m.attitude_ref).chain(&m.inputs).cloned().collect()
+}
+
+pub fn execute(scn: &Scenario, opts: &RunOptions, keep: &[String]) -> Result<Run, String> {
+    let mut watch = Vec::new();
+    let mut acc = Accumulator::new(&scn.metrics, &scn.loss, &scn.name, &mut watch);
+    let split = watch.len();
+    let mut names = metric_names(scn);
+    for k in keep {
+        if !names.contains(k) {
+            names.push(k.clone());
+        }
+    }
+    watch.extend(names.iter().map(|n| if keep.contains(n) { Watch::optional(n) } else { Watch::required(n) }));
+    let plan = Plan::compile(scn, opts, &watch)?;
+    acc.bind(&plan)?;
+    let mut series = Series::new(names, MAX_ROWS);
+    let outcome = plan.run(opts, &mut |t, w| {
+        acc.push(t, &w[..split]);
+        series.push(t, &w[split..]);
+    })?;
+    let metrics = acc.finish(&outcome);
+    Ok(Run { outcome, metrics, series, parameters: plan.parameters().clone(), fmus: plan.fmus() })
+}
+
+/// Exit code of `quadsim run` for a lost vehicle (documented in the README).
+pub const EXIT_LOST: u8 = 3;
+/// Exit code of `quadsim run` when the run completed but a controller's solver failed.
+pub const EXIT_SOLVER: u8 = 4;
+
+/// The FMU folder to run `scn` with: `explicit` (`--fmu-dir`), then `QUADSIM_FMU_DIR`, then the
+/// scenario's own (`fmu_dir`, or a file scenario's folder), then `fmus/` here, then the
+/// repository the binary was built in (`target/release/../../fmus`, `target/fmus`): the first
+/// that holds every FMU the scenario needs. `None`: the scenario's own paths. When none
+/// holds them, the error says where it looked and how to fix it.
+pub fn locate_fmus(scn: &Scenario, explicit: Option<&std::path::Path>) -> Result<Option<std::path::PathBuf>, String> {
+    use std::path::PathBuf;
+    let holds = |dir: Option<&std::path::Path>| scn.fmu.iter().all(|f| scn.fmu_path(f, dir).is_file());
+    if let Some(d) = explicit {
+        return if holds(Some(d)) { Ok(Some(d.to_path_buf())) } else { Err(missing(scn, &[d.to_path_buf()])) };
+    }
+    let mut looked: Vec<PathBuf> = Vec::new();
+    if let Some(d) = std::env::var_os("QUADSIM_FMU_DIR").map(PathBuf::from) {
+        if holds(Some(&d)) {
+            return Ok(Some(d));
+        }
+        looked.push(d);
+    }
+    if !scn.is_builtin() || scn.fmu_dir.is_some() {
+        if holds(None) {
+            return Ok(None);
+        }
+        looked.push(scn.fmu_dir.as_ref().map(|d| scn.base_dir.join(d)).unwrap_or_else(|| scn.base_dir.clone()));
+    }
+    let mut candidates = vec![PathBuf::from("fmus")];
+    if let Some(exe_dir) = std::env::current_exe().ok().and_then(|p| p.parent().map(PathBuf::from)) {
+        candidates.push(exe_dir.join("../../fmus"));
+        candidates.push(exe_dir.join("../fmus"));
+        candidates.push(exe_dir.join("fmus"));
+    }
+    for d in candidates {
+        if holds(Some(&d)) {
+            return Ok(Some(d));
+        }
+        looked.push(d);
+    }
+    Err(missing(scn, &looked))
+}
+
+fn missing(scn: &Scenario, looked: &[std::path::PathBuf]) -> String {
+    let files: Vec<String> = scn.fmu.iter().map(|f| f.path.display().to_string()).collect();
+    let places: Vec<String> = looked.iter().map(|p| p.display().to_string()).collect();
+    format!(
+        "scenario '{}' needs {} and no folder holds them (looked in: {}); build and pack them with `cargo build --release && target/release/quadsim pack --out fmus`, or pass --fmu-dir DIR (or set QUADSIM_FMU_DIR)",
+        scn.name,
+        files.join(", "),
+        places.join(", ")
+    )
+}
+
+/// Seconds since 1970 as an ISO 8601 UTC time (`2026-12-15T21:19:40Z`).
+pub fn utc(seconds: u64) -> String {
+    let (days, rem) = (seconds / 86_400, seconds % 86_400);
+    // civil-from-days (H. Hinnant's algorithm), for dates from 1970 on
+    let z = days as i64 + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    format!("{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem % 3600 / 60, rem % 60)
+}
+
+/// How a run was made, for `metrics.json`: enough to make it again.
+pub struct Provenance<'a> {
+    pub scenario: &'a str,
+    pub controller: Option<&'a str>,
+    pub seed: Option<u64>,
+    pub set: &'a [String],
+    pub stop: Option<f64>,
+    pub jacobi: bool,
+    pub fmu_dir: Option<&'a std::path::Path>,
+    pub started: std::time::SystemTime,
+}
+
+impl Provenance<'_> {
+    pub fn json(&self, run: &Run, scn: &Scenario) -> serde_json::Value {
+        let started = self.started.duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs()).unwrap_or(0);
+        serde_json::json!({
+            "scenario": self.scenario,
+            "scenario_name": scn.name,
+            "controller": self.controller,
+            "seed": self.seed.unwrap_or(scn.seed),
+            "set": self.set,
+            "stop": self.stop.unwrap_or(scn.stop),
+            "order": if self.jacobi { "jacobi" } else { "gauss-seidel" },
+            "fmu_dir": self.fmu_dir.map(|p| p.display().to_string()),
+            "fmus": run.fmus.iter().map(|(p, id, guid)| serde_json::json!({"path": p.display().to_string(), "model_identifier": id, "guid": guid})).collect::<Vec<_>>(),
+            "quadsim_version": env!("CARGO_PKG_VERSION"),
+            "git_commit": env!("QUADSIM_GIT_COMMIT"),
+            "started_utc": utc(started),
+            "command": std::env::args().collect::<Vec<_>>(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn utc_dates() {
+        assert_eq!(super::utc(0), "1970-01-01T00:00:00Z");
+        assert_eq!(super::utc(1_797_369_580), "2026-12-15T21:19:40Z");
+        assert_eq!(super::utc(951_782_400), "2000-02-29T00:00:00Z");
+    }
+}
