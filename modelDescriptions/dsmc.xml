@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="dsmc" guid="{3340f99a-65c8-53be-baeb-9fde239f10e9}" description="Discrete sliding-mode cascade controller with reaching law (SPEC 7.1, thesis 4.2)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="dsmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="dsmc" guid="{91f744db-b84e-55fd-85b1-32ba1f8f6d8e}" description="Discrete sliding-mode cascade controller with reaching law (SPEC 7.1, thesis 4.2)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="dsmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="1"><BaseUnit/></Unit>
@@ -91,380 +91,384 @@
       <Real unit="rad/s" min="0.0" start="280.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="input_set" valueReference="16" description="Limits of the command: 0 = none (ideal actuators, the thesis&apos; chapter 3); 1 = the rotor set w_min^2 &lt;= M^-1 u &lt;= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set&apos;s bounding box (the thesis&apos; formulation)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="1"/>
-    </ScalarVariable>
-    <!-- index 18 -->
-    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.01"/>
-    </ScalarVariable>
-    <!-- index 19 -->
-    <ScalarVariable name="delay" valueReference="18" description="One sample of computation delay: output at t_k the command computed at t_(k-1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="desired_heading_tilt" valueReference="16" description="Cascades: compute phi_d, theta_d for the desired heading psi_d (SPEC 7.1 literally) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="input_set" valueReference="17" description="Limits of the command: 0 = none (ideal actuators, the thesis&apos; chapter 3); 1 = the rotor set w_min^2 &lt;= M^-1 u &lt;= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set&apos;s bounding box (the thesis&apos; formulation)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="h" valueReference="18" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.01"/>
+    </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="tilt_max" valueReference="19" description="Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
+    <ScalarVariable name="delay" valueReference="19" description="One sample of computation delay: output at t_k the command computed at t_(k-1)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="v3_min" valueReference="20" description="Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="0.9806"/>
+    <ScalarVariable name="tilt_max" valueReference="20" description="Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="rate_filter" valueReference="21" description="Time constant of the filtered backward difference giving the rates of phi_d, theta_d" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.02"/>
+    <ScalarVariable name="v3_min" valueReference="21" description="Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.9806"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="desired_rates" valueReference="22" description="Use the filtered rates of phi_d, theta_d as rate references (else zero)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="rate_filter" valueReference="22" description="Time constant of the filtered backward difference giving the rates of phi_d, theta_d" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.02"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="T_max" valueReference="23" description="Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors&apos; 9.36 N it leaves room for the torques" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="0.0"/>
+    <ScalarVariable name="desired_rates" valueReference="23" description="Use the filtered rates of phi_d, theta_d as rate references (else zero)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="tau_max_xy" valueReference="24" description="Largest roll and pitch torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0"/>
+    <ScalarVariable name="T_max" valueReference="24" description="Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors&apos; 9.36 N it leaves room for the torques" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="tau_max_z" valueReference="25" description="Largest yaw torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tau_max_xy" valueReference="25" description="Largest roll and pitch torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="x" valueReference="26" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="tau_max_z" valueReference="26" description="Largest yaw torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="y" valueReference="27" description="Position y" causality="input" variability="continuous">
+    <ScalarVariable name="x" valueReference="27" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="z" valueReference="28" description="Position z (up)" causality="input" variability="continuous">
+    <ScalarVariable name="y" valueReference="28" description="Position y" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="vx" valueReference="29" description="Velocity x (inertial)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="z" valueReference="29" description="Position z (up)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="vy" valueReference="30" description="Velocity y" causality="input" variability="continuous">
+    <ScalarVariable name="vx" valueReference="30" description="Velocity x (inertial)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="vz" valueReference="31" description="Velocity z" causality="input" variability="continuous">
+    <ScalarVariable name="vy" valueReference="31" description="Velocity y" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="qw" valueReference="32" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="vz" valueReference="32" description="Velocity z" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="qx" valueReference="33" description="Attitude quaternion q1" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="qw" valueReference="33" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="qy" valueReference="34" description="Attitude quaternion q2" causality="input" variability="continuous">
+    <ScalarVariable name="qx" valueReference="34" description="Attitude quaternion q1" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="qz" valueReference="35" description="Attitude quaternion q3" causality="input" variability="continuous">
+    <ScalarVariable name="qy" valueReference="35" description="Attitude quaternion q2" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="phi" valueReference="36" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="qz" valueReference="36" description="Attitude quaternion q3" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="theta" valueReference="37" description="Pitch theta" causality="input" variability="continuous">
+    <ScalarVariable name="phi" valueReference="37" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="psi" valueReference="38" description="Yaw psi" causality="input" variability="continuous">
+    <ScalarVariable name="theta" valueReference="38" description="Pitch theta" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="phi_dot" valueReference="39" description="Roll rate phi&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="psi" valueReference="39" description="Yaw psi" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="theta_dot" valueReference="40" description="Pitch rate theta&apos;" causality="input" variability="continuous">
+    <ScalarVariable name="phi_dot" valueReference="40" description="Roll rate phi&apos;" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="psi_dot" valueReference="41" description="Yaw rate psi&apos;" causality="input" variability="continuous">
+    <ScalarVariable name="theta_dot" valueReference="41" description="Pitch rate theta&apos;" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="p" valueReference="42" description="Body rate p" causality="input" variability="continuous">
+    <ScalarVariable name="psi_dot" valueReference="42" description="Yaw rate psi&apos;" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="q" valueReference="43" description="Body rate q" causality="input" variability="continuous">
+    <ScalarVariable name="p" valueReference="43" description="Body rate p" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="r" valueReference="44" description="Body rate r" causality="input" variability="continuous">
+    <ScalarVariable name="q" valueReference="44" description="Body rate q" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="T" valueReference="45" description="Thrust command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="r" valueReference="45" description="Body rate r" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="tau_x" valueReference="46" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="T" valueReference="46" description="Thrust command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="tau_y" valueReference="47" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_x" valueReference="47" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="tau_z" valueReference="48" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tau_y" valueReference="48" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="x_ref" valueReference="49" description="Reference position x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tau_z" valueReference="49" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="y_ref" valueReference="50" description="Reference position y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_ref" valueReference="50" description="Reference position x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="z_ref" valueReference="51" description="Reference position z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_ref" valueReference="51" description="Reference position y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="vx_ref" valueReference="52" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="z_ref" valueReference="52" description="Reference position z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="vy_ref" valueReference="53" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vx_ref" valueReference="53" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="vz_ref" valueReference="54" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vy_ref" valueReference="54" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="ax_ref" valueReference="55" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="vz_ref" valueReference="55" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="ay_ref" valueReference="56" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ax_ref" valueReference="56" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="az_ref" valueReference="57" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="ay_ref" valueReference="57" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="psi_ref" valueReference="58" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="az_ref" valueReference="58" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="phi_d" valueReference="59" description="Desired roll" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_ref" valueReference="59" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="theta_d" valueReference="60" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_d" valueReference="60" description="Desired roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="psi_d" valueReference="61" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_d" valueReference="61" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="lambda_x" valueReference="62" description="DSMC surface slope lambda, x (Table 4.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="2.5"/>
+    <ScalarVariable name="psi_d" valueReference="62" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="lambda_y" valueReference="63" description="DSMC surface slope lambda, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_x" valueReference="63" description="DSMC surface slope lambda, x (Table 4.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="2.5"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="lambda_z" valueReference="64" description="DSMC surface slope lambda, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="3.0"/>
+    <ScalarVariable name="lambda_y" valueReference="64" description="DSMC surface slope lambda, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="2.5"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="lambda_phi" valueReference="65" description="DSMC surface slope lambda, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="15.0"/>
+    <ScalarVariable name="lambda_z" valueReference="65" description="DSMC surface slope lambda, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="lambda_theta" valueReference="66" description="DSMC surface slope lambda, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_phi" valueReference="66" description="DSMC surface slope lambda, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="lambda_psi" valueReference="67" description="DSMC surface slope lambda, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="3.0"/>
+    <ScalarVariable name="lambda_theta" valueReference="67" description="DSMC surface slope lambda, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="mu_x" valueReference="68" description="DSMC reaching gain mu, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="0.1"/>
+    <ScalarVariable name="lambda_psi" valueReference="68" description="DSMC surface slope lambda, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="mu_y" valueReference="69" description="DSMC reaching gain mu, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_x" valueReference="69" description="DSMC reaching gain mu, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="mu_z" valueReference="70" description="DSMC reaching gain mu, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_y" valueReference="70" description="DSMC reaching gain mu, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="mu_phi" valueReference="71" description="DSMC reaching gain mu, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="0.5"/>
+    <ScalarVariable name="mu_z" valueReference="71" description="DSMC reaching gain mu, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="mu_theta" valueReference="72" description="DSMC reaching gain mu, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_phi" valueReference="72" description="DSMC reaching gain mu, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="mu_psi" valueReference="73" description="DSMC reaching gain mu, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="0.15"/>
+    <ScalarVariable name="mu_theta" valueReference="73" description="DSMC reaching gain mu, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="sigma_x" valueReference="74" description="DSMC proportional reaching rate sigma, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="3.0"/>
+    <ScalarVariable name="mu_psi" valueReference="74" description="DSMC reaching gain mu, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="0.15"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="sigma_y" valueReference="75" description="DSMC proportional reaching rate sigma, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_x" valueReference="75" description="DSMC proportional reaching rate sigma, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="sigma_z" valueReference="76" description="DSMC proportional reaching rate sigma, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="4.0"/>
+    <ScalarVariable name="sigma_y" valueReference="76" description="DSMC proportional reaching rate sigma, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="sigma_phi" valueReference="77" description="DSMC proportional reaching rate sigma, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="sigma_z" valueReference="77" description="DSMC proportional reaching rate sigma, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="sigma_theta" valueReference="78" description="DSMC proportional reaching rate sigma, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_phi" valueReference="78" description="DSMC proportional reaching rate sigma, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="sigma_psi" valueReference="79" description="DSMC proportional reaching rate sigma, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="5.0"/>
+    <ScalarVariable name="sigma_theta" valueReference="79" description="DSMC proportional reaching rate sigma, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="eta_pos" valueReference="80" description="Boundary layer eta of psign, position channels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.0" start="0.05"/>
+    <ScalarVariable name="sigma_psi" valueReference="80" description="DSMC proportional reaching rate sigma, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="eta_att" valueReference="81" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" start="0.05"/>
+    <ScalarVariable name="eta_pos" valueReference="81" description="Boundary layer eta of psign, position channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="s_x" valueReference="82" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="eta_att" valueReference="82" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="s_y" valueReference="83" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_x" valueReference="83" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="s_z" valueReference="84" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_y" valueReference="84" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="s_phi" valueReference="85" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="s_z" valueReference="85" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="s_theta" valueReference="86" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_phi" valueReference="86" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="s_psi" valueReference="87" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_theta" valueReference="87" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="band_x" valueReference="88" description="Quasi-sliding band h mu/(1 - h sigma), x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="s_psi" valueReference="88" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="band_y" valueReference="89" description="Quasi-sliding band, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="band_x" valueReference="89" description="Quasi-sliding band h mu/(1 - h sigma), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="band_z" valueReference="90" description="Quasi-sliding band, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="band_y" valueReference="90" description="Quasi-sliding band, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="band_phi" valueReference="91" description="Quasi-sliding band, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="band_z" valueReference="91" description="Quasi-sliding band, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="band_theta" valueReference="92" description="Quasi-sliding band, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="band_phi" valueReference="92" description="Quasi-sliding band, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="band_psi" valueReference="93" description="Quasi-sliding band, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="band_theta" valueReference="93" description="Quasi-sliding band, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="band_psi" valueReference="94" description="Quasi-sliding band, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="46" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="47" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="48" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="49" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="50" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="51" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="52" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="53" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="54" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="55" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="56" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="57" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="58" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="59" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="60" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="61" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="62" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="83" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="84" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="85" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="86" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="87" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="88" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="89" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="90" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="91" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="92" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="93" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
-      <Unknown index="94" dependencies="27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45"/>
+      <Unknown index="47" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="48" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="49" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="50" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="51" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="52" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="53" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="54" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="55" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="56" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="57" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="58" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="59" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="60" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="61" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="62" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="63" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="84" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="85" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="86" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="87" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="88" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="89" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="90" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="91" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="92" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="93" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="94" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="95" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

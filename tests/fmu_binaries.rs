@@ -19,7 +19,7 @@ fn motors() -> Fmu {
 }
 
 fn hover() -> f64 {
-    fmu_plant::params::hover_speed(0.486, 9.806, 2.9842e-5)
+    vehicle::hover_speed(vehicle::MASS, vehicle::GRAVITY, vehicle::THRUST_COEFF)
 }
 
 /// A plant flying a manoeuvre: rotor speeds that roll, pitch and yaw it.
@@ -211,9 +211,17 @@ fn wind_series_is_reproduced_by_reset_and_state_restore() {
     assert_eq!(i.reset(), OK);
     i.initialize(&setup);
     assert_eq!(run(&i, 0, 500), first, "fmi2Reset reproduces the series");
-    // A step that is not a multiple of T is refused with a reason.
-    assert_eq!(i.do_step(5.0, 0.015), ERROR);
-    assert!(i.messages().iter().any(|m| m.contains("not a multiple")), "{:?}", i.messages());
+    // Steps off the sample grid run the samples due on it: 0.015 s then 0.005 s from t = 5 s
+    // are the same two samples as two 0.01 s steps (the gust holds in between).
+    let grid = run(&i, 500, 502);
+    assert_eq!(i.reset(), OK);
+    i.initialize(&setup);
+    run(&i, 0, 500);
+    assert_eq!(i.do_step(5.0, 0.015), OK);
+    let mid = i.get_reals(&[wv::GUST_U]).unwrap()[0];
+    assert_eq!(mid.to_bits(), grid[0], "after 0.015 s only the sample due at 5.01 s ran");
+    assert_eq!(i.do_step(5.015, 0.005), OK);
+    assert_eq!(i.get_reals(&[wv::GUST_U]).unwrap()[0].to_bits(), grid[6], "the sample due at 5.02 s ran");
 }
 
 #[test]
@@ -274,4 +282,202 @@ fn predictive_controller_state_survives_serialization() {
         j.free_state(d);
         i.free_state(s);
     }
+}
+
+/// Every FMU of the bundle: (identifier, GUID).
+fn every_fmu() -> Vec<(String, String)> {
+    quadsim::catalog::all()
+        .into_iter()
+        .map(|e| {
+            let xml = (e.model_description)();
+            let guid = xml.split("guid=\"").nth(1).unwrap().split('"').next().unwrap().to_string();
+            (e.identifier.to_string(), guid)
+        })
+        .collect()
+}
+
+#[test]
+fn every_corruption_of_a_stored_state_is_refused() {
+    // each FMU after a few steps: flipping any single byte of its serialized state, truncating
+    // it or appending a byte is refused with fmi2Error (checksum, header, no trailing bytes)
+    for (id, guid) in every_fmu() {
+        let fmu = Fmu::load(&id, guid);
+        let i = fmu.instantiate("a", &fmu.guid);
+        i.initialize(&[]);
+        for k in 0..3 {
+            assert_eq!(i.do_step(k as f64 * 0.01, 0.01), OK, "{id}");
+        }
+        let s = i.get_state();
+        let bytes = i.serialize(s);
+        let stride = (bytes.len() / 400).max(1);
+        let mut tried = 0;
+        for pos in (0..bytes.len()).step_by(stride) {
+            for flip in [0x01u8, 0x80, 0xff] {
+                let mut bad = bytes.clone();
+                bad[pos] ^= flip;
+                assert!(i.deserialize(&bad).is_err(), "{id}: a flip of byte {pos} by {flip:#x} was accepted");
+                tried += 1;
+            }
+        }
+        assert!(i.deserialize(&bytes[..bytes.len() - 1]).is_err(), "{id}: truncated state accepted");
+        let mut longer = bytes.clone();
+        longer.push(0);
+        assert!(i.deserialize(&longer).is_err(), "{id}: trailing byte accepted");
+        assert!(i.deserialize(&[]).is_err());
+        // the untouched bytes still restore
+        let d = i.deserialize(&bytes).unwrap();
+        assert_eq!(i.set_state(d), OK);
+        i.free_state(d);
+        i.free_state(s);
+        assert!(tried > 100, "{id}: {tried}");
+    }
+}
+
+#[test]
+fn a_forged_state_with_a_valid_checksum_is_revalidated() {
+    // the layer's own serializer on a doctored state: the checksum is right, the content is not
+    use fmi2_export::Instance;
+    use fmu_controllers::nmpc_fmus::NmpcFmu;
+    let fmu = Fmu::load("nmpc", xml::guid::<NmpcFmu>());
+    let i = fmu.instantiate("a", &fmu.guid);
+    i.initialize(&[]);
+    assert_eq!(i.do_step(0.0, 0.01), OK);
+    let s = i.get_state();
+    let bytes = i.serialize(s);
+    let mut core = Instance::<NmpcFmu>::deserialize_state(&bytes).unwrap();
+    // a horizon of 4e9 stages in the parameters: refused as `new` refuses it
+    core.values.set_real(fmu_controllers::nmpc_fmus::nmpc_vars::HORIZON, 4_278_190_100.0);
+    let forged = Instance::<NmpcFmu>::serialize_state(&core).unwrap();
+    let e = i.deserialize(&forged).unwrap_err();
+    assert_eq!(e, ERROR);
+    assert!(i.messages().iter().any(|m| m.contains("'N'") && m.contains("outside its range")), "{:?}", i.messages());
+    // a plant whose quaternion is not unit, and one whose sub-step would loop for ever
+    let p = plant();
+    let j = p.instantiate("p", &p.guid);
+    j.initialize(&[]);
+    let sp = j.get_state();
+    let bytes = j.serialize(sp);
+    let mut core = Instance::<QuadrotorFmu>::deserialize_state(&bytes).unwrap();
+    core.values.set_real(qv::SUBSTEP, 1e-12);
+    assert!(j.deserialize(&Instance::<QuadrotorFmu>::serialize_state(&core).unwrap()).is_err());
+    j.free_state(sp);
+    i.free_state(s);
+}
+
+#[test]
+fn no_call_can_hang_or_take_unbounded_work() {
+    for (id, guid) in [("quadrotor", xml::guid::<QuadrotorFmu>()), ("dryden_wind", xml::guid::<DrydenWindFmu>())] {
+        let fmu = Fmu::load(id, guid);
+        let i = fmu.instantiate("a", &fmu.guid);
+        i.initialize(&[]);
+        let t0 = std::time::Instant::now();
+        assert_eq!(i.do_step(0.0, 1e300), ERROR, "{id}");
+        assert!(t0.elapsed().as_secs_f64() < 1.0, "{id} took {:?}", t0.elapsed());
+        assert!(i.messages().iter().any(|m| m.contains("more than")), "{id}: {:?}", i.messages());
+    }
+    // h_sub below its range is refused where it is set
+    let p = plant();
+    let i = p.instantiate("a", &p.guid);
+    assert_eq!(i.set_reals(&[(qv::SUBSTEP, 1e-9)]), ERROR);
+}
+
+#[test]
+fn the_standard_exactly() {
+    let p = plant();
+    // a refused multi-value set changes nothing
+    let i = p.instantiate("a", &p.guid);
+    i.initialize(&[]);
+    assert_eq!(i.set_reals(&[(qv::OMEGA1, 150.0), (qv::X, 1.0)]), ERROR);
+    let j = p.instantiate("b", &p.guid);
+    j.initialize(&[]);
+    assert_eq!(j.set_reals(&[(qv::OMEGA1, 150.0), (qv::OMEGA2, f64::NAN)]), ERROR);
+    let k = p.instantiate("c", &p.guid);
+    k.initialize(&[]);
+    let omega = |x: &integration_tests::Instance| x.get_reals(&[qv::OMEGA1]);
+    assert_eq!(omega(&k).unwrap(), vec![0.0]);
+    assert_eq!(omega(&i).unwrap(), vec![0.0], "the refused set wrote omega[1]");
+    // outputs read after fmi2Terminate are the final ones: a free fall of 1 s
+    let f = p.instantiate("fall", &p.guid);
+    f.initialize(&[]);
+    for n in 0..100 {
+        assert_eq!(f.do_step(n as f64 * 0.01, 0.01), OK);
+    }
+    assert_eq!(f.terminate(), OK);
+    let z = f.get_reals(&[qv::Z]).unwrap()[0];
+    assert!((z + 0.5 * vehicle::GRAVITY).abs() < 0.01, "z after terminate: {z}");
+    // status calls and string calls follow the state machine
+    let s = p.instantiate("s", &p.guid);
+    assert_eq!(s.terminated_status(), ERROR, "fmi2GetBooleanStatus before initialization");
+    assert_eq!(s.last_time_status(), ERROR);
+    assert_eq!(s.get_no_strings(), ERROR, "fmi2GetString with nvr = 0 in the instantiated phase");
+    s.initialize(&[]);
+    assert_eq!(s.terminated_status(), OK);
+    assert_eq!(s.get_no_strings(), OK);
+    // the communication point: an absolute tolerance, not relative
+    assert_eq!(s.do_step(0.0, 0.0099999999999999985), OK);
+    assert_eq!(s.do_step(0.0099999999999999985, 0.01), OK);
+    let far = p.instantiate("far", &p.guid);
+    assert_eq!(far.setup(1e9), OK);
+    assert_eq!(far.enter_init(), OK);
+    assert_eq!(far.exit_init(), OK);
+    assert_eq!(far.do_step(1e9 + 0.5, 0.01), ERROR, "a 0.5 s mismatch at t = 1e9 accepted");
+    assert_eq!(far.do_step(1e9, 0.01), OK);
+}
+
+#[test]
+fn a_shorter_last_step_is_accepted_where_the_model_can_take_it() {
+    use fmu_controllers::cascade_fmus::PidFmu;
+    let pid = Fmu::load("pid", xml::guid::<PidFmu>());
+    // the controller declares a fixed step, and accepts the master's last step to the stop time
+    assert!((quadsim::catalog::all().into_iter().find(|e| e.identifier == "pid").unwrap().model_description)().contains(r#"canHandleVariableCommunicationStepSize="false""#));
+    let c = pid.instantiate("c", &pid.guid);
+    assert_eq!(c.setup_with_stop(0.0, 0.025), OK);
+    assert_eq!(c.enter_init(), OK);
+    assert_eq!(c.exit_init(), OK);
+    assert_eq!(c.do_step(0.0, 0.01), OK);
+    assert_eq!(c.do_step(0.01, 0.01), OK);
+    assert_eq!(c.do_step(0.02, 0.005), OK, "the last, shorter step");
+    let d = pid.instantiate("d", &pid.guid);
+    d.initialize(&[]);
+    assert_eq!(d.do_step(0.0, 0.005), ERROR, "a shorter step that is not the last");
+    // the wind runs its own sample grid: any step works
+    let w = Fmu::load("dryden_wind", xml::guid::<DrydenWindFmu>());
+    let i = w.instantiate("w", &w.guid);
+    i.initialize(&[]);
+    for (t, h) in [(0.0, 0.004), (0.004, 0.016), (0.02, 0.005)] {
+        assert_eq!(i.do_step(t, h), OK);
+    }
+}
+
+#[test]
+fn zero_turbulence_is_steady_wind_and_the_accuracy_guard_warns_only_at_initialization() {
+    let w = Fmu::load("dryden_wind", xml::guid::<DrydenWindFmu>());
+    for zero in [(wv::W20, 0.0), (wv::INTENSITY_SCALE, 0.0)] {
+        let i = w.instantiate("calm", &w.guid);
+        i.initialize(&[zero, (wv::MEAN_SPEED, 3.0)]);
+        for n in 0..100 {
+            assert_eq!(i.do_step(n as f64 * 0.01, 0.01), OK);
+        }
+        assert_eq!(i.get_reals(&[wv::WIND_VX, wv::WIND_VY, wv::WIND_VZ, wv::WIND_P]).unwrap(), vec![3.0, 0.0, 0.0, 0.0]);
+    }
+    // V_c moves into the inaccurate range during the run: the step's status stays fmi2OK
+    let i = w.instantiate("gusty", &w.guid);
+    i.initialize(&[]);
+    for n in 0..50 {
+        assert_eq!(i.set_reals(&[(wv::VX, 0.8 * n as f64)]), OK);
+        assert_eq!(i.do_step(n as f64 * 0.01, 0.01), OK, "step {n}");
+    }
+}
+
+#[test]
+fn initial_unknowns_list_their_real_dependencies() {
+    // the plant's position at initialization depends on no input (only parameters); the
+    // motors' rotor speeds on the commands: no tool has to assume an algebraic loop
+    let xml = xml::model_description::<QuadrotorFmu>();
+    let init = &xml[xml.find("<InitialUnknowns>").unwrap()..xml.find("</InitialUnknowns>").unwrap()];
+    let x_index = qv::X as usize + 1;
+    let line = init.lines().find(|l| l.contains(&format!("index=\"{x_index}\""))).unwrap();
+    let deps: Vec<usize> = line.split("dependencies=\"").nth(1).unwrap().split('"').next().unwrap().split_whitespace().map(|d| d.parse().unwrap()).collect();
+    assert!(deps.contains(&(qv::X0 as usize + 1)), "x depends on x0: {line}");
+    assert!(!deps.contains(&(qv::OMEGA1 as usize + 1)), "x does not feed through omega[1]: {line}");
 }

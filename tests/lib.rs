@@ -159,6 +159,27 @@ impl Instance<'_> {
         assert_eq!(unsafe { ser(self.c, s, buf.as_mut_ptr() as *mut c_char, n) }, fmi2Status::fmi2OK);
         buf
     }
+    pub fn setup_with_stop(&self, t0: f64, stop: f64) -> fmi2Status {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2Boolean, f64, f64, fmi2Boolean, f64) -> fmi2Status> = self.fmu.sym("fmi2SetupExperiment");
+        unsafe { f(self.c, 0, 0.0, t0, 1, stop) }
+    }
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`.
+    pub fn terminated_status(&self) -> fmi2Status {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status> = self.fmu.sym("fmi2GetBooleanStatus");
+        let mut v = 0;
+        unsafe { f(self.c, FMI2_TERMINATED, &mut v) }
+    }
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
+    pub fn last_time_status(&self) -> fmi2Status {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut f64) -> fmi2Status> = self.fmu.sym("fmi2GetRealStatus");
+        let mut v = 0.0;
+        unsafe { f(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut v) }
+    }
+    /// `fmi2GetString` with no variables.
+    pub fn get_no_strings(&self) -> fmi2Status {
+        let f: Symbol<unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut fmi2String) -> fmi2Status> = self.fmu.sym("fmi2GetString");
+        unsafe { f(self.c, std::ptr::null(), 0, std::ptr::null_mut()) }
+    }
     pub fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, fmi2Status> {
         let f: Symbol<unsafe extern "C" fn(fmi2Component, *const c_char, usize, *mut fmi2FMUstate) -> fmi2Status> = self.fmu.sym("fmi2DeSerializeFMUstate");
         let mut s: fmi2FMUstate = std::ptr::null_mut();
@@ -219,17 +240,24 @@ pub fn rewrite_fmu(src: &std::path::Path, dst: &std::path::Path, mut edit: impl 
 /// The hand-written C FMU `tests/fixtures/faulty.c`, compiled with the system C compiler and
 /// packed into `dir/faulty.fmu`.
 pub fn faulty_fmu(dir: &std::path::Path) -> PathBuf {
+    faulty_fmu_with(dir, "faulty.fmu", &[])
+}
+
+/// [`faulty_fmu`] compiled with extra C defines (e.g. `-DOMIT_DOSTEP`) into `dir/file`.
+pub fn faulty_fmu_with(dir: &std::path::Path, file: &str, defines: &[&str]) -> PathBuf {
     let fixtures = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fixtures");
-    let so = dir.join("faulty.so");
+    let so = dir.join(format!("{file}.so"));
     let cc = std::env::var("CC").unwrap_or_else(|_| "cc".into());
     let status = std::process::Command::new(&cc)
-        .args(["-shared", "-fPIC", "-O1", "-o"])
+        .args(["-shared", "-fPIC", "-O1"])
+        .args(defines)
+        .arg("-o")
         .arg(&so)
         .arg(fixtures.join("faulty.c"))
         .status()
         .unwrap_or_else(|e| panic!("cannot run the C compiler '{cc}' (needed for the faulty test FMU): {e}"));
     assert!(status.success(), "compiling faulty.c failed");
-    let fmu = dir.join("faulty.fmu");
+    let fmu = dir.join(file);
     let xml = std::fs::read(fixtures.join("faulty.xml")).unwrap();
     let bin = std::fs::read(&so).unwrap();
     let empty = dir.join("empty.zip");

@@ -109,7 +109,9 @@ fn a_vehicle_that_cannot_fly_is_reported_lost() {
     let r = execute(&scn, &o, &[]).unwrap();
     assert_eq!(r.metrics.status, Status::Lost);
     let loss = r.metrics.loss.clone().unwrap();
-    assert!(loss.time > 0.0 && loss.time < 2.0 && loss.reason.contains("position error"), "{loss:?}");
+    // the loss is declared when the error has stayed above 1 m for the scenario's 2 s: the
+    // vehicle sinks away within the first second, so the detection falls between 2 and 3 s
+    assert!(loss.time > 2.0 && loss.time < 3.0 && loss.reason.contains("position error above 1 m for 2 s"), "{loss:?}");
     // the binary exits with the lost code, and 0 with --allow-loss, writing the same metrics
     let exe: PathBuf = lib_dir().join("quadsim");
     let dir = tempfile::tempdir().unwrap();
@@ -460,16 +462,25 @@ fn the_committed_results_document_is_current() {
     // committed docs/RESULTS.md (every run is deterministic; regenerate with `quadsim report`)
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
     let doc = std::fs::read_to_string(root.join("docs/RESULTS.md")).expect("docs/RESULTS.md is committed");
-    for (scenario, controller) in [("ch4-nominal", "dsmc"), ("ch4-wind", "pid"), ("ch4-mismatch", "pid")] {
+    // one run per actuator setting of the chapter-4 table: ideal, rotor-saturated, rotor set
+    let cases: [(&str, &str, &str, Vec<(String, quadsim::scenario::Value)>); 3] = [
+        ("ch4-nominal", "dsmc", "", vec![]),
+        ("ch4-wind", "pid", "-saturated", vec![("motors.ideal".into(), quadsim::scenario::Value::Bool(false))]),
+        ("ch4-mismatch", "psmc", "-rotor-set", vec![("motors.ideal".into(), quadsim::scenario::Value::Bool(false)), ("ctrl.input_set".into(), quadsim::scenario::Value::Int(1))]),
+    ];
+    for (scenario, controller, variant, set) in cases {
         let scn = Scenario::load(scenario).unwrap().with_controller("ctrl", controller).unwrap();
-        let m = fly(&scn, &opts(None), &[]).metrics;
-        let path = root.join(format!("docs/results/{scenario}-{controller}/metrics.json"));
-        let committed: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let mut o = opts(None);
+        o.set = set;
+        let m = execute(&scn, &o, &[]).unwrap().metrics;
+        let path = root.join(format!("docs/results/{scenario}-{controller}{variant}/metrics.json"));
+        let committed: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))).unwrap();
         for (name, now) in [("prmse_cm", m.prmse_cm.unwrap()), ("armse_deg", m.armse_deg.unwrap())] {
             let then = committed[name].as_f64().unwrap_or_else(|| panic!("{}: no {name}", path.display()));
             assert!((now - then).abs() <= 1e-9 * then.abs().max(1.0), "{scenario} with {controller}: {name} is {now} now, {then} in {} (rerun quadsim report)", path.display());
         }
-        let row = format!("| {} | {:.3} | {:.3} |", controller.to_uppercase(), m.prmse_cm.unwrap(), m.armse_deg.unwrap());
-        assert!(doc.contains(&row), "docs/RESULTS.md lacks the row '{row}' (rerun quadsim report)");
+        assert_eq!(committed["status"].as_str(), Some(m.status.name()), "{}", path.display());
+        let cell = format!("{:.2} cm, {:.2}°", m.prmse_cm.unwrap(), m.armse_deg.unwrap());
+        assert!(doc.contains(&cell), "docs/RESULTS.md lacks '{cell}' for {scenario} {controller}{variant} (rerun quadsim report)");
     }
 }

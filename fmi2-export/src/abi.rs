@@ -235,11 +235,16 @@ pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
     }
 }
 
+/// Our models have no String variables: a call with none follows the state machine of the
+/// other getters and succeeds; a value reference is refused.
 pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, _value: *mut fmi2String) -> fmi2Status {
     unsafe {
-        with::<M>(c, "fmi2GetString", |_| match slice(vr, n)?.first() {
-            None => Ok(fmi2Status::fmi2OK),
-            Some(vr) => Err(Fail::Refused(format!("value reference {vr} is not a String variable ({} has none)", M::IDENTIFIER))),
+        with::<M>(c, "fmi2GetString", |i| {
+            i.require_get()?;
+            match slice(vr, n)?.first() {
+                None => Ok(fmi2Status::fmi2OK),
+                Some(vr) => Err(Fail::Refused(format!("value reference {vr} is not a String variable ({} has none)", M::IDENTIFIER))),
+            }
         })
     }
 }
@@ -262,7 +267,16 @@ pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueRefere
 }
 
 pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, _value: *const fmi2String) -> fmi2Status {
-    unsafe { get_string::<M>(c, vr, n, std::ptr::null_mut()) }
+    unsafe {
+        with::<M>(c, "fmi2SetString", |i| {
+            // the setters' phases, with nothing to set
+            i.set(&[], crate::Kind::Real, |_| 0.0)?;
+            match slice(vr, n)?.first() {
+                None => Ok(fmi2Status::fmi2OK),
+                Some(vr) => Err(Fail::Refused(format!("value reference {vr} is not a String variable ({} has none)", M::IDENTIFIER))),
+            }
+        })
+    }
 }
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
@@ -361,6 +375,7 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_
 pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
     unsafe {
         with::<M>(c, "fmi2GetStatus", |i| {
+            i.require_status()?;
             if kind == FMI2_DO_STEP_STATUS && !value.is_null() {
                 // Steps are synchronous: the last one has completed.
                 *value = if i.phase() == Phase::Error { fmi2Status::fmi2Error } else { fmi2Status::fmi2OK };
@@ -374,6 +389,7 @@ pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value
 pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
     unsafe {
         with::<M>(c, "fmi2GetRealStatus", |i| {
+            i.require_status()?;
             if kind == FMI2_LAST_SUCCESSFUL_TIME && !value.is_null() {
                 *value = i.time();
                 return Ok(fmi2Status::fmi2OK);
@@ -384,12 +400,18 @@ pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, 
 }
 
 pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
-    unsafe { with::<M>(c, "fmi2GetIntegerStatus", |_| Ok(fmi2Status::fmi2Discard)) }
+    unsafe {
+        with::<M>(c, "fmi2GetIntegerStatus", |i| {
+            i.require_status()?;
+            Ok(fmi2Status::fmi2Discard)
+        })
+    }
 }
 
 pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
     unsafe {
-        with::<M>(c, "fmi2GetBooleanStatus", |_| {
+        with::<M>(c, "fmi2GetBooleanStatus", |i| {
+            i.require_status()?;
             if kind == FMI2_TERMINATED && !value.is_null() {
                 *value = FMI2_FALSE; // the slave never asks to end the simulation
                 return Ok(fmi2Status::fmi2OK);
@@ -400,7 +422,12 @@ pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKin
 }
 
 pub unsafe fn get_string_status<M: Model>(c: fmi2Component, _kind: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
-    unsafe { with::<M>(c, "fmi2GetStringStatus", |_| Ok(fmi2Status::fmi2Discard)) }
+    unsafe {
+        with::<M>(c, "fmi2GetStringStatus", |i| {
+            i.require_status()?;
+            Ok(fmi2Status::fmi2Discard)
+        })
+    }
 }
 
 /// Stamp the 34 FMI 2.0 Co-Simulation functions for model type `$m`. Use it exactly once,

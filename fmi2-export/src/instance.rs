@@ -9,7 +9,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::model::Model;
+use crate::model::{Experiment, Model};
 use crate::types::fmi2Status;
 use crate::values::Values;
 use crate::variables::{Causality, Kind, Variable};
@@ -42,6 +42,7 @@ pub struct Core<M> {
     pub values: Values,
     pub model: Option<M>,
     pub start_time: f64,
+    pub stop_time: Option<f64>,
     pub time: f64,
     /// Inputs or parameters changed since the outputs were computed.
     pub dirty: bool,
@@ -54,6 +55,7 @@ impl<M: Model> Core<M> {
             values: Values::from_start(M::VARIABLES),
             model: None,
             start_time: 0.0,
+            stop_time: None,
             time: 0.0,
             dirty: true,
         }
@@ -63,7 +65,23 @@ impl<M: Model> Core<M> {
 /// A log sink: (status, category, message).
 pub type LogFn = Box<dyn FnMut(fmi2Status, &str, &str)>;
 
-const SERIAL_MAGIC: &[u8; 8] = b"FMI2XST1";
+const SERIAL_MAGIC: &[u8; 8] = b"FMI2XST2";
+
+/// The tolerance on times a master passes (the communication point, the stop time): an
+/// absolute 1e-9 s plus four ulps of the time, so that `0.0099999999999999985` is 0.01 but a
+/// 0.5 s mismatch at t = 1e9 is not accepted (a relative tolerance would).
+pub fn time_tolerance(t: f64) -> f64 {
+    let ulp = f64::from_bits(t.abs().to_bits() + 1) - t.abs();
+    1e-9 + 4.0 * ulp
+}
+
+/// bincode's options for the FMU state: fixed-width integers (as `bincode::serialize`), a
+/// size limit of the buffer's length (a corrupted length field cannot make it allocate
+/// more), and no trailing bytes.
+fn bincode_options(limit: usize) -> impl bincode::Options {
+    use bincode::Options;
+    bincode::DefaultOptions::new().with_fixint_encoding().with_limit(limit as u64).reject_trailing_bytes()
+}
 
 pub struct Instance<M: Model> {
     pub name: String,
@@ -172,6 +190,9 @@ impl<M: Model> Instance<M> {
             self.log(fmi2Status::fmi2Warning, &format!("{function}: {w}"));
             status = status.max(fmi2Status::fmi2Warning);
         }
+        for n in self.core.values.take_notes() {
+            self.log(fmi2Status::fmi2OK, &format!("{function}: {n}"));
+        }
         status
     }
 
@@ -217,11 +238,12 @@ impl<M: Model> Instance<M> {
             return Err(Fail::Refused(format!("startTime {start_time} is not finite")));
         }
         if let Some(stop) = stop_time {
-            if !(stop >= start_time) {
-                return Err(Fail::Refused(format!("stopTime {stop} is before startTime {start_time}")));
+            if !(stop >= start_time && stop.is_finite()) {
+                return Err(Fail::Refused(format!("stopTime {stop} must be finite and not before startTime {start_time}")));
             }
         }
         self.core.start_time = start_time;
+        self.core.stop_time = stop_time;
         self.core.time = start_time;
         Ok(fmi2Status::fmi2OK)
     }
@@ -241,8 +263,11 @@ impl<M: Model> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
+    /// `fmi2Terminate`: the outputs are brought up to date first, so that what a master reads
+    /// after terminating is the final state, not a stale one.
     pub fn terminate(&mut self) -> CallResult {
         self.require(&[Phase::StepComplete])?;
+        self.refresh_outputs()?;
         self.core.phase = Phase::Terminated;
         Ok(fmi2Status::fmi2OK)
     }
@@ -256,7 +281,8 @@ impl<M: Model> Instance<M> {
     fn refresh_outputs(&mut self) -> Result<(), Fail> {
         let core = &mut self.core;
         if core.model.is_none() || (core.phase == Phase::InitializationMode && core.dirty) {
-            core.model = Some(M::new(&mut core.values, core.start_time).map_err(|e| Fail::Failed(e.0))?);
+            let experiment = Experiment { start: core.start_time, stop: core.stop_time };
+            core.model = Some(M::new(&mut core.values, &experiment).map_err(|e| Fail::Failed(e.0))?);
             core.dirty = true;
         }
         if core.dirty {
@@ -281,8 +307,19 @@ impl<M: Model> Instance<M> {
         Ok(v)
     }
 
+    /// The phases where `fmi2Get*` (and `fmi2GetString` with no variables) may be called.
+    pub(crate) fn require_get(&self) -> Result<(), Fail> {
+        self.require(&[Phase::InitializationMode, Phase::StepComplete, Phase::Terminated, Phase::Error])
+    }
+
+    /// The phases where `fmi2Get*Status` may be called (FMI 2.0 §4.2.4: after initialization,
+    /// not in the error phase).
+    pub fn require_status(&self) -> Result<(), Fail> {
+        self.require(&[Phase::StepComplete, Phase::Terminated])
+    }
+
     pub(crate) fn get(&mut self, vrs: &[u32], kind: Kind, mut out: impl FnMut(usize, f64)) -> CallResult {
-        self.require(&[Phase::InitializationMode, Phase::StepComplete, Phase::Terminated, Phase::Error])?;
+        self.require_get()?;
         for &vr in vrs {
             Self::variable(vr, kind)?;
         }
@@ -295,6 +332,8 @@ impl<M: Model> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
+    /// `fmi2Set*`: every value is checked before any is written, so a refused call changes
+    /// nothing (FMI 2.0 §2.1.7).
     pub(crate) fn set(&mut self, vrs: &[u32], kind: Kind, value: impl Fn(usize) -> f64) -> CallResult {
         self.require(&[Phase::Instantiated, Phase::InitializationMode, Phase::StepComplete])?;
         let initializing = self.core.phase != Phase::StepComplete;
@@ -310,19 +349,12 @@ impl<M: Model> Instance<M> {
                     v.name
                 )));
             }
-            if !x.is_finite() {
-                return Err(Fail::Failed(format!("non-finite value {x} for '{}' rejected", v.name)));
-            }
-            if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
-                return Err(Fail::Failed(format!(
-                    "value {x} for '{}' outside its range [{}, {}] ({})",
-                    v.name,
-                    v.min.map_or("-inf".into(), xml::format_real),
-                    v.max.map_or("inf".into(), xml::format_real),
-                    v.unit
-                )));
-            }
-            self.core.values.set_real(vr, x);
+            check_value(v, x).map_err(Fail::Failed)?;
+        }
+        for (i, &vr) in vrs.iter().enumerate() {
+            self.core.values.set_real(vr, value(i));
+        }
+        if !vrs.is_empty() {
             self.core.dirty = true;
         }
         Ok(fmi2Status::fmi2OK)
@@ -347,17 +379,21 @@ impl<M: Model> Instance<M> {
         self.set(vrs, Kind::Boolean, |i| if values[i] { 1.0 } else { 0.0 })
     }
 
-    /// `fmi2DoStep`: advance from `t` (which must be the instance's time) by `h`.
+    /// `fmi2DoStep`: advance from `t` (which must be the instance's time, to
+    /// [`time_tolerance`]) by `h`.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         self.require(&[Phase::StepComplete])?;
         if !(h.is_finite() && h > 0.0) {
             return Err(Fail::Refused(format!("communicationStepSize {h} must be positive and finite")));
         }
         let now = self.core.time;
-        if !t.is_finite() || (t - now).abs() > 1e-9 * now.abs().max(1.0) {
+        if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
             return Err(Fail::Refused(format!(
                 "currentCommunicationPoint {t} does not match the instance's time {now}"
             )));
+        }
+        if !(t + h).is_finite() {
+            return Err(Fail::Refused(format!("t + h = {} is not finite", t + h)));
         }
         let core = &mut self.core;
         let model = core.model.as_mut().expect("built at initialization");
@@ -382,34 +418,108 @@ impl<M: Model> Instance<M> {
         Ok(fmi2Status::fmi2OK)
     }
 
-    /// Bytes of a state: a magic, the model identifier and GUID, then the state itself.
+    /// Bytes of a state: a magic, the model identifier and GUID, the state itself, and a
+    /// CRC-32 of everything before it.
     pub fn serialize_state(state: &Core<M>) -> Result<Vec<u8>, Fail> {
+        use bincode::Options;
         let mut bytes = Vec::new();
         bytes.extend_from_slice(SERIAL_MAGIC);
         let header = format!("{}\n{}\n", M::IDENTIFIER, xml::guid::<M>());
         bytes.extend_from_slice(&(header.len() as u32).to_le_bytes());
         bytes.extend_from_slice(header.as_bytes());
-        bincode::serialize_into(&mut bytes, state)
+        bincode_options(usize::MAX)
+            .serialize_into(&mut bytes, state)
             .map_err(|e| Fail::Refused(format!("cannot serialize the FMU state: {e}")))?;
+        let crc = crc32fast::hash(&bytes);
+        bytes.extend_from_slice(&crc.to_le_bytes());
         Ok(bytes)
     }
 
+    /// The state of `bytes`, only if it is whole (checksum, no trailing bytes) and valid: the
+    /// values pass the table's checks, and the model is one `new` and [`Model::restore`] accept.
     pub fn deserialize_state(bytes: &[u8]) -> Result<Core<M>, Fail> {
+        use bincode::Options;
         let bad = |why: &str| Fail::Refused(format!("serialized FMU state refused: {why}"));
-        let rest = bytes.strip_prefix(SERIAL_MAGIC.as_slice()).ok_or_else(|| bad("not a state of this layer"))?;
+        let body_len = bytes.len().checked_sub(4).ok_or_else(|| bad("truncated"))?;
+        let (body, crc) = bytes.split_at(body_len);
+        if crc32fast::hash(body).to_le_bytes() != crc {
+            return Err(bad("checksum mismatch (corrupted or truncated)"));
+        }
+        let rest = body.strip_prefix(SERIAL_MAGIC.as_slice()).ok_or_else(|| bad("not a state of this layer"))?;
         let len = u32::from_le_bytes(rest.get(..4).ok_or_else(|| bad("truncated"))?.try_into().expect("4 bytes")) as usize;
-        let header = rest.get(4..4 + len).ok_or_else(|| bad("truncated"))?;
+        let header = rest.get(4..4usize.saturating_add(len)).ok_or_else(|| bad("truncated"))?;
         let expected = format!("{}\n{}\n", M::IDENTIFIER, xml::guid::<M>());
         if header != expected.as_bytes() {
             return Err(bad(&format!("it belongs to another FMU or build (expected {})", M::IDENTIFIER)));
         }
-        let core: Core<M> =
-            bincode::deserialize(&rest[4 + len..]).map_err(|e| bad(&format!("corrupt ({e})")))?;
+        let payload = &rest[4 + len..];
+        let core: Core<M> = bincode_options(payload.len()).deserialize(payload).map_err(|e| bad(&format!("corrupt ({e})")))?;
+        Self::validate(core).map_err(|why| bad(&why))
+    }
+
+    /// Accept a stored state only as `new` and `restore` would build it.
+    fn validate(mut core: Core<M>) -> Result<Core<M>, String> {
         if core.values.len() != M::VARIABLES.len() {
-            return Err(bad("wrong number of variables"));
+            return Err("wrong number of variables".into());
         }
+        for (vr, v) in M::VARIABLES.iter().enumerate() {
+            let x = core.values.real(vr as u32);
+            if v.causality == Causality::Output {
+                if !x.is_finite() {
+                    return Err(format!("output '{}' = {x} is not finite", v.name));
+                }
+            } else {
+                check_value(v, x)?;
+            }
+        }
+        if !(core.start_time.is_finite() && core.time.is_finite() && core.time >= core.start_time) {
+            return Err(format!("times (start {}, now {}) are not finite or out of order", core.start_time, core.time));
+        }
+        if let Some(stop) = core.stop_time {
+            if !(stop.is_finite() && stop >= core.start_time) {
+                return Err(format!("stop time {stop} is not finite or before the start"));
+            }
+        }
+        match (core.phase, core.model.take()) {
+            (Phase::Instantiated, Some(_)) => return Err("a model in the instantiated phase".into()),
+            (Phase::StepComplete | Phase::Terminated, None) => return Err("no model after initialization".into()),
+            (_, Some(stored)) => {
+                let experiment = Experiment { start: core.start_time, stop: core.stop_time };
+                let fresh = M::new(&mut core.values.clone(), &experiment).map_err(|e| format!("its parameters are refused: {e}"))?;
+                core.model = Some(M::restore(fresh, stored).map_err(|e| e.0)?);
+            }
+            (_, None) => {}
+        }
+        // outputs are recomputed before they are next read
+        core.dirty = true;
         Ok(core)
     }
+}
+
+/// The checks every value of a variable passes (integral for Integer and Boolean, finite, in
+/// range); the message names the variable.
+fn check_value(v: &Variable, x: f64) -> Result<(), String> {
+    if !x.is_finite() {
+        return Err(format!("non-finite value {x} for '{}' rejected", v.name));
+    }
+    if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
+        return Err(format!(
+            "value {x} for '{}' outside its range [{}, {}] ({})",
+            v.name,
+            v.min.map_or("-inf".into(), xml::format_real),
+            v.max.map_or("inf".into(), xml::format_real),
+            v.unit
+        ));
+    }
+    let integral = match v.kind {
+        Kind::Real => true,
+        Kind::Integer => x.fract() == 0.0 && x.abs() <= i32::MAX as f64,
+        Kind::Boolean => x == 0.0 || x == 1.0,
+    };
+    if !integral {
+        return Err(format!("value {x} for {:?} variable '{}' is not one of its values", v.kind, v.name));
+    }
+    Ok(())
 }
 
 fn check_outputs<M: Model>(values: &Values, t: f64) -> Result<(), Fail> {

@@ -26,7 +26,7 @@ pub mod variables;
 pub mod xml;
 
 pub use instance::{Fail, Instance, Phase};
-pub use model::{positive, Model, ModelError};
+pub use model::{all_finite, finite, positive, Experiment, Model, ModelError};
 pub use values::Values;
 pub use variables::{Causality, Dependencies, Kind, Variability, Variable};
 

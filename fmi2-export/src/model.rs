@@ -25,6 +25,21 @@ impl std::fmt::Display for ModelError {
 
 impl std::error::Error for ModelError {}
 
+/// The experiment of `fmi2SetupExperiment`: start time and, if the master gave one, stop time (s).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Experiment {
+    pub start: f64,
+    pub stop: Option<f64>,
+}
+
+impl Experiment {
+    /// Does a step from `t` by `h` end at the stop time (the last, possibly shorter, step a
+    /// master takes to meet it)?
+    pub fn ends_at_stop(&self, t: f64, h: f64) -> bool {
+        self.stop.is_some_and(|s| (t + h - s).abs() <= crate::instance::time_tolerance(s))
+    }
+}
+
 /// A co-simulation model: its declaration plus its physics.
 ///
 /// Lifecycle as the export layer drives it:
@@ -36,9 +51,16 @@ impl std::error::Error for ModelError {}
 /// - `step` advances the state from `t` to `t + h` with the inputs held (reading the inputs
 ///   itself: outputs are not refreshed before a step).
 ///
+/// - `restore` accepts a deserialized FMU state (`fmi2DeSerializeFMUstate`) only if it is one
+///   the model could have reached: the layer builds `fresh` with `new` from the stored values
+///   (so the parameters pass exactly the checks `new` makes), and the model takes its
+///   configuration from `fresh` and only its dynamic state from `stored`, after checking it
+///   (sizes, ranges, finiteness). A corrupted or forged state is refused, never run.
+///
 /// The whole model value is the FMU state: `Clone` for `fmi2GetFMUstate`, serde for
 /// serialization. It must therefore own everything that influences its future (RNG states,
-/// warm starts, ...), and nothing global.
+/// warm starts, ...), and nothing global. Work per call must be bounded: a step that would
+/// need more than a model's documented cap of sub-steps is an error, not a hang.
 pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     /// `modelIdentifier`: the shared library is `binaries/linux64/<IDENTIFIER>.so`.
     const IDENTIFIER: &'static str;
@@ -46,8 +68,13 @@ pub trait Model: Clone + Serialize + DeserializeOwned + 'static {
     const DESCRIPTION: &'static str;
     /// The variable table (see [`crate::variables!`]).
     const VARIABLES: &'static [Variable];
+    /// `canHandleVariableCommunicationStepSize`: may the communication step change between
+    /// calls? (A model that must step at a fixed period says false; it may still accept the
+    /// master's shorter last step to the stop time, see [`Experiment::ends_at_stop`].)
+    const VARIABLE_STEP: bool = true;
 
-    fn new(values: &mut Values, start_time: f64) -> Result<Self, ModelError>;
+    fn new(values: &mut Values, experiment: &Experiment) -> Result<Self, ModelError>;
+    fn restore(fresh: Self, stored: Self) -> Result<Self, ModelError>;
     fn outputs(&mut self, t: f64, values: &mut Values) -> Result<(), ModelError>;
     fn step(&mut self, t: f64, h: f64, values: &mut Values) -> Result<(), ModelError>;
 }
@@ -61,4 +88,21 @@ pub fn positive(vars: &[Variable], values: &Values, vr: u32) -> Result<f64, Mode
     } else {
         Err(ModelError::new(format!("'{}' must be > 0, got {x}", vars[vr as usize].name)))
     }
+}
+
+/// `x` if it is finite, else an error naming `what` (for [`Model::restore`]).
+pub fn finite(what: &str, x: f64) -> Result<f64, ModelError> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(ModelError::new(format!("stored state: {what} = {x} is not finite")))
+    }
+}
+
+/// Every value finite, else an error naming `what`.
+pub fn all_finite<'a>(what: &str, xs: impl IntoIterator<Item = &'a f64>) -> Result<(), ModelError> {
+    for x in xs {
+        finite(what, *x)?;
+    }
+    Ok(())
 }

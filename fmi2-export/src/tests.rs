@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::instance::{Fail, Instance, Phase};
 use crate::types::fmi2Status;
-use crate::{xml, Model, ModelError, Values, Variable};
+use crate::{finite, xml, Experiment, Model, ModelError, Values, Variable};
 
 mod vars {
     use crate::Variable;
@@ -31,11 +31,14 @@ impl Model for Integrator {
     const IDENTIFIER: &'static str = "integrator";
     const DESCRIPTION: &'static str = "Test model";
     const VARIABLES: &'static [Variable] = vars::VARIABLES;
-    fn new(v: &mut Values, _t0: f64) -> Result<Self, ModelError> {
+    fn new(v: &mut Values, _e: &Experiment) -> Result<Self, ModelError> {
         if v.real(vars::GAIN) == 0.0 {
             return Err(ModelError::new("parameter 'gain' must not be 0"));
         }
         Ok(Integrator { gain: v.real(vars::GAIN), x: 0.0 })
+    }
+    fn restore(fresh: Self, stored: Self) -> Result<Self, ModelError> {
+        Ok(Integrator { x: finite("x", stored.x)?, ..fresh })
     }
     fn outputs(&mut self, _t: f64, v: &mut Values) -> Result<(), ModelError> {
         v.set_real(vars::Y, self.gain * v.real(vars::U));
@@ -266,8 +269,11 @@ impl Model for Redescribed {
     const IDENTIFIER: &'static str = "integrator";
     const DESCRIPTION: &'static str = "Test model";
     const VARIABLES: &'static [Variable] = REDESCRIBED;
-    fn new(v: &mut Values, t0: f64) -> Result<Self, ModelError> {
-        Integrator::new(v, t0).map(Redescribed)
+    fn new(v: &mut Values, e: &Experiment) -> Result<Self, ModelError> {
+        Integrator::new(v, e).map(Redescribed)
+    }
+    fn restore(fresh: Self, stored: Self) -> Result<Self, ModelError> {
+        Integrator::restore(fresh.0, stored.0).map(Redescribed)
     }
     fn outputs(&mut self, t: f64, v: &mut Values) -> Result<(), ModelError> {
         self.0.outputs(t, v)

@@ -12,6 +12,9 @@ pub struct Values {
     /// Warnings a model raised during the current call; the layer logs and drains them.
     #[serde(skip)]
     warnings: Vec<String>,
+    /// Notes (information that does not change the call's status); logged with `logAll`.
+    #[serde(skip)]
+    notes: Vec<String>,
 }
 
 impl Values {
@@ -20,6 +23,7 @@ impl Values {
         Values {
             slots: vars.iter().map(|v| v.start).collect(),
             warnings: Vec::new(),
+            notes: Vec::new(),
         }
     }
     pub fn len(&self) -> usize {
@@ -67,6 +71,14 @@ impl Values {
     }
     pub(crate) fn take_warnings(&mut self) -> Vec<String> {
         std::mem::take(&mut self.warnings)
+    }
+    /// Report information that does not change the call's status (logged with `logAll` when
+    /// the master turned logging on).
+    pub fn note(&mut self, msg: impl Into<String>) {
+        self.notes.push(msg.into());
+    }
+    pub(crate) fn take_notes(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.notes)
     }
     #[inline]
     pub fn set_reals(&mut self, first: u32, xs: &[f64]) {

@@ -161,7 +161,8 @@ fn write_document<M: Model>(guid: &str) -> String {
     );
     let _ = writeln!(
         x,
-        r#"  <CoSimulation modelIdentifier="{id}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#
+        r#"  <CoSimulation modelIdentifier="{id}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="{}" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
+        M::VARIABLE_STEP
     );
     // Units, in order of first use.
     let mut units: Vec<&str> = Vec::new();
@@ -276,9 +277,22 @@ fn write_document<M: Model>(guid: &str) -> String {
             let _ = writeln!(x, r#"      <Unknown index="{}" dependencies="{}"/>"#, i + 1, deps.join(" "));
         }
         let _ = writeln!(x, "    </Outputs>");
+        // at initialization an output depends on the inputs it feeds through and on the
+        // parameters (the knowns with initial="exact"); listing them keeps tools from
+        // assuming every input, which makes an algebraic loop of any closed loop
+        let parameters: Vec<usize> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Parameter).map(|(i, _)| i + 1).collect();
         let _ = writeln!(x, "    <InitialUnknowns>");
-        for (i, _) in &outputs {
-            let _ = writeln!(x, r#"      <Unknown index="{}"/>"#, i + 1);
+        for (i, v) in &outputs {
+            let mut deps: Vec<usize> = match v.dependencies {
+                Dependencies::None => vec![],
+                Dependencies::AllInputs => inputs.clone(),
+                Dependencies::Inputs(list) => list.iter().map(|&vr| vr as usize + 1).collect(),
+            };
+            deps.extend(&parameters);
+            deps.sort_unstable();
+            deps.dedup();
+            let deps: Vec<String> = deps.iter().map(|d| d.to_string()).collect();
+            let _ = writeln!(x, r#"      <Unknown index="{}" dependencies="{}"/>"#, i + 1, deps.join(" "));
         }
         let _ = writeln!(x, "    </InitialUnknowns>");
     }

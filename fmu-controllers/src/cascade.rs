@@ -4,7 +4,11 @@
 //! 1. the position channels `i = 0, 1, 2` (x, y, z) give virtual accelerations `v1, v2, v3`
 //!    (gravity included) from `e = r - x`, `e' = r' - x'` and the drift `f_i` of SPEC §3.2;
 //! 2. [`thrust_and_attitude`] turns them into `T` and `phi_d, theta_d` (exact Z-Y-X inverse, with
-//!    the tilt clamp); `psi_d` is the trajectory's heading;
+//!    the tilt clamp) for the vehicle's measured heading `psi`, so that the thrust points along
+//!    `v` whatever the yaw error (SPEC §7.1 writes the inverse with `psi_d`; the two agree when
+//!    the yaw tracks, and the measured heading keeps the position loop right when it cannot,
+//!    e.g. under ch4-mismatch's yaw bias at 99% of the yaw authority; `desired_heading_tilt`
+//!    gives the literal form); `psi_d` is the trajectory's heading;
 //! 3. the attitude channels `i = 3, 4, 5` (phi, theta, psi) track them with virtual angular
 //!    accelerations `v4, v5, v6`, and `tau = J v`.
 //!
@@ -25,7 +29,7 @@ use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
 use crate::attitude::{limited_thrust_and_attitude, wrap_pi, TiltLimit};
-use crate::controller::{Command, Controller, DesignModel, InputLimits, State};
+use crate::controller::{finite_state, Command, Controller, DesignModel, InputLimits, Resume, State};
 use crate::trajectory::Trajectory;
 
 /// Everything a channel law sees at one step.
@@ -55,6 +59,19 @@ pub trait Law: Clone + Serialize + DeserializeOwned {
     /// Advance the law's own state of channel `i` over one control step `h`; `limited` says
     /// that a limit changed the channel's command (integrators should not wind up).
     fn advance(&mut self, i: usize, c: &Channel, h: f64, limited: bool);
+    /// Take the law's dynamic state (integrals) from a stored copy, checked ([`Resume`]).
+    fn resume(&mut self, stored: &Self) -> Result<(), String>;
+}
+
+impl<L: Law> Resume for Cascade<L> {
+    fn resume(&mut self, stored: &Self) -> Result<(), String> {
+        finite_state("the desired-angle filter", stored.previous.iter().flatten().chain(&stored.rates))?;
+        self.law.resume(&stored.law)?;
+        self.previous = stored.previous;
+        self.rates = stored.rates;
+        self.cache = None;
+        Ok(())
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -71,6 +88,9 @@ pub struct CascadeSettings {
     pub command_limits: [f64; 3],
     /// The set the command is finally made to lie in (by default the rotor set).
     pub inputs: InputLimits,
+    /// Compute `phi_d, theta_d` for the desired heading `psi_d` (SPEC §7.1 literally) instead
+    /// of the measured one.
+    pub desired_heading_tilt: bool,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -138,7 +158,11 @@ impl<L: Law> Cascade<L> {
             v[i] = self.law.control(i, &c, h);
             channels[i] = c;
         }
-        let (thrust, desired, pos_limited) = limited_thrust_and_attitude(v, r.psi, s.model.mass, &s.limit);
+        // the tilt that points the thrust along v, for the heading the vehicle has (or, with
+        // `desired_heading_tilt`, for the desired one, as SPEC §7.1 writes it)
+        let heading = if s.desired_heading_tilt { r.psi } else { x.euler.z };
+        let (thrust, mut desired, pos_limited) = limited_thrust_and_attitude(v, heading, s.model.mass, &s.limit);
+        desired.z = r.psi;
         let mut desired_rates = [0.0; 2];
         if s.desired_rates {
             if let Some(prev) = self.previous {
@@ -249,6 +273,12 @@ impl Law for Ibc {
             self.integral[i] += c.e * h;
         }
     }
+
+    fn resume(&mut self, stored: &Self) -> Result<(), String> {
+        finite_state("the IBC integrals", &stored.integral)?;
+        self.integral = stored.integral;
+        Ok(())
+    }
 }
 
 /// Sliding mode (SPEC §7.1, thesis §3.4 with erratum 7): `S = e' + lambda e`,
@@ -275,6 +305,10 @@ impl Law for Smc {
     }
 
     fn advance(&mut self, _i: usize, _c: &Channel, _h: f64, _limited: bool) {}
+
+    fn resume(&mut self, _stored: &Self) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// Discrete sliding mode (SPEC §7.1, thesis §4.2 with erratum 9): `s[k] = e'[k] + lambda e[k]`,
@@ -310,6 +344,10 @@ impl Law for Dsmc {
     }
 
     fn advance(&mut self, _i: usize, _c: &Channel, _h: f64, _limited: bool) {}
+
+    fn resume(&mut self, _stored: &Self) -> Result<(), String> {
+        Ok(())
+    }
 }
 
 /// PID cascade (SPEC §7.1, the thesis' ch. 5 flight-test structure; gains are ours):
@@ -375,5 +413,12 @@ impl Law for Pid {
         if i >= 3 {
             self.previous_rate_error[i - 3] = Some(input);
         }
+    }
+
+    fn resume(&mut self, stored: &Self) -> Result<(), String> {
+        finite_state("the PID integrals", stored.integral.iter().chain(stored.previous_rate_error.iter().flatten()))?;
+        self.integral = stored.integral;
+        self.previous_rate_error = stored.previous_rate_error;
+        Ok(())
     }
 }

@@ -297,60 +297,47 @@ impl Declaration for PidDecl {
 
 pub type PidFmu = ControllerFmu<PidDecl>;
 
-/// The laws with the FMUs' default gains (read from the variable tables), and the thesis'
-/// original gains where ours differ.
+/// The laws with the FMUs' default gains (read from the variable tables), and with the thesis'
+/// original gains (`thesis_gains.toml`, the one source of them).
+#[cfg(test)]
 pub mod defaults {
     use super::*;
 
-    fn law<D: Declaration<C = Cascade<L>>, L: Law>() -> L {
-        let v = Values::from_start(D::VARIABLES);
+    /// The law of `D` with its defaults and `set` applied by parameter name.
+    pub fn law_with<D: Declaration<C = Cascade<L>>, L: Law>(set: &[(String, f64)]) -> L {
+        let mut v = Values::from_start(D::VARIABLES);
+        for (name, x) in set {
+            let vr = D::VARIABLES.iter().position(|var| var.name == name).unwrap_or_else(|| panic!("{} has no parameter {name}", D::IDENTIFIER));
+            v.set_real(vr as u32, *x);
+        }
         let s = crate::shell::settings(&v).expect("default settings");
-        D::build(&v, s).expect("default gains").law
+        D::build(&v, s).expect("gains").law
+    }
+
+    /// The thesis' gains of `controller` as parameter settings.
+    pub fn thesis(controller: &str) -> Vec<(String, f64)> {
+        let t: toml::Table = toml::from_str(include_str!("../thesis_gains.toml")).expect("thesis_gains.toml");
+        t[controller].as_table().expect("a table per controller").iter().map(|(k, v)| (k.clone(), v.as_float().expect("a number"))).collect()
     }
 
     pub fn ibc() -> Ibc {
-        law::<IbcDecl, Ibc>()
+        law_with::<IbcDecl, Ibc>(&[])
     }
 
     pub fn smc() -> Smc {
-        law::<SmcDecl, Smc>()
+        law_with::<SmcDecl, Smc>(&[])
     }
 
     pub fn dsmc() -> Dsmc {
-        law::<DsmcDecl, Dsmc>()
+        law_with::<DsmcDecl, Dsmc>(&[])
     }
 
     pub fn pid() -> Pid {
-        law::<PidDecl, Pid>()
+        law_with::<PidDecl, Pid>(&[])
     }
 
     /// SMC with the gains of thesis §3.4.3 (SPEC §7.1).
     pub fn smc_thesis() -> Smc {
-        Smc {
-            lambda: [20.0, 20.0, 35.0, 10.0, 10.0, 1e-5],
-            kappa: [5.0, 5.0, 3.0, 0.7, 0.7, 1e-6],
-            mu: [1.0, 1.0, 3.5, 1e-2, 1e-2, 5e-5],
-            eta: [0.05; 6],
-        }
-    }
-
-    /// IBC with the gains of thesis Table 3.1.
-    pub fn ibc_thesis() -> Ibc {
-        Ibc {
-            beta: [50.0, 50.0, 18.0, 100.0, 100.0, 10.0],
-            alpha1: [7.0, 7.0, 15.0, 70.0, 70.0, 6.0],
-            alpha2: [5.0, 5.0, 0.5, 0.5, 0.5, 5.0],
-            integral: [0.0; 6],
-        }
-    }
-
-    /// DSMC with the gains of thesis Table 4.1.
-    pub fn dsmc_thesis() -> Dsmc {
-        Dsmc {
-            lambda: [71.0, 71.0, 18.5, 10.0, 10.0, 25.0],
-            mu: [7.9, 7.9, 0.9, 1.9, 1.9, 6.9],
-            sigma: [0.02, 0.02, 0.18, 0.2, 0.2, 0.5],
-            eta: [0.05; 6],
-        }
+        law_with::<SmcDecl, Smc>(&thesis("smc"))
     }
 }

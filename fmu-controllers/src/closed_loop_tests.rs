@@ -10,7 +10,8 @@ use vehicle::{RotorLimits, Rotors};
 use fmu_plant::plant::{Initial, Integrator, Plant};
 use fmu_values::default_settings;
 
-use crate::cascade::{Cascade, Channel, Dsmc, Ibc, Law, Pid, Smc};
+use crate::cascade::{Cascade, CascadeSettings, Channel, Dsmc, Ibc, Law, Pid, Smc};
+use crate::controller::{InputLimits, InputSet};
 use crate::controller::{Controller, State};
 use crate::trajectory::{Shape, Trajectory};
 
@@ -252,13 +253,20 @@ fn dsmc_sliding_variables_stay_near_the_quasi_sliding_band() {
 
 #[test]
 fn the_thesis_gains_fail_as_spec_7_1_reports() {
-    // SMC with the listed gains diverges (position loop faster than attitude loop)
-    let mut c = Cascade::new(default_settings(), crate::cascade_fmus::defaults::smc_thesis());
-    let tr = Trajectory::new(Shape::Helix);
-    let diverged = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| simulate(&mut c, &tr, &initial_ch3(), 30.0, false, &none)))
-        .map(|trace| worst_after(&trace, 20.0) > 1.0)
-        .unwrap_or(true);
-    assert!(diverged, "the thesis' SMC gains were expected to lose the helix");
+    // SMC with the listed gains loses the helix on ideal actuators (SPEC §7.1: the position
+    // loop is faster than the attitude loop): whichever heading the tilt is computed for, the
+    // vehicle leaves the reference by metres in the first seconds (it may come back later,
+    // which is why the criterion is the largest error, not the final one)
+    for desired_heading_tilt in [false, true] {
+        let settings = CascadeSettings { inputs: InputLimits { set: InputSet::None, ..default_settings().inputs }, desired_heading_tilt, ..default_settings() };
+        let mut c = Cascade::new(settings, crate::cascade_fmus::defaults::smc_thesis());
+        let tr = Trajectory::new(Shape::Helix);
+        let worst = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| simulate(&mut c, &tr, &initial_ch3(), 30.0, false, &none)))
+            .map(|trace| trace.error.iter().fold(0.0, |a: f64, e| a.max(*e)))
+            .unwrap_or(f64::INFINITY);
+        println!("thesis SMC gains, tilt for the {} heading: largest position error {worst:.1} m", if desired_heading_tilt { "desired" } else { "measured" });
+        assert!(worst > 5.0, "the thesis' SMC gains were expected to lose the helix (largest error {worst} m)");
+    }
 }
 
 

@@ -66,6 +66,21 @@ pub trait Controller {
     fn advance(&mut self, t: f64, h: f64, x: &State, trajectory: &Trajectory);
 }
 
+/// Continue from a stored controller (a deserialized FMU state): `self` was built from the
+/// same parameters and takes only the stored dynamic state (integrators, filters, the plan),
+/// after checking it (sizes, finiteness).
+pub trait Resume {
+    fn resume(&mut self, stored: &Self) -> Result<(), String>;
+}
+
+/// Every value finite, else an error naming `what`.
+pub fn finite_state<'a>(what: &str, xs: impl IntoIterator<Item = &'a f64>) -> Result<(), String> {
+    match xs.into_iter().find(|x| !x.is_finite()) {
+        Some(x) => Err(format!("stored state: {what} holds {x}")),
+        None => Ok(()),
+    }
+}
+
 /// A controller that solves once per `(t, state)` and moves its own state on after the step
 /// (the predictive controllers); [`Controller`] follows from it.
 pub trait SolveOnce {

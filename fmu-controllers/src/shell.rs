@@ -17,11 +17,11 @@ use nalgebra::{Vector3, Vector4};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
-use fmi2_export::{Model, ModelError, Values, Variable};
+use fmi2_export::{all_finite, Experiment, Model, ModelError, Values, Variable};
 
 use crate::attitude::TiltLimit;
 use crate::cascade::CascadeSettings;
-use crate::controller::{Command, Controller, DesignModel, InputLimits, InputSet, State};
+use crate::controller::{Command, Controller, DesignModel, InputLimits, InputSet, Resume, State};
 use vehicle::{RotorLimits, Rotors, Vehicle};
 use crate::trajectory::{Shape, Trajectory};
 
@@ -48,6 +48,7 @@ macro_rules! controller_variables {
             ARM = V::parameter("l", ::vehicle::ARM, "m", "Arm length l of the mixer").min(0.0),
             W_MIN = V::parameter("w_min", ::vehicle::ROTOR_MIN, "rad/s", "Smallest rotor speed (the motors' limit)").min(0.0),
             W_MAX = V::parameter("w_max", ::vehicle::ROTOR_MAX, "rad/s", "Largest rotor speed (the motors' limit)").min(0.0),
+            DESIRED_HEADING_TILT = V::parameter("desired_heading_tilt", 0.0, "", "Cascades: compute phi_d, theta_d for the desired heading psi_d (SPEC 7.1 literally) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)").boolean(),
             INPUT_SET = V::parameter("input_set", 1.0, "", "Limits of the command: 0 = none (ideal actuators, the thesis' chapter 3); 1 = the rotor set w_min^2 <= M^-1 u <= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set's bounding box (the thesis' formulation)").integer().range(0.0, 2.0),
             PERIOD = V::parameter("h", 0.01, "s", "Control period; the communication step must equal it").min(0.0),
             DELAY = V::parameter("delay", 0.0, "", "One sample of computation delay: output at t_k the command computed at t_(k-1)").boolean(),
@@ -108,7 +109,7 @@ use common::*;
 
 /// What a controller FMU adds to the shell.
 pub trait Declaration: Clone + Serialize + DeserializeOwned + 'static {
-    type C: Controller + Clone + Serialize + DeserializeOwned;
+    type C: Controller + Resume + Clone + Serialize + DeserializeOwned;
     const IDENTIFIER: &'static str;
     const DESCRIPTION: &'static str;
     const VARIABLES: &'static [Variable];
@@ -124,6 +125,7 @@ pub struct ControllerFmu<D: Declaration> {
     controller: D::C,
     trajectory: Trajectory,
     period: f64,
+    experiment: Experiment,
     delay: bool,
     /// With `delay`: the command to output until the next step.
     held: Option<Command>,
@@ -169,6 +171,7 @@ pub fn settings(v: &Values) -> Result<CascadeSettings, ModelError> {
         desired_rates: v.bool(DESIRED_RATES),
         command_limits: [v.real(THRUST_MAX), v.real(TAU_MAX_XY), v.real(TAU_MAX_Z)],
         inputs: InputLimits { set, vehicle },
+        desired_heading_tilt: v.bool(DESIRED_HEADING_TILT),
     })
 }
 
@@ -185,13 +188,16 @@ impl<D: Declaration> Model for ControllerFmu<D> {
     const IDENTIFIER: &'static str = D::IDENTIFIER;
     const DESCRIPTION: &'static str = D::DESCRIPTION;
     const VARIABLES: &'static [Variable] = D::VARIABLES;
+    /// A controller samples at its period `h`; only the master's last step to the stop time
+    /// may be shorter.
+    const VARIABLE_STEP: bool = false;
 
-    fn new(v: &mut Values, _start_time: f64) -> Result<Self, ModelError> {
+    fn new(v: &mut Values, experiment: &Experiment) -> Result<Self, ModelError> {
         let s = settings(v)?;
         let shape = Shape::from_index(v.int(TRAJECTORY) as i64)
             .ok_or_else(|| ModelError::new(format!("'trajectory' = {} is not 0..5", v.int(TRAJECTORY))))?;
         let trajectory = Trajectory { shape, t_offset: v.real(T_OFFSET), scale: v.real(SCALE) };
-        Ok(ControllerFmu { controller: D::build(v, s)?, trajectory, period: s.h, delay: v.bool(DELAY), held: None })
+        Ok(ControllerFmu { controller: D::build(v, s)?, trajectory, period: s.h, experiment: *experiment, delay: v.bool(DELAY), held: None })
     }
 
     fn outputs(&mut self, t: f64, v: &mut Values) -> Result<(), ModelError> {
@@ -205,10 +211,23 @@ impl<D: Declaration> Model for ControllerFmu<D> {
         Ok(())
     }
 
+    /// The stored controller state ([`Resume`]) and held command, on this model's parameters.
+    fn restore(fresh: Self, stored: Self) -> Result<Self, ModelError> {
+        let mut m = fresh;
+        m.controller.resume(&stored.controller).map_err(ModelError::new)?;
+        if let Some(c) = &stored.held {
+            all_finite("the held command", c.wrench.iter().chain(c.desired.iter()).chain(c.reference.pos.iter()))?;
+        }
+        m.held = stored.held;
+        Ok(m)
+    }
+
     fn step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
-        if (h - self.period).abs() > 1e-9 * self.period {
+        let period = (h - self.period).abs() <= 1e-9 * self.period;
+        let last = h < self.period && self.experiment.ends_at_stop(t, h);
+        if !(period || last) {
             return Err(ModelError::new(format!(
-                "communication step {h} s differs from the controller period 'h' = {} s; set 'h' to the step",
+                "communication step {h} s differs from the controller period 'h' = {} s (only the last step to the stop time may be shorter); set 'h' to the step",
                 self.period
             )));
         }

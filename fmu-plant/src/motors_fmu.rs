@@ -11,7 +11,7 @@
 //! `omega[i]` is the square root of the unclipped allocation (0 where it is negative), for
 //! information only. The saturation flags still say which rotors a real motor would clip.
 
-use fmi2_export::{Model, ModelError, Values, Variable};
+use fmi2_export::{all_finite, Experiment, Model, ModelError, Values, Variable};
 use nalgebra::Vector4;
 use serde::{Deserialize, Serialize};
 
@@ -126,7 +126,7 @@ impl Model for MotorsFmu {
         "Quadrotor motors (SPEC 4): inverse-mixer allocation, rotor-speed saturation with flags (or prioritised allocation), exact first-order lag, wrench/speed/PWM inputs, ideal-actuator option";
     const VARIABLES: &'static [Variable] = VARIABLES;
 
-    fn new(v: &mut Values, _start_time: f64) -> Result<Self, ModelError> {
+    fn new(v: &mut Values, _experiment: &Experiment) -> Result<Self, ModelError> {
         let positive = |vr: u32| fmi2_export::positive(VARIABLES, &*v, vr);
         let rotors = Rotors { thrust_coeff: positive(THRUST_COEFF)?, drag_coeff: positive(DRAG_COEFF)?, arm: positive(ARM)? };
         let vehicle = Vehicle::new(rotors, RotorLimits { min: v.real(W_MIN), max: v.real(W_MAX) }).map_err(ModelError::new)?;
@@ -165,6 +165,15 @@ impl Model for MotorsFmu {
         }
         v.set_bool(SATURATED, target.flags.iter().any(|&f| f));
         Ok(())
+    }
+
+    /// The stored rotor speeds (finite, non-negative) with this model's configuration.
+    fn restore(fresh: Self, stored: Self) -> Result<Self, ModelError> {
+        all_finite("a rotor speed", stored.speeds.iter())?;
+        if stored.speeds.iter().any(|&w| w < 0.0) {
+            return Err(ModelError::new(format!("stored state: negative rotor speed in {:?}", stored.speeds)));
+        }
+        Ok(MotorsFmu { speeds: stored.speeds, ..fresh })
     }
 
     fn step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {

@@ -6,7 +6,7 @@
 //! gyroscopic torque then, since no rotor speeds are known). The thrust bias and the
 //! disturbance torque are added after the mixer, i.e. after the rotor limits (SPEC §9).
 
-use fmi2_export::{Model, ModelError, Values, Variable};
+use fmi2_export::{all_finite, Experiment, Model, ModelError, Values, Variable};
 use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
@@ -40,7 +40,7 @@ pub mod vars {
         MODEL = V::parameter("model", 0.0, "", "Equations of motion: 0 = full rigid-body quaternion model (SPEC 3.1), 1 = thesis Euler model (SPEC 3.2)").integer().range(0.0, 1.0),
         INPUT_MODE = V::parameter("input_mode", 0.0, "", "0 = rotor speeds omega[1..4] through the mixer, 1 = direct wrench T, tau_x, tau_y, tau_z").integer().range(0.0, 1.0),
         INTEGRATOR = V::parameter("integrator", 0.0, "", "0 = RK4 with quaternion normalisation, 1 = third-order Crouch-Grossman (eq. 4.37, full model only)").integer().range(0.0, 1.0),
-        SUBSTEP = V::parameter("h_sub", 0.001, "s", "Internal integration sub-step; n = max(1, round(h/h_sub)) per communication step").min(1e-9),
+        SUBSTEP = V::parameter("h_sub", 0.001, "s", "Internal integration sub-step; n = max(1, round(h/h_sub)) per communication step, at most 100000 (a longer communication step is refused with fmi2Error)").range(1e-6, 1.0),
         X0 = V::parameter("x0", 0.0, "m", "Initial position x (inertial)"),
         Y0 = V::parameter("y0", 0.0, "m", "Initial position y (inertial)"),
         Z0 = V::parameter("z0", 0.0, "m", "Initial position z (inertial, up)"),
@@ -107,6 +107,9 @@ pub mod vars {
 
 use vars::*;
 
+/// Sub-steps one `fmi2DoStep` may take (bounded work per call).
+pub const MAX_SUBSTEPS: f64 = 100_000.0;
+
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct QuadrotorFmu {
     plant: Plant,
@@ -148,7 +151,7 @@ impl Model for QuadrotorFmu {
         "Quadrotor rigid-body plant (SPEC 3): full quaternion model or the thesis' Euler model, RK4 or Crouch-Grossman sub-steps, wind and disturbance inputs";
     const VARIABLES: &'static [Variable] = VARIABLES;
 
-    fn new(v: &mut Values, _start_time: f64) -> Result<Self, ModelError> {
+    fn new(v: &mut Values, _experiment: &Experiment) -> Result<Self, ModelError> {
         let body = Body {
             mass: positive(v, MASS)?,
             gravity: v.real(GRAVITY),
@@ -190,7 +193,36 @@ impl Model for QuadrotorFmu {
         Ok(())
     }
 
+    /// The stored plant state with this model's configuration: the same model kind, finite,
+    /// a unit quaternion.
+    fn restore(fresh: Self, stored: Self) -> Result<Self, ModelError> {
+        use crate::plant::State;
+        let mut m = fresh;
+        match (&m.plant.state, stored.plant.state) {
+            (State::Rigid(_), State::Rigid(s)) => {
+                all_finite("the plant state", s.position.iter().chain(s.velocity.iter()).chain(s.rates.iter()).chain(s.attitude.coords.iter()))?;
+                if (s.attitude.norm() - 1.0).abs() > 1e-9 {
+                    return Err(ModelError::new(format!("stored state: the attitude quaternion has norm {}", s.attitude.norm())));
+                }
+                m.plant.state = State::Rigid(s);
+            }
+            (State::Thesis(_), State::Thesis(s)) => {
+                all_finite("the plant state", s.position.iter().chain(s.velocity.iter()).chain(s.angles.iter()).chain(s.angle_rates.iter()))?;
+                m.plant.state = State::Thesis(s);
+            }
+            _ => return Err(ModelError::new("stored state: the plant state is of the other model")),
+        }
+        Ok(m)
+    }
+
     fn step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
+        let n = (h / self.plant.substep).round();
+        if n > MAX_SUBSTEPS {
+            return Err(ModelError::new(format!(
+                "communication step {h} s needs {n:.0} sub-steps of h_sub = {} s, more than the {MAX_SUBSTEPS} a step may take",
+                self.plant.substep
+            )));
+        }
         let loads = self.loads(v)?;
         if self.plant.step(&loads, h) {
             Ok(())

@@ -306,7 +306,11 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 }
             }
             if !no_plots {
-                for p in plots::run_plots(&r.series, &scn.metrics, &out)? {
+                let title = match &controller {
+                    Some(c) => format!("{} with {c}", scn.name),
+                    None => scn.name.clone(),
+                };
+                for p in plots::study_plots(&r, &scn.metrics, &title, &out)? {
                     if !run.quiet {
                         say!("  plot {}", p.display());
                     }

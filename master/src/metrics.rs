@@ -299,7 +299,7 @@ impl Accumulator {
                 let since = *self.above_since.get_or_insert(t);
                 if t - since >= self.loss_spec.duration_s - 1e-9 {
                     let l = &self.loss_spec;
-                    self.lose(since, format!("position error above {} m for {} s", l.position_error_m, l.duration_s));
+                    self.lose(t, format!("position error above {} m for {} s since t = {since:.2} s", l.position_error_m, l.duration_s));
                 }
             } else {
                 self.above_since = None;
@@ -387,7 +387,7 @@ impl Accumulator {
         let (status, status_reason) = if let Some(e) = &o.error {
             (Status::Failed, Some(e.clone()))
         } else if let Some(l) = &self.loss {
-            (Status::Lost, Some(format!("{} from t = {:.2} s", l.reason, l.time)))
+            (Status::Lost, Some(format!("lost at t = {:.2} s: {}", l.time, l.reason)))
         } else if let Some(f) = failed_solves.filter(|&f| f > 0) {
             (Status::Failed, Some(format!("{f} failed solves of the controller")))
         } else {
@@ -582,7 +582,8 @@ mod tests {
         let m = run(&spec, &loss, &[("x", (0..6).map(far).collect()), ("y", vec![0.0; 6]), ("z", vec![0.0; 6]), ("r", vec![0.0; 6]), ("phi", vec![0.0; 6]), ("zero", vec![0.0; 6])]);
         assert_eq!(m.status, Status::Lost);
         let l = m.loss.unwrap();
-        assert!((l.time - 0.02).abs() < 1e-12, "{l:?}");
+        // detected when the error had stayed above 1 m for the duration (from 0.02 s to 0.04 s)
+        assert!((l.time - 0.04).abs() < 1e-12 && l.reason.contains("since t = 0.02"), "{l:?}");
         // a short excursion is not a loss
         let blip = |k: usize| if k == 2 { 5.0 } else { 0.0 };
         let m = run(&spec, &loss, &[("x", (0..6).map(blip).collect()), ("y", vec![0.0; 6]), ("z", vec![0.0; 6]), ("r", vec![0.0; 6]), ("phi", vec![0.0; 6]), ("zero", vec![0.0; 6])]);

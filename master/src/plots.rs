@@ -95,8 +95,9 @@ fn chart_3d<'a, 'b>(root: &'a Area<'b>, title: &str, xr: (f64, f64), yr: (f64, f
     Ok(chart)
 }
 
-/// Draw every plot the metrics spec allows; returns the files written.
-pub fn run_plots(o: &Series, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf>, String> {
+/// Draw every plot the metrics spec allows, titled `title` (scenario and controller), with the
+/// input limits `limits` (lower, upper per input) as red lines; returns the files written.
+pub fn run_plots(o: &Series, m: &MetricsSpec, limits: Option<(&[f64], &[f64])>, title: &str, out: &Path) -> Result<Vec<PathBuf>, String> {
     let mut written = Vec::new();
     let t = &o.time;
     if t.len() < 2 {
@@ -113,7 +114,7 @@ pub fn run_plots(o: &Series, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf>
                 if m.position_ref.len() == 3 {
                     lines.push(("reference", column(o, &m.position_ref[i], 1.0), BLACK, true));
                 }
-                panel(area, t, &format!("position {}", axes[i]), "m", &lines, &[])?;
+                panel(area, t, &format!("{title}: position {}", axes[i]), "m", &lines, &[])?;
             }
             root.present().map_err(e)?;
         }
@@ -130,7 +131,7 @@ pub fn run_plots(o: &Series, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf>
                 if m.attitude_ref.len() == 3 {
                     lines.push(("desired", column(o, &m.attitude_ref[i], 180.0 / std::f64::consts::PI), BLACK, true));
                 }
-                panel(area, t, names[i], "deg", &lines, &[])?;
+                panel(area, t, &format!("{title}: {}", names[i]), "deg", &lines, &[])?;
             }
             root.present().map_err(e)?;
         }
@@ -142,9 +143,10 @@ pub fn run_plots(o: &Series, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf>
             let root = SVGBackend::new(&path, (1000, 220 * m.inputs.len() as u32)).into_drawing_area();
             root.fill(&WHITE).map_err(e)?;
             for (i, area) in root.split_evenly((m.inputs.len(), 1)).iter().enumerate() {
-                let limits: Vec<f64> = m.input_min.get(i).into_iter().chain(m.input_max.get(i)).copied().collect();
+                let bounds: Vec<f64> = limits.map(|(lo, hi)| vec![lo[i], hi[i]]).unwrap_or_default();
                 let name = m.inputs[i].as_str();
-                panel(area, t, name, "N or N.m", &[(name, column(o, name, 1.0), BLUE, false)], &limits)?;
+                let unit = if i == 0 { "N" } else { "N.m" };
+                panel(area, t, &format!("{title}: {name} (limits red)"), unit, &[(name, column(o, name, 1.0), BLUE, false)], &bounds)?;
             }
             root.present().map_err(e)?;
         }
@@ -164,7 +166,7 @@ pub fn run_plots(o: &Series, m: &MetricsSpec, out: &Path) -> Result<Vec<PathBuf>
             }
             let (xr, yr, zr) = (range(&all[0]), range(&all[1]), range(&all[2]));
             let root = SVGBackend::new(&path, (900, 800)).into_drawing_area();
-            let mut chart = chart_3d(&root, "trajectory", xr, yr, zr)?;
+            let mut chart = chart_3d(&root, &format!("{title}: trajectory"), xr, yr, zr)?;
             let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(stride(v[0].len())).map(|k| (v[0][k], v[2][k], v[1][k])).collect::<Vec<_>>();
             chart
                 .draw_series(LineSeries::new(pts(&p), BLUE.stroke_width(2)))
@@ -388,4 +390,41 @@ pub fn box_plot(path: &Path, title: &str, unit: &str, groups: &[(String, Vec<f64
     }
     root.present().map_err(e)?;
     Ok(())
+}
+
+/// The obstacles of a controller instance, from the parameters it ran with
+/// (`n_obstacles`, `obstacle_x[i]`, ..., `obstacle_d[i]`, `eps`, `vehicle_d`): the spheres, the
+/// vehicle's radius and eps. `None` when it has no obstacles.
+pub fn obstacles_from(parameters: &std::collections::BTreeMap<String, f64>, instance: &str) -> Option<(Vec<Sphere>, f64, f64)> {
+    let p = |n: &str| parameters.get(&format!("{instance}.{n}")).copied();
+    let n = p("n_obstacles")? as usize;
+    let eps = p("eps")?;
+    let d_q = p("vehicle_d")?;
+    let spheres: Vec<Sphere> = (1..=n)
+        .filter_map(|i| {
+            let d = p(&format!("obstacle_d[{i}]"))?;
+            Some(Sphere { centre: [p(&format!("obstacle_x[{i}]"))?, p(&format!("obstacle_y[{i}]"))?, p(&format!("obstacle_z[{i}]"))?], radius: d / 2.0, safety: d / 2.0 + eps })
+        })
+        .collect();
+    (!spheres.is_empty()).then_some((spheres, d_q / 2.0, eps))
+}
+
+/// The columns the obstacle plots read (kept in a run's series when the controller has them).
+pub const OBSTACLE_COLUMNS: [&str; 9] =
+    ["ctrl.clearance", "ctrl.qe_w", "ctrl.qe_x", "ctrl.qe_y", "ctrl.qe_z", "motors.omega[1]", "motors.omega[2]", "motors.omega[3]", "motors.omega[4]"];
+
+/// Every plot of a run: [`run_plots`], and the obstacle plots when the controller `ctrl` flew
+/// with obstacles (their spheres from its parameters, not from any library).
+pub fn study_plots(run: &crate::runner::Run, m: &MetricsSpec, title: &str, out: &Path) -> Result<Vec<PathBuf>, String> {
+    let limits = run.metrics.limit_violations.as_ref().map(|v| (v.min.as_slice(), v.max.as_slice()));
+    let mut written = run_plots(&run.series, m, limits, title, out)?;
+    if let (Some((spheres, radius, eps)), true, true) = (obstacles_from(&run.parameters, "ctrl"), m.position.len() == 3, run.series.get("ctrl.clearance").is_some()) {
+        let three = |v: &[String]| -> [String; 3] { [v[0].clone(), v[1].clone(), v[2].clone()] };
+        let qe = ["ctrl.qe_w", "ctrl.qe_x", "ctrl.qe_y", "ctrl.qe_z"].map(String::from);
+        let rotors = [1, 2, 3, 4].map(|i| format!("motors.omega[{i}]"));
+        let w_max = run.parameters.get("motors.w_max").copied().unwrap_or(vehicle::ROTOR_MAX);
+        let reference = if m.position_ref.len() == 3 { three(&m.position_ref) } else { three(&m.position) };
+        written.extend(obstacle_plots(&run.series, &three(&m.position), &reference, &spheres, radius, eps, "ctrl.clearance", &qe, &rotors, w_max, out)?);
+    }
+    Ok(written)
 }

@@ -23,23 +23,32 @@ fn metric_names(scn: &Scenario) -> Vec<String> {
     m.position.iter().chain(&m.position_ref).chain(&m.attitude).chain(&m.attitude_ref).chain(&m.inputs).cloned().collect()
 }
 
+/// Run `scn`; the series has the metric variables, `keep`, and the obstacle plots' columns,
+/// those of the last two only when the FMUs have them.
 pub fn execute(scn: &Scenario, opts: &RunOptions, keep: &[String]) -> Result<Run, String> {
     let mut watch = Vec::new();
     let mut acc = Accumulator::new(&scn.metrics, &scn.loss, &scn.name, &mut watch);
     let split = watch.len();
     let mut names = metric_names(scn);
-    for k in keep {
-        if !names.contains(k) {
-            names.push(k.clone());
+    let required = names.len();
+    for k in keep.iter().cloned().chain(crate::plots::OBSTACLE_COLUMNS.iter().map(|s| s.to_string())) {
+        if !names.contains(&k) {
+            names.push(k);
         }
     }
-    watch.extend(names.iter().map(|n| if keep.contains(n) { Watch::optional(n) } else { Watch::required(n) }));
+    watch.extend(names.iter().enumerate().map(|(i, n)| if i < required { Watch::required(n) } else { Watch::optional(n) }));
     let plan = Plan::compile(scn, opts, &watch)?;
     acc.bind(&plan)?;
-    let mut series = Series::new(names, MAX_ROWS);
+    // the series holds the watched variables that exist
+    let present: Vec<usize> = (0..names.len()).filter(|&i| plan.resolves(split + i)).collect();
+    let mut series = Series::new(present.iter().map(|&i| names[i].clone()).collect(), MAX_ROWS);
+    let mut row = vec![0.0; present.len()];
     let outcome = plan.run(opts, &mut |t, w| {
         acc.push(t, &w[..split]);
-        series.push(t, &w[split..]);
+        for (r, &i) in row.iter_mut().zip(&present) {
+            *r = w[split + i];
+        }
+        series.push(t, &row);
     })?;
     let metrics = acc.finish(&outcome);
     Ok(Run { outcome, metrics, series, parameters: plan.parameters().clone(), fmus: plan.fmus() })

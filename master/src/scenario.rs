@@ -230,6 +230,9 @@ pub struct Scenario {
     pub name: String,
     #[serde(default)]
     pub description: String,
+    /// How this scenario deviates from the experiment it reproduces (listed in the report).
+    #[serde(default)]
+    pub deviations: Vec<String>,
     /// What this scenario was composed from (resolved by the loader).
     #[serde(default)]
     pub extends: Vec<String>,
@@ -373,7 +376,8 @@ fn resolve(text: &str, origin: &str, base_dir: &Path, depth: usize) -> Result<to
     }
     let own: toml::Table = toml::from_str(text).map_err(|e| format!("{origin}: {e}"))?;
     let mut merged = toml::Table::new();
-    for name in extends_of(&own, origin)? {
+    let names = extends_of(&own, origin)?;
+    for name in names.iter().cloned() {
         let (text, origin2, dir) = if let Some((_, t)) = BASES.iter().chain(BUILTIN).find(|(n, _)| *n == name) {
             (t.to_string(), format!("built-in '{name}'"), base_dir.to_path_buf())
         } else {
@@ -390,6 +394,12 @@ fn resolve(text: &str, origin: &str, base_dir: &Path, depth: usize) -> Result<to
         merge(&mut merged, base);
     }
     merge(&mut merged, own);
+    // the names this scenario extends, in the one form the scenario type reads (a list)
+    if names.is_empty() {
+        merged.remove("extends");
+    } else {
+        merged.insert("extends".into(), toml::Value::Array(names.into_iter().map(toml::Value::String).collect()));
+    }
     Ok(merged)
 }
 

@@ -615,6 +615,11 @@ impl Plan {
         })
     }
 
+    /// Does watched variable `i` exist in the FMUs (an optional one may not)?
+    pub fn resolves(&self, i: usize) -> bool {
+        self.watched.get(i).is_some_and(|s| s.is_some())
+    }
+
     /// The value a parameter runs with (`instance.name`): set by the scenario or its start.
     pub fn parameter(&self, full: &str) -> Option<f64> {
         self.parameter_values.get(full).copied()

@@ -8,6 +8,7 @@ Dryden wind + a controller on the helix, the built-in `default` scenario):
   is compared with our Gauss-Seidel run's.
 """
 import csv
+import json
 import os
 import pathlib
 import subprocess
@@ -47,8 +48,9 @@ def prmse_cm(series, rows):
     return 100 * (sum(e2) / len(e2)) ** 0.5
 
 
-@pytest.mark.parametrize("controller", ["pid", "ibc", "nmpc"])
+@pytest.mark.parametrize("controller", ["pid", "ibc", "smc", "dsmc", "nmpc", "psmc", "qnmpc"])
 def test_the_fmpy_example_equals_quadsim_run(fmus, tmp_path, controller):
+    # the README's loop with every controller: real motors, the same numbers as quadsim
     ours = quadsim_run(fmus, tmp_path, "--controller", controller)
     times, series, _ = cl.run(fmus, stop=30.0, controller=controller)
     assert len(times) == len(ours["time"]) == 3001
@@ -56,7 +58,12 @@ def test_the_fmpy_example_equals_quadsim_run(fmus, tmp_path, controller):
     for col, values in series.items():
         d = worst_difference(values, ours[col])
         assert d <= TOL, f"{controller}: {col} differs by {d}"
-    # and the loop really flew the helix
+    # and the loop really flew the helix, as quadsim's metrics say
+    with open(tmp_path / "metrics.json") as f:
+        m = json.load(f)
+    assert m["status"] == "ok" and cl.lost_at(times, series) is None, m["status_reason"]
+    assert abs(cl.prmse_cm(series) - m["prmse_cm"]) <= 1e-9 * m["prmse_cm"]
+    assert m["prmse_cm"] < 20.0, f"{controller}: PRMSE {m['prmse_cm']} cm"
     err = [((ours["plant.x"][k] - ours["ctrl.x_ref"][k]) ** 2 + (ours["plant.y"][k] - ours["ctrl.y_ref"][k]) ** 2) ** 0.5
            for k in range(2500, 3001)]
     assert max(err) < 0.1, f"{controller}: error {max(err)} m at the end"

@@ -51,7 +51,7 @@ def test_hover_uses_v_min_and_zero_airspeed_freezes(fmus):
 
 
 def test_bad_wind_parameters_are_errors(fmus):
-    for bad in [{"W20": -1.0}, {"b": 0.0}, {"T": 0.0}, {"altitude": 400.0}, {"T": 0.1, "b": 0.1, "airspeed_mode": 1}]:
+    for bad in [{"W20": -1.0}, {"span": 0.0}, {"T": 0.0}, {"altitude": 400.0}, {"T": 0.1, "span": 0.1, "airspeed_mode": 1}]:
         with pytest.raises(Exception, match="status 3"):
             fmpy.simulate_fmu(str(fmus / "dryden_wind.fmu"), stop_time=0.1, step_size=0.1 if "T" in bad and bad["T"] == 0.1 else 0.01,
                               start_values=bad)

@@ -221,6 +221,10 @@ impl Dryden {
         let pi = std::f64::consts::PI;
         self.filters = if v == 0.0 {
             Filters::Frozen(self.gust())
+        } else if sc.sigma_w == 0.0 {
+            // no turbulence (W20 = 0 or intensity_scale = 0): every intensity is 0, the gust is
+            // 0 (the exact discretisation would have no noise to factor)
+            Filters::Frozen(Gust::default())
         } else {
             match s.mode {
                 Mode::Matlab => {
@@ -257,6 +261,31 @@ impl Dryden {
         self.airspeed = airspeed;
         self.altitude = altitude;
         Ok(warnings)
+    }
+
+    /// Continue from a stored generator (a deserialized FMU state): `self` was built from the
+    /// same settings; it takes the stored convection speed and altitude (checked, and the
+    /// coefficients recomputed for them, not trusted), the filter states (finite, of this mode)
+    /// and the noise generators.
+    pub fn resume(&mut self, stored: &Dryden) -> Result<(), String> {
+        if !(stored.airspeed.is_finite() && stored.altitude.is_finite()) {
+            return Err(format!("stored state: convection speed {} or altitude {} is not finite", stored.airspeed, stored.altitude));
+        }
+        self.retune(stored.airspeed, stored.altitude)?;
+        let finite = |xs: &[f64]| xs.iter().all(|x| x.is_finite());
+        self.state = match (&self.state, &stored.state) {
+            (State::Matlab { .. }, State::Matlab { uvwp, q, r }) if finite(uvwp) && finite(&[*q, *r]) => stored.state.clone(),
+            (State::Exact { .. }, State::Exact { u, p, v, w }) if finite(&[*u, *p]) && finite(v.as_slice()) && finite(w.as_slice()) => stored.state.clone(),
+            _ => return Err("stored state: the turbulence filter state is of the other mode or not finite".into()),
+        };
+        if let (Filters::Frozen(_), Filters::Frozen(g)) = (&self.filters, &stored.filters) {
+            if !finite(&g.as_array()) {
+                return Err("stored state: the held gust is not finite".into());
+            }
+            self.filters = Filters::Frozen(*g);
+        }
+        self.rngs = stored.rngs.clone();
+        Ok(())
     }
 
     /// The current sample.

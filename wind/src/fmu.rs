@@ -2,8 +2,14 @@
 //! vehicle's altitude and velocity as optional inputs, and outputs named like the plant's
 //! wind inputs (`wind_vx, ..., wind_r`) so that they connect by name.
 //!
-//! Per communication step `h` the generator runs `n = round(h / T)` samples (`h` must be a
-//! multiple of T). The convection speed is `V_c = max(|v_vehicle - W_mean|, V_min)` from the
+//! The generator runs on its own grid `t0 + k T`: a communication step from `t` to `t + h` runs
+//! the samples due in it (`floor((t + h - t0)/T) - k`), so any step size works, shorter than T
+//! included (the gust holds), at most [`MAX_SAMPLES`] samples per step (a longer step is
+//! refused with fmi2Error). With no turbulence (`W20 = 0` or `intensity_scale = 0`) only the
+//! mean wind blows. The stability guard's accuracy warning (a ratio above 0.25) is an
+//! `fmi2Warning` once, at initialisation; when V_c moves the ratio there later, the step
+//! notes it in the log without a warning status (some masters stop at a warning). The
+//! convection speed is `V_c = max(|v_vehicle - W_mean|, V_min)` from the
 //! inputs (or the constant `airspeed`), held over the step; the filter coefficients follow V_c
 //! and the altitude whenever either moved by more than 1% since they were computed (a held,
 //! quantised V_c: recomputing the exact discretisation every step would cost a matrix
@@ -13,7 +19,7 @@
 //! turbulence axes are u along the mean-wind heading, v horizontal to its left, w up; the gust
 //! rates are reported as body rates (the turbulence frame is taken as the body frame).
 
-use fmi2_export::{Model, ModelError, Values, Variable};
+use fmi2_export::{Experiment, Model, ModelError, Values, Variable};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -32,7 +38,7 @@ pub mod vars {
         ALTITUDE_FROM_INPUT = V::parameter("altitude_from_input", 0.0, "", "Take the altitude from the input z (else the parameter altitude)").boolean(),
         ALTITUDE = V::parameter("altitude", 20.0, "m", "Altitude for the scale lengths and intensities (clamped to at least 10 ft; at most 1000 ft)"),
         SPAN = V::parameter("span", vehicle::SPAN, "m", "Vehicle span b of the rate filters, rotor tip to tip (2 l + 2 r_p)").min(0.0),
-        SAMPLE_TIME = V::parameter("T", 0.01, "s", "Sample time of the discrete filters; the communication step must be a multiple of it"),
+        SAMPLE_TIME = V::parameter("T", 0.01, "s", "Sample time of the discrete filters (a grid t0 + k T; a communication step runs the samples due in it, at most 100000)").min(0.0),
         SIGN_VARIANT = V::parameter("sign_variant", 0.0, "", "Rate-filter signs: 0 = +q -r (default), 1 = -q +r").integer().range(0.0, 1.0),
         AIRSPEED_MODE = V::parameter("airspeed_mode", 0.0, "", "Convection speed: 0 = max(|v_vehicle - W_mean|, V_min) from the inputs, 1 = the constant airspeed").integer().range(0.0, 1.0),
         AIRSPEED = V::parameter("airspeed", 10.0, "m/s", "Constant convection speed V (airspeed_mode 1); 0 freezes the turbulence").min(0.0),
@@ -63,12 +69,18 @@ pub mod vars {
 
 use vars::*;
 
+/// Samples one `fmi2DoStep` may run (bounded work per call).
+pub const MAX_SAMPLES: f64 = 100_000.0;
+
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct DrydenWindFmu {
     dryden: Dryden,
     mean: Vector3<f64>,
     heading: f64,
     window: (f64, f64),
+    /// Start of the sample grid (s) and the samples run since.
+    start: f64,
+    samples: u64,
 }
 
 /// Convection speed and altitude under the current inputs (WIND.md §4).
@@ -89,7 +101,7 @@ impl DrydenWindFmu {
         let moved = |a: f64, b: f64| (a - b).abs() > 0.01 * b.abs() || (a == 0.0) != (b == 0.0);
         if moved(airspeed, v0) || moved(altitude.max(10.0 * scales::FT), h0.max(10.0 * scales::FT)) {
             for w in self.dryden.retune(airspeed, altitude).map_err(ModelError::new)? {
-                v.warn(w);
+                v.note(w);
             }
         }
         Ok(())
@@ -102,7 +114,7 @@ impl Model for DrydenWindFmu {
         "Dryden wind turbulence (MIL-F-8785C, WIND.md): seeded linear and angular gusts, exact or Simulink-discrete filters, mean wind, active window";
     const VARIABLES: &'static [Variable] = VARIABLES;
 
-    fn new(v: &mut Values, _start_time: f64) -> Result<Self, ModelError> {
+    fn new(v: &mut Values, experiment: &Experiment) -> Result<Self, ModelError> {
         let w20 = match v.int(INTENSITY) {
             1 => scales::LIGHT,
             2 => scales::MODERATE,
@@ -129,7 +141,7 @@ impl Model for DrydenWindFmu {
         for w in warnings {
             v.warn(w);
         }
-        Ok(DrydenWindFmu { dryden, mean, heading, window: (t_on, t_off) })
+        Ok(DrydenWindFmu { dryden, mean, heading, window: (t_on, t_off), start: experiment.start, samples: 0 })
     }
 
     fn outputs(&mut self, t: f64, v: &mut Values) -> Result<(), ModelError> {
@@ -145,16 +157,28 @@ impl Model for DrydenWindFmu {
         Ok(())
     }
 
-    fn step(&mut self, _t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
+    /// The stored generator, resumed on this model's settings ([`Dryden::resume`]).
+    fn restore(fresh: Self, stored: Self) -> Result<Self, ModelError> {
+        let mut m = fresh;
+        m.dryden.resume(&stored.dryden).map_err(ModelError::new)?;
+        m.samples = stored.samples;
+        Ok(m)
+    }
+
+    fn step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
         let ts = self.dryden.settings.sample_time;
-        let n = (h / ts).round();
-        if n < 1.0 || (n * ts - h).abs() > 1e-9 * h.max(ts) {
-            return Err(ModelError::new(format!("communication step {h} s is not a multiple of the sample time 'T' = {ts} s")));
+        // the samples due by t + h on the grid start + k T (a relative 1e-9 absorbs the
+        // master's rounding of t)
+        let due = ((t + h - self.start) / ts * (1.0 + 1e-12) + 1e-9).floor();
+        let n = due - self.samples as f64;
+        if n > MAX_SAMPLES {
+            return Err(ModelError::new(format!("communication step {h} s needs {n:.0} samples of T = {ts} s, more than the {MAX_SAMPLES} a step may run")));
         }
         self.follow(v)?;
-        for _ in 0..n as usize {
+        for _ in 0..n.max(0.0) as u64 {
             self.dryden.advance();
         }
+        self.samples += n.max(0.0) as u64;
         Ok(())
     }
 }

@@ -33,7 +33,7 @@ use nalgebra::{DMatrix, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::attitude::{thrust_and_attitude, wrap_pi, TiltLimit};
-use crate::controller::{Command, CommandCache, InputLimits, SolveOnce, State};
+use crate::controller::{Command, CommandCache, InputLimits, Resume, SolveOnce, State};
 use crate::trajectory::{Reference, Trajectory};
 use euler_model::{EulerModel, NX, X};
 use ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow, NU, U};
@@ -345,6 +345,16 @@ impl Nmpc {
             surface_ref: self.stats.surface_ref,
         };
         Command { wrench: self.settings.inputs.limit(&u).0, reference: traj.eval(t), desired: Vector3::new(y0[6], y0[7], y0[8]) }
+    }
+}
+
+impl Resume for Nmpc {
+    /// The stored plan (same horizon, finite) and failure count; the QP and its solver are
+    /// this controller's own, built from the parameters.
+    fn resume(&mut self, stored: &Self) -> Result<(), String> {
+        self.plan.resume(&stored.plan)?;
+        self.stats.solve.failures = stored.stats.solve.failures;
+        Ok(())
     }
 }
 

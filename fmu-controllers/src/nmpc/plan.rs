@@ -72,6 +72,20 @@ pub struct Iterated {
 }
 
 impl<const N: usize> Plan<N> {
+    /// A stored plan of the same horizon, with finite entries (a deserialized FMU state).
+    pub fn resume(&mut self, stored: &Plan<N>) -> Result<(), String> {
+        if stored.xs.len() != self.xs.len() || stored.us.len() != self.us.len() {
+            return Err(format!("stored state: a plan of {} stages for a horizon of {}", stored.us.len(), self.us.len()));
+        }
+        if !stored.xs.iter().flat_map(|x| x.iter()).chain(stored.us.iter().flat_map(|u| u.iter())).all(|v| v.is_finite()) {
+            return Err("stored state: the plan is not finite".into());
+        }
+        self.xs.clone_from(&stored.xs);
+        self.us.clone_from(&stored.us);
+        self.valid = stored.valid;
+        Ok(())
+    }
+
     pub fn new(horizon: usize) -> Plan<N> {
         Plan { xs: vec![SVector::zeros(); horizon + 1], us: vec![U::zeros(); horizon], valid: false }
     }

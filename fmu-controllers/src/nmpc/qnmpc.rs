@@ -45,7 +45,7 @@ use super::plan::{Plan, SolveStats};
 use super::quat_model::{QuatModel, Xq, NQ};
 use super::{Mode, Status};
 use crate::attitude::{limited_thrust_and_attitude, TiltLimit};
-use crate::controller::{Command, CommandCache, InputLimits, SolveOnce, State};
+use crate::controller::{Command, CommandCache, InputLimits, Resume, SolveOnce, State};
 use crate::trajectory::Trajectory;
 
 /// A spherical obstacle.
@@ -369,6 +369,19 @@ impl Qnmpc {
             ..self.stats
         };
         Command { wrench: u, reference: traj.eval(t), desired }
+    }
+}
+
+impl Resume for Qnmpc {
+    /// The stored plan (same horizon, finite), the error quaternion's sign (±1) and failure count.
+    fn resume(&mut self, stored: &Self) -> Result<(), String> {
+        if stored.sign != 1.0 && stored.sign != -1.0 {
+            return Err(format!("stored state: the error-quaternion sign is {}", stored.sign));
+        }
+        self.plan.resume(&stored.plan)?;
+        self.sign = stored.sign;
+        self.stats.solve.failures = stored.stats.solve.failures;
+        Ok(())
     }
 }
 
