@@ -369,10 +369,22 @@ fn the_readme_scenario_example_parses() {
     let start = readme.find("```toml\nname = \"example\"").expect("the README has the scenario example");
     let body = &readme[start + 8..];
     let text = &body[..body.find("```").unwrap()];
-    let s = Scenario::parse(text, "README example", Path::new(".")).unwrap_or_else(|e| panic!("{e}"));
+    // with the yaw-torque table it names, in a folder of its own
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("yaw_torque.csv"), "time,tau\n0,0\n30,0.01\n").unwrap();
+    let s = Scenario::parse(text, "README example", dir.path()).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(s.input.len(), 5);
-    assert_eq!(s.connections().unwrap().len(), 13);
+    // the bases' 19 state + 4 wrench + 4 rotor-speed connections, and the example's 1 + 5 + 4
+    assert_eq!(s.connections().unwrap().len(), 37);
     assert_eq!(s.input[4].signal().unwrap().parts().len(), 3);
+    assert_eq!(s.extends, vec!["loop".to_string(), "rotor-speeds".to_string()]);
+    assert_eq!(s.fmu.len(), 4, "plant, motors, ctrl from the bases and the example's wind");
+    assert_eq!(s.loss, quadsim::scenario::LossSpec::default());
+    assert_eq!(s.controller_parameters["nmpc"]["mode"], quadsim::scenario::Value::Int(1));
+    // and it flies: PID through the 2.5 N push, the varying mass and inertia and the yaw torque
+    let r = fly(&s, &opts(None), &[]);
+    assert_eq!(r.metrics.status, Status::Ok, "{:?}", r.metrics.status_reason);
+    assert!(r.metrics.prmse_cm.unwrap() < 30.0, "PRMSE {:?} cm", r.metrics.prmse_cm);
 }
 
 #[test]
@@ -483,4 +495,14 @@ fn the_committed_results_document_is_current() {
         let cell = format!("{:.2} cm, {:.2}°", m.prmse_cm.unwrap(), m.armse_deg.unwrap());
         assert!(doc.contains(&cell), "docs/RESULTS.md lacks '{cell}' for {scenario} {controller}{variant} (rerun quadsim report)");
     }
+}
+
+#[test]
+fn the_build_needs_no_libclang() {
+    // the import is our own (libloading + fmi2-sys): nothing in the lock file runs bindgen
+    let lock = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../Cargo.lock")).unwrap();
+    for banned in ["bindgen", "clang-sys", "fmi-sys", "fmi"] {
+        assert!(!lock.contains(&format!("name = \"{banned}\"\n")), "Cargo.lock has the package {banned}");
+    }
+    assert!(lock.contains("name = \"libloading\"\n"));
 }
