@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ibc" guid="{b12cc18c-c890-5f34-845f-ca1192f6d09f}" description="Integral backstepping cascade controller (SPEC 7.1, thesis 3.3)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ibc" guid="{c514d0a3-22fd-5e6e-b5a5-3b70590d80be}" description="Integral backstepping cascade controller (MODEL.md §7.1, thesis 3.3)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ibc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -29,7 +29,7 @@
   <DefaultExperiment startTime="0.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="trajectory" valueReference="0" description="Reference: 0 line, 1 helix, 2 spiral, 3 inclined eight, 4 square, 5 eight (SPEC 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="trajectory" valueReference="0" description="Reference: 0 line, 1 helix, 2 spiral, 3 inclined eight, 4 square, 5 eight (MODEL.md §6)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
@@ -93,7 +93,7 @@
       <Real unit="rad/s" min="0.0" start="280.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="desired_heading_tilt" valueReference="16" description="Cascades: compute phi_d, theta_d for the desired heading psi_d (SPEC 7.1 literally) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="desired_heading_tilt" valueReference="16" description="Cascades: compute phi_d, theta_d for the desired heading psi_d (as the thesis writes it, MODEL.md §7.1) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 18 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="motors" guid="{c319f7c5-24e5-5651-b5d7-c39afc8b0b53}" description="Quadrotor motors (SPEC 4): inverse-mixer allocation, rotor-speed saturation with flags (or prioritised allocation), exact first-order lag, wrench/speed/PWM inputs, ideal-actuator option" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="motors" guid="{d6fff624-51e9-581a-9fa1-ce658a367e00}" description="Quadrotor motors (MODEL.md §4): inverse-mixer allocation, rotor-speed saturation with flags (or prioritised allocation), exact first-order lag, wrench/speed/PWM inputs, ideal-actuator option" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="motors" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N.s2/rad2"><BaseUnit kg="1" m="1" rad="-2"/></Unit>

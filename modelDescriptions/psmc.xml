@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{ddfab7f3-ca4f-5d95-a3a6-08e9925ce40f}" description="Predictive sliding-mode control (SPEC 7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{cae70224-8dc5-51be-b7ae-2852994dcea7}" description="Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="psmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -31,7 +31,7 @@
   <DefaultExperiment startTime="0.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="trajectory" valueReference="0" description="Reference: 0 line, 1 helix, 2 spiral, 3 inclined eight, 4 square, 5 eight (SPEC 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="trajectory" valueReference="0" description="Reference: 0 line, 1 helix, 2 spiral, 3 inclined eight, 4 square, 5 eight (MODEL.md §6)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
@@ -95,7 +95,7 @@
       <Real unit="rad/s" min="0.0" start="280.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="desired_heading_tilt" valueReference="16" description="Cascades: compute phi_d, theta_d for the desired heading psi_d (SPEC 7.1 literally) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="desired_heading_tilt" valueReference="16" description="Cascades: compute phi_d, theta_d for the desired heading psi_d (as the thesis writes it, MODEL.md §7.1) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 18 -->
@@ -399,7 +399,7 @@
       <Real unit="1/s" min="0.0" start="25.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="sigma_x" valueReference="92" description="Reaching-law rate sigma, x (SPEC 7.3: 20 on every channel)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_x" valueReference="92" description="Reaching-law rate sigma, x (MODEL.md §7.3: 20 on every channel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 94 -->

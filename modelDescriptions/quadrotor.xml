@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="quadrotor" guid="{981e9d75-2c9c-5855-a201-17b910db0c20}" description="Quadrotor rigid-body plant (SPEC 3): full quaternion model or the thesis&apos; Euler model, RK4 or Crouch-Grossman sub-steps, wind and disturbance inputs" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="quadrotor" guid="{63b174c5-cb8b-5fa6-b6c9-ccf376f3d69b}" description="Quadrotor rigid-body plant (MODEL.md §3): full quaternion model or the thesis&apos; Euler model, RK4 or Crouch-Grossman sub-steps, wind and disturbance inputs" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="quadrotor" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
@@ -26,7 +26,7 @@
   <DefaultExperiment startTime="0.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="m" valueReference="0" description="Nominal mass m (SPEC §2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m" valueReference="0" description="Nominal mass m (MODEL.md §2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" start="0.486"/>
     </ScalarVariable>
     <!-- index 2 -->
@@ -98,7 +98,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="model" valueReference="18" description="Equations of motion: 0 = full rigid-body quaternion model (SPEC 3.1), 1 = thesis Euler model (SPEC 3.2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model" valueReference="18" description="Equations of motion: 0 = full rigid-body quaternion model (MODEL.md §3.1), 1 = thesis Euler model (MODEL.md §3.2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->

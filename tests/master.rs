@@ -81,7 +81,7 @@ fn hover_wrench_holds_hover() {
 
 #[test]
 fn the_default_loop_flies_every_controller_within_the_rotor_limits() {
-    // SPEC erratum 18: real motors (rotor saturation on), every controller: status ok, PRMSE
+    // MODEL.md erratum 18: real motors (rotor saturation on), every controller: status ok, PRMSE
     // below 20 cm, and the predictive ones never command a rotor outside [w_min, w_max]
     let scn = Scenario::load("default").unwrap();
     for c in ["pid", "ibc", "smc", "dsmc", "nmpc", "psmc", "qnmpc"] {

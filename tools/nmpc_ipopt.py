@@ -1,4 +1,4 @@
-"""Independent reference for the NMPC of SPEC 7.2: the same optimal control problem solved by
+"""Independent reference for the NMPC of MODEL.md §7.2: the same optimal control problem solved by
 CasADi + IPOPT in a closed loop with the thesis' Euler model as the plant (RK4, 1 ms sub-steps),
 the ch3-nominal helix from the thesis' initial state.
 
@@ -7,7 +7,7 @@ the ch3-nominal helix from the thesis' initial state.
 Prints prmse_cm, armse_deg and the per-step IPOPT solve times; `quadsim bench-mpc --python PY`
 runs it and compares with our Clarabel SQP/RTI on the same plant. The problem matches
 fmu-controllers/src/nmpc: N = 20, h = 0.01, Q, H = 10 Q, R = 1e-4 I, the wrench box, references
-from the trajectory with the angle references of SPEC 7.1 (tilt clamp 45 deg, v3 >= 0.1 g), the
+from the trajectory with the angle references of MODEL.md §7.1 (tilt clamp 45 deg, v3 >= 0.1 g), the
 roll/pitch rate references as differences of successive stage references. The soft state set
 (|phi|, |theta| <= 80 deg) is left out: it is inactive on this run.
 """

@@ -1,4 +1,4 @@
-//! From the position law's virtual accelerations to thrust and desired attitude (SPEC §7.1).
+//! From the position law's virtual accelerations to thrust and desired attitude (MODEL.md §7.1).
 //!
 //! The thrust direction of Z-Y-X Euler angles is
 //! `R e3 = [c_phi s_theta c_psi + s_phi s_psi, c_phi s_theta s_psi - s_phi c_psi, c_phi c_theta]`,

@@ -1,11 +1,11 @@
-//! The cascade structure shared by IBC, SMC, DSMC and PID (SPEC §7.1).
+//! The cascade structure shared by IBC, SMC, DSMC and PID (MODEL.md §7.1).
 //!
 //! At each control step `t_k`:
 //! 1. the position channels `i = 0, 1, 2` (x, y, z) give virtual accelerations `v1, v2, v3`
-//!    (gravity included) from `e = r - x`, `e' = r' - x'` and the drift `f_i` of SPEC §3.2;
+//!    (gravity included) from `e = r - x`, `e' = r' - x'` and the drift `f_i` of MODEL.md §3.2;
 //! 2. [`thrust_and_attitude`] turns them into `T` and `phi_d, theta_d` (exact Z-Y-X inverse, with
 //!    the tilt clamp) for the vehicle's measured heading `psi`, so that the thrust points along
-//!    `v` whatever the yaw error (SPEC §7.1 writes the inverse with `psi_d`; the two agree when
+//!    `v` whatever the yaw error (the thesis writes the inverse with `psi_d`; the two agree when
 //!    the yaw tracks, and the measured heading keeps the position loop right when it cannot,
 //!    e.g. under ch4-mismatch's yaw bias at 99% of the yaw authority; `desired_heading_tilt`
 //!    gives the literal form); `psi_d` is the trajectory's heading;
@@ -45,7 +45,7 @@ pub struct Channel {
     /// `e = r - x` (wrapped for angles), `e' = r' - x'`.
     pub e: f64,
     pub e_dot: f64,
-    /// Drift term `f_i` of SPEC §3.2.
+    /// Drift term `f_i` of MODEL.md §3.2.
     pub f: f64,
     /// Reference and its rate one control step ahead (DSMC).
     pub r_next: f64,
@@ -88,7 +88,7 @@ pub struct CascadeSettings {
     pub command_limits: [f64; 3],
     /// The set the command is finally made to lie in (by default the rotor set).
     pub inputs: InputLimits,
-    /// Compute `phi_d, theta_d` for the desired heading `psi_d` (SPEC §7.1 literally) instead
+    /// Compute `phi_d, theta_d` for the desired heading `psi_d` (as the thesis writes it, MODEL.md §7.1) instead
     /// of the measured one.
     pub desired_heading_tilt: bool,
 }
@@ -159,7 +159,7 @@ impl<L: Law> Cascade<L> {
             channels[i] = c;
         }
         // the tilt that points the thrust along v, for the heading the vehicle has (or, with
-        // `desired_heading_tilt`, for the desired one, as SPEC §7.1 writes it)
+        // `desired_heading_tilt`, for the desired one, as the thesis writes it)
         let heading = if s.desired_heading_tilt { r.psi } else { x.euler.z };
         let (thrust, mut desired, pos_limited) = limited_thrust_and_attitude(v, heading, s.model.mass, &s.limit);
         desired.z = r.psi;
@@ -239,7 +239,7 @@ pub type Gains = [f64; 6];
 
 // ---------------------------------------------------------------- the four laws
 
-/// Integral backstepping (SPEC §7.1, thesis §3.3 with erratum 6):
+/// Integral backstepping (MODEL.md §7.1, thesis §3.3 with erratum 6):
 /// `p = ∫e dt`, `chi = r' + beta p + alpha1 e`, `e2 = chi - x'`,
 /// `v = r'' + (1 + beta - alpha1²) e + (alpha1 + alpha2) e2 - alpha1 beta p - f`.
 /// With exact cancellation each channel's error obeys
@@ -281,7 +281,7 @@ impl Law for Ibc {
     }
 }
 
-/// Sliding mode (SPEC §7.1, thesis §3.4 with erratum 7): `S = e' + lambda e`,
+/// Sliding mode (MODEL.md §7.1, thesis §3.4 with erratum 7): `S = e' + lambda e`,
 /// `v = r'' + lambda e' + kappa psign(S) + mu S - f`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Smc {
@@ -311,7 +311,7 @@ impl Law for Smc {
     }
 }
 
-/// Discrete sliding mode (SPEC §7.1, thesis §4.2 with erratum 9): `s[k] = e'[k] + lambda e[k]`,
+/// Discrete sliding mode (MODEL.md §7.1, thesis §4.2 with erratum 9): `s[k] = e'[k] + lambda e[k]`,
 /// reaching law `s[k+1] = (1 - h sigma) s[k] - h mu psign(s[k])`, and with the one-step position
 /// prediction `x[k+1] = x[k] + h x'[k]`:
 /// `v = (r'[k+1] + lambda e[k+1] - (1 - h sigma) s[k] + h mu psign(s[k]) - x'[k]) / h - f`.
@@ -350,7 +350,7 @@ impl Law for Dsmc {
     }
 }
 
-/// PID cascade (SPEC §7.1, the thesis' ch. 5 flight-test structure; gains are ours):
+/// PID cascade (MODEL.md §7.1, the thesis' ch. 5 flight-test structure; gains are ours):
 /// position channels `v = r'' + kp e + kd e' + ki ∫e - f`; attitude channels: angle P to a rate
 /// set-point `w_d = ka e + r'`, then rate PID on `e_w = w_d - x'`:
 /// `v = r'' + kr e_w + kri ∫e_w + krd (e_w - e_w,prev)/h - f`.

@@ -1,4 +1,4 @@
-//! The FMU declarations of the cascade controllers `ibc`, `smc`, `dsmc`, `pid` (SPEC §7.1): each
+//! The FMU declarations of the cascade controllers `ibc`, `smc`, `dsmc`, `pid` (MODEL.md §7.1): each
 //! is its gains (thesis defaults; PID's are ours, the thesis gives none) and its diagnostics on
 //! top of the common shell.
 
@@ -63,7 +63,7 @@ pub struct IbcDecl;
 impl Declaration for IbcDecl {
     type C = Cascade<Ibc>;
     const IDENTIFIER: &'static str = "ibc";
-    const DESCRIPTION: &'static str = "Integral backstepping cascade controller (SPEC 7.1, thesis 3.3)";
+    const DESCRIPTION: &'static str = "Integral backstepping cascade controller (MODEL.md §7.1, thesis 3.3)";
     const VARIABLES: &'static [Variable] = ibc_vars::VARIABLES;
 
     fn build(v: &Values, s: CascadeSettings) -> Result<Self::C, ModelError> {
@@ -130,7 +130,7 @@ pub struct SmcDecl;
 impl Declaration for SmcDecl {
     type C = Cascade<Smc>;
     const IDENTIFIER: &'static str = "smc";
-    const DESCRIPTION: &'static str = "Sliding-mode cascade controller with psign boundary layer (SPEC 7.1, thesis 3.4)";
+    const DESCRIPTION: &'static str = "Sliding-mode cascade controller with psign boundary layer (MODEL.md §7.1, thesis 3.4)";
     const VARIABLES: &'static [Variable] = smc_vars::VARIABLES;
 
     fn build(v: &Values, s: CascadeSettings) -> Result<Self::C, ModelError> {
@@ -195,7 +195,7 @@ pub struct DsmcDecl;
 impl Declaration for DsmcDecl {
     type C = Cascade<Dsmc>;
     const IDENTIFIER: &'static str = "dsmc";
-    const DESCRIPTION: &'static str = "Discrete sliding-mode cascade controller with reaching law (SPEC 7.1, thesis 4.2)";
+    const DESCRIPTION: &'static str = "Discrete sliding-mode cascade controller with reaching law (MODEL.md §7.1, thesis 4.2)";
     const VARIABLES: &'static [Variable] = dsmc_vars::VARIABLES;
 
     fn build(v: &Values, s: CascadeSettings) -> Result<Self::C, ModelError> {
@@ -269,7 +269,7 @@ impl Declaration for PidDecl {
     type C = Cascade<Pid>;
     const IDENTIFIER: &'static str = "pid";
     const DESCRIPTION: &'static str =
-        "PID cascade: position PID, desired angles, angle P, rate PID, with anti-windup (SPEC 7.1, thesis ch. 5 structure; our gains)";
+        "PID cascade: position PID, desired angles, angle P, rate PID, with anti-windup (MODEL.md §7.1, thesis ch. 5 structure; our gains)";
     const VARIABLES: &'static [Variable] = pid_vars::VARIABLES;
 
     fn build(v: &Values, s: CascadeSettings) -> Result<Self::C, ModelError> {
@@ -336,7 +336,7 @@ pub mod defaults {
         law_with::<PidDecl, Pid>(&[])
     }
 
-    /// SMC with the gains of thesis §3.4.3 (SPEC §7.1).
+    /// SMC with the gains of thesis §3.4.3 (MODEL.md §7.1).
     pub fn smc_thesis() -> Smc {
         law_with::<SmcDecl, Smc>(&thesis("smc"))
     }

@@ -62,7 +62,7 @@ pub fn simulate<L: Law>(
 }
 
 /// The closed loop for any controller; `figures` records six numbers per step; `limited`
-/// applies the vehicle's rotor limits (SPEC §2).
+/// applies the vehicle's rotor limits (MODEL.md §2).
 pub fn fly<C: Controller>(
     c: &mut C,
     tr: &Trajectory,
@@ -253,7 +253,7 @@ fn dsmc_sliding_variables_stay_near_the_quasi_sliding_band() {
 
 #[test]
 fn the_thesis_gains_fail_as_spec_7_1_reports() {
-    // SMC with the listed gains loses the helix on ideal actuators (SPEC §7.1: the position
+    // SMC with the listed gains loses the helix on ideal actuators (MODEL.md §7.1: the position
     // loop is faster than the attitude loop): whichever heading the tilt is computed for, the
     // vehicle leaves the reference by metres in the first seconds (it may come back later,
     // which is why the criterion is the largest error, not the final one)

@@ -1,5 +1,5 @@
 //! The one interface every controller implements (RotorPy's `update(t, state, reference)`, in
-//! typed form, split in two for the FMI timing of SPEC §7):
+//! typed form, split in two for the FMI timing of MODEL.md §7):
 //!
 //! - [`Controller::command`]: the wrench at communication point `t_k` from the state at `t_k`
 //!   (direct feedthrough); it does not change the controller's state, so a master may call it
@@ -106,7 +106,7 @@ impl<C: SolveOnce> Controller for C {
     }
 }
 
-/// Quadrotor constants the controllers' design model uses (SPEC §2, §3.2).
+/// Quadrotor constants the controllers' design model uses (MODEL.md §2, §3.2).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DesignModel {
     /// kg
@@ -120,7 +120,7 @@ pub struct DesignModel {
 }
 
 impl DesignModel {
-    /// Drift terms `f_1..f_6` of the thesis model (SPEC §3.2) at state `x`: the accelerations
+    /// Drift terms `f_1..f_6` of the thesis model (MODEL.md §3.2) at state `x`: the accelerations
     /// of each channel without control (`f_3` contains `-g`).
     pub fn drift(&self, x: &State) -> [f64; 6] {
         let (j, r) = (self.inertia, x.euler_rates);
@@ -135,7 +135,7 @@ impl DesignModel {
     }
 }
 
-/// Which wrenches a controller may command (SPEC §7, erratum 18).
+/// Which wrenches a controller may command (MODEL.md §7, erratum 18).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum InputSet {
     /// No limits: ideal actuators (the thesis' chapter 3).

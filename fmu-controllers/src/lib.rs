@@ -1,4 +1,4 @@
-//! Trajectories and controllers (SPEC §6, §7).
+//! Trajectories and controllers (MODEL.md §6, §7).
 //!
 //! - [`trajectory`]: the six reference trajectories with exact derivatives;
 //! - [`controller`]: the interface every controller implements (`command` at a communication

@@ -1,4 +1,4 @@
-//! The FMU declarations of `nmpc` (SPEC §7.2) and `psmc` (SPEC §7.3) on the shared engine
+//! The FMU declarations of `nmpc` (MODEL.md §7.2) and `psmc` (MODEL.md §7.3) on the shared engine
 //! ([`crate::nmpc`]) and the common controller shell.
 
 use fmi2_export::{ModelError, Values, Variable};
@@ -89,7 +89,7 @@ pub mod psmc_vars {
         LAMBDA_PHI = V::parameter("lambda_phi", 10.0, "1/s", "Surface slope, roll").min(0.0),
         LAMBDA_THETA = V::parameter("lambda_theta", 10.0, "1/s", "Surface slope, pitch").min(0.0),
         LAMBDA_PSI = V::parameter("lambda_psi", 25.0, "1/s", "Surface slope, yaw").min(0.0),
-        SIGMA_X = V::parameter("sigma_x", 20.0, "1/s", "Reaching-law rate sigma, x (SPEC 7.3: 20 on every channel)").min(0.0),
+        SIGMA_X = V::parameter("sigma_x", 20.0, "1/s", "Reaching-law rate sigma, x (MODEL.md §7.3: 20 on every channel)").min(0.0),
         SIGMA_Y = V::parameter("sigma_y", 20.0, "1/s", "Reaching-law rate sigma, y").min(0.0),
         SIGMA_Z = V::parameter("sigma_z", 20.0, "1/s", "Reaching-law rate sigma, z").min(0.0),
         SIGMA_PHI = V::parameter("sigma_phi", 20.0, "1/s", "Reaching-law rate sigma, roll").min(0.0),
@@ -191,7 +191,7 @@ pub struct NmpcDecl;
 impl Declaration for NmpcDecl {
     type C = Nmpc;
     const IDENTIFIER: &'static str = "nmpc";
-    const DESCRIPTION: &'static str = "NMPC on the Euler model (SPEC 7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by Clarabel";
+    const DESCRIPTION: &'static str = "NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by Clarabel";
     const VARIABLES: &'static [Variable] = nmpc_vars::VARIABLES;
 
     fn build(v: &Values, s: CascadeSettings) -> Result<Nmpc, ModelError> {
@@ -215,7 +215,7 @@ impl Declaration for PsmcDecl {
     type C = Nmpc;
     const IDENTIFIER: &'static str = "psmc";
     const DESCRIPTION: &'static str =
-        "Predictive sliding-mode control (SPEC 7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region";
+        "Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region";
     const VARIABLES: &'static [Variable] = psmc_vars::VARIABLES;
 
     fn build(v: &Values, s: CascadeSettings) -> Result<Nmpc, ModelError> {

@@ -1,4 +1,4 @@
-//! The FMU declaration of `qnmpc` (SPEC §7.4): the quaternion NMPC with its PD outer loop and
+//! The FMU declaration of `qnmpc` (MODEL.md §7.4): the quaternion NMPC with its PD outer loop and
 //! obstacle avoidance ([`crate::nmpc::qnmpc`]) in the common controller shell. The defaults are
 //! the thesis' (§4.4.3); see the module docs of `qnmpc` for the choices the thesis leaves open.
 
@@ -152,7 +152,7 @@ pub struct QnmpcDecl;
 impl Declaration for QnmpcDecl {
     type C = Qnmpc;
     const IDENTIFIER: &'static str = "qnmpc";
-    const DESCRIPTION: &'static str = "Quaternion NMPC with PD outer loop and obstacle avoidance (SPEC 7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel";
+    const DESCRIPTION: &'static str = "Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel";
     const VARIABLES: &'static [Variable] = qnmpc_vars::VARIABLES;
 
     fn build(v: &Values, s: CascadeSettings) -> Result<Qnmpc, ModelError> {

@@ -3,7 +3,7 @@
 //! reference, the desired attitude), the same trajectory and timing parameters; a controller adds
 //! only its gains and diagnostics.
 //!
-//! Timing (SPEC §7): the outputs at `t_k` are the command computed from the inputs at `t_k`
+//! Timing (MODEL.md §7): the outputs at `t_k` are the command computed from the inputs at `t_k`
 //! (direct feedthrough, declared in ModelStructure); `fmi2DoStep(t_k, h)` then advances the
 //! controller's own state. With `delay = true` the outputs at `t_k` are the command computed at
 //! `t_{k-1}` (one sample of computation delay; at `t_0` the command of `t_0`). The communication
@@ -32,7 +32,7 @@ macro_rules! controller_variables {
         #[allow(unused_imports)]
         use ::fmi2_export::Variable as V;
         ::fmi2_export::variables! {
-            TRAJECTORY = V::parameter("trajectory", 1.0, "", "Reference: 0 line, 1 helix, 2 spiral, 3 inclined eight, 4 square, 5 eight (SPEC 6)").integer().range(0.0, 5.0),
+            TRAJECTORY = V::parameter("trajectory", 1.0, "", "Reference: 0 line, 1 helix, 2 spiral, 3 inclined eight, 4 square, 5 eight (MODEL.md §6)").integer().range(0.0, 5.0),
             T_OFFSET = V::parameter("t_offset", 0.0, "s", "The trajectory is evaluated at t - t_offset"),
             SCALE = V::parameter("scale", 1.0, "1", "Position scale of the trajectory").min(0.0),
             MASS = V::parameter("m", ::vehicle::MASS, "kg", "Design mass m").min(0.0),
@@ -48,7 +48,7 @@ macro_rules! controller_variables {
             ARM = V::parameter("l", ::vehicle::ARM, "m", "Arm length l of the mixer").min(0.0),
             W_MIN = V::parameter("w_min", ::vehicle::ROTOR_MIN, "rad/s", "Smallest rotor speed (the motors' limit)").min(0.0),
             W_MAX = V::parameter("w_max", ::vehicle::ROTOR_MAX, "rad/s", "Largest rotor speed (the motors' limit)").min(0.0),
-            DESIRED_HEADING_TILT = V::parameter("desired_heading_tilt", 0.0, "", "Cascades: compute phi_d, theta_d for the desired heading psi_d (SPEC 7.1 literally) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)").boolean(),
+            DESIRED_HEADING_TILT = V::parameter("desired_heading_tilt", 0.0, "", "Cascades: compute phi_d, theta_d for the desired heading psi_d (as the thesis writes it, MODEL.md §7.1) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)").boolean(),
             INPUT_SET = V::parameter("input_set", 1.0, "", "Limits of the command: 0 = none (ideal actuators, the thesis' chapter 3); 1 = the rotor set w_min^2 <= M^-1 u <= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set's bounding box (the thesis' formulation)").integer().range(0.0, 2.0),
             PERIOD = V::parameter("h", 0.01, "s", "Control period; the communication step must equal it").min(0.0),
             DELAY = V::parameter("delay", 0.0, "", "One sample of computation delay: output at t_k the command computed at t_(k-1)").boolean(),

@@ -1,4 +1,4 @@
-//! Reference trajectories (SPEC §6, thesis Appendix A and §4.4.3).
+//! Reference trajectories (MODEL.md §6, thesis Appendix A and §4.4.3).
 //!
 //! | name | definition |
 //! |---|---|

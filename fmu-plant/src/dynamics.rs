@@ -1,4 +1,4 @@
-//! Equations of motion (SPEC §3), inertial z up.
+//! Equations of motion (MODEL.md §3), inertial z up.
 //!
 //! Full rigid-body model (§3.1, default):
 //! ```text

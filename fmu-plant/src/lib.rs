@@ -1,6 +1,6 @@
 //! # fmu-plant: the quadrotor plant and its motors
 //!
-//! Pure Rust physics (SPEC §1–§4; the vehicle's constants, mixer and allocation are the
+//! Pure Rust physics (MODEL.md §1–§4; the vehicle's constants, mixer and allocation are the
 //! `vehicle` crate's) plus the FMU declarations of `quadrotor` and `motors`.
 //! The C symbols are stamped only by the leaf crates under `fmus/`.
 

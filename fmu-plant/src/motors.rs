@@ -1,4 +1,4 @@
-//! First-order rotor dynamics (SPEC §4). Allocation, the rotor limits and the prioritised
+//! First-order rotor dynamics (MODEL.md §4). Allocation, the rotor limits and the prioritised
 //! allocation are the `vehicle` crate's ([`vehicle::Vehicle::prioritised`]), shared with the
 //! controllers.
 //!

@@ -1,4 +1,4 @@
-//! The `motors` FMU: allocation, saturation and first-order rotor lag (SPEC §4), between a
+//! The `motors` FMU: allocation, saturation and first-order rotor lag (MODEL.md §4), between a
 //! controller's wrench command and the plant's rotor-speed inputs.
 //!
 //! Outputs at a communication point: with `T_m = 0` the rotor speeds follow the current
@@ -123,7 +123,7 @@ impl MotorsFmu {
 impl Model for MotorsFmu {
     const IDENTIFIER: &'static str = "motors";
     const DESCRIPTION: &'static str =
-        "Quadrotor motors (SPEC 4): inverse-mixer allocation, rotor-speed saturation with flags (or prioritised allocation), exact first-order lag, wrench/speed/PWM inputs, ideal-actuator option";
+        "Quadrotor motors (MODEL.md §4): inverse-mixer allocation, rotor-speed saturation with flags (or prioritised allocation), exact first-order lag, wrench/speed/PWM inputs, ideal-actuator option";
     const VARIABLES: &'static [Variable] = VARIABLES;
 
     fn new(v: &mut Values, _experiment: &Experiment) -> Result<Self, ModelError> {

@@ -1,4 +1,4 @@
-//! The plant's parameters: the vehicle's constants come from the `vehicle` crate (SPEC §2, the
+//! The plant's parameters: the vehicle's constants come from the `vehicle` crate (MODEL.md §2, the
 //! one description of the quadrotor); [`Body`] adds what only the equations of motion need.
 
 use nalgebra::Vector3;

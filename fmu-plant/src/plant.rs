@@ -1,5 +1,5 @@
 //! The quadrotor plant without FMI: a state of either model, stepped over a communication
-//! step by fixed sub-steps `n = max(1, round(h / h_sub))` (SPEC §3.1). Usable directly from
+//! step by fixed sub-steps `n = max(1, round(h / h_sub))` (MODEL.md §3.1). Usable directly from
 //! Rust (the tests below do) and wrapped by [`crate::quadrotor_fmu`].
 
 use nalgebra::{Quaternion, Vector3};
@@ -20,9 +20,9 @@ pub enum Integrator {
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum State {
-    /// Full rigid-body quaternion model (SPEC §3.1).
+    /// Full rigid-body quaternion model (MODEL.md §3.1).
     Rigid(RigidState),
-    /// The thesis' Euler model (SPEC §3.2).
+    /// The thesis' Euler model (MODEL.md §3.2).
     Thesis(EulerState),
 }
 
@@ -35,7 +35,7 @@ pub struct Initial {
     pub rates: Vector3<f64>,
 }
 
-/// What the plant reports (SPEC §3.3).
+/// What the plant reports (MODEL.md §3.3).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Report {
     pub position: Vector3<f64>,

@@ -1,10 +1,10 @@
-//! The `quadrotor` FMU: the plant of SPEC §3 with every parameter of §2, rotor-speed or
+//! The `quadrotor` FMU: the plant of MODEL.md §3 with every parameter of §2, rotor-speed or
 //! direct-wrench inputs, wind and disturbance inputs, and the outputs of §3.3.
 //!
 //! Inputs are held over a communication step. In rotor-speed mode (default) the wrench is the
 //! mixer (eq. 2.21) of `omega[i]`; in wrench mode `T, tau_x, tau_y, tau_z` act directly (no
 //! gyroscopic torque then, since no rotor speeds are known). The thrust bias and the
-//! disturbance torque are added after the mixer, i.e. after the rotor limits (SPEC §9).
+//! disturbance torque are added after the mixer, i.e. after the rotor limits (MODEL.md §9).
 
 use fmi2_export::{all_finite, Experiment, Model, ModelError, Values, Variable};
 use nalgebra::{Vector3, Vector4};
@@ -19,7 +19,7 @@ pub mod vars {
     use super::params as p;
     use fmi2_export::Variable as V;
     fmi2_export::variables! {
-        MASS = V::parameter("m", p::MASS, "kg", "Nominal mass m (SPEC §2)").min(0.0),
+        MASS = V::parameter("m", p::MASS, "kg", "Nominal mass m (MODEL.md §2)").min(0.0),
         GRAVITY = V::parameter("g", p::GRAVITY, "m/s2", "Gravitational acceleration g"),
         ARM = V::parameter("l", p::ARM, "m", "Arm length l, centre of mass to rotor axis").min(0.0),
         THRUST_COEFF = V::parameter("b", p::THRUST_COEFF, "N.s2/rad2", "Rotor thrust coefficient b: thrust = b w^2").min(0.0),
@@ -37,7 +37,7 @@ pub mod vars {
         PROP_RADIUS = V::parameter("r_p", p::PROP_RADIUS, "m", "Propeller radius r_p for the ground effect (eq. 2.5)").min(0.0),
         GROUND_EFFECT = V::parameter("ground_effect", 0.0, "", "Thrust ground effect k_ge(z) = 1/(1-(r_p/(4z))^2), ratio clamped to 0.5").boolean(),
         GROUND_CONTACT = V::parameter("ground_contact", 0.0, "", "Inelastic, no-slip ground at z = 0: the vehicle cannot pass below it").boolean(),
-        MODEL = V::parameter("model", 0.0, "", "Equations of motion: 0 = full rigid-body quaternion model (SPEC 3.1), 1 = thesis Euler model (SPEC 3.2)").integer().range(0.0, 1.0),
+        MODEL = V::parameter("model", 0.0, "", "Equations of motion: 0 = full rigid-body quaternion model (MODEL.md §3.1), 1 = thesis Euler model (MODEL.md §3.2)").integer().range(0.0, 1.0),
         INPUT_MODE = V::parameter("input_mode", 0.0, "", "0 = rotor speeds omega[1..4] through the mixer, 1 = direct wrench T, tau_x, tau_y, tau_z").integer().range(0.0, 1.0),
         INTEGRATOR = V::parameter("integrator", 0.0, "", "0 = RK4 with quaternion normalisation, 1 = third-order Crouch-Grossman (eq. 4.37, full model only)").integer().range(0.0, 1.0),
         SUBSTEP = V::parameter("h_sub", 0.001, "s", "Internal integration sub-step; n = max(1, round(h/h_sub)) per communication step, at most 100000 (a longer communication step is refused with fmi2Error)").range(1e-6, 1.0),
@@ -148,7 +148,7 @@ impl QuadrotorFmu {
 impl Model for QuadrotorFmu {
     const IDENTIFIER: &'static str = "quadrotor";
     const DESCRIPTION: &'static str =
-        "Quadrotor rigid-body plant (SPEC 3): full quaternion model or the thesis' Euler model, RK4 or Crouch-Grossman sub-steps, wind and disturbance inputs";
+        "Quadrotor rigid-body plant (MODEL.md §3): full quaternion model or the thesis' Euler model, RK4 or Crouch-Grossman sub-steps, wind and disturbance inputs";
     const VARIABLES: &'static [Variable] = VARIABLES;
 
     fn new(v: &mut Values, _experiment: &Experiment) -> Result<Self, ModelError> {

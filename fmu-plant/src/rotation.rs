@@ -1,4 +1,4 @@
-//! Attitude conventions (SPEC §1): Hamilton quaternions, scalar first, rotating body to
+//! Attitude conventions (MODEL.md §1): Hamilton quaternions, scalar first, rotating body to
 //! inertial; Z-Y-X Euler angles `R = Rz(psi) Ry(theta) Rx(phi)`.
 //!
 //! nalgebra's `Quaternion::new(w, i, j, k)` takes the scalar first, but stores `[i, j, k, w]`:
@@ -6,7 +6,7 @@
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
-/// R(q) of SPEC §1 (eq. 2.15 corrected), for a unit quaternion.
+/// R(q) of MODEL.md §1 (eq. 2.15 corrected), for a unit quaternion.
 pub fn rotation(q: &Quaternion<f64>) -> Matrix3<f64> {
     let (q0, q1, q2, q3) = (q.w, q.i, q.j, q.k);
     Matrix3::new(
@@ -22,7 +22,7 @@ pub fn rotation(q: &Quaternion<f64>) -> Matrix3<f64> {
     )
 }
 
-/// Z-Y-X Euler angles `(phi, theta, psi)` of a unit quaternion (SPEC §1).
+/// Z-Y-X Euler angles `(phi, theta, psi)` of a unit quaternion (MODEL.md §1).
 pub fn euler_from_quaternion(q: &Quaternion<f64>) -> Vector3<f64> {
     let (q0, q1, q2, q3) = (q.w, q.i, q.j, q.k);
     Vector3::new(

@@ -1,7 +1,7 @@
 //! `quadsim bench-mpc`: per-step solve time, iterations and tracking of NMPC and PSMC on the
 //! `ch3-compare-line` line and the `ch3-nominal` helix, and of the quaternion NMPC on
 //! `ch4-qnmpc` (N = 30, three obstacles), in real-time-iteration and converged-SQP mode; with `--python`, the same OCP solved by CasADi + IPOPT (`tools/nmpc_ipopt.py`) on the
-//! helix in the same run, for the timing ratio and the quality comparison of SPEC §7.2.
+//! helix in the same run, for the timing ratio and the quality comparison of MODEL.md §7.2.
 //!
 //! The quality comparison runs both on the thesis' Euler model as the plant (`plant.model = 1`)
 //! for `quality_seconds`, NMPC with the general state set (inactive on this run), so that the

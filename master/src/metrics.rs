@@ -1,7 +1,7 @@
-//! The metrics of SPEC §8 (thesis §3.6) and the run's status, computed as the run goes (nothing
+//! The metrics of MODEL.md §8 (thesis §3.6) and the run's status, computed as the run goes (nothing
 //! is kept per sample, so memory does not grow with the run's length).
 //!
-//! Over the recorded samples `k = 1..n` (every communication point after `t0`; SPEC erratum 21:
+//! Over the recorded samples `k = 1..n` (every communication point after `t0`; MODEL.md erratum 21:
 //! the initial sample is not counted):
 //! - `cse[i] = sum_k u_i[k]^2` (eq. 3.47), `cee[i] = sum_k (u_i[k] - u_i[k-1])^2` (eq. 3.48);
 //! - `prmse_cm = 100 sqrt(mean_k ||xi_d - xi||^2)` (eq. 3.49);
@@ -15,7 +15,14 @@
 //! - rotor saturation: samples where any rotor's command is outside `[w_min, w_max]` (the
 //!   motors' flags), and the count per rotor;
 //! - `max_position_error_m`, `failed_solves` (the controller's count at the end);
-//! - per-instance `fmi2DoStep` time: mean, median, p95, max (µs); wall time; real-time factor.
+//! - per-instance `fmi2DoStep` time: mean, median, p95, max (µs); wall time; real-time factor;
+//! - settling (every run with a position): the time from which the position error stays within
+//!   [`SETTLED_M`] and the tilt below [`UPRIGHT_DEG`] to the end (`null`: it does not), and the
+//!   final position error — the key figures of `recovery` and `hover`;
+//! - clearance (with `metrics.clearance`, the quaternion NMPC's `clearance` output): the smallest
+//!   clearance and when, against the instance's `eps` and its `n_obstacles`. A clearance below
+//!   zero is a collision and makes the run `lost`; below `eps` the safety margin is reported as
+//!   not kept.
 //!
 //! **Status.** `ok`; `lost` when the position error stays above `loss.position_error_m` for
 //! `loss.duration_s`, or the tilt exceeds `loss.tilt_deg` (the time and the reason are kept);
@@ -94,6 +101,36 @@ pub struct Loss {
     pub reason: String,
 }
 
+/// Position error (m) within which a run counts as settled.
+pub const SETTLED_M: f64 = 0.1;
+/// Tilt (degrees) below which the vehicle counts as upright.
+pub const UPRIGHT_DEG: f64 = 5.0;
+
+/// When the run settled (see the module docs).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Settling {
+    pub position_within_m: f64,
+    /// From when on the position error stays within `position_within_m` (s); `None`: not at the end.
+    pub position_from_s: Option<f64>,
+    pub tilt_below_deg: f64,
+    /// From when on the tilt stays below `tilt_below_deg` (s).
+    pub tilt_from_s: Option<f64>,
+    pub final_position_error_m: f64,
+}
+
+/// The obstacle figure of a run (see the module docs).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Clearance {
+    pub variable: String,
+    pub obstacles: Option<u64>,
+    pub min_m: f64,
+    pub at_s: f64,
+    /// The required clearance (the instance's `eps`), when it has one.
+    pub eps_m: Option<f64>,
+    /// `min_m >= eps_m`.
+    pub kept: Option<bool>,
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct Metrics {
     pub status: Status,
@@ -122,6 +159,8 @@ pub struct Metrics {
     pub limit_violations: Option<Violations>,
     pub rotor_saturation: Option<Saturation>,
     pub failed_solves: Option<u64>,
+    pub settling: Option<Settling>,
+    pub clearance: Option<Clearance>,
     pub step_time: Vec<TimeStats>,
     pub wall_seconds: f64,
     pub loop_seconds: f64,
@@ -158,6 +197,7 @@ struct Index {
     inputs: Vec<usize>,
     saturation: Vec<usize>,
     failures: Option<usize>,
+    clearance: Option<usize>,
 }
 
 /// The running sums of one run.
@@ -186,6 +226,15 @@ pub struct Accumulator {
     failures: f64,
     above_since: Option<f64>,
     loss: Option<Loss>,
+    /// Since when the error has been within [`SETTLED_M`] / the tilt below [`UPRIGHT_DEG`].
+    settled_since: Option<f64>,
+    upright_since: Option<f64>,
+    tilt_seen: bool,
+    final_error: f64,
+    /// Smallest clearance and its time; the instance's eps and obstacle count.
+    min_clearance: Option<(f64, f64)>,
+    eps: Option<f64>,
+    obstacles: Option<u64>,
 }
 
 fn three(w: &mut Vec<Watch>, names: &[String]) -> Option<[usize; 3]> {
@@ -214,6 +263,10 @@ impl Accumulator {
             watch.push(Watch::optional(n));
             idx.failures = Some(watch.len() - 1);
         }
+        if let Some(n) = &spec.clearance {
+            watch.push(Watch::optional(n));
+            idx.clearance = Some(watch.len() - 1);
+        }
         let ni = spec.inputs.len();
         Accumulator {
             spec: spec.clone(),
@@ -239,12 +292,24 @@ impl Accumulator {
             failures: f64::NAN,
             above_since: None,
             loss: None,
+            settled_since: None,
+            upright_since: None,
+            tilt_seen: false,
+            final_error: f64::NAN,
+            min_clearance: None,
+            eps: None,
+            obstacles: None,
         }
     }
 
     /// Take the input limits from the plan: `input_min`/`input_max` if given, else the wrench
     /// box of the `vehicle` instance's parameters.
     pub fn bind(&mut self, plan: &Plan) -> Result<(), String> {
+        if let Some(c) = &self.spec.clearance {
+            let instance = c.split('.').next().unwrap_or_default();
+            self.eps = plan.parameter(&format!("{instance}.eps"));
+            self.obstacles = plan.parameter(&format!("{instance}.n_obstacles")).map(|n| n as u64);
+        }
         let ni = self.spec.inputs.len();
         if !self.spec.input_min.is_empty() || !self.spec.input_max.is_empty() {
             let lo = if self.spec.input_min.is_empty() { vec![f64::NEG_INFINITY; ni] } else { self.spec.input_min.clone() };
@@ -304,6 +369,12 @@ impl Accumulator {
             } else {
                 self.above_since = None;
             }
+            self.final_error = e;
+            if e <= SETTLED_M {
+                self.settled_since.get_or_insert(t);
+            } else {
+                self.settled_since = None;
+            }
         }
         if let (Some(a), Some(r)) = (ix.att, ix.att_ref) {
             let mut e2 = 0.0;
@@ -318,6 +389,21 @@ impl Accumulator {
             let tilt = (w[a[0]].cos() * w[a[1]].cos()).clamp(-1.0, 1.0).acos().to_degrees();
             if tilt > self.loss_spec.tilt_deg {
                 self.lose(t, format!("tilt {tilt:.0} deg beyond {} deg", self.loss_spec.tilt_deg));
+            }
+            self.tilt_seen = true;
+            if tilt < UPRIGHT_DEG {
+                self.upright_since.get_or_insert(t);
+            } else {
+                self.upright_since = None;
+            }
+        }
+        if let Some(i) = ix.clearance {
+            let c = w[i];
+            if !c.is_nan() && self.min_clearance.is_none_or(|(m, _)| c < m) {
+                self.min_clearance = Some((c, t));
+            }
+            if c < 0.0 {
+                self.lose(t, format!("collision: clearance {c:.4} m to an obstacle"));
             }
         }
         let mut any = false;
@@ -412,12 +498,39 @@ impl Accumulator {
             limit_violations: self.limits.as_ref().filter(|_| has_inputs).map(|(lo, hi)| Violations { count: self.violations, worst_excess: self.worst.clone(), min: lo.clone(), max: hi.clone() }),
             rotor_saturation: (!ix.saturation.is_empty()).then(|| Saturation { count: self.saturated, per_rotor: self.per_rotor.clone() }),
             failed_solves,
+            settling: (ix.pos.is_some() && ix.pos_ref.is_some() && n > 0).then(|| Settling {
+                position_within_m: SETTLED_M,
+                position_from_s: self.settled_since,
+                tilt_below_deg: UPRIGHT_DEG,
+                tilt_from_s: if self.tilt_seen { self.upright_since } else { None },
+                final_position_error_m: self.final_error,
+            }),
+            clearance: self.min_clearance.map(|(min_m, at_s)| Clearance {
+                variable: self.spec.clearance.clone().unwrap_or_default(),
+                obstacles: self.obstacles,
+                min_m,
+                at_s,
+                eps_m: self.eps,
+                kept: self.eps.map(|e| min_m >= e),
+            }),
             step_time: o.step_times.iter().map(|s| TimeStats::of(&s.instance, &s.seconds)).collect(),
             wall_seconds: o.wall_seconds,
             loop_seconds: o.loop_seconds,
             sim_seconds: o.sim_seconds,
             real_time_factor: if o.loop_seconds > 0.0 { o.sim_seconds / o.loop_seconds } else { f64::INFINITY },
         }
+    }
+}
+
+/// A length for people: m, mm or µm, three significant digits.
+fn length(m: f64) -> String {
+    let a = m.abs();
+    if !a.is_finite() || a >= 1.0 {
+        format!("{m:.3} m")
+    } else if a >= 1e-3 {
+        format!("{:.3} mm", 1e3 * m)
+    } else {
+        format!("{:.3} µm", 1e6 * m)
     }
 }
 
@@ -475,6 +588,26 @@ impl Metrics {
         }
         if let Some(f) = self.failed_solves {
             s.push_str(&format!("  failed solves: {f}\n"));
+        }
+        if let Some(st) = &self.settling {
+            let from = |x: Option<f64>| x.map_or("does not by the end".to_string(), |t| format!("from t = {t:.2} s"));
+            s.push_str(&format!(
+                "  settling: error within {} m {}, tilt below {}° {}; final position error {}\n",
+                st.position_within_m,
+                from(st.position_from_s),
+                st.tilt_below_deg,
+                from(st.tilt_from_s),
+                length(st.final_position_error_m)
+            ));
+        }
+        if let Some(c) = &self.clearance {
+            let n = c.obstacles.map_or(String::new(), |n| format!("{n} obstacles, "));
+            let verdict = match (c.eps_m, c.kept) {
+                (Some(e), Some(true)) => format!(" against eps = {e} m: kept"),
+                (Some(e), _) => format!(" against eps = {e} m: NOT KEPT"),
+                _ => String::new(),
+            };
+            s.push_str(&format!("  clearance: {n}smallest {:.4} m at t = {:.2} s{verdict}\n", c.min_m, c.at_s));
         }
         for t in &self.step_time {
             s.push_str(&format!("  {:<10} fmi2DoStep mean {:.2} us, median {:.2} us, p95 {:.2} us, max {:.2} us\n", t.instance, t.mean_us, t.median_us, t.p95_us, t.max_us));
@@ -607,6 +740,37 @@ mod tests {
         let o = Outcome { error: Some("boom".into()), ..outcome() };
         let m = acc.finish(&o);
         assert_eq!((m.status, m.status_reason.as_deref()), (Status::Failed, Some("boom")));
+    }
+
+    #[test]
+    fn settling_and_clearance_are_the_last_entry_into_the_band_and_the_minimum() {
+        let spec = MetricsSpec {
+            position: names(&["x", "zero", "zero"]),
+            position_ref: names(&["zero", "zero", "zero"]),
+            attitude: names(&["phi", "zero", "zero"]),
+            attitude_ref: names(&["zero", "zero", "zero"]),
+            clearance: Some("c".into()),
+            ..MetricsSpec::default()
+        };
+        // inside 0.1 m at 0.02 s, out again at 0.03 s, in for good from 0.04 s; tilt 10° until 0.02 s
+        let x = vec![0.5, 0.3, 0.05, 0.2, 0.05, 0.01];
+        let phi: Vec<f64> = [10.0, 10.0, 10.0, 1.0, 1.0, 1.0].iter().map(|d: &f64| d.to_radians()).collect();
+        let c = vec![0.3, 0.2, 0.06, 0.04, 0.1, 0.2];
+        let m = run(&spec, &LossSpec::default(), &[("x", x.clone()), ("zero", vec![0.0; 6]), ("phi", phi.clone()), ("c", c)]);
+        let st = m.settling.clone().unwrap();
+        assert_eq!(st.position_from_s, Some(0.04));
+        assert_eq!(st.tilt_from_s, Some(0.03));
+        assert_eq!(st.final_position_error_m, 0.01);
+        let cl = m.clearance.clone().unwrap();
+        assert_eq!((cl.min_m, cl.at_s), (0.04, 0.03));
+        assert_eq!(m.status, Status::Ok);
+        // ending outside the band: not settled; a negative clearance is a collision
+        let mut x2 = x.clone();
+        x2[5] = 0.5;
+        let m = run(&spec, &LossSpec::default(), &[("x", x2), ("zero", vec![0.0; 6]), ("phi", phi), ("c", vec![0.3, 0.2, -0.01, 0.1, 0.1, 0.1])]);
+        assert_eq!(m.settling.unwrap().position_from_s, None);
+        assert_eq!(m.status, Status::Lost);
+        assert!(m.status_reason.unwrap().contains("collision"));
     }
 
     #[test]

@@ -156,7 +156,7 @@ impl InputSpec {
     }
 }
 
-/// Which variables the metrics of SPEC §8 are computed from. Every key is optional; metrics
+/// Which variables the metrics of MODEL.md §8 are computed from. Every key is optional; metrics
 /// whose variables are not given are left out of `metrics.json`.
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -191,9 +191,13 @@ pub struct MetricsSpec {
     /// The controller's count of failed solves (`ctrl.failures`), if it has one.
     #[serde(default)]
     pub solver_failures: Option<String>,
+    /// Clearance to the nearest obstacle (m; the quaternion NMPC's `ctrl.clearance`), if any:
+    /// the summary reports its minimum against the instance's `eps`; below 0 is a collision.
+    #[serde(default)]
+    pub clearance: Option<String>,
 }
 
-/// When a run counts as a lost vehicle (SPEC §8; the scenario may change the defaults).
+/// When a run counts as a lost vehicle (MODEL.md §8; the scenario may change the defaults).
 #[derive(Clone, Debug, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct LossSpec {

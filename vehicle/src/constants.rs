@@ -1,4 +1,4 @@
-//! The vehicle's parameters (SPEC §2, thesis Table 2.1). These are the defaults of every FMU
+//! The vehicle's parameters (MODEL.md §2, thesis Table 2.1). These are the defaults of every FMU
 //! parameter of the same meaning; nothing else in the code writes them.
 
 /// Mass m (kg).

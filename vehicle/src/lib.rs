@@ -4,10 +4,10 @@
 //! span), and no constant of the vehicle is written anywhere else in code; a test compares every
 //! FMU's modelDescription.xml against these values.
 //!
-//! - [`constants`]: thesis Table 2.1 (SPEC §2);
-//! - [`Rotors`]: the mixer (eq. 2.21) and its inverse, the allocation (SPEC §1);
+//! - [`constants`]: thesis Table 2.1 (MODEL.md §2);
+//! - [`Rotors`]: the mixer (eq. 2.21) and its inverse, the allocation (MODEL.md §1);
 //! - [`RotorLimits`] and [`Vehicle`]: the rotor-speed feasible set `w_min² <= M⁻¹ u <= w_max²`
-//!   (SPEC erratum 18), the wrench box as its bounding box, the hover speed, and the
+//!   (MODEL.md erratum 18), the wrench box as its bounding box, the hover speed, and the
 //!   [prioritised allocation](Vehicle::prioritised) that makes any wrench rotor-feasible.
 
 pub mod allocation;

@@ -1,4 +1,4 @@
-//! Mixer, allocation and the rotor-speed feasible set (SPEC §1, erratum 18).
+//! Mixer, allocation and the rotor-speed feasible set (MODEL.md §1, erratum 18).
 //!
 //! "+" layout: rotor 1 at `(+l, 0, 0)`, 2 at `(0, -l, 0)`, 3 at `(-l, 0, 0)`, 4 at `(0, +l, 0)`;
 //! rotors 1 and 3 spin clockwise seen from above. With `w²` the squared rotor speeds:

@@ -1,4 +1,4 @@
-//! The thesis' Euler model (SPEC §3.2) as the NMPC's prediction model, its RK4 step and the
+//! The thesis' Euler model (MODEL.md §3.2) as the NMPC's prediction model, its RK4 step and the
 //! exact Jacobians of that step.
 //!
 //! State `x = [x, y, z, x', y', z', phi, theta, psi, phi', theta', psi']`, input

@@ -1,6 +1,6 @@
 //! One step of a prediction model and the exact Jacobians of that step, for any state size.
 //!
-//! RK4 (SPEC §7.2, eq. 4.36) with `u` held: `k1 = f(x)`, `k2 = f(x + h/2 k1)`,
+//! RK4 (MODEL.md §7.2, eq. 4.36) with `u` held: `k1 = f(x)`, `k2 = f(x + h/2 k1)`,
 //! `k3 = f(x + h/2 k2)`, `k4 = f(x + h k3)`, `x+ = x + h/6 (k1 + 2 k2 + 2 k3 + k4)`. The Jacobians
 //! follow by the chain rule through the four stages from the continuous ones `A = df/dx`,
 //! `B = df/du`: `dk2/dx = A(x2) (I + h/2 dk1/dx)`, `dk2/du = A(x2) h/2 dk1/du + B(x2)`, and so

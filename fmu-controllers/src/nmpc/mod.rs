@@ -1,4 +1,4 @@
-//! The NMPC engine (SPEC §7.2): direct multiple shooting over `N` stages of the Euler model with
+//! The NMPC engine (MODEL.md §7.2): direct multiple shooting over `N` stages of the Euler model with
 //! RK4 (or forward Euler), exact Jacobians, Gauss–Newton SQP with each QP solved by Clarabel.
 //!
 //! - **Real-time iteration** (`Mode::Rti`): one QP per control step, linearised along the
@@ -6,7 +6,7 @@
 //! - **Converged SQP** (`Mode::Sqp`): relinearise at each QP's solution until the largest input
 //!   change is below `tol` or `max_iter` QPs ran.
 //!
-//! Inputs: the rotor set `w_min² <= M⁻¹ u <= w_max²` (four rows per stage, SPEC erratum 18; the
+//! Inputs: the rotor set `w_min² <= M⁻¹ u <= w_max²` (four rows per stage, MODEL.md erratum 18; the
 //! thesis' wrench box or no limit as options, `input_set`), the same rows and projection for
 //! every controller on the engine ([`input_rows`], [`InputLimits::limit`]).
 //!
@@ -54,9 +54,9 @@ pub enum Integrator {
 /// What the cost penalises.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Cost {
-    /// NMPC (SPEC §7.2): `|x_j - r_j|²_Q`, terminal `terminal Q`.
+    /// NMPC (MODEL.md §7.2): `|x_j - r_j|²_Q`, terminal `terminal Q`.
     Tracking,
-    /// PSMC (SPEC §7.3): sliding variables `s = e' + lambda e` per channel
+    /// PSMC (MODEL.md §7.3): sliding variables `s = e' + lambda e` per channel
     /// `[x, y, z, phi, theta, psi]` against the reaching-law reference
     /// `s_ref[0] = s[k]`, `s_ref[j+1] = (1 - h sigma) s_ref[j] - h mu psign(s_ref[j])`, weighted by
     /// `weights` (terminal: `terminal` times), and the terminal sliding region
@@ -98,7 +98,7 @@ pub struct NmpcSettings {
     /// Slack penalties of the state bounds: linear and quadratic.
     pub slack_l1: f64,
     pub slack_l2: f64,
-    /// PSMC: linear penalty of the terminal band's slack (no quadratic term, SPEC §7.3).
+    /// PSMC: linear penalty of the terminal band's slack (no quadratic term, MODEL.md §7.3).
     pub band_l1: f64,
     pub max_qp_iter: u32,
     /// For the angle references (§7.1).

@@ -1,4 +1,4 @@
-//! The optimal control problem of SPEC §7.2–§7.4 as one sparse QP per SQP iteration, solved by
+//! The optimal control problem of MODEL.md §7.2–§7.4 as one sparse QP per SQP iteration, solved by
 //! Clarabel (direct multiple shooting; the cost is quadratic in x and u, so the Gauss–Newton
 //! Hessian is the exact one and `P` never changes). The state dimension `nx` is the model's
 //! (12 for the Euler model, 13 for the quaternion model); the input is `u = [T, tau_x, tau_y, tau_z]`.

@@ -1,4 +1,4 @@
-//! Quaternion NMPC with a PD outer loop and obstacle avoidance (SPEC §7.4, thesis §4.4).
+//! Quaternion NMPC with a PD outer loop and obstacle avoidance (MODEL.md §7.4, thesis §4.4).
 //!
 //! **Outer PD** (eq. 4.28): `a = a_d + K_p (xi_d - xi) + K_d (v_d - v) + g e3`, limited by
 //! [`limited_thrust_and_attitude`] (vertical part at least `v3_min > 0`, tilt at most
@@ -20,7 +20,7 @@
 //! `x, y, v_z, q, Omega` and fill the three missing ones (`z, v_x, v_y`) with half of `Q`,
 //! i.e. `Q_T = diag(75, 75, 50, 9.5, 9.5, 10, 1, 2, 2, 2, 0.2, 0.2, 0.05)`.
 //!
-//! **Rotor limits**: `w_min² <= w_i² <= w_max²` with `w² = M^-1 u` (SPEC §1's allocation), the
+//! **Rotor limits**: `w_min² <= w_i² <= w_max²` with `w² = M^-1 u` (MODEL.md §1's allocation), the
 //! engine's rows of the input set ([`super::input_rows`]), scaled by `1/w_max²`.
 //!
 //! **Obstacles** (eq. 4.38): `|xi_j - c_i| - (d_q + d_i)/2 >= eps` is replaced, per stage `j >=
@@ -28,7 +28,7 @@
 //! `n' xi_j >= n' c_i + (d_q + d_i)/2 + eps + backoff` with `n = (xb_j - c_i)/|xb_j - c_i|`. The
 //! half-space lies outside the sphere (a convex inner approximation of the free space), and it is
 //! soft (slack `e >= 0`, cost `l1 e + l2 e²`, about `1e4 e + 0.5·1e4 e²`), so every QP is
-//! feasible. From the second stage on: a first-stage constraint makes the thrust chatter (SPEC
+//! feasible. From the second stage on: a first-stage constraint makes the thrust chatter (MODEL.md
 //! §7.4). The back-off of a few millimetres absorbs the 20% mass mismatch, which otherwise
 //! settles the closed loop about 1 mm inside the safety sphere.
 //!

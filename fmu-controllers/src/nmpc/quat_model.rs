@@ -1,5 +1,5 @@
-//! The 13-state quaternion model (SPEC §3.1 without wind, disturbances, ground effect or
-//! gyroscopic torque) as the quaternion NMPC's prediction model (SPEC §7.4), its RK4 step with
+//! The 13-state quaternion model (MODEL.md §3.1 without wind, disturbances, ground effect or
+//! gyroscopic torque) as the quaternion NMPC's prediction model (MODEL.md §7.4), its RK4 step with
 //! the quaternion normalised, and the exact Jacobians of that step.
 //!
 //! State `x = [xi (3), v (3), q = (q0, q1, q2, q3) (4), Omega (3)]`, input `u = [T, tau]`:
@@ -11,7 +11,7 @@
 //! Omega'   = J^-1 (tau - Omega × J Omega)
 //! ```
 //!
-//! with `R(q) e3 = [2(q1 q3 + q0 q2), 2(q2 q3 - q0 q1), 1 - 2(q1² + q2²)]` (SPEC §1). The
+//! with `R(q) e3 = [2(q1 q3 + q0 q2), 2(q2 q3 - q0 q1), 1 - 2(q1² + q2²)]` (MODEL.md §1). The
 //! continuous Jacobians are derived by hand:
 //! `d(R e3)/dq = 2 [[q2, q3, q0, q1], [-q1, -q0, q3, q2], [0, -2 q1, -2 q2, 0]]`;
 //! `dq'/dq = 1/2 [[0, -p, -q, -r], [p, 0, r, -q], [q, -r, 0, p], [r, q, -p, 0]]`;

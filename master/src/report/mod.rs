@@ -1,5 +1,5 @@
 //! `quadsim report --out DIR`: run the campaign (`master/campaign/thesis.toml`: the thesis'
-//! experiments of SPEC §9, like-for-like chapter-4 variants, the thesis' gains, the quaternion
+//! experiments of MODEL.md §9, like-for-like chapter-4 variants, the thesis' gains, the quaternion
 //! NMPC and recovery runs, Monte-Carlo sweeps) and write `DIR/RESULTS.md` with one folder of
 //! plots and metrics per run in `DIR/results/`.
 //!

@@ -139,7 +139,7 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
     );
     let _ = writeln!(
         w,
-        "**Metrics** (`master/src/metrics.rs`, docs/MODEL.md): over the samples k = 1..n (the sample at t0 is not counted). Per-axis RMSE% is `100 RMSE / RMS(reference)` (the thesis does not define its normalisation; comparable in size only). **Limits**: \"box\" counts the samples where the controller's command leaves the wrench box (T in [0, {:.4}] N, |tau_x|, |tau_y| <= {:.4} N.m, |tau_z| <= {:.4} N.m: the thesis' input set, the bounding box of what the rotors can make); \"rotor-set\" counts the samples where some rotor's command is outside [w_min, w_max] (the motors' flags; the set the rotors can really produce, which at hover thrust is much smaller than the box, SPEC erratum 18). With ideal actuators the plant receives the command anyway; with real motors each rotor is clipped.\n",
+        "**Metrics** (`master/src/metrics.rs`, docs/MODEL.md): over the samples k = 1..n (the sample at t0 is not counted). Per-axis RMSE% is `100 RMSE / RMS(reference)` (the thesis does not define its normalisation; comparable in size only). **Limits**: \"box\" counts the samples where the controller's command leaves the wrench box (T in [0, {:.4}] N, |tau_x|, |tau_y| <= {:.4} N.m, |tau_z| <= {:.4} N.m: the thesis' input set, the bounding box of what the rotors can make); \"rotor-set\" counts the samples where some rotor's command is outside [w_min, w_max] (the motors' flags; the set the rotors can really produce, which at hover thrust is much smaller than the box, MODEL.md erratum 18). With ideal actuators the plant receives the command anyway; with real motors each rotor is clipped.\n",
         box_hi[0], box_hi[1], box_hi[3]
     );
     let _ = writeln!(
@@ -149,7 +149,7 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
 
     // ---------------------------------------------------------------- scenarios
     let _ = writeln!(w, "## The scenarios and how they deviate from the thesis\n");
-    let _ = writeln!(w, "| scenario | what it is | deviations from SPEC §9 / the thesis |");
+    let _ = writeln!(w, "| scenario | what it is | deviations from MODEL.md §9 / the thesis |");
     let _ = writeln!(w, "|---|---|---|");
     let mut seen: Vec<&str> = Vec::new();
     for case in done.iter().map(|d| &d.case) {
@@ -215,7 +215,7 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
     let nmpc = |s: &str| met(done, s, "nmpc", "").map(verdict_of).unwrap_or_default();
     let _ = writeln!(
         w,
-        "\n**NMPC under the 1 N.m torque steps.** The largest roll or pitch torque the rotors can make is `l b (w_max² - w_min²)` = {:.3} N.m (one rotor at full speed, its opposite stopped); the NMPC keeps its commands inside that (the thesis' wrench box), so it cannot cancel a 1 N.m step and the vehicle rolls over: ch3-robust-line {}, helix {}, spiral {}. This is physics (SPEC erratum 19), not a solver failure; IBC, SMC and PID command without limits here (ideal actuators, the thesis' chapter 3) and reject the step with torques the rotors could not produce. With the steps at 0.25 N.m (`ch3-robust-line-inside`, inside the authority) the NMPC {}.",
+        "\n**NMPC under the 1 N.m torque steps.** The largest roll or pitch torque the rotors can make is `l b (w_max² - w_min²)` = {:.3} N.m (one rotor at full speed, its opposite stopped); the NMPC keeps its commands inside that (the thesis' wrench box), so it cannot cancel a 1 N.m step and the vehicle rolls over: ch3-robust-line {}, helix {}, spiral {}. This is physics (MODEL.md erratum 19), not a solver failure; IBC, SMC and PID command without limits here (ideal actuators, the thesis' chapter 3) and reject the step with torques the rotors could not produce. With the steps at 0.25 N.m (`ch3-robust-line-inside`, inside the authority) the NMPC {}.",
         box_hi[1],
         nmpc("ch3-robust-line"),
         nmpc("ch3-robust-helix"),
@@ -224,7 +224,7 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
     );
 
     let _ = writeln!(w, "\n## Table 3.3 (ch3-compare): the line without and with disturbances\n");
-    let _ = writeln!(w, "\"Without, from rest\" is `ch3-compare-line` (20 s, from rest at the origin, 1.73 m from the setpoint); \"without, on the reference\" is `ch3-compare-line-on-reference` (the start the thesis' millimetre figures imply, SPEC erratum 21); \"with\" is `ch3-robust-line` (60 s; the thesis took its disturbed case from its ref. [124], not specified further, so the disturbed CSE are not comparable). CSE and CEE for T / tau_x / tau_y / tau_z. Time: the thesis' computation time per step; ours is the whole co-simulation step (four FMUs and the master), an upper bound on the controller's.\n");
+    let _ = writeln!(w, "\"Without, from rest\" is `ch3-compare-line` (20 s, from rest at the origin, 1.73 m from the setpoint); \"without, on the reference\" is `ch3-compare-line-on-reference` (the start the thesis' millimetre figures imply, MODEL.md erratum 21); \"with\" is `ch3-robust-line` (60 s; the thesis took its disturbed case from its ref. [124], not specified further, so the disturbed CSE are not comparable). CSE and CEE for T / tau_x / tau_y / tau_z. Time: the thesis' computation time per step; ours is the whole co-simulation step (four FMUs and the master), an upper bound on the controller's.\n");
     let _ = writeln!(w, "| case | controller | verdict | CSE | CEE | time ms | PRMSE cm | ARMSE deg |");
     let _ = writeln!(w, "|---|---|---|---|---|---|---|---|");
     let t33 = campaign.table_3_3()?;
@@ -365,7 +365,7 @@ fn mismatch(w: &mut String, done: &[Done], v: &vehicle::Vehicle) {
     let climb = (a.wrench[0] + 2.0 - m * g) / m;
     let _ = writeln!(
         w,
-        "In [40, 50) s the plant receives `du = (2 N, 0.5 N.m, 0.5 N.m, 0.05 N.m)` on top of what the rotors make. Holding the helix needs the rotors to cancel it: thrust `m g - 2` = {:.3} N with torques (-0.5, -0.5, -0.05) N.m. That wrench is {} the rotor set (SPEC erratum 20). The nearest rotor-feasible command by priority (roll/pitch, then thrust, then yaw; the `vehicle` crate) keeps the roll and pitch torques and raises the rotors' thrust to {:.3} N — the least at which a rotor pair can differ by 0.5/l = 2 N — and gives up the yaw torque to {:.4} N.m: the vehicle then keeps its attitude but climbs at {:.2} m/s² and turns in yaw. Every rotor-feasible command gives up position, attitude or both; the table shows how each controller degrades (rotor saturation, commands in the rotor set; and the thesis formulation for comparison).\n",
+        "In [40, 50) s the plant receives `du = (2 N, 0.5 N.m, 0.5 N.m, 0.05 N.m)` on top of what the rotors make. Holding the helix needs the rotors to cancel it: thrust `m g - 2` = {:.3} N with torques (-0.5, -0.5, -0.05) N.m. That wrench is {} the rotor set (MODEL.md erratum 20). The nearest rotor-feasible command by priority (roll/pitch, then thrust, then yaw; the `vehicle` crate) keeps the roll and pitch torques and raises the rotors' thrust to {:.3} N — the least at which a rotor pair can differ by 0.5/l = 2 N — and gives up the yaw torque to {:.4} N.m: the vehicle then keeps its attitude but climbs at {:.2} m/s² and turns in yaw. Every rotor-feasible command gives up position, attitude or both; the table shows how each controller degrades (rotor saturation, commands in the rotor set; and the thesis formulation for comparison).\n",
         need[0],
         if v.is_feasible(&need) { "inside" } else { "outside" },
         a.wrench[0],
@@ -503,7 +503,7 @@ fn qnmpc_section(w: &mut String, done: &[Done]) {
     let euler_ok: Vec<&str> = starts.iter().copied().filter(|v| ok(fig(done, "recovery", "nmpc", v).map(|f| f.extra))).collect();
     let _ = writeln!(
         w,
-        "\nThe quaternion NMPC meets the acceptance limits (tilt below 2° within 1 s, position within 1 cm within 3 s) from pitch 85°, 89° and a 120° tilt: {}. From 150° it {}; upside down it {} (the thrust cannot reverse, and this formulation's optimum over a 0.3 s horizon is \"no thrust, slow rotation\"; the rate weights make a flip expensive: a limitation of the formulation, SPEC §7.4). The Euler NMPC meets the same limits from: {}; upside down (roll 180° is no singularity of Z-Y-X angles) it {}.\n",
+        "\nThe quaternion NMPC meets the acceptance limits (tilt below 2° within 1 s, position within 1 cm within 3 s) from pitch 85°, 89° and a 120° tilt: {}. From 150° it {}; upside down it {} (the thrust cannot reverse, and this formulation's optimum over a 0.3 s horizon is \"no thrust, slow rotation\"; the rate weights make a flip expensive: a limitation of the formulation, MODEL.md §7.4). The Euler NMPC meets the same limits from: {}; upside down (roll 180° is no singularity of Z-Y-X angles) it {}.\n",
         if ok(q("pitch-85")) && ok(q("pitch-89")) && ok(q("tilt-120")) { "met" } else { "**not met**" },
         describe(q("tilt-150")),
         describe(q("upside-down")),
@@ -512,7 +512,7 @@ fn qnmpc_section(w: &mut String, done: &[Done]) {
     );
 }
 
-/// Claims of the thesis (SPEC §9's expected shape), each judged from the numbers.
+/// Claims of the thesis (MODEL.md §9's expected shape), each judged from the numbers.
 fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
     let ok = |s: &str, c: &str, var: &str| met(done, s, c, var).is_some_and(|m| m.status == Status::Ok);
     // 1. disturbance rejection in chapter 3

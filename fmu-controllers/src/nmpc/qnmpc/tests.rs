@@ -19,7 +19,7 @@ pub fn default_settings() -> QnmpcSettings {
     crate::qnmpc_fmu::settings(&v, &common).unwrap()
 }
 
-/// The rotor limit of the thesis' quaternion NMPC scenario (SPEC §9, ch4-qnmpc), rad/s.
+/// The rotor limit of the thesis' quaternion NMPC scenario (MODEL.md §9, ch4-qnmpc), rad/s.
 const THESIS_W_MAX: f64 = 600.0;
 
 fn no_obstacles() -> QnmpcSettings {
@@ -89,7 +89,7 @@ fn recovers_from_attitudes_near_and_past_the_euler_singularity() {
     }
 }
 
-/// The ch4-qnmpc scenario of SPEC §9 on the plant library: the eight from (0, 0.8, -0.5), the
+/// The ch4-qnmpc scenario of MODEL.md §9 on the plant library: the eight from (0, 0.8, -0.5), the
 /// thesis' obstacles; optionally `m~ = m(1 + 0.2 sin(0.5 t) + gamma)`, `J~ = (1 + 0.2 sin(0.5 t)) J`.
 fn ch4_qnmpc(gamma: Option<f64>, seconds: f64) -> (Trace, Qnmpc, f64) {
     let init = Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() };
