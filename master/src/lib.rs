@@ -7,6 +7,7 @@
 //! the call order comes from the declared feedthrough ([`schedule`]), [`sim`] runs the loop,
 //! [`results`] and [`metrics`] write what came out.
 
+pub mod animate;
 pub mod bench;
 pub mod bench_mpc;
 pub mod catalog;

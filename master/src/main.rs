@@ -149,6 +149,28 @@ enum Command {
     },
     /// Print the Markdown tables of every FMU's variables (docs/VARIABLES.md).
     Variables,
+    /// Animate a run (its folder with results.csv and metrics.json) as a GIF: the vehicle's arms and rotors flying the recorded path in 3D, the reference and the obstacles, a time stamp per frame.
+    Animate {
+        /// The run's output folder (what `quadsim run --out` wrote).
+        run_dir: PathBuf,
+        #[arg(long)]
+        out: PathBuf,
+        /// Frames per second of the GIF.
+        #[arg(long, default_value_t = 20.0)]
+        fps: f64,
+        /// Simulated seconds per second of the GIF (1 = real time).
+        #[arg(long, default_value_t = 1.0)]
+        speed: f64,
+        /// Frame size, WIDTHxHEIGHT pixels.
+        #[arg(long, default_value = "640x480")]
+        size: String,
+        /// The plant instance.
+        #[arg(long, default_value = "plant")]
+        vehicle: String,
+        /// The controller instance (its reference x_ref, y_ref, z_ref is drawn).
+        #[arg(long, default_value = "ctrl")]
+        controller: String,
+    },
     /// Write the wind library's gust series as CSV (what the dryden_wind FMU outputs for the same settings).
     WindSeries {
         #[command(flatten)]
@@ -306,10 +328,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 }
             }
             if !no_plots {
-                let title = match &controller {
-                    Some(c) => format!("{} with {c}", scn.name),
-                    None => scn.name.clone(),
-                };
+                let title = plots::run_title(&scn, controller.as_deref());
                 for p in plots::study_plots(&r, &scn.metrics, &title, &out)? {
                     if !run.quiet {
                         say!("  plot {}", p.display());
@@ -458,6 +477,13 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 std::fs::write(&path, (entry.model_description)()).map_err(|e| format!("{}: {e}", path.display()))?;
                 say!("wrote {}", path.display());
             }
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::Animate { run_dir, out, fps, speed, size, vehicle, controller } => {
+            let (w, h) = size.split_once('x').and_then(|(w, h)| Some((w.trim().parse().ok()?, h.trim().parse().ok()?))).ok_or_else(|| format!("--size {size}: expected WIDTHxHEIGHT, e.g. 640x480"))?;
+            let o = quadsim::animate::Options { fps, speed, size: (w, h), vehicle, controller };
+            let a = quadsim::animate::animate(&run_dir, &out, &o)?;
+            say!("wrote {}: {} frames over {:.2} s simulated", out.display(), a.frames, a.seconds);
             Ok(ExitCode::SUCCESS)
         }
         Command::Variables => {

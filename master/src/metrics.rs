@@ -129,6 +129,10 @@ pub struct Clearance {
     pub eps_m: Option<f64>,
     /// `min_m >= eps_m`.
     pub kept: Option<bool>,
+    /// The obstacles the instance flew past: centre `[x, y, z]` and diameter (m), and the
+    /// vehicle's diameter (for the animation and the plots).
+    pub spheres: Vec<([f64; 3], f64)>,
+    pub vehicle_d_m: Option<f64>,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -235,6 +239,8 @@ pub struct Accumulator {
     min_clearance: Option<(f64, f64)>,
     eps: Option<f64>,
     obstacles: Option<u64>,
+    spheres: Vec<([f64; 3], f64)>,
+    vehicle_d: Option<f64>,
 }
 
 fn three(w: &mut Vec<Watch>, names: &[String]) -> Option<[usize; 3]> {
@@ -299,6 +305,8 @@ impl Accumulator {
             min_clearance: None,
             eps: None,
             obstacles: None,
+            spheres: Vec::new(),
+            vehicle_d: None,
         }
     }
 
@@ -309,6 +317,10 @@ impl Accumulator {
             let instance = c.split('.').next().unwrap_or_default();
             self.eps = plan.parameter(&format!("{instance}.eps"));
             self.obstacles = plan.parameter(&format!("{instance}.n_obstacles")).map(|n| n as u64);
+            if let Some((spheres, radius, _)) = crate::plots::obstacles_from(plan.parameters(), instance) {
+                self.spheres = spheres.iter().map(|s| (s.centre, 2.0 * s.radius)).collect();
+                self.vehicle_d = Some(2.0 * radius);
+            }
         }
         let ni = self.spec.inputs.len();
         if !self.spec.input_min.is_empty() || !self.spec.input_max.is_empty() {
@@ -512,6 +524,8 @@ impl Accumulator {
                 at_s,
                 eps_m: self.eps,
                 kept: self.eps.map(|e| min_m >= e),
+                spheres: self.spheres.clone(),
+                vehicle_d_m: self.vehicle_d,
             }),
             step_time: o.step_times.iter().map(|s| TimeStats::of(&s.instance, &s.seconds)).collect(),
             wall_seconds: o.wall_seconds,

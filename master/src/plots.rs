@@ -1,6 +1,13 @@
 //! Plots of a run (SVG, with plotters): the 3D trajectory against the reference, position and
 //! attitude tracking over time, and the control inputs with their limits. Each plot is drawn
 //! only when the scenario's `[metrics]` names the variables it needs.
+//!
+//! Every figure carries the run's title (scenario and controller) and labelled axes with units.
+//! Time panels keep headroom above the data for the legend and a right margin for the last
+//! tick; a limit line is drawn when it lies near the data, and otherwise named in the caption,
+//! so that a signal far inside its limits stays visible. The 3D views have equal scales on the
+//! three axes and mark the start. Text is laid out with one embedded font (DejaVu Sans, ASCII
+//! subset, `master/assets/`), the same on every machine.
 
 use std::path::{Path, PathBuf};
 
@@ -11,6 +18,21 @@ use crate::scenario::MetricsSpec;
 use crate::series::Series;
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+
+/// DejaVu Sans, the printable ASCII subset (license: `master/assets/DejaVu-LICENSE`).
+const FONT: &[u8] = include_bytes!("../assets/DejaVuSans-ascii.ttf");
+
+/// Register the embedded font as `sans-serif` (once per process; plotters lays out every text
+/// with it, in SVG and bitmap output alike).
+pub fn fonts() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        for style in [FontStyle::Normal, FontStyle::Bold, FontStyle::Italic, FontStyle::Oblique] {
+            // the font is a constant of the build, checked by the plot tests
+            let _ = plotters::style::register_font("sans-serif", style, FONT);
+        }
+    });
+}
 
 fn e<T: std::fmt::Display>(x: T) -> String {
     format!("plot: {x}")
@@ -41,20 +63,50 @@ fn stride(n: usize) -> usize {
     n.div_ceil(MAX_POINTS).max(1)
 }
 
+/// A tick label: at most six decimals, trailing zeros dropped, never "-0".
+fn tick(v: &f64) -> String {
+    let s = format!("{v:.6}");
+    let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+/// The view of a time panel: the data's range, widened to take in the limits that lie near it
+/// (within one data span), and the limits left out (named in the caption instead).
+fn view(lines: &[&[f64]], limits: &[f64]) -> ((f64, f64), Vec<f64>) {
+    let (lo, hi) = range(lines);
+    let span = hi - lo;
+    let (near, far): (Vec<f64>, Vec<f64>) = limits.iter().copied().filter(|l| l.is_finite()).partition(|l| *l >= lo - span && *l <= hi + span);
+    let mut all: Vec<&[f64]> = lines.to_vec();
+    all.push(&near);
+    let (lo, hi) = range(&all);
+    // headroom for the legend above the data
+    ((lo, hi + 0.3 * (hi - lo)), far)
+}
+
 /// One panel: `lines` = (label, values, colour, thin), plus horizontal limit lines (red).
 fn panel(area: &Area<'_>, t: &[f64], title: &str, unit: &str, lines: &[(&str, Vec<f64>, RGBColor, bool)], limits: &[f64]) -> Result<(), String> {
-    let mut all: Vec<&[f64]> = lines.iter().map(|l| l.1.as_slice()).collect();
-    all.push(limits);
-    let (lo, hi) = range(&all);
+    let data: Vec<&[f64]> = lines.iter().map(|l| l.1.as_slice()).collect();
+    let ((lo, hi), far) = view(&data, limits);
     let (t0, t1) = (t.first().copied().unwrap_or(0.0), t.last().copied().unwrap_or(1.0).max(t.first().copied().unwrap_or(0.0) + 1e-9));
+    let caption = if far.is_empty() {
+        title.to_string()
+    } else {
+        let f: Vec<String> = far.iter().map(|l| format!("{l:.4}")).collect();
+        format!("{title} (limits {} {unit} outside the view)", f.join(", "))
+    };
     let mut chart = ChartBuilder::on(area)
-        .caption(title, ("sans-serif", 16))
+        .caption(caption, ("sans-serif", 16))
         .margin(8)
-        .x_label_area_size(30)
-        .y_label_area_size(60)
+        .margin_right(30)
+        .x_label_area_size(36)
+        .y_label_area_size(64)
         .build_cartesian_2d(t0..t1, lo..hi)
         .map_err(e)?;
-    chart.configure_mesh().x_desc("t (s)").y_desc(unit).draw().map_err(e)?;
+    chart.configure_mesh().x_desc("t (s)").y_desc(unit).x_label_formatter(&tick).y_label_formatter(&tick).draw().map_err(e)?;
     for (label, v, colour, dashed) in lines {
         let k = stride(t.len());
         let pts = t.iter().copied().zip(v.iter().copied()).step_by(k);
@@ -65,10 +117,14 @@ fn panel(area: &Area<'_>, t: &[f64], title: &str, unit: &str, lines: &[(&str, Ve
             .draw_series(LineSeries::new(pts, style))
             .map_err(e)?
             .label(*label)
-        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c));
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c));
     }
-    for &l in limits {
-        chart.draw_series(LineSeries::new([(t0, l), (t1, l)], RED.stroke_width(1))).map_err(e)?;
+    let mut first = true;
+    for &l in limits.iter().filter(|l| !far.contains(l) && l.is_finite()) {
+        let series = chart.draw_series(LineSeries::new([(t0, l), (t1, l)], RED.stroke_width(1))).map_err(e)?;
+        if std::mem::take(&mut first) {
+            series.label("limit").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], RED));
+        }
     }
     chart.configure_series_labels().position(SeriesLabelPosition::UpperRight).background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e)?;
     Ok(())
@@ -78,12 +134,29 @@ fn column(o: &Series, name: &str, scale: f64) -> Vec<f64> {
     o.get(name).map(|v| v.iter().map(|x| x * scale).collect()).unwrap_or_default()
 }
 
-type Chart3d<'a, 'b> = ChartContext<'a, SVGBackend<'b>, plotters::coord::ranged3d::Cartesian3d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+type Chart3d<'a, B> = ChartContext<'a, B, plotters::coord::ranged3d::Cartesian3d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+
+/// Ranges with one common span (equal scales on the three axes), centred on each range.
+fn equal(ranges: [(f64, f64); 3]) -> [(f64, f64); 3] {
+    let span = ranges.iter().map(|(a, b)| b - a).fold(0.0, f64::max).max(1e-6);
+    ranges.map(|(a, b)| {
+        let c = 0.5 * (a + b);
+        (c - span / 2.0, c + span / 2.0)
+    })
+}
 
 /// A 3D chart with x, y horizontal and z up (plotters' second axis is the vertical one, so
-/// points are `(x, z, y)`), the view used by every 3D plot.
-fn chart_3d<'a, 'b>(root: &'a Area<'b>, title: &str, xr: (f64, f64), yr: (f64, f64), zr: (f64, f64)) -> Result<Chart3d<'a, 'b>, String> {
+/// points are `(x, z, y)`), equal scales, the axes labelled with their units: the view used by
+/// every 3D plot. Works on any backend (the SVG plots and the animation's frames).
+pub(crate) fn chart_3d<'a, 'b, B: DrawingBackend>(
+    root: &'a DrawingArea<B, Shift>,
+    title: &str,
+    xr: (f64, f64),
+    yr: (f64, f64),
+    zr: (f64, f64),
+) -> Result<Chart3d<'a, B>, String> {
     root.fill(&WHITE).map_err(e)?;
+    let [xr, yr, zr] = equal([xr, yr, zr]);
     let mut chart = ChartBuilder::on(root).caption(title, ("sans-serif", 18)).margin(20).build_cartesian_3d(xr.0..xr.1, zr.0..zr.1, yr.0..yr.1).map_err(e)?;
     chart.with_projection(|mut pb| {
         pb.pitch = 0.5;
@@ -91,13 +164,32 @@ fn chart_3d<'a, 'b>(root: &'a Area<'b>, title: &str, xr: (f64, f64), yr: (f64, f
         pb.scale = 0.8;
         pb.into_matrix()
     });
-    chart.configure_axes().draw().map_err(e)?;
+    chart.configure_axes().label_style(("sans-serif", 12)).x_formatter(&tick).y_formatter(&tick).z_formatter(&tick).draw().map_err(e)?;
+    // axis names at the far end of each axis
+    let style = ("sans-serif", 15).into_font().color(&BLACK);
+    for (text, at) in [("x (m)", (xr.1, zr.0, yr.0)), ("y (m)", (xr.0, zr.0, yr.1)), ("z (m)", (xr.0, zr.1, yr.0))] {
+        chart.draw_series(std::iter::once(Text::new(text, at, style.clone()))).map_err(e)?;
+    }
     Ok(chart)
+}
+
+/// The start of a path: a filled circle in the legend as "start".
+fn mark_start<B: DrawingBackend>(
+    chart: &mut Chart3d<'_, B>,
+    at: (f64, f64, f64),
+) -> Result<(), String> {
+    chart
+        .draw_series(std::iter::once(Circle::new(at, 5, GREEN.filled())))
+        .map_err(e)?
+        .label("start")
+        .legend(|(x, y)| Circle::new((x + 7, y), 4, GREEN.filled()));
+    Ok(())
 }
 
 /// Draw every plot the metrics spec allows, titled `title` (scenario and controller), with the
 /// input limits `limits` (lower, upper per input) as red lines; returns the files written.
 pub fn run_plots(o: &Series, m: &MetricsSpec, limits: Option<(&[f64], &[f64])>, title: &str, out: &Path) -> Result<Vec<PathBuf>, String> {
+    fonts();
     let mut written = Vec::new();
     let t = &o.time;
     if t.len() < 2 {
@@ -146,7 +238,7 @@ pub fn run_plots(o: &Series, m: &MetricsSpec, limits: Option<(&[f64], &[f64])>, 
                 let bounds: Vec<f64> = limits.map(|(lo, hi)| vec![lo[i], hi[i]]).unwrap_or_default();
                 let name = m.inputs[i].as_str();
                 let unit = if i == 0 { "N" } else { "N.m" };
-                panel(area, t, &format!("{title}: {name} (limits red)"), unit, &[(name, column(o, name, 1.0), BLUE, false)], &bounds)?;
+                panel(area, t, &format!("{title}: {name}"), unit, &[(name, column(o, name, 1.0), BLUE, false)], &bounds)?;
             }
             root.present().map_err(e)?;
         }
@@ -173,6 +265,9 @@ pub fn run_plots(o: &Series, m: &MetricsSpec, limits: Option<(&[f64], &[f64])>, 
                 .map_err(e)?
                 .label("vehicle (x, y, z)")
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
+            if let Some(&first) = pts(&p).first() {
+                mark_start(&mut chart, first)?;
+            }
             if r.len() == 3 {
                 chart
                     .draw_series(LineSeries::new(pts(&r), BLACK.stroke_width(1)))
@@ -211,6 +306,7 @@ fn ring(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
 /// columns; `clearance`, `qe` (4), `rotors` (4) the controller's and motors' columns.
 #[allow(clippy::too_many_arguments)]
 pub fn obstacle_plots(
+    title: &str,
     o: &Series,
     pos: &[String; 3],
     reference: &[String; 3],
@@ -223,6 +319,7 @@ pub fn obstacle_plots(
     w_max: f64,
     out: &Path,
 ) -> Result<Vec<PathBuf>, String> {
+    fonts();
     let t = &o.time;
     let mut written = Vec::new();
     if t.len() < 2 {
@@ -251,7 +348,7 @@ pub fn obstacle_plots(
     let path = out.join("obstacles_3d.svg");
     {
         let root = SVGBackend::new(&path, (900, 800)).into_drawing_area();
-        let mut chart = chart_3d(&root, "trajectory, obstacles and the swept tube", xr, yr, zr)?;
+        let mut chart = chart_3d(&root, &format!("{title}: trajectory, obstacles and the swept tube"), xr, yr, zr)?;
         for s in spheres {
             let c = s.centre;
             for (rad, colour) in [(s.radius, RED.mix(1.0)), (s.safety, RED.mix(0.35))] {
@@ -286,6 +383,9 @@ pub fn obstacle_plots(
         }
         let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(k).map(|j| (v[0][j], v[2][j], v[1][j])).collect::<Vec<_>>();
         chart.draw_series(LineSeries::new(pts(&p), BLUE.stroke_width(2))).map_err(e)?.label("vehicle").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
+        if let Some(&first) = pts(&p).first() {
+            mark_start(&mut chart, first)?;
+        }
         if r[0].len() == t.len() {
             chart.draw_series(LineSeries::new(pts(&r), BLACK.stroke_width(1))).map_err(e)?.label("reference").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
         }
@@ -294,7 +394,7 @@ pub fn obstacle_plots(
     }
     written.push(path);
     // top view (x, y) and side view (y, z)
-    for (file, a, b, title) in [("obstacles_top.svg", 0, 1, "top view"), ("obstacles_side.svg", 1, 2, "side view")] {
+    for (file, a, b, view) in [("obstacles_top.svg", 0, 1, "top view"), ("obstacles_side.svg", 1, 2, "side view")] {
         let path = out.join(file);
         let names = ["x (m)", "y (m)", "z (m)"];
         let ranges = [xr, yr, zr];
@@ -302,13 +402,14 @@ pub fn obstacle_plots(
             let root = SVGBackend::new(&path, (900, 700)).into_drawing_area();
             root.fill(&WHITE).map_err(e)?;
             let mut chart = ChartBuilder::on(&root)
-                .caption(format!("{title}: obstacles (red), their eps circles, the swept band (purple)"), ("sans-serif", 16))
+                .caption(format!("{title}: {view}: obstacles (red), their eps circles, the swept band (purple)"), ("sans-serif", 16))
                 .margin(10)
-                .x_label_area_size(30)
-                .y_label_area_size(50)
+                .margin_right(30)
+                .x_label_area_size(36)
+                .y_label_area_size(56)
                 .build_cartesian_2d(ranges[a].0..ranges[a].1, ranges[b].0..ranges[b].1)
                 .map_err(e)?;
-            chart.configure_mesh().x_desc(names[a]).y_desc(names[b]).draw().map_err(e)?;
+            chart.configure_mesh().x_desc(names[a]).y_desc(names[b]).x_label_formatter(&tick).y_label_formatter(&tick).draw().map_err(e)?;
             for i in (0..t.len()).step_by(k) {
                 chart.draw_series(std::iter::once(Polygon::new(ring([p[a][i], p[b][i]], vehicle_radius), RGBColor(128, 80, 200).mix(0.04).filled()))).map_err(e)?;
             }
@@ -330,12 +431,12 @@ pub fn obstacle_plots(
         let root = SVGBackend::new(&path, (1000, 300)).into_drawing_area();
         root.fill(&WHITE).map_err(e)?;
         let c: Vec<f64> = column(o, clearance, 1.0).into_iter().map(|v| v.min(1.0)).collect();
-        panel(&root, t, "clearance |xi - c_i| - (d_q + d_i)/2 (capped at 1 m) against eps (red)", "m", &[("clearance", c, BLUE, false)], &[eps])?;
+        panel(&root, t, &format!("{title}: clearance |xi - c_i| - (d_q + d_i)/2 (capped at 1 m) against eps"), "m", &[("clearance", c, BLUE, false)], &[eps])?;
         root.present().map_err(e)?;
     }
     written.push(path);
-    written.push(four_lines(o, out, "quaternion_error.svg", "error quaternion q_d* x q (sign-fixed)", "1", ["q_e0", "q_e1", "q_e2", "q_e3"], qe, &[])?);
-    written.push(four_lines(o, out, "rotor_speeds.svg", "rotor speeds with the limits [0, w_max] (red)", "rad/s", ["w1", "w2", "w3", "w4"], rotors, &[0.0, w_max])?);
+    written.push(four_lines(o, out, "quaternion_error.svg", &format!("{title}: error quaternion q_d* x q (sign-fixed)"), "1", ["q_e0", "q_e1", "q_e2", "q_e3"], qe, &[])?);
+    written.push(four_lines(o, out, "rotor_speeds.svg", &format!("{title}: rotor speeds and their limits [0, w_max]"), "rad/s", ["w1", "w2", "w3", "w4"], rotors, &[0.0, w_max])?);
     Ok(written)
 }
 
@@ -355,29 +456,33 @@ fn four_lines(o: &Series, out: &Path, file: &str, title: &str, unit: &str, names
 }
 
 /// Box plots of one figure per group (e.g. PRMSE per controller over the seeds of a sweep):
-/// median, quartiles and whiskers at 1.5 IQR (plotters' `Quartiles`).
+/// median, quartiles and whiskers at 1.5 IQR (plotters' `Quartiles`), the samples beyond the
+/// whiskers as circles, and the sample count in each group's label.
 pub fn box_plot(path: &Path, title: &str, unit: &str, groups: &[(String, Vec<f64>)]) -> Result<(), String> {
+    fonts();
     let groups: Vec<(String, Vec<f64>)> = groups.iter().map(|(n, v)| (n.clone(), v.iter().copied().filter(|x| x.is_finite()).collect::<Vec<f64>>())).filter(|(_, v)| !v.is_empty()).collect();
     if groups.is_empty() {
         return Ok(());
     }
     let all: Vec<&[f64]> = groups.iter().map(|(_, v)| v.as_slice()).collect();
     let (lo, hi) = range(&all);
-    let root = SVGBackend::new(path, (200 + 160 * groups.len() as u32, 500)).into_drawing_area();
+    let root = SVGBackend::new(path, (200 + 170 * groups.len() as u32, 500)).into_drawing_area();
     root.fill(&WHITE).map_err(e)?;
     let n = groups.len() as i32;
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 16))
         .margin(10)
-        .x_label_area_size(30)
-        .y_label_area_size(60)
+        .margin_right(30)
+        .x_label_area_size(36)
+        .y_label_area_size(64)
         // segments 0 ..= n - 1: one per group (the range's end is a segment of its own)
         .build_cartesian_2d((0..(n - 1).max(1)).into_segmented(), (lo as f32)..(hi as f32))
         .map_err(e)?;
-    let names: Vec<String> = groups.iter().map(|(g, _)| g.clone()).collect();
+    let names: Vec<String> = groups.iter().map(|(g, v)| format!("{g} (n = {})", v.len())).collect();
     chart
         .configure_mesh()
         .y_desc(unit)
+        .y_label_formatter(&|v| tick(&(*v as f64)))
         .x_label_formatter(&|v| match v {
             SegmentValue::CenterOf(i) | SegmentValue::Exact(i) => names.get(*i as usize).cloned().unwrap_or_default(),
             SegmentValue::Last => String::new(),
@@ -386,7 +491,10 @@ pub fn box_plot(path: &Path, title: &str, unit: &str, groups: &[(String, Vec<f64
         .map_err(e)?;
     for (i, (_, v)) in groups.iter().enumerate() {
         let q = Quartiles::new(v);
+        let [low, _, _, _, high] = q.values();
         chart.draw_series(std::iter::once(Boxplot::new_vertical(SegmentValue::CenterOf(i as i32), &q).width(30).style(BLUE))).map_err(e)?;
+        let outliers = v.iter().map(|x| *x as f32).filter(|x| *x < low || *x > high);
+        chart.draw_series(outliers.map(|x| Circle::new((SegmentValue::CenterOf(i as i32), x), 3, RED.stroke_width(1)))).map_err(e)?;
     }
     root.present().map_err(e)?;
     Ok(())
@@ -409,6 +517,18 @@ pub fn obstacles_from(parameters: &std::collections::BTreeMap<String, f64>, inst
     (!spheres.is_empty()).then_some((spheres, d_q / 2.0, eps))
 }
 
+/// The title of a run's figures: the scenario and the controller (`--controller`, else the
+/// FMU of the instance `ctrl`, when the scenario has one).
+pub fn run_title(scn: &crate::scenario::Scenario, controller: Option<&str>) -> String {
+    let from_file = || {
+        scn.fmu.iter().find(|f| f.name == "ctrl").and_then(|f| Path::new(&f.path).file_stem().map(|s| s.to_string_lossy().into_owned()))
+    };
+    match controller.map(str::to_string).or_else(from_file) {
+        Some(c) => format!("{} with {c}", scn.name),
+        None => scn.name.clone(),
+    }
+}
+
 /// The columns the obstacle plots read (kept in a run's series when the controller has them).
 pub const OBSTACLE_COLUMNS: [&str; 9] =
     ["ctrl.clearance", "ctrl.qe_w", "ctrl.qe_x", "ctrl.qe_y", "ctrl.qe_z", "motors.omega[1]", "motors.omega[2]", "motors.omega[3]", "motors.omega[4]"];
@@ -424,7 +544,7 @@ pub fn study_plots(run: &crate::runner::Run, m: &MetricsSpec, title: &str, out: 
         let rotors = [1, 2, 3, 4].map(|i| format!("motors.omega[{i}]"));
         let w_max = run.parameters.get("motors.w_max").copied().unwrap_or(vehicle::ROTOR_MAX);
         let reference = if m.position_ref.len() == 3 { three(&m.position_ref) } else { three(&m.position) };
-        written.extend(obstacle_plots(&run.series, &three(&m.position), &reference, &spheres, radius, eps, "ctrl.clearance", &qe, &rotors, w_max, out)?);
+        written.extend(obstacle_plots(title, &run.series, &three(&m.position), &reference, &spheres, radius, eps, "ctrl.clearance", &qe, &rotors, w_max, out)?);
     }
     Ok(written)
 }

@@ -144,6 +144,7 @@ impl Provenance<'_> {
             "scenario": self.scenario,
             "scenario_name": scn.name,
             "controller": self.controller,
+            "title": crate::plots::run_title(scn, self.controller),
             "seed": self.seed.unwrap_or(scn.seed),
             "set": self.set,
             "stop": self.stop.unwrap_or(scn.stop),

@@ -41,6 +41,7 @@ pub fn plot_psd(case: &WindCase, runs: u64, seconds: f64, out: &Path) -> Result<
     let sc = d.scales;
     let mode = case.settings.mode;
     let errors = wind::spectrum::band_errors(mode, &sc, case.airspeed, case.settings.sample_time, &f, &psd);
+    crate::plots::fonts();
     let root = SVGBackend::new(out, (1200, 420)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| e.to_string())?;
     let panels = root.split_evenly((1, 3));

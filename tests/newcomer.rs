@@ -1,0 +1,188 @@
+//! What a new user meets: runs from any directory, runs that record how they were made, plots
+//! that explain themselves, the animation.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use integration_tests::{lib_dir, packed_fmus};
+use quadsim::runner::execute;
+use quadsim::scenario::Scenario;
+use quadsim::sim::RunOptions;
+
+fn quadsim() -> PathBuf {
+    lib_dir().join("quadsim")
+}
+
+fn metrics(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn runs_work_from_any_directory_and_say_where_they_looked() {
+    let elsewhere = tempfile::tempdir().unwrap();
+    // the binary finds the FMUs of the repository it was built in (target/fmus, packed by the
+    // test command), from a folder that has none
+    let o = Command::new(quadsim())
+        .args(["run", "--stop", "0.5", "--no-plots", "--quiet", "--out", "out"])
+        .current_dir(elsewhere.path())
+        .env_remove("QUADSIM_FMU_DIR")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(metrics(&elsewhere.path().join("out"))["status"], "ok");
+    // a copy of the binary outside the repository, with no FMUs anywhere: the error lists the
+    // places and the fix
+    let exe = elsewhere.path().join("bin/quadsim");
+    std::fs::create_dir_all(exe.parent().unwrap()).unwrap();
+    std::fs::copy(quadsim(), &exe).unwrap();
+    let empty = elsewhere.path().join("empty");
+    std::fs::create_dir(&empty).unwrap();
+    let o = Command::new(&exe).args(["run", "--no-plots", "--quiet"]).current_dir(&empty).env("QUADSIM_FMU_DIR", &empty).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    for part in ["quadrotor.fmu", "QUADSIM_FMU_DIR", "quadsim pack --out", "--fmu-dir"] {
+        assert!(err.contains(part), "the error should mention {part}: {err}");
+    }
+    assert!(err.contains(&empty.display().to_string()), "{err}");
+}
+
+#[test]
+fn metrics_json_records_the_run_well_enough_to_repeat_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let first = dir.path().join("first");
+    let o = Command::new(quadsim())
+        .args(["run", "hover", "--controller", "smc", "--seed", "7", "--set", "plant.x0=0.8", "--set", "ctrl.delay=true", "--stop", "3", "--jacobi", "--no-plots", "--quiet", "--fmu-dir"])
+        .arg(packed_fmus())
+        .arg("--out")
+        .arg(&first)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let m1 = metrics(&first);
+    let p = &m1["provenance"];
+    for key in ["scenario", "controller", "seed", "set", "stop", "order", "fmus", "quadsim_version", "git_commit", "started_utc", "title"] {
+        assert!(!p[key].is_null(), "provenance lacks {key}: {p}");
+    }
+    for f in p["fmus"].as_array().unwrap() {
+        assert!(f["guid"].as_str().unwrap().starts_with('{'));
+    }
+    // the same run rebuilt from what metrics.json recorded
+    let mut args: Vec<String> = vec!["run".into(), p["scenario"].as_str().unwrap().into()];
+    if let Some(c) = p["controller"].as_str() {
+        args.extend(["--controller".into(), c.into()]);
+    }
+    args.extend(["--seed".into(), p["seed"].to_string(), "--stop".into(), p["stop"].to_string()]);
+    for s in p["set"].as_array().unwrap() {
+        args.extend(["--set".into(), s.as_str().unwrap().into()]);
+    }
+    if p["order"] == "jacobi" {
+        args.push("--jacobi".into());
+    }
+    let second = dir.path().join("second");
+    let o = Command::new(quadsim()).args(&args).args(["--no-plots", "--quiet", "--fmu-dir"]).arg(p["fmu_dir"].as_str().unwrap()).arg("--out").arg(&second).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let m2 = metrics(&second);
+    let close = |a: &serde_json::Value, b: &serde_json::Value, what: &str| {
+        let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+        assert!((a - b).abs() <= 1e-12 * a.abs().max(1.0), "{what}: {a} against {b}");
+    };
+    for key in ["prmse_cm", "armse_deg", "max_position_error_m"] {
+        close(&m1[key], &m2[key], key);
+    }
+    for key in ["cse", "cee"] {
+        for (a, b) in m1[key].as_array().unwrap().iter().zip(m2[key].as_array().unwrap()) {
+            close(a, b, key);
+        }
+    }
+    assert_eq!(m1["samples"], m2["samples"]);
+    assert_eq!(m1["status"], m2["status"]);
+}
+
+/// The text elements of an SVG, trimmed.
+fn svg_texts(path: &Path) -> Vec<String> {
+    let svg = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    svg.split("<text").skip(1).filter_map(|t| Some(t[t.find('>')? + 1..t.find("</text>")?].trim().to_string())).collect()
+}
+
+#[test]
+fn every_plot_of_a_run_has_its_title_and_labelled_axes() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut scn = Scenario::load("ch4-qnmpc").unwrap();
+    scn.stop = 2.0;
+    let o = RunOptions { fmu_dir: Some(packed_fmus()), out: Some(dir.path().to_path_buf()), ..Default::default() };
+    let run = execute(&scn, &o, &[]).unwrap();
+    let title = quadsim::plots::run_title(&scn, None);
+    assert_eq!(title, "ch4-qnmpc with qnmpc");
+    let written = quadsim::plots::study_plots(&run, &scn.metrics, &title, dir.path()).unwrap();
+    let names: Vec<String> = written.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
+    for expected in ["position.svg", "attitude.svg", "inputs.svg", "trajectory_3d.svg", "obstacles_3d.svg", "obstacles_top.svg", "obstacles_side.svg", "clearance.svg", "quaternion_error.svg", "rotor_speeds.svg"] {
+        assert!(names.iter().any(|n| n == expected), "{expected} not drawn: {names:?}");
+    }
+    for p in &written {
+        let texts = svg_texts(p);
+        let name = p.file_name().unwrap().to_string_lossy();
+        assert!(texts.iter().any(|t| t.contains(&title)), "{name}: no title '{title}'");
+        let labels: &[&str] = match name.as_ref() {
+            "trajectory_3d.svg" | "obstacles_3d.svg" => &["x (m)", "y (m)", "z (m)", "start"],
+            "obstacles_top.svg" => &["x (m)", "y (m)"],
+            "obstacles_side.svg" => &["y (m)", "z (m)"],
+            "position.svg" | "clearance.svg" => &["t (s)", "m"],
+            "attitude.svg" => &["t (s)", "deg"],
+            "inputs.svg" => &["t (s)", "N", "N.m"],
+            "rotor_speeds.svg" => &["t (s)", "rad/s", "limit"],
+            _ => &["t (s)"],
+        };
+        for l in labels {
+            assert!(texts.iter().any(|t| t == l), "{name}: no label {l}: {texts:?}");
+        }
+        assert!(!texts.iter().any(|t| t == "-0"), "{name}: a tick reads -0");
+    }
+}
+
+#[test]
+fn the_sweep_box_plot_shows_outliers_and_counts() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("box.svg");
+    let groups = vec![("psmc".to_string(), vec![1.0, 1.1, 1.2, 1.15, 1.05, 9.0]), ("pid".to_string(), vec![2.0, 2.2, 2.1])];
+    quadsim::plots::box_plot(&path, "study: PRMSE over seeds", "cm", &groups).unwrap();
+    let texts = svg_texts(&path);
+    for l in ["psmc (n = 6)", "pid (n = 3)", "study: PRMSE over seeds", "cm"] {
+        assert!(texts.iter().any(|t| t == l), "no text {l}: {texts:?}");
+    }
+    // the one outlier (9 cm, beyond 1.5 IQR) is a circle
+    assert_eq!(std::fs::read_to_string(&path).unwrap().matches("<circle").count(), 1, "one outlier circle");
+}
+
+#[test]
+fn animate_writes_one_frame_per_interval() {
+    let dir = tempfile::tempdir().unwrap();
+    let run_dir = dir.path().join("run");
+    let o = Command::new(quadsim()).args(["run", "ch4-qnmpc", "--stop", "2", "--no-plots", "--quiet", "--fmu-dir"]).arg(packed_fmus()).arg("--out").arg(&run_dir).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let gif_path = dir.path().join("run.gif");
+    let o = Command::new(quadsim()).args(["animate"]).arg(&run_dir).arg("--out").arg(&gif_path).args(["--fps", "10", "--size", "200x160"]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // 2 s at 10 frames per second in real time: frames at 0, 0.1, ..., 2.0 s
+    let mut decoder = gif::DecodeOptions::new().read_info(std::fs::File::open(&gif_path).unwrap()).unwrap();
+    assert_eq!((decoder.width(), decoder.height()), (200, 160));
+    let mut frames = 0;
+    let mut first: Option<Vec<u8>> = None;
+    let mut differs = false;
+    while let Some(f) = decoder.read_next_frame().unwrap() {
+        assert_eq!(f.delay, 10, "10 cs per frame");
+        match &first {
+            None => first = Some(f.buffer.to_vec()),
+            Some(b) => differs |= *b != f.buffer.to_vec(),
+        }
+        frames += 1;
+    }
+    assert_eq!(frames, 21);
+    assert!(differs, "the frames show the vehicle moving");
+    // twice the speed: half the frames (0, 0.2, ..., 2.0 s)
+    let o = Command::new(quadsim()).args(["animate"]).arg(&run_dir).arg("--out").arg(&gif_path).args(["--fps", "10", "--speed", "2", "--size", "200x160"]).output().unwrap();
+    assert!(String::from_utf8_lossy(&o.stdout).contains("11 frames"), "{}", String::from_utf8_lossy(&o.stdout));
+    // a bad option is a clear error
+    let o = Command::new(quadsim()).args(["animate"]).arg(&run_dir).arg("--out").arg(&gif_path).args(["--fps", "0"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--fps"));
+}
