@@ -1,9 +1,8 @@
-// 1. The FMI logger callback is C-variadic: a small C shim receives it (src/import/logger.c).
-// 2. The git commit the binary was built from, for the provenance in metrics.json.
+// The git commit the binary was built from, for the provenance in metrics.json.
 fn main() {
-    println!("cargo:rerun-if-changed=src/import/logger.c");
-    cc::Build::new().file("src/import/logger.c").warnings(true).compile("quadsim_logger");
-    let git = |args: &[&str]| std::process::Command::new("git").args(args).output().ok().filter(|o| o.status.success()).map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string());
+    let git = |args: &[&str]| {
+        std::process::Command::new("git").args(args).output().ok().filter(|o| o.status.success()).map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+    };
     let commit = git(&["rev-parse", "HEAD"]).unwrap_or_else(|| "unknown".into());
     println!("cargo:rustc-env=QUADSIM_GIT_COMMIT={commit}");
     if let Some(dir) = git(&["rev-parse", "--git-dir"]) {

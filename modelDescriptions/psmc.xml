@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{cae70224-8dc5-51be-b7ae-2852994dcea7}" description="Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{bdd7d4c9-dd74-5f37-a5ac-a5993a5903b6}" description="Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="psmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -13,9 +13,9 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
-    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="rad/s2"><BaseUnit s="-2" rad="1"/></Unit>
     <Unit name="s2/m2"><BaseUnit m="-2" s="2"/></Unit>
@@ -95,548 +95,524 @@
       <Real unit="rad/s" min="0.0" start="280.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="desired_heading_tilt" valueReference="16" description="Cascades: compute phi_d, theta_d for the desired heading psi_d (as the thesis writes it, MODEL.md §7.1) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 18 -->
-    <ScalarVariable name="input_set" valueReference="17" description="Limits of the command: 0 = none (ideal actuators, the thesis&apos; chapter 3); 1 = the rotor set w_min^2 &lt;= M^-1 u &lt;= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set&apos;s bounding box (the thesis&apos; formulation)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_set" valueReference="16" description="Limits of the command: 0 = none (ideal actuators, the thesis&apos; chapter 3); 1 = the rotor set w_min^2 &lt;= M^-1 u &lt;= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set&apos;s bounding box (the thesis&apos; formulation)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 19 -->
-    <ScalarVariable name="h" valueReference="18" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 18 -->
+    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 20 -->
-    <ScalarVariable name="delay" valueReference="19" description="One sample of computation delay: output at t_k the command computed at t_(k-1)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 19 -->
+    <ScalarVariable name="delay" valueReference="18" description="One sample of computation delay: output at t_k the command computed at t_(k-1)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 21 -->
-    <ScalarVariable name="tilt_max" valueReference="20" description="Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 20 -->
+    <ScalarVariable name="tilt_max" valueReference="19" description="Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
     </ScalarVariable>
-    <!-- index 22 -->
-    <ScalarVariable name="v3_min" valueReference="21" description="Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 21 -->
+    <ScalarVariable name="v3_min" valueReference="20" description="Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.9806"/>
     </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="x" valueReference="21" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="rate_filter" valueReference="22" description="Time constant of the filtered backward difference giving the rates of phi_d, theta_d" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.02"/>
+    <ScalarVariable name="y" valueReference="22" description="Position y" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="desired_rates" valueReference="23" description="Use the filtered rates of phi_d, theta_d as rate references (else zero)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="z" valueReference="23" description="Position z (up)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="T_max" valueReference="24" description="Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors&apos; 9.36 N it leaves room for the torques" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="0.0"/>
+    <ScalarVariable name="vx" valueReference="24" description="Velocity x (inertial)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="tau_max_xy" valueReference="25" description="Largest roll and pitch torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0"/>
+    <ScalarVariable name="vy" valueReference="25" description="Velocity y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="tau_max_z" valueReference="26" description="Largest yaw torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0"/>
+    <ScalarVariable name="vz" valueReference="26" description="Velocity z" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="x" valueReference="27" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="y" valueReference="28" description="Position y" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 30 -->
-    <ScalarVariable name="z" valueReference="29" description="Position z (up)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 31 -->
-    <ScalarVariable name="vx" valueReference="30" description="Velocity x (inertial)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="vy" valueReference="31" description="Velocity y" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="vz" valueReference="32" description="Velocity z" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="qw" valueReference="33" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
+    <ScalarVariable name="qw" valueReference="27" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="qx" valueReference="34" description="Attitude quaternion q1" causality="input" variability="continuous">
+    <!-- index 29 -->
+    <ScalarVariable name="qx" valueReference="28" description="Attitude quaternion q1" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="qy" valueReference="29" description="Attitude quaternion q2" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="qz" valueReference="30" description="Attitude quaternion q3" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="phi" valueReference="31" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="theta" valueReference="32" description="Pitch theta" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="psi" valueReference="33" description="Yaw psi" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="phi_dot" valueReference="34" description="Roll rate phi&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="qy" valueReference="35" description="Attitude quaternion q2" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="theta_dot" valueReference="35" description="Pitch rate theta&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="qz" valueReference="36" description="Attitude quaternion q3" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="psi_dot" valueReference="36" description="Yaw rate psi&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="phi" valueReference="37" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="p" valueReference="37" description="Body rate p" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="theta" valueReference="38" description="Pitch theta" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="q" valueReference="38" description="Body rate q" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="psi" valueReference="39" description="Yaw psi" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="r" valueReference="39" description="Body rate r" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="phi_dot" valueReference="40" description="Roll rate phi&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="theta_dot" valueReference="41" description="Pitch rate theta&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="psi_dot" valueReference="42" description="Yaw rate psi&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="p" valueReference="43" description="Body rate p" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="q" valueReference="44" description="Body rate q" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="r" valueReference="45" description="Body rate r" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="T" valueReference="46" description="Thrust command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T" valueReference="40" description="Thrust command" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="tau_x" valueReference="47" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
+    <!-- index 42 -->
+    <ScalarVariable name="tau_x" valueReference="41" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="tau_y" valueReference="42" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="tau_z" valueReference="43" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="x_ref" valueReference="44" description="Reference position x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="y_ref" valueReference="45" description="Reference position y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="z_ref" valueReference="46" description="Reference position z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="vx_ref" valueReference="47" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="tau_y" valueReference="48" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="vy_ref" valueReference="48" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="tau_z" valueReference="49" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="vz_ref" valueReference="49" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="x_ref" valueReference="50" description="Reference position x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ax_ref" valueReference="50" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="y_ref" valueReference="51" description="Reference position y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ay_ref" valueReference="51" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="z_ref" valueReference="52" description="Reference position z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="az_ref" valueReference="52" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="vx_ref" valueReference="53" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="psi_ref" valueReference="53" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="vy_ref" valueReference="54" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="phi_d" valueReference="54" description="Desired roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="vz_ref" valueReference="55" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="theta_d" valueReference="55" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="ax_ref" valueReference="56" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="psi_d" valueReference="56" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="ay_ref" valueReference="57" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="az_ref" valueReference="58" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 60 -->
-    <ScalarVariable name="psi_ref" valueReference="59" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="phi_d" valueReference="60" description="Desired roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 62 -->
-    <ScalarVariable name="theta_d" valueReference="61" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="psi_d" valueReference="62" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="N" valueReference="63" description="Prediction horizon (stages of h)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="N" valueReference="57" description="Prediction horizon (stages of h)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="200" start="20"/>
     </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="mode" valueReference="64" description="0 = real-time iteration (one QP per step), 1 = converged SQP" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 59 -->
+    <ScalarVariable name="mode" valueReference="58" description="0 = real-time iteration (one QP per step), 1 = converged SQP" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="sqp_max_iter" valueReference="65" description="SQP iterations at most (mode 1)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 60 -->
+    <ScalarVariable name="sqp_max_iter" valueReference="59" description="SQP iterations at most (mode 1)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="100" start="10"/>
     </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="sqp_tol" valueReference="66" description="SQP stops when no input changes by more than this (N or N.m)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 61 -->
+    <ScalarVariable name="sqp_tol" valueReference="60" description="SQP stops when no input changes by more than this (N or N.m)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="1e-6"/>
     </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="qp_max_iter" valueReference="67" description="Clarabel iterations at most per QP" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 62 -->
+    <ScalarVariable name="qp_max_iter" valueReference="61" description="Clarabel iterations at most per QP" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="50"/>
     </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="solve_time" valueReference="68" description="Wall time of the last solve (references, linearisation and all its QPs)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 63 -->
+    <ScalarVariable name="solve_time" valueReference="62" description="Wall time of the last solve (references, linearisation and all its QPs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="qp_time" valueReference="63" description="Of solve_time, the time inside the QP solver (Clarabel)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="qp_iterations" valueReference="64" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="sqp_iterations" valueReference="65" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="status" valueReference="66" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="cost" valueReference="67" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="failures" valueReference="68" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="qp_time" valueReference="69" description="Of solve_time, the time inside the QP solver (Clarabel)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="integrator" valueReference="69" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="qp_iterations" valueReference="70" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="state_set" valueReference="70" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="sqp_iterations" valueReference="71" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="slack_l1" valueReference="71" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="status" valueReference="72" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="slack_l2" valueReference="72" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="cost" valueReference="73" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="slack" valueReference="73" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="failures" valueReference="74" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="pred_x" valueReference="74" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="integrator" valueReference="75" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="pred_y" valueReference="75" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="state_set" valueReference="76" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="pred_z" valueReference="76" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="slack_l1" valueReference="77" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1000.0"/>
+    <ScalarVariable name="pred_phi" valueReference="77" description="Predicted roll one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="slack_l2" valueReference="78" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10000.0"/>
+    <ScalarVariable name="pred_theta" valueReference="78" description="Predicted pitch one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="slack" valueReference="79" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="pred_psi" valueReference="79" description="Predicted yaw one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="pred_x" valueReference="80" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="lambda_x" valueReference="80" description="Surface slope lambda of s = e&apos; + lambda e, x (DSMC&apos;s, Table 4.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="71.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="pred_y" valueReference="81" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="lambda_y" valueReference="81" description="Surface slope, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="71.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="pred_z" valueReference="82" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 84 -->
-    <ScalarVariable name="pred_phi" valueReference="83" description="Predicted roll one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 85 -->
-    <ScalarVariable name="pred_theta" valueReference="84" description="Predicted pitch one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 86 -->
-    <ScalarVariable name="pred_psi" valueReference="85" description="Predicted yaw one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="lambda_x" valueReference="86" description="Surface slope lambda of s = e&apos; + lambda e, x (DSMC&apos;s, Table 4.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="71.0"/>
-    </ScalarVariable>
-    <!-- index 88 -->
-    <ScalarVariable name="lambda_y" valueReference="87" description="Surface slope, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="71.0"/>
-    </ScalarVariable>
-    <!-- index 89 -->
-    <ScalarVariable name="lambda_z" valueReference="88" description="Surface slope, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_z" valueReference="82" description="Surface slope, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="18.5"/>
     </ScalarVariable>
-    <!-- index 90 -->
-    <ScalarVariable name="lambda_phi" valueReference="89" description="Surface slope, roll" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 84 -->
+    <ScalarVariable name="lambda_phi" valueReference="83" description="Surface slope, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 91 -->
-    <ScalarVariable name="lambda_theta" valueReference="90" description="Surface slope, pitch" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 85 -->
+    <ScalarVariable name="lambda_theta" valueReference="84" description="Surface slope, pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="lambda_psi" valueReference="91" description="Surface slope, yaw" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 86 -->
+    <ScalarVariable name="lambda_psi" valueReference="85" description="Surface slope, yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="25.0"/>
     </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="sigma_x" valueReference="92" description="Reaching-law rate sigma, x (MODEL.md §7.3: 20 on every channel)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 87 -->
+    <ScalarVariable name="sigma_x" valueReference="86" description="Reaching-law rate sigma, x (MODEL.md §7.3: 20 on every channel)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="sigma_y" valueReference="87" description="Reaching-law rate sigma, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="sigma_z" valueReference="88" description="Reaching-law rate sigma, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="sigma_phi" valueReference="89" description="Reaching-law rate sigma, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="sigma_theta" valueReference="90" description="Reaching-law rate sigma, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="sigma_psi" valueReference="91" description="Reaching-law rate sigma, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="mu_x" valueReference="92" description="Reaching-law gain mu, x (Table 4.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="7.9"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="sigma_y" valueReference="93" description="Reaching-law rate sigma, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="mu_y" valueReference="93" description="Reaching-law gain mu, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="7.9"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="sigma_z" valueReference="94" description="Reaching-law rate sigma, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="sigma_phi" valueReference="95" description="Reaching-law rate sigma, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="sigma_theta" valueReference="96" description="Reaching-law rate sigma, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
-    </ScalarVariable>
-    <!-- index 98 -->
-    <ScalarVariable name="sigma_psi" valueReference="97" description="Reaching-law rate sigma, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
-    </ScalarVariable>
-    <!-- index 99 -->
-    <ScalarVariable name="mu_x" valueReference="98" description="Reaching-law gain mu, x (Table 4.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="7.9"/>
-    </ScalarVariable>
-    <!-- index 100 -->
-    <ScalarVariable name="mu_y" valueReference="99" description="Reaching-law gain mu, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="7.9"/>
-    </ScalarVariable>
-    <!-- index 101 -->
-    <ScalarVariable name="mu_z" valueReference="100" description="Reaching-law gain mu, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_z" valueReference="94" description="Reaching-law gain mu, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.9"/>
     </ScalarVariable>
-    <!-- index 102 -->
-    <ScalarVariable name="mu_phi" valueReference="101" description="Reaching-law gain mu, roll" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 96 -->
+    <ScalarVariable name="mu_phi" valueReference="95" description="Reaching-law gain mu, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.9"/>
     </ScalarVariable>
-    <!-- index 103 -->
-    <ScalarVariable name="mu_theta" valueReference="102" description="Reaching-law gain mu, pitch" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 97 -->
+    <ScalarVariable name="mu_theta" valueReference="96" description="Reaching-law gain mu, pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.9"/>
     </ScalarVariable>
-    <!-- index 104 -->
-    <ScalarVariable name="mu_psi" valueReference="103" description="Reaching-law gain mu, yaw" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 98 -->
+    <ScalarVariable name="mu_psi" valueReference="97" description="Reaching-law gain mu, yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="6.9"/>
     </ScalarVariable>
-    <!-- index 105 -->
-    <ScalarVariable name="w_x" valueReference="104" description="Cost weight Lambda on s_pred - s_ref, x (Table 4.1&apos;s PSMC &apos;lambda&apos; row)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 99 -->
+    <ScalarVariable name="w_x" valueReference="98" description="Cost weight Lambda on s_pred - s_ref, x (Table 4.1&apos;s PSMC &apos;lambda&apos; row)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 106 -->
-    <ScalarVariable name="w_y" valueReference="105" description="Cost weight Lambda, y" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 100 -->
+    <ScalarVariable name="w_y" valueReference="99" description="Cost weight Lambda, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 107 -->
-    <ScalarVariable name="w_z" valueReference="106" description="Cost weight Lambda, z" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 101 -->
+    <ScalarVariable name="w_z" valueReference="100" description="Cost weight Lambda, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="18.5"/>
     </ScalarVariable>
-    <!-- index 108 -->
-    <ScalarVariable name="w_phi" valueReference="107" description="Cost weight Lambda, roll" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 102 -->
+    <ScalarVariable name="w_phi" valueReference="101" description="Cost weight Lambda, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 109 -->
-    <ScalarVariable name="w_theta" valueReference="108" description="Cost weight Lambda, pitch" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 103 -->
+    <ScalarVariable name="w_theta" valueReference="102" description="Cost weight Lambda, pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 110 -->
-    <ScalarVariable name="w_psi" valueReference="109" description="Cost weight Lambda, yaw" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 104 -->
+    <ScalarVariable name="w_psi" valueReference="103" description="Cost weight Lambda, yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="11.0"/>
     </ScalarVariable>
-    <!-- index 111 -->
-    <ScalarVariable name="terminal" valueReference="110" description="Terminal weight Eta = terminal Lambda" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 105 -->
+    <ScalarVariable name="terminal" valueReference="104" description="Terminal weight Eta = terminal Lambda" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 112 -->
-    <ScalarVariable name="eta_pos" valueReference="111" description="Boundary layer eta of psign in the reaching law, position channels" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 106 -->
+    <ScalarVariable name="eta_pos" valueReference="105" description="Boundary layer eta of psign in the reaching law, position channels" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 113 -->
-    <ScalarVariable name="eta_att" valueReference="112" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 107 -->
+    <ScalarVariable name="eta_att" valueReference="106" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 114 -->
-    <ScalarVariable name="r_T" valueReference="113" description="Input weight R, thrust (Table 4.1, legible part)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 108 -->
+    <ScalarVariable name="r_T" valueReference="107" description="Input weight R, thrust (Table 4.1, legible part)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/N2" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 115 -->
-    <ScalarVariable name="r_tau_x" valueReference="114" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 109 -->
+    <ScalarVariable name="r_tau_x" valueReference="108" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 116 -->
-    <ScalarVariable name="r_tau_y" valueReference="115" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 110 -->
+    <ScalarVariable name="r_tau_y" valueReference="109" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 117 -->
-    <ScalarVariable name="r_tau_z" valueReference="116" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 111 -->
+    <ScalarVariable name="r_tau_z" valueReference="110" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.001"/>
     </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="s_x" valueReference="111" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="s_y" valueReference="112" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="s_z" valueReference="113" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="s_phi" valueReference="114" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="s_theta" valueReference="115" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="s_psi" valueReference="116" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="s_x" valueReference="117" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_x" valueReference="117" description="Reaching-law reference of s one step ahead, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="s_y" valueReference="118" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_y" valueReference="118" description="Reaching-law reference, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="s_z" valueReference="119" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_z" valueReference="119" description="Reaching-law reference, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="s_phi" valueReference="120" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_phi" valueReference="120" description="Reaching-law reference, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="s_theta" valueReference="121" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_theta" valueReference="121" description="Reaching-law reference, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="s_psi" valueReference="122" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 124 -->
-    <ScalarVariable name="s_ref_x" valueReference="123" description="Reaching-law reference of s one step ahead, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 125 -->
-    <ScalarVariable name="s_ref_y" valueReference="124" description="Reaching-law reference, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 126 -->
-    <ScalarVariable name="s_ref_z" valueReference="125" description="Reaching-law reference, z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 127 -->
-    <ScalarVariable name="s_ref_phi" valueReference="126" description="Reaching-law reference, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 128 -->
-    <ScalarVariable name="s_ref_theta" valueReference="127" description="Reaching-law reference, pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 129 -->
-    <ScalarVariable name="s_ref_psi" valueReference="128" description="Reaching-law reference, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_psi" valueReference="122" description="Reaching-law reference, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="47" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="48" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="49" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="50" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="51" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="52" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="53" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="54" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="55" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="56" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="57" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="58" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="59" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="60" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="61" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="62" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="63" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="69" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="70" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="71" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="72" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="73" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="74" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="75" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="80" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="81" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="82" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="83" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="84" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="85" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="86" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="118" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="119" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="120" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="121" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="122" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="123" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="124" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="125" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="126" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="127" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="128" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="129" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="41" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="42" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="43" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="44" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="45" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="46" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="47" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="48" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="49" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="50" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="51" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="52" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="53" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="54" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="55" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="56" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="57" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="63" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="64" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="65" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="66" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="67" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="68" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="69" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="74" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="75" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="76" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="77" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="78" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="79" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="80" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="112" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="113" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="114" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="115" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="116" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="117" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="118" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="119" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="120" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="121" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="122" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="123" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{93f2a988-e87a-588d-8801-3827ebeea74f}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{08519962-5063-5814-8193-44adb53b1f69}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="qnmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -13,9 +13,9 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
-    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
     <Unit name="1/s2"><BaseUnit s="-2"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="1/m2"><BaseUnit m="-2"/></Unit>
@@ -97,684 +97,660 @@
       <Real unit="rad/s" min="0.0" start="280.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="desired_heading_tilt" valueReference="16" description="Cascades: compute phi_d, theta_d for the desired heading psi_d (as the thesis writes it, MODEL.md §7.1) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- index 18 -->
-    <ScalarVariable name="input_set" valueReference="17" description="Limits of the command: 0 = none (ideal actuators, the thesis&apos; chapter 3); 1 = the rotor set w_min^2 &lt;= M^-1 u &lt;= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set&apos;s bounding box (the thesis&apos; formulation)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_set" valueReference="16" description="Limits of the command: 0 = none (ideal actuators, the thesis&apos; chapter 3); 1 = the rotor set w_min^2 &lt;= M^-1 u &lt;= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set&apos;s bounding box (the thesis&apos; formulation)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 19 -->
-    <ScalarVariable name="h" valueReference="18" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 18 -->
+    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 20 -->
-    <ScalarVariable name="delay" valueReference="19" description="One sample of computation delay: output at t_k the command computed at t_(k-1)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 19 -->
+    <ScalarVariable name="delay" valueReference="18" description="One sample of computation delay: output at t_k the command computed at t_(k-1)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 21 -->
-    <ScalarVariable name="tilt_max" valueReference="20" description="Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 20 -->
+    <ScalarVariable name="tilt_max" valueReference="19" description="Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="0.0" max="1.5707963267948966" start="0.7853981633974483"/>
     </ScalarVariable>
-    <!-- index 22 -->
-    <ScalarVariable name="v3_min" valueReference="21" description="Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 21 -->
+    <ScalarVariable name="v3_min" valueReference="20" description="Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.9806"/>
     </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="x" valueReference="21" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="rate_filter" valueReference="22" description="Time constant of the filtered backward difference giving the rates of phi_d, theta_d" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.02"/>
+    <ScalarVariable name="y" valueReference="22" description="Position y" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="desired_rates" valueReference="23" description="Use the filtered rates of phi_d, theta_d as rate references (else zero)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="z" valueReference="23" description="Position z (up)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="T_max" valueReference="24" description="Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors&apos; 9.36 N it leaves room for the torques" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="0.0"/>
+    <ScalarVariable name="vx" valueReference="24" description="Velocity x (inertial)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="tau_max_xy" valueReference="25" description="Largest roll and pitch torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0"/>
+    <ScalarVariable name="vy" valueReference="25" description="Velocity y" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="tau_max_z" valueReference="26" description="Largest yaw torque the controller commands (0 = no limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" min="0.0" start="0.0"/>
+    <ScalarVariable name="vz" valueReference="26" description="Velocity z" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="x" valueReference="27" description="Position x (inertial, plant output x)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 29 -->
-    <ScalarVariable name="y" valueReference="28" description="Position y" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 30 -->
-    <ScalarVariable name="z" valueReference="29" description="Position z (up)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 31 -->
-    <ScalarVariable name="vx" valueReference="30" description="Velocity x (inertial)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 32 -->
-    <ScalarVariable name="vy" valueReference="31" description="Velocity y" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 33 -->
-    <ScalarVariable name="vz" valueReference="32" description="Velocity z" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="qw" valueReference="33" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
+    <ScalarVariable name="qw" valueReference="27" description="Attitude quaternion q0 (scalar)" causality="input" variability="continuous">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- index 35 -->
-    <ScalarVariable name="qx" valueReference="34" description="Attitude quaternion q1" causality="input" variability="continuous">
+    <!-- index 29 -->
+    <ScalarVariable name="qx" valueReference="28" description="Attitude quaternion q1" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="qy" valueReference="29" description="Attitude quaternion q2" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="qz" valueReference="30" description="Attitude quaternion q3" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="phi" valueReference="31" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="theta" valueReference="32" description="Pitch theta" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="psi" valueReference="33" description="Yaw psi" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="phi_dot" valueReference="34" description="Roll rate phi&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="qy" valueReference="35" description="Attitude quaternion q2" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="theta_dot" valueReference="35" description="Pitch rate theta&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="qz" valueReference="36" description="Attitude quaternion q3" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="psi_dot" valueReference="36" description="Yaw rate psi&apos;" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="phi" valueReference="37" description="Roll phi (Z-Y-X Euler)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="p" valueReference="37" description="Body rate p" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="theta" valueReference="38" description="Pitch theta" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="q" valueReference="38" description="Body rate q" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="psi" valueReference="39" description="Yaw psi" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="r" valueReference="39" description="Body rate r" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="phi_dot" valueReference="40" description="Roll rate phi&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 42 -->
-    <ScalarVariable name="theta_dot" valueReference="41" description="Pitch rate theta&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 43 -->
-    <ScalarVariable name="psi_dot" valueReference="42" description="Yaw rate psi&apos;" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="p" valueReference="43" description="Body rate p" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="q" valueReference="44" description="Body rate q" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="r" valueReference="45" description="Body rate r" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="T" valueReference="46" description="Thrust command" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T" valueReference="40" description="Thrust command" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="tau_x" valueReference="47" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
+    <!-- index 42 -->
+    <ScalarVariable name="tau_x" valueReference="41" description="Roll torque command" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="tau_y" valueReference="42" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="tau_z" valueReference="43" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="x_ref" valueReference="44" description="Reference position x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="y_ref" valueReference="45" description="Reference position y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="z_ref" valueReference="46" description="Reference position z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="vx_ref" valueReference="47" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="tau_y" valueReference="48" description="Pitch torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="vy_ref" valueReference="48" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="tau_z" valueReference="49" description="Yaw torque command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="vz_ref" valueReference="49" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="x_ref" valueReference="50" description="Reference position x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ax_ref" valueReference="50" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="y_ref" valueReference="51" description="Reference position y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="ay_ref" valueReference="51" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="z_ref" valueReference="52" description="Reference position z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="az_ref" valueReference="52" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="vx_ref" valueReference="53" description="Reference velocity x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="psi_ref" valueReference="53" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="vy_ref" valueReference="54" description="Reference velocity y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="phi_d" valueReference="54" description="Desired roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="vz_ref" valueReference="55" description="Reference velocity z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="theta_d" valueReference="55" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="ax_ref" valueReference="56" description="Reference acceleration x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="psi_d" valueReference="56" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="ay_ref" valueReference="57" description="Reference acceleration y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="az_ref" valueReference="58" description="Reference acceleration z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 60 -->
-    <ScalarVariable name="psi_ref" valueReference="59" description="Reference heading psi" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="phi_d" valueReference="60" description="Desired roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 62 -->
-    <ScalarVariable name="theta_d" valueReference="61" description="Desired pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="psi_d" valueReference="62" description="Desired yaw" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="N" valueReference="63" description="Prediction horizon (stages of h)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="N" valueReference="57" description="Prediction horizon (stages of h)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="200" start="30"/>
     </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="mode" valueReference="64" description="0 = real-time iteration (one QP per step), 1 = converged SQP" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 59 -->
+    <ScalarVariable name="mode" valueReference="58" description="0 = real-time iteration (one QP per step), 1 = converged SQP" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="sqp_max_iter" valueReference="65" description="SQP iterations at most (mode 1)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 60 -->
+    <ScalarVariable name="sqp_max_iter" valueReference="59" description="SQP iterations at most (mode 1)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="100" start="10"/>
     </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="sqp_tol" valueReference="66" description="SQP stops when no input changes by more than this (N or N.m)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 61 -->
+    <ScalarVariable name="sqp_tol" valueReference="60" description="SQP stops when no input changes by more than this (N or N.m)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="1e-6"/>
     </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="qp_max_iter" valueReference="67" description="Clarabel iterations at most per QP" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 62 -->
+    <ScalarVariable name="qp_max_iter" valueReference="61" description="Clarabel iterations at most per QP" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="50"/>
     </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="solve_time" valueReference="68" description="Wall time of the last solve (references, linearisation and all its QPs)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 63 -->
+    <ScalarVariable name="solve_time" valueReference="62" description="Wall time of the last solve (references, linearisation and all its QPs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="qp_time" valueReference="69" description="Of solve_time, the time inside the QP solver (Clarabel)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 64 -->
+    <ScalarVariable name="qp_time" valueReference="63" description="Of solve_time, the time inside the QP solver (Clarabel)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="qp_iterations" valueReference="70" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
+    <!-- index 65 -->
+    <ScalarVariable name="qp_iterations" valueReference="64" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="sqp_iterations" valueReference="71" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
+    <!-- index 66 -->
+    <ScalarVariable name="sqp_iterations" valueReference="65" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="status" valueReference="72" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
+    <!-- index 67 -->
+    <ScalarVariable name="status" valueReference="66" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="cost" valueReference="73" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
+    <!-- index 68 -->
+    <ScalarVariable name="cost" valueReference="67" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 75 -->
-    <ScalarVariable name="failures" valueReference="74" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+    <!-- index 69 -->
+    <ScalarVariable name="failures" valueReference="68" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 76 -->
-    <ScalarVariable name="kp_x" valueReference="75" description="Outer PD position gain K_p, x (eq. 4.28)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 70 -->
+    <ScalarVariable name="kp_x" valueReference="69" description="Outer PD position gain K_p, x (eq. 4.28)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="3.0"/>
     </ScalarVariable>
-    <!-- index 77 -->
-    <ScalarVariable name="kp_y" valueReference="76" description="Outer PD position gain K_p, y" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 71 -->
+    <ScalarVariable name="kp_y" valueReference="70" description="Outer PD position gain K_p, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="3.0"/>
     </ScalarVariable>
-    <!-- index 78 -->
-    <ScalarVariable name="kp_z" valueReference="77" description="Outer PD position gain K_p, z" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 72 -->
+    <ScalarVariable name="kp_z" valueReference="71" description="Outer PD position gain K_p, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="5.0"/>
     </ScalarVariable>
-    <!-- index 79 -->
-    <ScalarVariable name="kd_x" valueReference="78" description="Outer PD velocity gain K_d, x" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 73 -->
+    <ScalarVariable name="kd_x" valueReference="72" description="Outer PD velocity gain K_d, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="0.3"/>
     </ScalarVariable>
-    <!-- index 80 -->
-    <ScalarVariable name="kd_y" valueReference="79" description="Outer PD velocity gain K_d, y" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 74 -->
+    <ScalarVariable name="kd_y" valueReference="73" description="Outer PD velocity gain K_d, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="0.3"/>
     </ScalarVariable>
-    <!-- index 81 -->
-    <ScalarVariable name="kd_z" valueReference="80" description="Outer PD velocity gain K_d, z" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 75 -->
+    <ScalarVariable name="kd_z" valueReference="74" description="Outer PD velocity gain K_d, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="0.5"/>
     </ScalarVariable>
-    <!-- index 82 -->
-    <ScalarVariable name="q_x" valueReference="81" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 76 -->
+    <ScalarVariable name="q_x" valueReference="75" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
-    <!-- index 83 -->
-    <ScalarVariable name="q_y" valueReference="82" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 77 -->
+    <ScalarVariable name="q_y" valueReference="76" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
-    <!-- index 84 -->
-    <ScalarVariable name="q_z" valueReference="83" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 78 -->
+    <ScalarVariable name="q_z" valueReference="77" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="100.0"/>
     </ScalarVariable>
-    <!-- index 85 -->
-    <ScalarVariable name="q_vx" valueReference="84" description="State weight Q, v_x" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 79 -->
+    <ScalarVariable name="q_vx" valueReference="78" description="State weight Q, v_x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="19.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="q_vy" valueReference="79" description="State weight Q, v_y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="19.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="q_vz" valueReference="80" description="State weight Q, v_z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="q_qw" valueReference="81" description="State weight Q, error quaternion q_e0 - 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="q_qx" valueReference="82" description="State weight Q, error quaternion q_e1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="q_qy" valueReference="83" description="State weight Q, error quaternion q_e2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="q_qz" valueReference="84" description="State weight Q, error quaternion q_e3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="q_vy" valueReference="85" description="State weight Q, v_y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="19.0"/>
+    <ScalarVariable name="q_p" valueReference="85" description="State weight Q, body rate p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="q_vz" valueReference="86" description="State weight Q, v_z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="10.0"/>
+    <ScalarVariable name="q_q" valueReference="86" description="State weight Q, body rate q" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="q_qw" valueReference="87" description="State weight Q, error quaternion q_e0 - 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1.0"/>
+    <ScalarVariable name="q_r" valueReference="87" description="State weight Q, body rate r" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="q_qx" valueReference="88" description="State weight Q, error quaternion q_e1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="2.0"/>
+    <ScalarVariable name="qt_x" valueReference="88" description="Terminal weight Q_T, x (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="75.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="q_qy" valueReference="89" description="State weight Q, error quaternion q_e2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="2.0"/>
+    <ScalarVariable name="qt_y" valueReference="89" description="Terminal weight Q_T, y (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="75.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="q_qz" valueReference="90" description="State weight Q, error quaternion q_e3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="2.0"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="q_p" valueReference="91" description="State weight Q, body rate p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.2"/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="q_q" valueReference="92" description="State weight Q, body rate q" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.2"/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="q_r" valueReference="93" description="State weight Q, body rate r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="qt_x" valueReference="94" description="Terminal weight Q_T, x (thesis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="75.0"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="qt_y" valueReference="95" description="Terminal weight Q_T, y (thesis)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="75.0"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="qt_z" valueReference="96" description="Terminal weight Q_T, z (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qt_z" valueReference="90" description="Terminal weight Q_T, z (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="50.0"/>
     </ScalarVariable>
-    <!-- index 98 -->
-    <ScalarVariable name="qt_vx" valueReference="97" description="Terminal weight Q_T, v_x (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 92 -->
+    <ScalarVariable name="qt_vx" valueReference="91" description="Terminal weight Q_T, v_x (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="9.5"/>
     </ScalarVariable>
-    <!-- index 99 -->
-    <ScalarVariable name="qt_vy" valueReference="98" description="Terminal weight Q_T, v_y (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 93 -->
+    <ScalarVariable name="qt_vy" valueReference="92" description="Terminal weight Q_T, v_y (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="9.5"/>
     </ScalarVariable>
-    <!-- index 100 -->
-    <ScalarVariable name="qt_vz" valueReference="99" description="Terminal weight Q_T, v_z (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 94 -->
+    <ScalarVariable name="qt_vz" valueReference="93" description="Terminal weight Q_T, v_z (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 101 -->
-    <ScalarVariable name="qt_qw" valueReference="100" description="Terminal weight Q_T, q_e0 - 1 (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 95 -->
+    <ScalarVariable name="qt_qw" valueReference="94" description="Terminal weight Q_T, q_e0 - 1 (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 102 -->
-    <ScalarVariable name="qt_qx" valueReference="101" description="Terminal weight Q_T, q_e1 (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 96 -->
+    <ScalarVariable name="qt_qx" valueReference="95" description="Terminal weight Q_T, q_e1 (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <!-- index 103 -->
-    <ScalarVariable name="qt_qy" valueReference="102" description="Terminal weight Q_T, q_e2 (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 97 -->
+    <ScalarVariable name="qt_qy" valueReference="96" description="Terminal weight Q_T, q_e2 (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <!-- index 104 -->
-    <ScalarVariable name="qt_qz" valueReference="103" description="Terminal weight Q_T, q_e3 (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 98 -->
+    <ScalarVariable name="qt_qz" valueReference="97" description="Terminal weight Q_T, q_e3 (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <!-- index 105 -->
-    <ScalarVariable name="qt_p" valueReference="104" description="Terminal weight Q_T, p (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 99 -->
+    <ScalarVariable name="qt_p" valueReference="98" description="Terminal weight Q_T, p (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
-    <!-- index 106 -->
-    <ScalarVariable name="qt_q" valueReference="105" description="Terminal weight Q_T, q (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 100 -->
+    <ScalarVariable name="qt_q" valueReference="99" description="Terminal weight Q_T, q (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
-    <!-- index 107 -->
-    <ScalarVariable name="qt_r" valueReference="106" description="Terminal weight Q_T, r (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 101 -->
+    <ScalarVariable name="qt_r" valueReference="100" description="Terminal weight Q_T, r (thesis)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 108 -->
-    <ScalarVariable name="r_T" valueReference="107" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 102 -->
+    <ScalarVariable name="r_T" valueReference="101" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/N2" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <!-- index 109 -->
-    <ScalarVariable name="r_tau_x" valueReference="108" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 103 -->
+    <ScalarVariable name="r_tau_x" valueReference="102" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <!-- index 110 -->
-    <ScalarVariable name="r_tau_y" valueReference="109" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 104 -->
+    <ScalarVariable name="r_tau_y" valueReference="103" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <!-- index 111 -->
-    <ScalarVariable name="r_tau_z" valueReference="110" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 105 -->
+    <ScalarVariable name="r_tau_z" valueReference="104" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
-    <!-- index 112 -->
-    <ScalarVariable name="n_obstacles" valueReference="111" description="Obstacles used (the first n of the slots)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 106 -->
+    <ScalarVariable name="n_obstacles" valueReference="105" description="Obstacles used (the first n of the slots)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="8" start="3"/>
     </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="obstacle_x[1]" valueReference="106" description="Obstacle 1 centre x (thesis: (0, 0.8, 0))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="obstacle_x[2]" valueReference="107" description="Obstacle 2 centre x (thesis: (0, 0, 0))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="obstacle_x[3]" valueReference="108" description="Obstacle 3 centre x (thesis: (0, -0.8, 0))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="obstacle_x[4]" valueReference="109" description="Obstacle 4 centre x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="obstacle_x[5]" valueReference="110" description="Obstacle 5 centre x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="obstacle_x[6]" valueReference="111" description="Obstacle 6 centre x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="obstacle_x[1]" valueReference="112" description="Obstacle 1 centre x (thesis: (0, 0.8, 0))" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[7]" valueReference="112" description="Obstacle 7 centre x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="obstacle_x[2]" valueReference="113" description="Obstacle 2 centre x (thesis: (0, 0, 0))" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[8]" valueReference="113" description="Obstacle 8 centre x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="obstacle_x[3]" valueReference="114" description="Obstacle 3 centre x (thesis: (0, -0.8, 0))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="obstacle_y[1]" valueReference="114" description="Obstacle 1 centre y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.8"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="obstacle_x[4]" valueReference="115" description="Obstacle 4 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[2]" valueReference="115" description="Obstacle 2 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="obstacle_x[5]" valueReference="116" description="Obstacle 5 centre x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="obstacle_y[3]" valueReference="116" description="Obstacle 3 centre y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.8"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="obstacle_x[6]" valueReference="117" description="Obstacle 6 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[4]" valueReference="117" description="Obstacle 4 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="obstacle_x[7]" valueReference="118" description="Obstacle 7 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[5]" valueReference="118" description="Obstacle 5 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="obstacle_x[8]" valueReference="119" description="Obstacle 8 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[6]" valueReference="119" description="Obstacle 6 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="obstacle_y[1]" valueReference="120" description="Obstacle 1 centre y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.8"/>
+    <ScalarVariable name="obstacle_y[7]" valueReference="120" description="Obstacle 7 centre y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="obstacle_y[2]" valueReference="121" description="Obstacle 2 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[8]" valueReference="121" description="Obstacle 8 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="obstacle_y[3]" valueReference="122" description="Obstacle 3 centre y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-0.8"/>
+    <ScalarVariable name="obstacle_z[1]" valueReference="122" description="Obstacle 1 centre z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="obstacle_y[4]" valueReference="123" description="Obstacle 4 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[2]" valueReference="123" description="Obstacle 2 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="obstacle_y[5]" valueReference="124" description="Obstacle 5 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[3]" valueReference="124" description="Obstacle 3 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="obstacle_y[6]" valueReference="125" description="Obstacle 6 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[4]" valueReference="125" description="Obstacle 4 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="obstacle_y[7]" valueReference="126" description="Obstacle 7 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[5]" valueReference="126" description="Obstacle 5 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="obstacle_y[8]" valueReference="127" description="Obstacle 8 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[6]" valueReference="127" description="Obstacle 6 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="obstacle_z[1]" valueReference="128" description="Obstacle 1 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[7]" valueReference="128" description="Obstacle 7 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="obstacle_z[2]" valueReference="129" description="Obstacle 2 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[8]" valueReference="129" description="Obstacle 8 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="obstacle_z[3]" valueReference="130" description="Obstacle 3 centre z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="obstacle_d[1]" valueReference="130" description="Obstacle 1 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="obstacle_z[4]" valueReference="131" description="Obstacle 4 centre z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 133 -->
-    <ScalarVariable name="obstacle_z[5]" valueReference="132" description="Obstacle 5 centre z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 134 -->
-    <ScalarVariable name="obstacle_z[6]" valueReference="133" description="Obstacle 6 centre z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 135 -->
-    <ScalarVariable name="obstacle_z[7]" valueReference="134" description="Obstacle 7 centre z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 136 -->
-    <ScalarVariable name="obstacle_z[8]" valueReference="135" description="Obstacle 8 centre z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 137 -->
-    <ScalarVariable name="obstacle_d[1]" valueReference="136" description="Obstacle 1 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.1"/>
-    </ScalarVariable>
-    <!-- index 138 -->
-    <ScalarVariable name="obstacle_d[2]" valueReference="137" description="Obstacle 2 diameter (thesis: 0.15)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_d[2]" valueReference="131" description="Obstacle 2 diameter (thesis: 0.15)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.15"/>
     </ScalarVariable>
-    <!-- index 139 -->
-    <ScalarVariable name="obstacle_d[3]" valueReference="138" description="Obstacle 3 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 133 -->
+    <ScalarVariable name="obstacle_d[3]" valueReference="132" description="Obstacle 3 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.1"/>
     </ScalarVariable>
-    <!-- index 140 -->
-    <ScalarVariable name="obstacle_d[4]" valueReference="139" description="Obstacle 4 diameter" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 134 -->
+    <ScalarVariable name="obstacle_d[4]" valueReference="133" description="Obstacle 4 diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 141 -->
-    <ScalarVariable name="obstacle_d[5]" valueReference="140" description="Obstacle 5 diameter" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 135 -->
+    <ScalarVariable name="obstacle_d[5]" valueReference="134" description="Obstacle 5 diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 142 -->
-    <ScalarVariable name="obstacle_d[6]" valueReference="141" description="Obstacle 6 diameter" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 136 -->
+    <ScalarVariable name="obstacle_d[6]" valueReference="135" description="Obstacle 6 diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 143 -->
-    <ScalarVariable name="obstacle_d[7]" valueReference="142" description="Obstacle 7 diameter" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 137 -->
+    <ScalarVariable name="obstacle_d[7]" valueReference="136" description="Obstacle 7 diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 144 -->
-    <ScalarVariable name="obstacle_d[8]" valueReference="143" description="Obstacle 8 diameter" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 138 -->
+    <ScalarVariable name="obstacle_d[8]" valueReference="137" description="Obstacle 8 diameter" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
-    <!-- index 145 -->
-    <ScalarVariable name="vehicle_d" valueReference="144" description="Vehicle diameter d_q (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 139 -->
+    <ScalarVariable name="vehicle_d" valueReference="138" description="Vehicle diameter d_q (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.2"/>
     </ScalarVariable>
-    <!-- index 146 -->
-    <ScalarVariable name="eps" valueReference="145" description="Safety distance eps between vehicle and obstacle spheres (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 140 -->
+    <ScalarVariable name="eps" valueReference="139" description="Safety distance eps between vehicle and obstacle spheres (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 147 -->
-    <ScalarVariable name="backoff" valueReference="146" description="Added to eps inside the controller (absorbs model mismatch)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 141 -->
+    <ScalarVariable name="backoff" valueReference="140" description="Added to eps inside the controller (absorbs model mismatch)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" start="0.003"/>
     </ScalarVariable>
-    <!-- index 148 -->
-    <ScalarVariable name="first_stage" valueReference="147" description="First prediction stage with obstacle constraints" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 142 -->
+    <ScalarVariable name="first_stage" valueReference="141" description="First prediction stage with obstacle constraints" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="200" start="2"/>
     </ScalarVariable>
-    <!-- index 149 -->
-    <ScalarVariable name="obstacle_l1" valueReference="148" description="Linear penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 143 -->
+    <ScalarVariable name="obstacle_l1" valueReference="142" description="Linear penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m" min="0.0" start="10000.0"/>
     </ScalarVariable>
-    <!-- index 150 -->
-    <ScalarVariable name="obstacle_l2" valueReference="149" description="Quadratic penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 144 -->
+    <ScalarVariable name="obstacle_l2" valueReference="143" description="Quadratic penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="5000.0"/>
     </ScalarVariable>
-    <!-- index 151 -->
-    <ScalarVariable name="slack" valueReference="150" description="Largest obstacle slack of the last solve" causality="output" variability="continuous" initial="calculated">
+    <!-- index 145 -->
+    <ScalarVariable name="slack" valueReference="144" description="Largest obstacle slack of the last solve" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 152 -->
-    <ScalarVariable name="clearance" valueReference="151" description="Clearance now: smallest |xi - c_i| - (d_q + d_i)/2 over the obstacles (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 146 -->
+    <ScalarVariable name="clearance" valueReference="145" description="Clearance now: smallest |xi - c_i| - (d_q + d_i)/2 over the obstacles (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 153 -->
-    <ScalarVariable name="min_clearance" valueReference="152" description="Smallest clearance over the predicted plan (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 147 -->
+    <ScalarVariable name="min_clearance" valueReference="146" description="Smallest clearance over the predicted plan (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 154 -->
-    <ScalarVariable name="active_obstacles" valueReference="153" description="Obstacles whose half-space is active (within 1 mm) somewhere on the horizon" causality="output" variability="discrete" initial="calculated">
+    <!-- index 148 -->
+    <ScalarVariable name="active_obstacles" valueReference="147" description="Obstacles whose half-space is active (within 1 mm) somewhere on the horizon" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 155 -->
-    <ScalarVariable name="qe_w" valueReference="154" description="Error quaternion q_d* x q, scalar part (sign-fixed, &gt;= 0)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 149 -->
+    <ScalarVariable name="qe_w" valueReference="148" description="Error quaternion q_d* x q, scalar part (sign-fixed, &gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="qe_x" valueReference="149" description="Error quaternion, x part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="qe_y" valueReference="150" description="Error quaternion, y part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="qe_z" valueReference="151" description="Error quaternion, z part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="w_cmd[1]" valueReference="152" description="Rotor speed 1 of the command (allocation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="w_cmd[2]" valueReference="153" description="Rotor speed 2 of the command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="w_cmd[3]" valueReference="154" description="Rotor speed 3 of the command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="qe_x" valueReference="155" description="Error quaternion, x part" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="w_cmd[4]" valueReference="155" description="Rotor speed 4 of the command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="qe_y" valueReference="156" description="Error quaternion, y part" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="pred_x" valueReference="156" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="qe_z" valueReference="157" description="Error quaternion, z part" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="pred_y" valueReference="157" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="w_cmd[1]" valueReference="158" description="Rotor speed 1 of the command (allocation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 160 -->
-    <ScalarVariable name="w_cmd[2]" valueReference="159" description="Rotor speed 2 of the command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 161 -->
-    <ScalarVariable name="w_cmd[3]" valueReference="160" description="Rotor speed 3 of the command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 162 -->
-    <ScalarVariable name="w_cmd[4]" valueReference="161" description="Rotor speed 4 of the command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 163 -->
-    <ScalarVariable name="pred_x" valueReference="162" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 164 -->
-    <ScalarVariable name="pred_y" valueReference="163" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 165 -->
-    <ScalarVariable name="pred_z" valueReference="164" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_z" valueReference="158" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="47" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="48" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="49" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="50" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="51" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="52" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="53" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="54" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="55" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="56" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="57" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="58" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="59" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="60" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="61" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="62" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="63" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="69" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="70" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="71" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="72" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="73" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="74" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="75" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="151" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="152" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="153" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="154" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="155" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="156" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="157" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="158" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="159" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="160" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="161" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="162" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="163" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="164" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-      <Unknown index="165" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
+      <Unknown index="41" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="42" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="43" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="44" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="45" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="46" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="47" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="48" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="49" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="50" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="51" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="52" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="53" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="54" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="55" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="56" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="57" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="63" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="64" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="65" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="66" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="67" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="68" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="69" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="145" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="146" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="147" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="148" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="149" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="150" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="151" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="152" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="153" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="154" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="155" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="156" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="157" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="158" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="159" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
-      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 64 65 66 67 68 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="145" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="147" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="149" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

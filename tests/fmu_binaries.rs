@@ -230,8 +230,9 @@ fn wind_guard_warning_at_initialization_reaches_the_master() {
     let fmu = Fmu::load("dryden_wind", xml::guid::<DrydenWindFmu>());
     let i = fmu.instantiate("w", &fmu.guid);
     // Warnings are logged only with debug logging on (errors always are).
-    let logging: libloading::Symbol<unsafe extern "C" fn(fmi2_export::types::fmi2Component, i32, usize, *const *const std::os::raw::c_char) -> fmi2_export::types::fmi2Status> =
-        fmu.sym("fmi2SetDebugLogging");
+    let logging: libloading::Symbol<
+        unsafe extern "C" fn(fmi2_export::types::fmi2Component, i32, usize, *const *const std::os::raw::c_char) -> fmi2_export::types::fmi2Status,
+    > = fmu.sym("fmi2SetDebugLogging");
     assert_eq!(unsafe { logging(i.c, 1, 0, std::ptr::null()) }, OK);
     assert_eq!(i.setup(0.0), OK);
     // V_c = V_min = 10 m/s with T = 30 ms: pi V T / (4 b) = 0.33 > 0.25.
@@ -286,7 +287,7 @@ fn predictive_controller_state_survives_serialization() {
 
 /// Every FMU of the bundle: (identifier, GUID).
 fn every_fmu() -> Vec<(String, String)> {
-    quadsim::catalog::all()
+    bundle::catalog::all()
         .into_iter()
         .map(|e| {
             let xml = (e.model_description)();
@@ -413,9 +414,10 @@ fn the_standard_exactly() {
     s.initialize(&[]);
     assert_eq!(s.terminated_status(), OK);
     assert_eq!(s.get_no_strings(), OK);
-    // the communication point: an absolute tolerance, not relative
-    assert_eq!(s.do_step(0.0, 0.0099999999999999985), OK);
-    assert_eq!(s.do_step(0.0099999999999999985, 0.01), OK);
+    // the communication point: an absolute tolerance, not relative (masters send
+    // 0.0099999999999999985, which is this f64)
+    assert_eq!(s.do_step(0.0, 0.009999999999999998), OK);
+    assert_eq!(s.do_step(0.009999999999999998, 0.01), OK);
     let far = p.instantiate("far", &p.guid);
     assert_eq!(far.setup(1e9), OK);
     assert_eq!(far.enter_init(), OK);
@@ -429,7 +431,8 @@ fn a_shorter_last_step_is_accepted_where_the_model_can_take_it() {
     use fmu_controllers::cascade_fmus::PidFmu;
     let pid = Fmu::load("pid", xml::guid::<PidFmu>());
     // the controller declares a fixed step, and accepts the master's last step to the stop time
-    assert!((quadsim::catalog::all().into_iter().find(|e| e.identifier == "pid").unwrap().model_description)().contains(r#"canHandleVariableCommunicationStepSize="false""#));
+    assert!((bundle::catalog::all().into_iter().find(|e| e.identifier == "pid").unwrap().model_description)()
+        .contains(r#"canHandleVariableCommunicationStepSize="false""#));
     let c = pid.instantiate("c", &pid.guid);
     assert_eq!(c.setup_with_stop(0.0, 0.025), OK);
     assert_eq!(c.enter_init(), OK);

@@ -23,7 +23,8 @@ fn opts(dir: &Path, out: Option<PathBuf>) -> RunOptions {
     RunOptions { fmu_dir: Some(dir.to_path_buf()), out, ..Default::default() }
 }
 
-fn contains_all(e: &str, parts: &[&str]) {
+fn contains_all(e: &dyn std::fmt::Display, parts: &[&str]) {
+    let e = e.to_string();
     assert!(!e.contains('\n'), "not one line: {e}");
     for p in parts {
         assert!(e.contains(p), "'{p}' missing in: {e}");
@@ -36,6 +37,14 @@ fn statuses_outside_the_standard_and_pending_are_errors_not_panics() {
     faulty_fmu(dir.path());
     let e = run(&faulty(3, 1.0), &opts(dir.path(), None)).unwrap_err();
     contains_all(&e, &["instance 'f'", "fmi2DoStep returned fmi2Status(42)", "not a status of the standard", "t = 0.29"]);
+    // the error is typed: the call, the status it returned, the instance and the time
+    match &e {
+        quadsim::Error::Call { instance, call, status, time, .. } => {
+            assert_eq!((instance.as_str(), call.as_str(), status.map(|s| s.0)), ("f", "fmi2DoStep", Some(42)));
+            assert!(time.is_some_and(|t| (t - 0.29).abs() < 1e-9), "{time:?}");
+        }
+        other => panic!("expected a call error, got {other:?}"),
+    }
     let e = run(&faulty(4, 1.0), &opts(dir.path(), None)).unwrap_err();
     contains_all(&e, &["fmi2DoStep returned fmi2Pending", "asynchronous"]);
     let e = run(&faulty(6, 1.0), &opts(dir.path(), None)).unwrap_err();
@@ -120,7 +129,9 @@ fn hostile_archives_are_refused_before_anything_is_unpacked() {
     // a symbolic link pointing out of the folder (and a binary that would be a link to a host
     // library)
     motors_with(&d.join("link.fmu"), &[("resources/passwd", b"/etc/passwd", Some(0o120777))]);
-    contains_all(&run(&single("link.fmu"), &opts(d, None)).unwrap_err(), &["link.fmu", "resources/passwd", "symbolic link"]);
+    let e = run(&single("link.fmu"), &opts(d, None)).unwrap_err();
+    contains_all(&e, &["link.fmu", "resources/passwd", "symbolic link"]);
+    assert!(matches!(&e, quadsim::Error::Import { file, .. } if file.ends_with("link.fmu")), "{e:?}");
     // the same entry twice
     motors_with(&d.join("twice.fmu"), &[("documentation/./index.html", b"again", None)]);
     contains_all(&run(&single("twice.fmu"), &opts(d, None)).unwrap_err(), &["twice.fmu", "appears twice"]);

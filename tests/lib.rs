@@ -14,9 +14,7 @@ use fmi2_export::types::*;
 use libloading::{Library, Symbol};
 
 pub fn lib_dir() -> PathBuf {
-    std::env::var_os("QUADSIM_LIB_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/release"))
+    std::env::var_os("QUADSIM_LIB_DIR").map(PathBuf::from).unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/release"))
 }
 
 /// Messages the FMU logged: (status, category, format, message).
@@ -68,14 +66,20 @@ impl Fmu {
         let logger: unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String) = record;
         let callbacks = Box::new(fmi2CallbackFunctions {
             // SAFETY: see `record`.
-            logger: Some(unsafe { std::mem::transmute(logger) }),
+            logger: Some(unsafe {
+                std::mem::transmute::<
+                    unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String),
+                    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
+                >(logger)
+            }),
             allocate_memory: None,
             free_memory: None,
             step_finished: None,
             component_environment: &*log as *const LogBook as *mut c_void,
         });
-        let f: Symbol<unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component> =
-            self.sym("fmi2Instantiate");
+        let f: Symbol<
+            unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component,
+        > = self.sym("fmi2Instantiate");
         let n = CString::new(name).unwrap();
         let g = CString::new(guid).unwrap();
         let res = CString::new("file:///tmp/resources").unwrap();
@@ -205,8 +209,8 @@ pub fn packed_fmus() -> PathBuf {
     static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
     DIR.get_or_init(|| {
         let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/test-fmus").join(format!("{}", std::process::id()));
-        for e in quadsim::catalog::all() {
-            quadsim::pack::pack_one(&e, &lib_dir(), &dir).unwrap_or_else(|e| panic!("{e}"));
+        for e in bundle::catalog::all() {
+            bundle::pack::pack_one(&e, &lib_dir(), &dir).unwrap_or_else(|e| panic!("{e}"));
         }
         dir
     })

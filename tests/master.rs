@@ -5,10 +5,10 @@
 use std::path::{Path, PathBuf};
 
 use integration_tests::{faulty_fmu, lib_dir, packed_fmus, rewrite_fmu};
-use quadsim::results::read_csv;
-use quadsim::scenario::Scenario;
 use quadsim::metrics::Status;
+use quadsim::results::read_csv;
 use quadsim::runner::{execute, Run};
+use quadsim::scenario::Scenario;
 use quadsim::sim::{run, RunOptions};
 
 fn opts(out: Option<&Path>) -> RunOptions {
@@ -89,7 +89,12 @@ fn the_default_loop_flies_every_controller_within_the_rotor_limits() {
         let r = fly(&s, &opts(None), &[]);
         let m = &r.metrics;
         let prmse = m.prmse_cm.unwrap();
-        println!("default with {c}: {} PRMSE {prmse:.2} cm, worst {:.3} m, rotor saturation {:?}", m.status.name(), m.max_position_error_m.unwrap(), m.rotor_saturation.as_ref().map(|s| s.count));
+        println!(
+            "default with {c}: {} PRMSE {prmse:.2} cm, worst {:.3} m, rotor saturation {:?}",
+            m.status.name(),
+            m.max_position_error_m.unwrap(),
+            m.rotor_saturation.as_ref().map(|s| s.count)
+        );
         assert_eq!(m.status, Status::Ok, "{c}: {:?}", m.status_reason);
         assert!(prmse < 20.0, "{c}: PRMSE {prmse} cm");
         assert_eq!(m.step_time.len(), 4);
@@ -175,7 +180,7 @@ from = "m2.T_real"
 to = "m1.T"
 "#,
     );
-    let e = run(&scn, &opts(None)).unwrap_err();
+    let e = run(&scn, &opts(None)).unwrap_err().to_string();
     assert!(e.contains("algebraic loop"), "{e}");
     assert!(e.contains("m1.T_real") && e.contains("m2.T") && e.contains("m2.T_real") && e.contains("m1.T"), "{e}");
     // Jacobi order has no loop
@@ -186,7 +191,7 @@ to = "m1.T"
 
 fn expect_error(scn: &Scenario, fmu_dir: &Path, parts: &[&str]) -> String {
     let o = RunOptions { fmu_dir: Some(fmu_dir.to_path_buf()), ..Default::default() };
-    let e = run(scn, &o).expect_err("the run should fail");
+    let e = run(scn, &o).expect_err("the run should fail").to_string();
     assert!(!e.contains('\n'), "not one line: {e}");
     for p in parts {
         assert!(e.contains(p), "'{p}' missing in: {e}");
@@ -254,9 +259,7 @@ fn bad_connections_are_refused_naming_the_variables() {
     // unit mismatch: m into N
     expect_error(&with("from = 'plant.z'\nto = 'plant.T_bias'"), &fmus, &["plant.z", "unit mismatch", "m -> N"]);
     // unknown parameter
-    let s = scenario(
-        "name = 'p'\nstop = 0.1\n[[fmu]]\nname = 'plant'\npath = 'quadrotor.fmu'\nparameters = { massive = 3.0 }\n",
-    );
+    let s = scenario("name = 'p'\nstop = 0.1\n[[fmu]]\nname = 'plant'\npath = 'quadrotor.fmu'\nparameters = { massive = 3.0 }\n");
     expect_error(&s, &fmus, &["plant.massive", "no variable 'massive'"]);
     let s = scenario("name = 'p'\nstop = 0.1\n[[fmu]]\nname = 'plant'\npath = 'quadrotor.fmu'\nparameters = { model = 0.5 }\n");
     expect_error(&s, &fmus, &["plant.model", "Integer"]);
@@ -268,7 +271,7 @@ fn an_fmu_error_mid_run_stops_with_the_time_and_keeps_the_rows() {
     // mass_scale must be positive: a step to -1 at t = 0.5 s makes the plant fail
     let scn = hover_plus("[[input]]\nto = 'plant.mass_scale'\nsignal = { kind = 'step', value = -1.0, start = 0.5, outside = 1.0 }\n");
     let o = RunOptions { fmu_dir: Some(packed_fmus()), out: Some(dir.path().to_path_buf()), ..Default::default() };
-    let e = run(&scn, &o).unwrap_err();
+    let e = run(&scn, &o).unwrap_err().to_string();
     // the plant refuses as soon as it computes its outputs with the bad input, at t = 0.5 s
     for p in ["quadrotor.fmu", "instance 'plant'", "fmi2GetReal returned fmi2Error", "t = 0.5", "mass_scale", "50 rows kept"] {
         assert!(e.contains(p), "'{p}' missing in: {e}");
@@ -279,9 +282,7 @@ fn an_fmu_error_mid_run_stops_with_the_time_and_keeps_the_rows() {
 }
 
 fn faulty_scenario(mode: i32) -> Scenario {
-    scenario(&format!(
-        "name = 'faulty'\nstop = 1.0\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nparameters = {{ mode = {mode}, t_fail = 0.3 }}\n"
-    ))
+    scenario(&format!("name = 'faulty'\nstop = 1.0\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nparameters = {{ mode = {mode}, t_fail = 0.3 }}\n"))
 }
 
 #[test]
@@ -291,7 +292,7 @@ fn nan_outputs_and_fatal_statuses_of_a_foreign_fmu() {
     assert!(fmu.exists());
     let out = dir.path().join("out");
     let o = |_mode: i32| RunOptions { fmu_dir: Some(dir.path().to_path_buf()), out: Some(out.clone()), ..Default::default() };
-    let e = run(&faulty_scenario(0), &o(0)).unwrap_err();
+    let e = run(&faulty_scenario(0), &o(0)).unwrap_err().to_string();
     for p in ["faulty.fmu", "instance 'f'", "output 'y' is NaN", "t = 0.3"] {
         assert!(e.contains(p), "'{p}' missing in: {e}");
     }
@@ -299,11 +300,11 @@ fn nan_outputs_and_fatal_statuses_of_a_foreign_fmu() {
     assert_eq!(rows.len(), 30, "rows before 0.3 s are kept");
     assert!((rows[29][1] - rows[29][0]).abs() < 1e-12);
 
-    let e = run(&faulty_scenario(1), &o(1)).unwrap_err();
+    let e = run(&faulty_scenario(1), &o(1)).unwrap_err().to_string();
     for p in ["instance 'f'", "fmi2DoStep returned fmi2Fatal", "t = 0.29", "deliberate fatal failure"] {
         assert!(e.contains(p), "'{p}' missing in: {e}");
     }
-    let e = run(&faulty_scenario(2), &o(2)).unwrap_err();
+    let e = run(&faulty_scenario(2), &o(2)).unwrap_err().to_string();
     for p in ["fmi2DoStep returned fmi2Error", "deliberate error"] {
         assert!(e.contains(p), "'{p}' missing in: {e}");
     }
@@ -445,7 +446,7 @@ fn sweep_runs_seeds_and_controllers_in_parallel_threads() {
 
 #[test]
 fn our_fmus_pass_our_validator() {
-    for e in quadsim::catalog::all() {
+    for e in bundle::catalog::all() {
         let path = packed_fmus().join(format!("{}.fmu", e.identifier));
         let problems = quadsim::inspect::structural_problems(&path);
         assert!(problems.is_empty(), "{}: {problems:?}", e.identifier);
@@ -456,14 +457,19 @@ fn our_fmus_pass_our_validator() {
     // and the validator finds problems: a missing unit definition
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.fmu");
-    rewrite_fmu(&packed_fmus().join("motors.fmu"), &bad, |n, b| {
-        if n == "modelDescription.xml" {
-            let s = String::from_utf8(b).unwrap().replacen("<Unit name=\"rad/s\">", "<Unit name=\"rad/sec\">", 1);
-            Some((n.into(), s.into_bytes()))
-        } else {
-            Some((n.into(), b))
-        }
-    }, &[]);
+    rewrite_fmu(
+        &packed_fmus().join("motors.fmu"),
+        &bad,
+        |n, b| {
+            if n == "modelDescription.xml" {
+                let s = String::from_utf8(b).unwrap().replacen("<Unit name=\"rad/s\">", "<Unit name=\"rad/sec\">", 1);
+                Some((n.into(), s.into_bytes()))
+            } else {
+                Some((n.into(), b))
+            }
+        },
+        &[],
+    );
     let problems = quadsim::inspect::structural_problems(&bad);
     assert!(problems.iter().any(|p| p.contains("unit 'rad/s'")), "{problems:?}");
 }
@@ -475,10 +481,16 @@ fn the_committed_results_document_is_current() {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
     let doc = std::fs::read_to_string(root.join("docs/RESULTS.md")).expect("docs/RESULTS.md is committed");
     // one run per actuator setting of the chapter-4 table: ideal, rotor-saturated, rotor set
-    let cases: [(&str, &str, &str, Vec<(String, quadsim::scenario::Value)>); 3] = [
+    type Case = (&'static str, &'static str, &'static str, Vec<(String, quadsim::scenario::Value)>);
+    let cases: [Case; 3] = [
         ("ch4-nominal", "dsmc", "", vec![]),
         ("ch4-wind", "pid", "-saturated", vec![("motors.ideal".into(), quadsim::scenario::Value::Bool(false))]),
-        ("ch4-mismatch", "psmc", "-rotor-set", vec![("motors.ideal".into(), quadsim::scenario::Value::Bool(false)), ("ctrl.input_set".into(), quadsim::scenario::Value::Int(1))]),
+        (
+            "ch4-mismatch",
+            "psmc",
+            "-rotor-set",
+            vec![("motors.ideal".into(), quadsim::scenario::Value::Bool(false)), ("ctrl.input_set".into(), quadsim::scenario::Value::Int(1))],
+        ),
     ];
     for (scenario, controller, variant, set) in cases {
         let scn = Scenario::load(scenario).unwrap().with_controller("ctrl", controller).unwrap();
@@ -489,7 +501,11 @@ fn the_committed_results_document_is_current() {
         let committed: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))).unwrap();
         for (name, now) in [("prmse_cm", m.prmse_cm.unwrap()), ("armse_deg", m.armse_deg.unwrap())] {
             let then = committed[name].as_f64().unwrap_or_else(|| panic!("{}: no {name}", path.display()));
-            assert!((now - then).abs() <= 1e-9 * then.abs().max(1.0), "{scenario} with {controller}: {name} is {now} now, {then} in {} (rerun quadsim report)", path.display());
+            assert!(
+                (now - then).abs() <= 1e-9 * then.abs().max(1.0),
+                "{scenario} with {controller}: {name} is {now} now, {then} in {} (rerun quadsim report)",
+                path.display()
+            );
         }
         assert_eq!(committed["status"].as_str(), Some(m.status.name()), "{}", path.display());
         let cell = format!("{:.2} cm, {:.2}°", m.prmse_cm.unwrap(), m.armse_deg.unwrap());

@@ -9,7 +9,7 @@ fn repo() -> PathBuf {
 
 #[test]
 fn committed_model_descriptions_match_the_code() {
-    for e in quadsim::catalog::all() {
+    for e in bundle::catalog::all() {
         let path = repo().join(format!("modelDescriptions/{}.xml", e.identifier));
         let committed = std::fs::read_to_string(&path).unwrap_or_else(|err| panic!("{}: {err}", path.display()));
         assert!(
@@ -23,12 +23,12 @@ fn committed_model_descriptions_match_the_code() {
 #[test]
 fn committed_variable_tables_match_the_code() {
     let committed = std::fs::read_to_string(repo().join("docs/VARIABLES.md")).unwrap();
-    assert!(committed == quadsim::catalog::variables_markdown(), "docs/VARIABLES.md is stale: run `target/release/quadsim variables > docs/VARIABLES.md`");
+    assert!(committed == bundle::catalog::variables_markdown(), "docs/VARIABLES.md is stale: run `target/release/quadsim variables > docs/VARIABLES.md`");
 }
 
 #[test]
 fn guids_are_unique_and_every_output_is_in_model_structure() {
-    let all = quadsim::catalog::all();
+    let all = bundle::catalog::all();
     let mut guids: Vec<String> = Vec::new();
     for e in &all {
         let xml = (e.model_description)();
@@ -67,7 +67,7 @@ fn every_fmu_takes_the_vehicle_defaults_from_the_one_description() {
         ("K_pwm", vehicle::ROTOR_MAX),
     ];
     let mut checked = 0;
-    for e in quadsim::catalog::all() {
+    for e in bundle::catalog::all() {
         let path = repo().join(format!("modelDescriptions/{}.xml", e.identifier));
         let info = quadsim::import::parse_model_description(&std::fs::read_to_string(&path).unwrap()).unwrap();
         for (name, value) in constants {

@@ -51,7 +51,24 @@ fn metrics_json_records_the_run_well_enough_to_repeat_it() {
     let dir = tempfile::tempdir().unwrap();
     let first = dir.path().join("first");
     let o = Command::new(quadsim())
-        .args(["run", "hover", "--controller", "smc", "--seed", "7", "--set", "plant.x0=0.8", "--set", "ctrl.delay=true", "--stop", "3", "--jacobi", "--no-plots", "--quiet", "--fmu-dir"])
+        .args([
+            "run",
+            "hover",
+            "--controller",
+            "smc",
+            "--seed",
+            "7",
+            "--set",
+            "plant.x0=0.8",
+            "--set",
+            "ctrl.delay=true",
+            "--stop",
+            "3",
+            "--jacobi",
+            "--no-plots",
+            "--quiet",
+            "--fmu-dir",
+        ])
         .arg(packed_fmus())
         .arg("--out")
         .arg(&first)
@@ -79,7 +96,14 @@ fn metrics_json_records_the_run_well_enough_to_repeat_it() {
         args.push("--jacobi".into());
     }
     let second = dir.path().join("second");
-    let o = Command::new(quadsim()).args(&args).args(["--no-plots", "--quiet", "--fmu-dir"]).arg(p["fmu_dir"].as_str().unwrap()).arg("--out").arg(&second).output().unwrap();
+    let o = Command::new(quadsim())
+        .args(&args)
+        .args(["--no-plots", "--quiet", "--fmu-dir"])
+        .arg(p["fmu_dir"].as_str().unwrap())
+        .arg("--out")
+        .arg(&second)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let m2 = metrics(&second);
     let close = |a: &serde_json::Value, b: &serde_json::Value, what: &str| {
@@ -115,7 +139,18 @@ fn every_plot_of_a_run_has_its_title_and_labelled_axes() {
     assert_eq!(title, "ch4-qnmpc with qnmpc");
     let written = quadsim::plots::study_plots(&run, &scn.metrics, &title, dir.path()).unwrap();
     let names: Vec<String> = written.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
-    for expected in ["position.svg", "attitude.svg", "inputs.svg", "trajectory_3d.svg", "obstacles_3d.svg", "obstacles_top.svg", "obstacles_side.svg", "clearance.svg", "quaternion_error.svg", "rotor_speeds.svg"] {
+    for expected in [
+        "position.svg",
+        "attitude.svg",
+        "inputs.svg",
+        "trajectory_3d.svg",
+        "obstacles_3d.svg",
+        "obstacles_top.svg",
+        "obstacles_side.svg",
+        "clearance.svg",
+        "quaternion_error.svg",
+        "rotor_speeds.svg",
+    ] {
         assert!(names.iter().any(|n| n == expected), "{expected} not drawn: {names:?}");
     }
     for p in &written {
@@ -157,7 +192,13 @@ fn the_sweep_box_plot_shows_outliers_and_counts() {
 fn animate_writes_one_frame_per_interval() {
     let dir = tempfile::tempdir().unwrap();
     let run_dir = dir.path().join("run");
-    let o = Command::new(quadsim()).args(["run", "ch4-qnmpc", "--stop", "2", "--no-plots", "--quiet", "--fmu-dir"]).arg(packed_fmus()).arg("--out").arg(&run_dir).output().unwrap();
+    let o = Command::new(quadsim())
+        .args(["run", "ch4-qnmpc", "--stop", "2", "--no-plots", "--quiet", "--fmu-dir"])
+        .arg(packed_fmus())
+        .arg("--out")
+        .arg(&run_dir)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let gif_path = dir.path().join("run.gif");
     let o = Command::new(quadsim()).args(["animate"]).arg(&run_dir).arg("--out").arg(&gif_path).args(["--fps", "10", "--size", "200x160"]).output().unwrap();
@@ -179,7 +220,14 @@ fn animate_writes_one_frame_per_interval() {
     assert_eq!(frames, 21);
     assert!(differs, "the frames show the vehicle moving");
     // twice the speed: half the frames (0, 0.2, ..., 2.0 s)
-    let o = Command::new(quadsim()).args(["animate"]).arg(&run_dir).arg("--out").arg(&gif_path).args(["--fps", "10", "--speed", "2", "--size", "200x160"]).output().unwrap();
+    let o = Command::new(quadsim())
+        .args(["animate"])
+        .arg(&run_dir)
+        .arg("--out")
+        .arg(&gif_path)
+        .args(["--fps", "10", "--speed", "2", "--size", "200x160"])
+        .output()
+        .unwrap();
     assert!(String::from_utf8_lossy(&o.stdout).contains("11 frames"), "{}", String::from_utf8_lossy(&o.stdout));
     // a bad option is a clear error
     let o = Command::new(quadsim()).args(["animate"]).arg(&run_dir).arg("--out").arg(&gif_path).args(["--fps", "0"]).output().unwrap();

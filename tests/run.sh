@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The project's test command: builds and packs the FMUs, runs every Rust test, then the
 # interop tests with real FMI masters (fmpy, libcosimpy) from a pinned virtualenv.
-# Installs its own Python needs; the system needs cargo, a C compiler and python3 (with venv).
+# Installs its own Python needs; the system needs cargo (with rustfmt and clippy), a C compiler
+# and python3 (with venv). Formatting and clippy are checked first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,6 +12,8 @@ if [ ! -x "$venv/bin/python" ]; then
 fi
 "$venv/bin/python" -m pip install --quiet --disable-pip-version-check -r tests/python/requirements.txt
 
+cargo fmt --all -- --check
+cargo clippy --workspace --all-targets --locked -- -D warnings
 cargo build --release --workspace --locked
 target/release/quadsim pack --out target/fmus
 cargo test --release --workspace --locked

@@ -50,15 +50,7 @@ pub struct Core<M> {
 
 impl<M: Model> Core<M> {
     fn fresh() -> Self {
-        Core {
-            phase: Phase::Instantiated,
-            values: Values::from_start(M::VARIABLES),
-            model: None,
-            start_time: 0.0,
-            stop_time: None,
-            time: 0.0,
-            dirty: true,
-        }
+        Core { phase: Phase::Instantiated, values: Values::from_start(M::VARIABLES), model: None, start_time: 0.0, stop_time: None, time: 0.0, dirty: true }
     }
 }
 
@@ -104,14 +96,7 @@ fn phase_name(p: Phase) -> &'static str {
 
 impl<M: Model> Instance<M> {
     /// `fmi2Instantiate` in safe form: checks the type and the GUID.
-    pub fn new(
-        name: &str,
-        co_simulation: bool,
-        guid: &str,
-        resource_location: Option<&str>,
-        logging_on: bool,
-        mut log: LogFn,
-    ) -> Result<Self, String> {
+    pub fn new(name: &str, co_simulation: bool, guid: &str, resource_location: Option<&str>, logging_on: bool, mut log: LogFn) -> Result<Self, String> {
         let refuse = |log: &mut LogFn, msg: String| {
             log(fmi2Status::fmi2Error, "logStatusError", &msg);
             Err(msg)
@@ -120,10 +105,7 @@ impl<M: Model> Instance<M> {
             return refuse(&mut log, "fmi2Instantiate: instanceName is empty".into());
         }
         if !co_simulation {
-            return refuse(
-                &mut log,
-                format!("fmi2Instantiate: {} supports only fmuType fmi2CoSimulation", M::IDENTIFIER),
-            );
+            return refuse(&mut log, format!("fmi2Instantiate: {} supports only fmuType fmi2CoSimulation", M::IDENTIFIER));
         }
         let expected = xml::guid::<M>();
         if guid != expected {
@@ -146,14 +128,7 @@ impl<M: Model> Instance<M> {
                 }
             },
         };
-        Ok(Instance {
-            name: name.to_owned(),
-            log,
-            log_warnings: logging_on,
-            log_all: logging_on,
-            core: Core::fresh(),
-            resource_dir,
-        })
+        Ok(Instance { name: name.to_owned(), log, log_warnings: logging_on, log_all: logging_on, core: Core::fresh(), resource_dir })
     }
 
     pub fn phase(&self) -> Phase {
@@ -200,11 +175,7 @@ impl<M: Model> Instance<M> {
         if allowed.contains(&self.core.phase) {
             Ok(())
         } else {
-            Err(Fail::Refused(format!(
-                "not allowed in phase '{}' of instance '{}'",
-                phase_name(self.core.phase),
-                self.name
-            )))
+            Err(Fail::Refused(format!("not allowed in phase '{}' of instance '{}'", phase_name(self.core.phase), self.name)))
         }
     }
 
@@ -295,14 +266,9 @@ impl<M: Model> Instance<M> {
     }
 
     fn variable(vr: u32, kind: Kind) -> Result<&'static Variable, Fail> {
-        let v = M::VARIABLES
-            .get(vr as usize)
-            .ok_or_else(|| Fail::Refused(format!("unknown value reference {vr}")))?;
+        let v = M::VARIABLES.get(vr as usize).ok_or_else(|| Fail::Refused(format!("unknown value reference {vr}")))?;
         if v.kind != kind {
-            return Err(Fail::Refused(format!(
-                "variable '{}' (value reference {vr}) is {:?}, not {kind:?}",
-                v.name, v.kind
-            )));
+            return Err(Fail::Refused(format!("variable '{}' (value reference {vr}) is {:?}, not {kind:?}", v.name, v.kind)));
         }
         Ok(v)
     }
@@ -344,10 +310,7 @@ impl<M: Model> Instance<M> {
                 return Err(Fail::Refused(format!("'{}' is an output and cannot be set", v.name)));
             }
             if !initializing && !v.settable_after_init() {
-                return Err(Fail::Refused(format!(
-                    "'{}' is a fixed parameter and cannot be changed after initialization",
-                    v.name
-                )));
+                return Err(Fail::Refused(format!("'{}' is a fixed parameter and cannot be changed after initialization", v.name)));
             }
             check_value(v, x).map_err(Fail::Failed)?;
         }
@@ -388,9 +351,7 @@ impl<M: Model> Instance<M> {
         }
         let now = self.core.time;
         if !t.is_finite() || (t - now).abs() > time_tolerance(now) {
-            return Err(Fail::Refused(format!(
-                "currentCommunicationPoint {t} does not match the instance's time {now}"
-            )));
+            return Err(Fail::Refused(format!("currentCommunicationPoint {t} does not match the instance's time {now}")));
         }
         if !(t + h).is_finite() {
             return Err(Fail::Refused(format!("t + h = {} is not finite", t + h)));
@@ -427,9 +388,7 @@ impl<M: Model> Instance<M> {
         let header = format!("{}\n{}\n", M::IDENTIFIER, xml::guid::<M>());
         bytes.extend_from_slice(&(header.len() as u32).to_le_bytes());
         bytes.extend_from_slice(header.as_bytes());
-        bincode_options(usize::MAX)
-            .serialize_into(&mut bytes, state)
-            .map_err(|e| Fail::Refused(format!("cannot serialize the FMU state: {e}")))?;
+        bincode_options(usize::MAX).serialize_into(&mut bytes, state).map_err(|e| Fail::Refused(format!("cannot serialize the FMU state: {e}")))?;
         let crc = crc32fast::hash(&bytes);
         bytes.extend_from_slice(&crc.to_le_bytes());
         Ok(bytes)

@@ -70,7 +70,9 @@ fn declaration_check_reports_problems() {
 fn model_description_is_generated_from_the_declaration() {
     let x = xml::model_description::<Integrator>();
     assert!(x.contains(&format!(r#"guid="{}""#, xml::guid::<Integrator>())));
-    assert!(x.contains(r#"<ScalarVariable name="gain" valueReference="0" description="Gain k of y = k u" causality="parameter" variability="fixed" initial="exact">"#));
+    assert!(x.contains(
+        r#"<ScalarVariable name="gain" valueReference="0" description="Gain k of y = k u" causality="parameter" variability="fixed" initial="exact">"#
+    ));
     // y (index 5) depends on u (index 3) only; x (index 6) on no input.
     assert!(x.contains(r#"<Unknown index="5" dependencies="3"/>"#));
     assert!(x.contains(r#"<Unknown index="6" dependencies=""/>"#));
@@ -83,15 +85,9 @@ type Log = Rc<RefCell<Vec<(fmi2Status, String)>>>;
 fn instance_with_log() -> (Instance<Integrator>, Log) {
     let log: Log = Rc::default();
     let sink = log.clone();
-    let inst = Instance::<Integrator>::new(
-        "i1",
-        true,
-        &guid(),
-        Some("file:////tmp/res"),
-        false,
-        Box::new(move |s, _c, m| sink.borrow_mut().push((s, m.to_string()))),
-    )
-    .unwrap();
+    let inst =
+        Instance::<Integrator>::new("i1", true, &guid(), Some("file:////tmp/res"), false, Box::new(move |s, _c, m| sink.borrow_mut().push((s, m.to_string()))))
+            .unwrap();
     (inst, log)
 }
 
@@ -183,7 +179,7 @@ fn step_checks_time_and_size() {
     assert!(i.do_step(0.0, f64::NAN).is_err());
     assert!(i.do_step(0.5, 0.01).is_err());
     // Masters send 0.0099999999999999985 and accumulate: accepted within tolerance.
-    i.do_step(0.0, 0.0099999999999999985).unwrap();
+    i.do_step(0.0, 0.009999999999999998).unwrap();
     i.do_step(0.01, 0.01).unwrap();
 }
 

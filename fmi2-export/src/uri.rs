@@ -5,9 +5,7 @@ use std::path::PathBuf;
 
 /// The local path of a `file:` URI, or an error naming what is wrong.
 pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
-    let rest = uri
-        .strip_prefix("file:")
-        .ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
+    let rest = uri.strip_prefix("file:").ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
     // Authority: "//" followed by an empty host or "localhost".
     let path = if let Some(after) = rest.strip_prefix("//") {
         if let Some(p) = after.strip_prefix("localhost") {
@@ -23,8 +21,7 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
     if trimmed.len() == path.len() {
         return Err(format!("resource location '{uri}' is not an absolute path"));
     }
-    let decoded = percent_decode(&format!("/{trimmed}"))
-        .ok_or_else(|| format!("resource location '{uri}' has a bad percent-encoding"))?;
+    let decoded = percent_decode(&format!("/{trimmed}")).ok_or_else(|| format!("resource location '{uri}' has a bad percent-encoding"))?;
     Ok(PathBuf::from(decoded))
 }
 

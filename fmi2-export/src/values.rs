@@ -20,11 +20,7 @@ pub struct Values {
 impl Values {
     /// Every variable at its start value (outputs at 0 until first computed).
     pub fn from_start(vars: &[Variable]) -> Self {
-        Values {
-            slots: vars.iter().map(|v| v.start).collect(),
-            warnings: Vec::new(),
-            notes: Vec::new(),
-        }
+        Values { slots: vars.iter().map(|v| v.start).collect(), warnings: Vec::new(), notes: Vec::new() }
     }
     pub fn len(&self) -> usize {
         self.slots.len()

@@ -63,12 +63,7 @@ pub struct Variable {
 
 impl Variable {
     /// A fixed Real parameter.
-    pub const fn parameter(
-        name: &'static str,
-        start: f64,
-        unit: &'static str,
-        description: &'static str,
-    ) -> Self {
+    pub const fn parameter(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
         Variable {
             name,
             kind: Kind::Real,
@@ -83,25 +78,12 @@ impl Variable {
         }
     }
     /// A continuous Real input.
-    pub const fn input(
-        name: &'static str,
-        start: f64,
-        unit: &'static str,
-        description: &'static str,
-    ) -> Self {
-        Variable {
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            ..Variable::parameter(name, start, unit, description)
-        }
+    pub const fn input(name: &'static str, start: f64, unit: &'static str, description: &'static str) -> Self {
+        Variable { causality: Causality::Input, variability: Variability::Continuous, ..Variable::parameter(name, start, unit, description) }
     }
     /// A continuous Real output without direct feedthrough.
     pub const fn output(name: &'static str, unit: &'static str, description: &'static str) -> Self {
-        Variable {
-            causality: Causality::Output,
-            variability: Variability::Continuous,
-            ..Variable::parameter(name, 0.0, unit, description)
-        }
+        Variable { causality: Causality::Output, variability: Variability::Continuous, ..Variable::parameter(name, 0.0, unit, description) }
     }
     /// Turn a Real declaration into an Integer one (unit dropped).
     pub const fn integer(self) -> Self {
@@ -117,45 +99,27 @@ impl Variable {
     }
     /// Turn a Real declaration into a Boolean one (unit dropped, start 0/1).
     pub const fn boolean(self) -> Self {
-        Variable {
-            kind: Kind::Boolean,
-            ..self.integer()
-        }
+        Variable { kind: Kind::Boolean, ..self.integer() }
     }
     pub const fn tunable(self) -> Self {
-        Variable {
-            variability: Variability::Tunable,
-            ..self
-        }
+        Variable { variability: Variability::Tunable, ..self }
     }
     pub const fn min(self, min: f64) -> Self {
-        Variable {
-            min: Some(min),
-            ..self
-        }
+        Variable { min: Some(min), ..self }
     }
     pub const fn max(self, max: f64) -> Self {
-        Variable {
-            max: Some(max),
-            ..self
-        }
+        Variable { max: Some(max), ..self }
     }
     pub const fn range(self, min: f64, max: f64) -> Self {
         self.min(min).max(max)
     }
     /// Declare the inputs this output depends on directly.
     pub const fn depends_on(self, inputs: &'static [u32]) -> Self {
-        Variable {
-            dependencies: Dependencies::Inputs(inputs),
-            ..self
-        }
+        Variable { dependencies: Dependencies::Inputs(inputs), ..self }
     }
     /// Declare that this output depends directly on every input.
     pub const fn feedthrough(self) -> Self {
-        Variable {
-            dependencies: Dependencies::AllInputs,
-            ..self
-        }
+        Variable { dependencies: Dependencies::AllInputs, ..self }
     }
 
     /// May `fmi2Set*` write this variable after initialization?

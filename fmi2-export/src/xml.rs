@@ -190,11 +190,7 @@ fn write_document<M: Model>(guid: &str) -> String {
         let _ = writeln!(x, r#"    <Category name="{name}" description="{desc}"/>"#);
     }
     let _ = writeln!(x, "  </LogCategories>");
-    let _ = writeln!(
-        x,
-        r#"  <DefaultExperiment startTime="0.0" stepSize="{}"/>"#,
-        format_real(DEFAULT_STEP_SIZE)
-    );
+    let _ = writeln!(x, r#"  <DefaultExperiment startTime="0.0" stepSize="{}"/>"#, format_real(DEFAULT_STEP_SIZE));
     let _ = writeln!(x, "  <ModelVariables>");
     for (i, v) in vars.iter().enumerate() {
         let _ = writeln!(x, "    <!-- index {} -->", i + 1);
@@ -252,14 +248,8 @@ fn write_document<M: Model>(guid: &str) -> String {
     }
     let _ = writeln!(x, "  </ModelVariables>");
     let _ = writeln!(x, "  <ModelStructure>");
-    let outputs: Vec<(usize, &Variable)> =
-        vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
-    let inputs: Vec<usize> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Input)
-        .map(|(i, _)| i + 1)
-        .collect();
+    let outputs: Vec<(usize, &Variable)> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
+    let inputs: Vec<usize> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Input).map(|(i, _)| i + 1).collect();
     if !outputs.is_empty() {
         let _ = writeln!(x, "    <Outputs>");
         for (i, v) in &outputs {
@@ -323,27 +313,13 @@ pub fn markdown_table<M: Model>() -> String {
         };
         let range = match (v.min, v.max) {
             (None, None) => String::new(),
-            (lo, hi) => format!(
-                "[{}, {}]",
-                lo.map(format_real).unwrap_or_else(|| "-inf".into()),
-                hi.map(format_real).unwrap_or_else(|| "inf".into())
-            ),
+            (lo, hi) => format!("[{}, {}]", lo.map(format_real).unwrap_or_else(|| "-inf".into()), hi.map(format_real).unwrap_or_else(|| "inf".into())),
         };
         let causality = match (v.causality, v.variability) {
             (Causality::Parameter, Variability::Tunable) => "parameter (tunable)",
             (c, _) => causality(c),
         };
-        let _ = writeln!(
-            s,
-            "| `{}` | {} | {} | {} | {} | {} | {} |",
-            v.name,
-            causality,
-            kind,
-            v.unit,
-            start,
-            range,
-            v.description.replace('|', "\\|")
-        );
+        let _ = writeln!(s, "| `{}` | {} | {} | {} | {} | {} | {} |", v.name, causality, kind, v.unit, start, range, v.description.replace('|', "\\|"));
     }
     s
 }

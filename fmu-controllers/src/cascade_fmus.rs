@@ -5,9 +5,10 @@
 use fmi2_export::{ModelError, Values, Variable};
 use serde::{Deserialize, Serialize};
 
+use crate::attitude::TiltLimit;
 use crate::cascade::{Cascade, CascadeSettings, Dsmc, Ibc, Law, Pid, Smc};
 use crate::controller::State;
-use crate::shell::{ControllerFmu, Declaration};
+use crate::shell::{ControllerFmu, Declaration, ShellSettings};
 use crate::trajectory::Trajectory;
 
 fn gains(v: &Values, first: u32, vars: &[Variable]) -> Result<[f64; 6], ModelError> {
@@ -21,7 +22,15 @@ fn gains(v: &Values, first: u32, vars: &[Variable]) -> Result<[f64; 6], ModelErr
 }
 
 /// Write a channel diagnostic per channel for the current state.
-fn per_channel<L: Law>(c: &mut Cascade<L>, t: f64, x: &State, tr: &Trajectory, v: &mut Values, first: u32, f: impl Fn(&L, usize, &crate::cascade::Channel) -> f64) {
+fn per_channel<L: Law>(
+    c: &mut Cascade<L>,
+    t: f64,
+    x: &State,
+    tr: &Trajectory,
+    v: &mut Values,
+    first: u32,
+    f: impl Fn(&L, usize, &crate::cascade::Channel) -> f64,
+) {
     let ev = c.evaluation(t, x, tr);
     for (i, ch) in ev.channels.iter().enumerate() {
         v.set_real(first + i as u32, f(&c.law, i, ch));
@@ -29,7 +38,7 @@ fn per_channel<L: Law>(c: &mut Cascade<L>, t: f64, x: &State, tr: &Trajectory, v
 }
 
 pub mod ibc_vars {
-    crate::controller_variables! {
+    crate::cascade_variables! {
         BETA_X = V::parameter("beta_x", 3.61, "1/s2", "IBC integral gain beta, x (Table 3.1)").min(0.0),
         BETA_Y = V::parameter("beta_y", 3.61, "1/s2", "IBC integral gain beta, y").min(0.0),
         BETA_Z = V::parameter("beta_z", 10.0, "1/s2", "IBC integral gain beta, z").min(0.0),
@@ -57,6 +66,23 @@ pub mod ibc_vars {
     }
 }
 
+/// The cascades' settings: the shell's, with the parameters only the cascades have (the same
+/// value references in every cascade, [`crate::shell::cascade_common`]).
+pub fn cascade_settings(v: &Values, s: ShellSettings) -> CascadeSettings {
+    use crate::shell::cascade_common::*;
+    let t_max = v.real(THRUST_MAX);
+    CascadeSettings {
+        model: s.model,
+        limit: TiltLimit { a_max: t_max / s.model.mass, ..s.limit },
+        h: s.h,
+        rate_filter: v.real(RATE_FILTER),
+        desired_rates: v.bool(DESIRED_RATES),
+        command_limits: [t_max, v.real(TAU_MAX_XY), v.real(TAU_MAX_Z)],
+        inputs: s.inputs,
+        desired_heading_tilt: v.bool(DESIRED_HEADING_TILT),
+    }
+}
+
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct IbcDecl;
 
@@ -66,14 +92,11 @@ impl Declaration for IbcDecl {
     const DESCRIPTION: &'static str = "Integral backstepping cascade controller (MODEL.md §7.1, thesis 3.3)";
     const VARIABLES: &'static [Variable] = ibc_vars::VARIABLES;
 
-    fn build(v: &Values, s: CascadeSettings) -> Result<Self::C, ModelError> {
+    fn build(v: &Values, s: ShellSettings) -> Result<Self::C, ModelError> {
+        let s = cascade_settings(v, s);
         use ibc_vars::*;
-        let law = Ibc {
-            beta: gains(v, BETA_X, VARIABLES)?,
-            alpha1: gains(v, ALPHA1_X, VARIABLES)?,
-            alpha2: gains(v, ALPHA2_X, VARIABLES)?,
-            integral: [0.0; 6],
-        };
+        let law =
+            Ibc { beta: gains(v, BETA_X, VARIABLES)?, alpha1: gains(v, ALPHA1_X, VARIABLES)?, alpha2: gains(v, ALPHA2_X, VARIABLES)?, integral: [0.0; 6] };
         Ok(Cascade::new(s, law))
     }
 
@@ -85,7 +108,7 @@ impl Declaration for IbcDecl {
 pub type IbcFmu = ControllerFmu<IbcDecl>;
 
 pub mod smc_vars {
-    crate::controller_variables! {
+    crate::cascade_variables! {
         LAMBDA_X = V::parameter("lambda_x", 3.0, "1/s", "SMC surface slope lambda, x (3.4.3)").min(0.0),
         LAMBDA_Y = V::parameter("lambda_y", 3.0, "1/s", "SMC surface slope lambda, y").min(0.0),
         LAMBDA_Z = V::parameter("lambda_z", 4.0, "1/s", "SMC surface slope lambda, z").min(0.0),
@@ -133,7 +156,8 @@ impl Declaration for SmcDecl {
     const DESCRIPTION: &'static str = "Sliding-mode cascade controller with psign boundary layer (MODEL.md §7.1, thesis 3.4)";
     const VARIABLES: &'static [Variable] = smc_vars::VARIABLES;
 
-    fn build(v: &Values, s: CascadeSettings) -> Result<Self::C, ModelError> {
+    fn build(v: &Values, s: ShellSettings) -> Result<Self::C, ModelError> {
+        let s = cascade_settings(v, s);
         use smc_vars::*;
         let eta = etas(v, ETA_POS, ETA_ATT)?;
         let law = Smc {
@@ -153,7 +177,7 @@ impl Declaration for SmcDecl {
 pub type SmcFmu = ControllerFmu<SmcDecl>;
 
 pub mod dsmc_vars {
-    crate::controller_variables! {
+    crate::cascade_variables! {
         LAMBDA_X = V::parameter("lambda_x", 2.5, "1/s", "DSMC surface slope lambda, x (Table 4.1)").min(0.0),
         LAMBDA_Y = V::parameter("lambda_y", 2.5, "1/s", "DSMC surface slope lambda, y").min(0.0),
         LAMBDA_Z = V::parameter("lambda_z", 3.0, "1/s", "DSMC surface slope lambda, z").min(0.0),
@@ -198,19 +222,15 @@ impl Declaration for DsmcDecl {
     const DESCRIPTION: &'static str = "Discrete sliding-mode cascade controller with reaching law (MODEL.md §7.1, thesis 4.2)";
     const VARIABLES: &'static [Variable] = dsmc_vars::VARIABLES;
 
-    fn build(v: &Values, s: CascadeSettings) -> Result<Self::C, ModelError> {
+    fn build(v: &Values, s: ShellSettings) -> Result<Self::C, ModelError> {
+        let s = cascade_settings(v, s);
         use dsmc_vars::*;
         let eta = etas(v, ETA_POS, ETA_ATT)?;
         let sigma = gains(v, SIGMA_X, VARIABLES)?;
         if let Some(k) = sigma.iter().position(|&sg| s.h * sg >= 1.0) {
             return Err(ModelError::new(format!("'{}' = {}: h sigma must be below 1", VARIABLES[SIGMA_X as usize + k].name, sigma[k])));
         }
-        let law = Dsmc {
-            lambda: gains(v, LAMBDA_X, VARIABLES)?,
-            mu: gains(v, MU_X, VARIABLES)?,
-            sigma,
-            eta: [eta.0, eta.0, eta.0, eta.1, eta.1, eta.1],
-        };
+        let law = Dsmc { lambda: gains(v, LAMBDA_X, VARIABLES)?, mu: gains(v, MU_X, VARIABLES)?, sigma, eta: [eta.0, eta.0, eta.0, eta.1, eta.1, eta.1] };
         Ok(Cascade::new(s, law))
     }
 
@@ -225,7 +245,7 @@ impl Declaration for DsmcDecl {
 pub type DsmcFmu = ControllerFmu<DsmcDecl>;
 
 pub mod pid_vars {
-    crate::controller_variables! {
+    crate::cascade_variables! {
         KP_X = V::parameter("kp_x", 11.0, "1/s2", "Position P gain, x").min(0.0),
         KP_Y = V::parameter("kp_y", 11.0, "1/s2", "Position P gain, y").min(0.0),
         KP_Z = V::parameter("kp_z", 17.75, "1/s2", "Position P gain, z").min(0.0),
@@ -272,7 +292,8 @@ impl Declaration for PidDecl {
         "PID cascade: position PID, desired angles, angle P, rate PID, with anti-windup (MODEL.md §7.1, thesis ch. 5 structure; our gains)";
     const VARIABLES: &'static [Variable] = pid_vars::VARIABLES;
 
-    fn build(v: &Values, s: CascadeSettings) -> Result<Self::C, ModelError> {
+    fn build(v: &Values, s: ShellSettings) -> Result<Self::C, ModelError> {
+        let s = cascade_settings(v, s);
         use pid_vars::*;
         let r3 = |vr: u32| v.reals::<3>(vr);
         let law = Pid {

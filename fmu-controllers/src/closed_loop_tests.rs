@@ -6,13 +6,13 @@ use nalgebra::{Vector3, Vector4};
 
 use fmu_plant::dynamics::Loads;
 use fmu_plant::params::Body;
-use vehicle::{RotorLimits, Rotors};
 use fmu_plant::plant::{Initial, Integrator, Plant};
 use fmu_values::default_settings;
+use vehicle::{RotorLimits, Rotors};
 
 use crate::cascade::{Cascade, CascadeSettings, Channel, Dsmc, Ibc, Law, Pid, Smc};
-use crate::controller::{InputLimits, InputSet};
 use crate::controller::{Controller, State};
+use crate::controller::{InputLimits, InputSet};
 use crate::trajectory::{Shape, Trajectory};
 
 /// Defaults of the FMU declarations, read from their variable tables.
@@ -21,8 +21,8 @@ mod fmu_values {
     use fmi2_export::Values;
 
     pub fn default_settings() -> CascadeSettings {
-        let v = Values::from_start(crate::shell::common::VARIABLES);
-        crate::shell::settings(&v).unwrap()
+        let v = Values::from_start(crate::shell::cascade_common::VARIABLES);
+        crate::cascade_fmus::cascade_settings(&v, crate::shell::settings(&v).unwrap())
     }
 }
 
@@ -63,14 +63,7 @@ pub fn simulate<L: Law>(
 
 /// The closed loop for any controller; `figures` records six numbers per step; `limited`
 /// applies the vehicle's rotor limits (MODEL.md §2).
-pub fn fly<C: Controller>(
-    c: &mut C,
-    tr: &Trajectory,
-    init: &Initial,
-    seconds: f64,
-    limited: bool,
-    figures: &dyn Fn(&C, f64, &State) -> [f64; 6],
-) -> Trace {
+pub fn fly<C: Controller>(c: &mut C, tr: &Trajectory, init: &Initial, seconds: f64, limited: bool, figures: &dyn Fn(&C, f64, &State) -> [f64; 6]) -> Trace {
     fly_with(c, tr, init, seconds, &Flight { w_max: limited.then_some(vehicle::ROTOR_MAX), scales: None }, figures)
 }
 
@@ -92,7 +85,7 @@ pub fn fly_with<C: Controller>(
 ) -> Trace {
     let body = Body::default();
     let rotors = Rotors::default();
-    let mut plant = Plant::new(body.clone(), init, false, Integrator::Rk4, 1e-3, false);
+    let mut plant = Plant::new(body, init, false, Integrator::Rk4, 1e-3, false);
     let h = 0.01;
     let n = (seconds / h).round() as usize;
     let mut trace = Trace { t: vec![], error: vec![], pos: vec![], tilt: vec![], wrench: vec![], surfaces: vec![] };
@@ -268,5 +261,3 @@ fn the_thesis_gains_fail_as_spec_7_1_reports() {
         assert!(worst > 5.0, "the thesis' SMC gains were expected to lose the helix (largest error {worst} m)");
     }
 }
-
-

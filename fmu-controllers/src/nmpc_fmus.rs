@@ -4,12 +4,11 @@
 use fmi2_export::{ModelError, Values, Variable};
 use serde::{Deserialize, Serialize};
 
-use crate::cascade::CascadeSettings;
 use crate::controller::State;
-use crate::nmpc::euler_model::EulerModel;
+use crate::nmpc::euler_model::{ix, EulerModel};
 use crate::nmpc::plan::SolveStats;
 use crate::nmpc::{Cost, Integrator, Mode, Nmpc, NmpcSettings};
-use crate::shell::{ControllerFmu, Declaration};
+use crate::shell::{ControllerFmu, Declaration, ShellSettings};
 use crate::trajectory::Trajectory;
 
 /// The entries every controller on the NMPC engine adds to the shell, right after the common
@@ -130,13 +129,19 @@ pub mod psmc_vars {
 }
 
 /// The settings both share, from the common part of either table (same value references).
-fn base(v: &Values, s: &CascadeSettings, cost: Cost, r: [f64; 4], q: [f64; 12], terminal: f64) -> Result<NmpcSettings, ModelError> {
+fn base(v: &Values, s: &ShellSettings, cost: Cost, r: [f64; 4], q: [f64; 12], terminal: f64) -> Result<NmpcSettings, ModelError> {
     use nmpc_vars as c;
     let deg = std::f64::consts::PI / 180.0;
     let state_bounds = if v.int(c::STATE_SET) == 1 {
-        vec![(0, -2.0, 2.0), (1, -2.0, 2.0), (6, -10.0 * deg, 10.0 * deg), (7, -15.0 * deg, 35.0 * deg), (8, -std::f64::consts::PI, std::f64::consts::PI)]
+        vec![
+            (ix::X, -2.0, 2.0),
+            (ix::Y, -2.0, 2.0),
+            (ix::PHI, -10.0 * deg, 10.0 * deg),
+            (ix::THETA, -15.0 * deg, 35.0 * deg),
+            (ix::PSI, -std::f64::consts::PI, std::f64::consts::PI),
+        ]
     } else {
-        vec![(6, -80.0 * deg, 80.0 * deg), (7, -80.0 * deg, 80.0 * deg)]
+        vec![(ix::PHI, -80.0 * deg, 80.0 * deg), (ix::THETA, -80.0 * deg, 80.0 * deg)]
     };
     Ok(NmpcSettings {
         cost,
@@ -194,7 +199,7 @@ impl Declaration for NmpcDecl {
     const DESCRIPTION: &'static str = "NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by Clarabel";
     const VARIABLES: &'static [Variable] = nmpc_vars::VARIABLES;
 
-    fn build(v: &Values, s: CascadeSettings) -> Result<Nmpc, ModelError> {
+    fn build(v: &Values, s: ShellSettings) -> Result<Nmpc, ModelError> {
         use nmpc_vars::*;
         let q = v.reals::<12>(Q_X);
         let r = v.reals::<4>(R_T);
@@ -218,7 +223,7 @@ impl Declaration for PsmcDecl {
         "Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region";
     const VARIABLES: &'static [Variable] = psmc_vars::VARIABLES;
 
-    fn build(v: &Values, s: CascadeSettings) -> Result<Nmpc, ModelError> {
+    fn build(v: &Values, s: ShellSettings) -> Result<Nmpc, ModelError> {
         use psmc_vars::*;
         let (ep, ea) = (v.real(ETA_POS), v.real(ETA_ATT));
         if ep <= 0.0 || ea <= 0.0 {

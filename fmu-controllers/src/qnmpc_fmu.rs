@@ -6,12 +6,11 @@ use fmi2_export::{ModelError, Values, Variable};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::cascade::CascadeSettings;
 use crate::controller::State;
 use crate::nmpc::qnmpc::{Obstacle, Qnmpc, QnmpcSettings};
 use crate::nmpc::quat_model::QuatModel;
 use crate::nmpc::Mode;
-use crate::shell::{ControllerFmu, Declaration};
+use crate::shell::{ControllerFmu, Declaration, ShellSettings};
 use crate::trajectory::Trajectory;
 
 /// Obstacle slots in the table; `n_obstacles` says how many are used.
@@ -115,10 +114,11 @@ pub mod qnmpc_vars {
 
 /// The settings from a value table of `qnmpc` (also used by the tests: the table is the one
 /// source of the defaults).
-pub fn settings(v: &Values, s: &CascadeSettings) -> Result<QnmpcSettings, ModelError> {
+pub fn settings(v: &Values, s: &ShellSettings) -> Result<QnmpcSettings, ModelError> {
     use qnmpc_vars::*;
     let n_obs = v.int(N_OBSTACLES) as usize;
-    let (xs, ys, zs, ds) = (v.reals::<OBSTACLE_SLOTS>(OBS_X), v.reals::<OBSTACLE_SLOTS>(OBS_Y), v.reals::<OBSTACLE_SLOTS>(OBS_Z), v.reals::<OBSTACLE_SLOTS>(OBS_D));
+    let (xs, ys, zs, ds) =
+        (v.reals::<OBSTACLE_SLOTS>(OBS_X), v.reals::<OBSTACLE_SLOTS>(OBS_Y), v.reals::<OBSTACLE_SLOTS>(OBS_Z), v.reals::<OBSTACLE_SLOTS>(OBS_D));
     let obstacles = (0..n_obs.min(OBSTACLE_SLOTS)).map(|i| Obstacle { centre: Vector3::new(xs[i], ys[i], zs[i]), diameter: ds[i] }).collect();
     let settings = QnmpcSettings {
         model: QuatModel { mass: s.model.mass, gravity: s.model.gravity, inertia: s.model.inertia, drag: s.model.drag },
@@ -155,7 +155,7 @@ impl Declaration for QnmpcDecl {
     const DESCRIPTION: &'static str = "Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel";
     const VARIABLES: &'static [Variable] = qnmpc_vars::VARIABLES;
 
-    fn build(v: &Values, s: CascadeSettings) -> Result<Qnmpc, ModelError> {
+    fn build(v: &Values, s: ShellSettings) -> Result<Qnmpc, ModelError> {
         Qnmpc::new(settings(v, &s)?).map_err(ModelError::new)
     }
 

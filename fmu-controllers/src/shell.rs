@@ -10,7 +10,8 @@
 //! step must equal the controller's period `h`.
 //!
 //! A controller FMU declares its variable table with [`controller_variables!`] (the common part
-//! first, so the common value references are the same in every controller) and implements
+//! first, so the common value references are the same in every controller; the cascades use
+//! [`cascade_variables!`], which adds the parameters only they have) and implements
 //! [`Declaration`]; its leaf crate is `fmi2_export::export_fmu!(ControllerFmu<ItsDeclaration>)`.
 
 use nalgebra::{Vector3, Vector4};
@@ -20,10 +21,9 @@ use serde::{Deserialize, Serialize};
 use fmi2_export::{all_finite, Experiment, Model, ModelError, Values, Variable};
 
 use crate::attitude::TiltLimit;
-use crate::cascade::CascadeSettings;
 use crate::controller::{Command, Controller, DesignModel, InputLimits, InputSet, Resume, State};
-use vehicle::{RotorLimits, Rotors, Vehicle};
 use crate::trajectory::{Shape, Trajectory};
+use vehicle::{RotorLimits, Rotors, Vehicle};
 
 /// The common variable table followed by a controller's own entries.
 #[macro_export]
@@ -48,17 +48,11 @@ macro_rules! controller_variables {
             ARM = V::parameter("l", ::vehicle::ARM, "m", "Arm length l of the mixer").min(0.0),
             W_MIN = V::parameter("w_min", ::vehicle::ROTOR_MIN, "rad/s", "Smallest rotor speed (the motors' limit)").min(0.0),
             W_MAX = V::parameter("w_max", ::vehicle::ROTOR_MAX, "rad/s", "Largest rotor speed (the motors' limit)").min(0.0),
-            DESIRED_HEADING_TILT = V::parameter("desired_heading_tilt", 0.0, "", "Cascades: compute phi_d, theta_d for the desired heading psi_d (as the thesis writes it, MODEL.md §7.1) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)").boolean(),
             INPUT_SET = V::parameter("input_set", 1.0, "", "Limits of the command: 0 = none (ideal actuators, the thesis' chapter 3); 1 = the rotor set w_min^2 <= M^-1 u <= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set's bounding box (the thesis' formulation)").integer().range(0.0, 2.0),
             PERIOD = V::parameter("h", 0.01, "s", "Control period; the communication step must equal it").min(0.0),
             DELAY = V::parameter("delay", 0.0, "", "One sample of computation delay: output at t_k the command computed at t_(k-1)").boolean(),
-            TILT_MAX = V::parameter("tilt_max", 0.7853981633974483, "rad", "Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)").range(0.0, 1.5707963267948966),
+            TILT_MAX = V::parameter("tilt_max", std::f64::consts::FRAC_PI_4, "rad", "Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)").range(0.0, std::f64::consts::FRAC_PI_2),
             V3_MIN = V::parameter("v3_min", 0.9806, "m/s2", "Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude").min(0.0),
-            RATE_FILTER = V::parameter("rate_filter", 0.02, "s", "Time constant of the filtered backward difference giving the rates of phi_d, theta_d").min(0.0),
-            DESIRED_RATES = V::parameter("desired_rates", 1.0, "", "Use the filtered rates of phi_d, theta_d as rate references (else zero)").boolean(),
-            THRUST_MAX = V::parameter("T_max", 0.0, "N", "Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors' 9.36 N it leaves room for the torques").min(0.0),
-            TAU_MAX_XY = V::parameter("tau_max_xy", 0.0, "N.m", "Largest roll and pitch torque the controller commands (0 = no limit)").min(0.0),
-            TAU_MAX_Z = V::parameter("tau_max_z", 0.0, "N.m", "Largest yaw torque the controller commands (0 = no limit)").min(0.0),
             X = V::input("x", 0.0, "m", "Position x (inertial, plant output x)"),
             Y = V::input("y", 0.0, "m", "Position y"),
             Z = V::input("z", 0.0, "m", "Position z (up)"),
@@ -100,9 +94,31 @@ macro_rules! controller_variables {
     };
 }
 
+/// The cascades' table: the common part, then the parameters only the cascades have (so their
+/// value references are the same in every cascade), then a cascade's own entries.
+#[macro_export]
+macro_rules! cascade_variables {
+    ($($rest:tt)*) => {
+        $crate::controller_variables! {
+            DESIRED_HEADING_TILT = V::parameter("desired_heading_tilt", 0.0, "", "Cascades: compute phi_d, theta_d for the desired heading psi_d (as the thesis writes it, MODEL.md §7.1) instead of the measured heading psi (default: the thrust then points where the position loop asks whatever the yaw error)").boolean(),
+            RATE_FILTER = V::parameter("rate_filter", 0.02, "s", "Time constant of the filtered backward difference giving the rates of phi_d, theta_d").min(0.0),
+            DESIRED_RATES = V::parameter("desired_rates", 1.0, "", "Use the filtered rates of phi_d, theta_d as rate references (else zero)").boolean(),
+            THRUST_MAX = V::parameter("T_max", 0.0, "N", "Largest thrust the controller commands (0 = no limit), altitude first: the horizontal acceleration gets what is left; below the rotors' 9.36 N it leaves room for the torques").min(0.0),
+            TAU_MAX_XY = V::parameter("tau_max_xy", 0.0, "N.m", "Largest roll and pitch torque the controller commands (0 = no limit)").min(0.0),
+            TAU_MAX_Z = V::parameter("tau_max_z", 0.0, "N.m", "Largest yaw torque the controller commands (0 = no limit)").min(0.0),
+            $($rest)*
+        }
+    };
+}
+
 /// The common table alone: its value references are the same in every controller.
 pub mod common {
     crate::controller_variables! {}
+}
+
+/// The cascades' common table alone (the value references of their shared parameters).
+pub mod cascade_common {
+    crate::cascade_variables! {}
 }
 
 use common::*;
@@ -114,7 +130,7 @@ pub trait Declaration: Clone + Serialize + DeserializeOwned + 'static {
     const DESCRIPTION: &'static str;
     const VARIABLES: &'static [Variable];
     /// Build the controller from the parameters (the common settings already checked).
-    fn build(v: &Values, settings: CascadeSettings) -> Result<Self::C, ModelError>;
+    fn build(v: &Values, settings: ShellSettings) -> Result<Self::C, ModelError>;
     /// Write the controller's own outputs for the state and time of the current outputs.
     fn diagnostics(c: &mut Self::C, t: f64, x: &State, trajectory: &Trajectory, v: &mut Values);
 }
@@ -143,8 +159,19 @@ pub fn state(v: &Values) -> State {
     }
 }
 
+/// What every controller takes from the common parameters: the design model, the tilt limit
+/// of the references, the period and the input set of the vehicle.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ShellSettings {
+    pub model: DesignModel,
+    pub limit: TiltLimit,
+    /// Control period (s).
+    pub h: f64,
+    pub inputs: InputLimits,
+}
+
 /// The common settings, checked.
-pub fn settings(v: &Values) -> Result<CascadeSettings, ModelError> {
+pub fn settings(v: &Values) -> Result<ShellSettings, ModelError> {
     let positive = |vr: u32| fmi2_export::positive(common::VARIABLES, v, vr);
     let model = DesignModel {
         mass: positive(MASS)?,
@@ -163,15 +190,11 @@ pub fn settings(v: &Values) -> Result<CascadeSettings, ModelError> {
     if !(tilt_max > 0.0 && tilt_max < std::f64::consts::FRAC_PI_2) {
         return Err(ModelError::new(format!("'tilt_max' = {tilt_max} must be in (0, pi/2)")));
     }
-    Ok(CascadeSettings {
+    Ok(ShellSettings {
         model,
-        limit: TiltLimit { tilt_max, v3_min: positive(V3_MIN)?, a_max: v.real(THRUST_MAX) / model.mass },
+        limit: TiltLimit { tilt_max, v3_min: positive(V3_MIN)?, a_max: 0.0 },
         h: positive(PERIOD)?,
-        rate_filter: v.real(RATE_FILTER),
-        desired_rates: v.bool(DESIRED_RATES),
-        command_limits: [v.real(THRUST_MAX), v.real(TAU_MAX_XY), v.real(TAU_MAX_Z)],
         inputs: InputLimits { set, vehicle },
-        desired_heading_tilt: v.bool(DESIRED_HEADING_TILT),
     })
 }
 
@@ -194,8 +217,7 @@ impl<D: Declaration> Model for ControllerFmu<D> {
 
     fn new(v: &mut Values, experiment: &Experiment) -> Result<Self, ModelError> {
         let s = settings(v)?;
-        let shape = Shape::from_index(v.int(TRAJECTORY) as i64)
-            .ok_or_else(|| ModelError::new(format!("'trajectory' = {} is not 0..5", v.int(TRAJECTORY))))?;
+        let shape = Shape::from_index(v.int(TRAJECTORY) as i64).ok_or_else(|| ModelError::new(format!("'trajectory' = {} is not 0..5", v.int(TRAJECTORY))))?;
         let trajectory = Trajectory { shape, t_offset: v.real(T_OFFSET), scale: v.real(SCALE) };
         Ok(ControllerFmu { controller: D::build(v, s)?, trajectory, period: s.h, experiment: *experiment, delay: v.bool(DELAY), held: None })
     }

@@ -106,11 +106,7 @@ fn position(shape: Shape, t: D) -> [D; 3] {
         Shape::Spiral => [t * (t * 0.5).cos() * 0.5, t * (t * 0.5).sin() * 0.5, t * t.cos() * 0.1],
         Shape::InclinedEight => {
             let ramp = -(-t.powi(3) * 0.1).exp() + 1.0;
-            let z = if t.re <= 5.0 {
-                t.powi(3) * A1 + t.powi(4) * A2 + t.powi(5) * A3 + 0.3
-            } else {
-                -(t * WN).sin() * 0.2 + 0.9
-            };
+            let z = if t.re <= 5.0 { t.powi(3) * A1 + t.powi(4) * A2 + t.powi(5) * A3 + 0.3 } else { -(t * WN).sin() * 0.2 + 0.9 };
             [(t * WN).sin() * ramp * 0.5, (t * (WN / 2.0)).cos() * ramp * 0.8, z]
         }
         Shape::Square => {

@@ -97,12 +97,7 @@ pub fn rigid_derivative(body: &Body, loads: &Loads, s: &RigidState) -> RigidStat
     let j = loads.inertia;
     let gyro = w.cross(&Vector3::new(0.0, 0.0, body.rotor_inertia * loads.net_rotor_speed));
     let torque = -w.cross(&j.component_mul(&w)) + loads.torque + gyro - body.rot_damping.component_mul(&(w - loads.wind_rate));
-    RigidState {
-        position: s.velocity,
-        velocity: accel,
-        attitude: s.attitude * Quaternion::from_parts(0.0, w) * 0.5,
-        rates: torque.component_div(&j),
-    }
+    RigidState { position: s.velocity, velocity: accel, attitude: s.attitude * Quaternion::from_parts(0.0, w) * 0.5, rates: torque.component_div(&j) }
 }
 
 /// State of the thesis model: position, velocity, Euler angles, Euler rates.

@@ -3,9 +3,9 @@
 use nalgebra::{Vector3, Vector4};
 
 use crate::dynamics::{ground_effect, Loads, RigidState};
-use vehicle::net_rotor_speed;
 use crate::params::{hover_speed, Body, Rotors};
 use crate::plant::{Initial, Integrator, Plant, State};
+use vehicle::net_rotor_speed;
 
 const H: f64 = 0.01;
 
@@ -15,12 +15,7 @@ fn nominal_loads(body: &Body) -> Loads {
 
 fn rotor_loads(body: &Body, w: Vector4<f64>) -> Loads {
     let u = Rotors::default().mix(&w.component_mul(&w));
-    Loads {
-        thrust: u[0],
-        torque: Vector3::new(u[1], u[2], u[3]),
-        net_rotor_speed: net_rotor_speed(&w),
-        ..nominal_loads(body)
-    }
+    Loads { thrust: u[0], torque: Vector3::new(u[1], u[2], u[3]), net_rotor_speed: net_rotor_speed(&w), ..nominal_loads(body) }
 }
 
 fn run(plant: &mut Plant, loads: &Loads, seconds: f64) {
@@ -207,4 +202,3 @@ fn gyroscopic_torque_couples_roll_rate_into_pitch() {
     let expected = -6e-5 * 200.0 / body.inertia.y;
     assert!((d.rates.y - expected).abs() < 1e-12, "{} vs {expected}", d.rates.y);
 }
-

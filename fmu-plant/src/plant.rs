@@ -76,12 +76,7 @@ impl Plant {
                 angle_rates: euler_rates(&init.angles, &init.rates),
             })
         } else {
-            State::Rigid(RigidState {
-                position: init.position,
-                velocity: init.velocity,
-                attitude: quaternion_from_euler(&init.angles),
-                rates: init.rates,
-            })
+            State::Rigid(RigidState { position: init.position, velocity: init.velocity, attitude: quaternion_from_euler(&init.angles), rates: init.rates })
         };
         Plant { body, state, integrator, substep, ground_contact }
     }

@@ -11,9 +11,9 @@ use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::Loads;
-use vehicle::net_rotor_speed;
 use crate::params::{self, Body, Rotors};
 use crate::plant::{Initial, Integrator, Plant};
+use vehicle::net_rotor_speed;
 
 pub mod vars {
     use super::params as p;

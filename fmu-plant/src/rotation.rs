@@ -57,22 +57,14 @@ pub fn euler_rates(euler: &Vector3<f64>, omega: &Vector3<f64>) -> Vector3<f64> {
     let (sp, cp) = euler.x.sin_cos();
     let ct = safe_cos(euler.y);
     let tt = euler.y.sin() / ct;
-    Vector3::new(
-        omega.x + sp * tt * omega.y + cp * tt * omega.z,
-        cp * omega.y - sp * omega.z,
-        (sp * omega.y + cp * omega.z) / ct,
-    )
+    Vector3::new(omega.x + sp * tt * omega.y + cp * tt * omega.z, cp * omega.y - sp * omega.z, (sp * omega.y + cp * omega.z) / ct)
 }
 
 /// Body rates from Euler rates (the inverse of eq. 2.11; regular everywhere).
 pub fn body_rates(euler: &Vector3<f64>, euler_dot: &Vector3<f64>) -> Vector3<f64> {
     let (sp, cp) = euler.x.sin_cos();
     let (st, ct) = euler.y.sin_cos();
-    Vector3::new(
-        euler_dot.x - st * euler_dot.z,
-        cp * euler_dot.y + sp * ct * euler_dot.z,
-        -sp * euler_dot.y + cp * ct * euler_dot.z,
-    )
+    Vector3::new(euler_dot.x - st * euler_dot.z, cp * euler_dot.y + sp * ct * euler_dot.z, -sp * euler_dot.y + cp * ct * euler_dot.z)
 }
 
 #[cfg(test)]

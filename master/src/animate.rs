@@ -64,10 +64,13 @@ fn samples(csv: &Path, o: &Options) -> Result<Vec<Sample>, String> {
     let header = lines.next().ok_or_else(|| format!("{}: empty", csv.display()))?.map_err(name)?;
     let cols: Vec<&str> = header.split(',').map(|c| c.trim_matches('"')).collect();
     let find = |n: String| cols.iter().position(|c| *c == n);
-    let need = |n: &str| find(format!("{}.{n}", o.vehicle)).ok_or_else(|| format!("{}: no column {}.{n} (is '{}' the plant instance?)", csv.display(), o.vehicle, o.vehicle));
+    let need = |n: &str| {
+        find(format!("{}.{n}", o.vehicle)).ok_or_else(|| format!("{}: no column {}.{n} (is '{}' the plant instance?)", csv.display(), o.vehicle, o.vehicle))
+    };
     let pos = [need("x")?, need("y")?, need("z")?];
     let q = [need("qw")?, need("qx")?, need("qy")?, need("qz")?];
-    let reference: Option<[usize; 3]> = (|| Some([find(format!("{}.x_ref", o.controller))?, find(format!("{}.y_ref", o.controller))?, find(format!("{}.z_ref", o.controller))?]))();
+    let reference: Option<[usize; 3]> =
+        (|| Some([find(format!("{}.x_ref", o.controller))?, find(format!("{}.y_ref", o.controller))?, find(format!("{}.z_ref", o.controller))?]))();
     let dt = o.speed / o.fps;
     let mut out: Vec<Sample> = Vec::new();
     let mut next = f64::NAN;
@@ -141,10 +144,7 @@ fn obstacles(run_dir: &Path) -> Vec<([f64; 3], f64)> {
 /// The run's title from its `metrics.json` provenance (scenario and controller).
 fn title(run_dir: &Path) -> String {
     let m: Option<serde_json::Value> = std::fs::read_to_string(run_dir.join("metrics.json")).ok().and_then(|t| serde_json::from_str(&t).ok());
-    m.as_ref()
-        .and_then(|m| m["provenance"]["title"].as_str().or_else(|| m["scenario"].as_str()))
-        .unwrap_or("run")
-        .to_string()
+    m.as_ref().and_then(|m| m["provenance"]["title"].as_str().or_else(|| m["scenario"].as_str())).unwrap_or("run").to_string()
 }
 
 /// Write the animation of the run in `run_dir` (its `results.csv`) to `out`.

@@ -46,12 +46,7 @@ impl BenchReport {
             s.push_str(&format!("  {:<8} fmi2DoStep median {:.3} us, p95 {:.3} us\n", t.instance, t.median_us, t.p95_us));
         }
         if let Some(f) = self.fmpy_loop_seconds {
-            s.push_str(&format!(
-                "  fmpy FMU2Slave loop {:.3} ms total, {:.3} us/step\n  speed-up            {:.1}x\n",
-                f * 1e3,
-                us(f),
-                f / self.loop_seconds
-            ));
+            s.push_str(&format!("  fmpy FMU2Slave loop {:.3} ms total, {:.3} us/step\n  speed-up            {:.1}x\n", f * 1e3, us(f), f / self.loop_seconds));
         }
         s
     }

@@ -37,7 +37,7 @@ fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, 
     let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), set, minimal_record: true, ..Default::default() };
     let r = crate::runner::execute(&s, &opts, &keep)?;
     if let Some(e) = &r.outcome.error {
-        return Err(e.clone());
+        return Err(e.to_string());
     }
     let m = &r.metrics;
     let col = |n: &str| r.series.get(n).map(|v| v[1..].to_vec()).unwrap_or_default();
@@ -64,7 +64,19 @@ pub fn table(rows: &[Row]) -> String {
     for r in rows {
         s.push_str(&format!(
             "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.2} | {:.0}% | {:.3} | {:.3} | {} |\n",
-            r.scenario, r.controller, r.mode, r.solve_ms[0], r.solve_ms[1], r.solve_ms[2], r.solve_ms[3], r.qp_iterations, r.sqp_iterations, 100.0 * r.qp_share, r.prmse_cm, r.armse_deg, r.failures
+            r.scenario,
+            r.controller,
+            r.mode,
+            r.solve_ms[0],
+            r.solve_ms[1],
+            r.solve_ms[2],
+            r.solve_ms[3],
+            r.qp_iterations,
+            r.sqp_iterations,
+            100.0 * r.qp_share,
+            r.prmse_cm,
+            r.armse_deg,
+            r.failures
         ));
     }
     s

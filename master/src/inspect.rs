@@ -21,10 +21,7 @@ use crate::import::{Causality, FmuFile, ModelInfo, VarType};
 pub use fmi2_sys::FUNCTION_NAMES as FMI2_CS_FUNCTIONS;
 
 pub fn info_text(info: &ModelInfo) -> String {
-    let mut s = format!(
-        "model {} (modelIdentifier {}), FMI {}\nGUID {}\n",
-        info.model_name, info.identifier, info.fmi_version, info.guid
-    );
+    let mut s = format!("model {} (modelIdentifier {}), FMI {}\nGUID {}\n", info.model_name, info.identifier, info.fmi_version, info.guid);
     if let Some(d) = &info.description {
         s.push_str(&format!("{d}\n"));
     }
@@ -54,7 +51,7 @@ pub fn info_text(info: &ModelInfo) -> String {
 pub fn structural_problems(path: &Path) -> Vec<String> {
     let f = match FmuFile::open(path) {
         Ok(f) => f,
-        Err(e) => return vec![e],
+        Err(e) => return vec![e.to_string()],
     };
     let mut p = Vec::new();
     let info = &f.info;
@@ -95,7 +92,7 @@ pub fn structural_problems(path: &Path) -> Vec<String> {
                 p.push(format!("initialisation with default values fails: {e}"));
             }
         }
-        Err(e) => p.push(e),
+        Err(e) => p.push(e.to_string()),
     }
     p
 }

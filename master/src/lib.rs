@@ -1,31 +1,23 @@
 #![deny(unsafe_code)]
-//! # quadsim: the co-simulation master of the quadrotor bundle
+//! # quadsim: the quadrotor study on the generic co-simulation master
 //!
-//! This library holds what the `quadsim` binary does; it links the model crates only for
-//! their declarations (modelDescription, documentation), never their C symbols. FMUs are
-//! imported through our own libloading layer ([`import`], the only unsafe code), scenarios are TOML ([`scenario`], [`signals`]),
-//! the call order comes from the declared feedthrough ([`schedule`]), [`sim`] runs the loop,
-//! [`results`] and [`metrics`] write what came out.
+//! The generic FMI 2.0 master is the [`cosim`] crate (import, scenarios, signals, schedule,
+//! the stepping loop, results; re-exported here under its module names). This crate adds the
+//! study: the study's scenarios ([`scenario`]: metrics, loss thresholds, controllers), the
+//! quadrotor metrics and run status ([`metrics`]), running and locating ([`runner`]), plots
+//! and the animation, sweeps, benchmarks and the thesis report. The build tooling that links
+//! the model crates (catalog, pack, model descriptions, variables, wind tools) is the
+//! `bundle` crate.
+
+pub use cosim::{error, import, logging, results, schedule, series, signals, sim, suggest, timing, Error};
 
 pub mod animate;
 pub mod bench;
 pub mod bench_mpc;
-pub mod catalog;
-pub mod import;
 pub mod inspect;
-pub mod logging;
 pub mod metrics;
-pub mod pack;
 pub mod plots;
 pub mod report;
-pub mod results;
 pub mod runner;
 pub mod scenario;
-pub mod schedule;
-pub mod series;
-pub mod signals;
-pub mod suggest;
 pub mod sweep;
-pub mod timing;
-pub mod sim;
-pub mod wind_tools;

@@ -13,9 +13,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::{Parser, Subcommand};
 
+use bundle::{catalog, pack};
 use quadsim::metrics::Status;
 use quadsim::scenario::{self, Order, Scenario, Value};
-use quadsim::{catalog, logging, pack, plots, runner, sim};
+use quadsim::{logging, plots, runner, sim};
 
 /// Set when stdout is a closed pipe (`quadsim variables | head`): further output is dropped
 /// quietly instead of panicking.
@@ -221,7 +222,8 @@ impl RunArgs {
     fn options(&self) -> Result<sim::RunOptions, String> {
         let mut set = Vec::new();
         for s in &self.set {
-            let (k, v) = s.split_once('=').ok_or_else(|| format!("--set {s}: expected instance.variable=value (or variable=value for every instance that has it)"))?;
+            let (k, v) =
+                s.split_once('=').ok_or_else(|| format!("--set {s}: expected instance.variable=value (or variable=value for every instance that has it)"))?;
             let value = Value::parse(v).ok_or_else(|| format!("--set {s}: '{}' is not a number or boolean", v.trim()))?;
             set.push((k.trim().to_string(), value));
         }
@@ -262,16 +264,16 @@ struct WindArgs {
 }
 
 impl WindArgs {
-    fn case(&self) -> Result<quadsim::wind_tools::WindCase, String> {
-        let settings = wind::Settings {
-            mode: quadsim::wind_tools::mode_from_name(&self.mode)?,
+    fn case(&self) -> Result<bundle::wind_tools::WindCase, String> {
+        let settings = bundle::wind_tools::Settings {
+            mode: bundle::wind_tools::mode_from_name(&self.mode)?,
             w20: self.w20,
             span: self.span,
             sample_time: self.sample_time,
             seed: self.seed,
-            ..wind::Settings::default()
+            ..bundle::wind_tools::Settings::default()
         };
-        Ok(quadsim::wind_tools::WindCase { settings, airspeed: self.airspeed, altitude: self.altitude })
+        Ok(bundle::wind_tools::WindCase { settings, airspeed: self.airspeed, altitude: self.altitude })
     }
 }
 
@@ -339,7 +341,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 say!("wrote {} and {}", out.join("results.csv").display(), out.join("metrics.json").display());
             }
             if let Some(e) = &r.outcome.error {
-                return Err(e.clone());
+                return Err(e.to_string());
             }
             Ok(match m.status {
                 Status::Ok => ExitCode::SUCCESS,
@@ -371,7 +373,13 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             let count = |st: Status| runs.iter().filter(|r| r.status() == st).count();
             let (lost, failed) = (count(Status::Lost), count(Status::Failed));
             if !run.quiet {
-                say!("{} runs: {} ok, {lost} lost, {failed} failed, in {:.2} s on {jobs} threads; wrote {}", runs.len(), count(Status::Ok), t0.elapsed().as_secs_f64(), out.display());
+                say!(
+                    "{} runs: {} ok, {lost} lost, {failed} failed, in {:.2} s on {jobs} threads; wrote {}",
+                    runs.len(),
+                    count(Status::Ok),
+                    t0.elapsed().as_secs_f64(),
+                    out.display()
+                );
             }
             for r in runs.iter().filter(|r| r.status() != Status::Ok) {
                 eprintln!("  seed {} {}: {}: {}", r.seed, r.controller.clone().unwrap_or_default(), r.status().name(), r.reason().unwrap_or_default());
@@ -480,7 +488,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             Ok(ExitCode::SUCCESS)
         }
         Command::Animate { run_dir, out, fps, speed, size, vehicle, controller } => {
-            let (w, h) = size.split_once('x').and_then(|(w, h)| Some((w.trim().parse().ok()?, h.trim().parse().ok()?))).ok_or_else(|| format!("--size {size}: expected WIDTHxHEIGHT, e.g. 640x480"))?;
+            let (w, h) = size
+                .split_once('x')
+                .and_then(|(w, h)| Some((w.trim().parse().ok()?, h.trim().parse().ok()?)))
+                .ok_or_else(|| format!("--size {size}: expected WIDTHxHEIGHT, e.g. 640x480"))?;
             let o = quadsim::animate::Options { fps, speed, size: (w, h), vehicle, controller };
             let a = quadsim::animate::animate(&run_dir, &out, &o)?;
             say!("wrote {}: {} frames over {:.2} s simulated", out.display(), a.frames, a.seconds);
@@ -490,12 +501,13 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             emit(&catalog::variables_markdown());
             Ok(ExitCode::SUCCESS)
         }
-        Command::WindSeries { wind, seconds, out } => quadsim::wind_tools::write_series(&wind.case()?, seconds, &out).map(|_| ExitCode::SUCCESS),
+        Command::WindSeries { wind, seconds, out } => bundle::wind_tools::write_series(&wind.case()?, seconds, &out).map(|_| ExitCode::SUCCESS),
         Command::WindPsd { wind, runs, seconds, out } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
             let path = out.join(format!("wind_psd_{}.svg", wind.mode));
-            let errors = quadsim::wind_tools::plot_psd(&wind.case()?, runs, seconds, &path)?;
-            for (i, lo, db, tol) in errors {
+            let psd = bundle::wind_tools::psd(&wind.case()?, runs, seconds)?;
+            plots::wind_psd(&psd, &path)?;
+            for (i, lo, db, tol) in psd.errors {
                 say!("{} band from {lo:.4} Hz: {db:+.3} dB (tolerance {tol} dB)", ["u", "v", "w"][i]);
             }
             say!("wrote {}", path.display());

@@ -46,7 +46,13 @@ pub struct TimeStats {
 
 impl TimeStats {
     pub fn of(instance: &str, h: &Histogram) -> TimeStats {
-        TimeStats { instance: instance.to_string(), mean_us: h.mean() * 1e6, median_us: h.percentile(50.0) * 1e6, p95_us: h.percentile(95.0) * 1e6, max_us: h.max() * 1e6 }
+        TimeStats {
+            instance: instance.to_string(),
+            mean_us: h.mean() * 1e6,
+            median_us: h.percentile(50.0) * 1e6,
+            p95_us: h.percentile(95.0) * 1e6,
+            max_us: h.max() * 1e6,
+        }
     }
 }
 
@@ -256,7 +262,13 @@ impl Accumulator {
     /// The variables the metrics need, appended to `watch`, and the accumulator that reads them
     /// at those positions. Call [`Accumulator::bind`] with the compiled plan before the run.
     pub fn new(spec: &MetricsSpec, loss: &LossSpec, scenario: &str, watch: &mut Vec<Watch>) -> Accumulator {
-        let mut idx = Index { pos: three(watch, &spec.position), pos_ref: three(watch, &spec.position_ref), att: three(watch, &spec.attitude), att_ref: three(watch, &spec.attitude_ref), ..Index::default() };
+        let mut idx = Index {
+            pos: three(watch, &spec.position),
+            pos_ref: three(watch, &spec.position_ref),
+            att: three(watch, &spec.attitude),
+            att_ref: three(watch, &spec.attitude_ref),
+            ..Index::default()
+        };
         for n in &spec.inputs {
             watch.push(Watch::required(n));
             idx.inputs.push(watch.len() - 1);
@@ -331,7 +343,8 @@ impl Accumulator {
             if ni != 4 {
                 return Err(format!("metrics: the vehicle's wrench box needs the four inputs T, tau_x, tau_y, tau_z, got {ni}"));
             }
-            let p = |name: &str| plan.parameter(&format!("{v}.{name}")).ok_or_else(|| format!("metrics.vehicle = '{v}': the instance has no parameter '{name}'"));
+            let p =
+                |name: &str| plan.parameter(&format!("{v}.{name}")).ok_or_else(|| format!("metrics.vehicle = '{v}': the instance has no parameter '{name}'"));
             let rotors = vehicle::Rotors { thrust_coeff: p("b")?, drag_coeff: p("d")?, arm: p("l")? };
             let limits = vehicle::RotorLimits { min: p("w_min")?, max: p("w_max")? };
             let (lo, hi) = vehicle::Vehicle::new(rotors, limits).map_err(|e| format!("metrics.vehicle = '{v}': {e}"))?.wrench_box();
@@ -483,7 +496,7 @@ impl Accumulator {
         let has_inputs = !ix.inputs.is_empty();
         let failed_solves = ix.failures.and_then(|_| self.failures.is_finite().then_some(self.failures.max(0.0) as u64));
         let (status, status_reason) = if let Some(e) = &o.error {
-            (Status::Failed, Some(e.clone()))
+            (Status::Failed, Some(e.to_string()))
         } else if let Some(l) = &self.loss {
             (Status::Lost, Some(format!("lost at t = {:.2} s: {}", l.time, l.reason)))
         } else if let Some(f) = failed_solves.filter(|&f| f > 0) {
@@ -497,7 +510,7 @@ impl Accumulator {
             scenario: self.scenario.clone(),
             provenance: None,
             loss: self.loss.clone(),
-            error: o.error.clone(),
+            error: o.error.as_ref().map(ToString::to_string),
             terminated: o.terminated.as_ref().map(|t| (t.instance.clone(), t.time)),
             samples: n,
             prmse_cm,
@@ -507,10 +520,15 @@ impl Accumulator {
             cee: has_inputs.then(|| self.cee.clone()),
             inputs: self.spec.inputs.clone(),
             rmse,
-            limit_violations: self.limits.as_ref().filter(|_| has_inputs).map(|(lo, hi)| Violations { count: self.violations, worst_excess: self.worst.clone(), min: lo.clone(), max: hi.clone() }),
-            rotor_saturation: (!ix.saturation.is_empty()).then(|| Saturation { count: self.saturated, per_rotor: self.per_rotor.clone() }),
+            limit_violations: self.limits.as_ref().filter(|_| has_inputs).map(|(lo, hi)| Violations {
+                count: self.violations,
+                worst_excess: self.worst.clone(),
+                min: lo.clone(),
+                max: hi.clone(),
+            }),
+            rotor_saturation: (!ix.saturation.is_empty()).then_some(Saturation { count: self.saturated, per_rotor: self.per_rotor.clone() }),
             failed_solves,
-            settling: (ix.pos.is_some() && ix.pos_ref.is_some() && n > 0).then(|| Settling {
+            settling: (ix.pos.is_some() && ix.pos_ref.is_some() && n > 0).then_some(Settling {
                 position_within_m: SETTLED_M,
                 position_from_s: self.settled_since,
                 tilt_below_deg: UPRIGHT_DEG,
@@ -624,7 +642,10 @@ impl Metrics {
             s.push_str(&format!("  clearance: {n}smallest {:.4} m at t = {:.2} s{verdict}\n", c.min_m, c.at_s));
         }
         for t in &self.step_time {
-            s.push_str(&format!("  {:<10} fmi2DoStep mean {:.2} us, median {:.2} us, p95 {:.2} us, max {:.2} us\n", t.instance, t.mean_us, t.median_us, t.p95_us, t.max_us));
+            s.push_str(&format!(
+                "  {:<10} fmi2DoStep mean {:.2} us, median {:.2} us, p95 {:.2} us, max {:.2} us\n",
+                t.instance, t.mean_us, t.median_us, t.p95_us, t.max_us
+            ));
         }
         s
     }
@@ -726,17 +747,36 @@ mod tests {
         };
         let loss = LossSpec { position_error_m: 1.0, duration_s: 0.02, tilt_deg: 90.0 };
         let far = |k: usize| if k >= 2 { 5.0 } else { 0.0 };
-        let m = run(&spec, &loss, &[("x", (0..6).map(far).collect()), ("y", vec![0.0; 6]), ("z", vec![0.0; 6]), ("r", vec![0.0; 6]), ("phi", vec![0.0; 6]), ("zero", vec![0.0; 6])]);
+        let m = run(
+            &spec,
+            &loss,
+            &[("x", (0..6).map(far).collect()), ("y", vec![0.0; 6]), ("z", vec![0.0; 6]), ("r", vec![0.0; 6]), ("phi", vec![0.0; 6]), ("zero", vec![0.0; 6])],
+        );
         assert_eq!(m.status, Status::Lost);
         let l = m.loss.unwrap();
         // detected when the error had stayed above 1 m for the duration (from 0.02 s to 0.04 s)
         assert!((l.time - 0.04).abs() < 1e-12 && l.reason.contains("since t = 0.02"), "{l:?}");
         // a short excursion is not a loss
         let blip = |k: usize| if k == 2 { 5.0 } else { 0.0 };
-        let m = run(&spec, &loss, &[("x", (0..6).map(blip).collect()), ("y", vec![0.0; 6]), ("z", vec![0.0; 6]), ("r", vec![0.0; 6]), ("phi", vec![0.0; 6]), ("zero", vec![0.0; 6])]);
+        let m = run(
+            &spec,
+            &loss,
+            &[("x", (0..6).map(blip).collect()), ("y", vec![0.0; 6]), ("z", vec![0.0; 6]), ("r", vec![0.0; 6]), ("phi", vec![0.0; 6]), ("zero", vec![0.0; 6])],
+        );
         assert_eq!(m.status, Status::Ok);
         // a roll of 100 deg is a loss at once
-        let m = run(&spec, &loss, &[("x", vec![0.0; 6]), ("y", vec![0.0; 6]), ("z", vec![0.0; 6]), ("r", vec![0.0; 6]), ("phi", vec![0.0, 0.0, 0.0, 100f64.to_radians(), 0.0, 0.0]), ("zero", vec![0.0; 6])]);
+        let m = run(
+            &spec,
+            &loss,
+            &[
+                ("x", vec![0.0; 6]),
+                ("y", vec![0.0; 6]),
+                ("z", vec![0.0; 6]),
+                ("r", vec![0.0; 6]),
+                ("phi", vec![0.0, 0.0, 0.0, 100f64.to_radians(), 0.0, 0.0]),
+                ("zero", vec![0.0; 6]),
+            ],
+        );
         assert_eq!(m.status, Status::Lost);
         assert!(m.status_reason.unwrap().contains("tilt 100 deg"));
     }
@@ -751,7 +791,7 @@ mod tests {
         assert_eq!((r.count, r.per_rotor.clone()), (2, vec![2, 1]));
         let mut acc = Accumulator::new(&MetricsSpec::default(), &LossSpec::default(), "t", &mut Vec::new());
         acc.push(0.0, &[]);
-        let o = Outcome { error: Some("boom".into()), ..outcome() };
+        let o = Outcome { error: Some(cosim::Error::Scenario("boom".into())), ..outcome() };
         let m = acc.finish(&o);
         assert_eq!((m.status, m.status_reason.as_deref()), (Status::Failed, Some("boom")));
     }

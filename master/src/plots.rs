@@ -113,11 +113,7 @@ fn panel(area: &Area<'_>, t: &[f64], title: &str, unit: &str, lines: &[(&str, Ve
         // references thin, the vehicle thick (solid lines: a dashed series is one SVG element per dash)
         let style = colour.stroke_width(if *dashed { 1 } else { 2 });
         let c = *colour;
-        chart
-            .draw_series(LineSeries::new(pts, style))
-            .map_err(e)?
-            .label(*label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c));
+        chart.draw_series(LineSeries::new(pts, style)).map_err(e)?.label(*label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c));
     }
     let mut first = true;
     for &l in limits.iter().filter(|l| !far.contains(l) && l.is_finite()) {
@@ -134,7 +130,15 @@ fn column(o: &Series, name: &str, scale: f64) -> Vec<f64> {
     o.get(name).map(|v| v.iter().map(|x| x * scale).collect()).unwrap_or_default()
 }
 
-type Chart3d<'a, B> = ChartContext<'a, B, plotters::coord::ranged3d::Cartesian3d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+type Chart3d<'a, B> = ChartContext<
+    'a,
+    B,
+    plotters::coord::ranged3d::Cartesian3d<
+        plotters::coord::types::RangedCoordf64,
+        plotters::coord::types::RangedCoordf64,
+        plotters::coord::types::RangedCoordf64,
+    >,
+>;
 
 /// Ranges with one common span (equal scales on the three axes), centred on each range.
 fn equal(ranges: [(f64, f64); 3]) -> [(f64, f64); 3] {
@@ -148,7 +152,7 @@ fn equal(ranges: [(f64, f64); 3]) -> [(f64, f64); 3] {
 /// A 3D chart with x, y horizontal and z up (plotters' second axis is the vertical one, so
 /// points are `(x, z, y)`), equal scales, the axes labelled with their units: the view used by
 /// every 3D plot. Works on any backend (the SVG plots and the animation's frames).
-pub(crate) fn chart_3d<'a, 'b, B: DrawingBackend>(
+pub(crate) fn chart_3d<'a, B: DrawingBackend>(
     root: &'a DrawingArea<B, Shift>,
     title: &str,
     xr: (f64, f64),
@@ -174,10 +178,7 @@ pub(crate) fn chart_3d<'a, 'b, B: DrawingBackend>(
 }
 
 /// The start of a path: a filled circle in the legend as "start".
-fn mark_start<B: DrawingBackend>(
-    chart: &mut Chart3d<'_, B>,
-    at: (f64, f64, f64),
-) -> Result<(), String> {
+fn mark_start<B: DrawingBackend>(chart: &mut Chart3d<'_, B>, at: (f64, f64, f64)) -> Result<(), String> {
     chart
         .draw_series(std::iter::once(Circle::new(at, 5, GREEN.filled())))
         .map_err(e)?
@@ -293,10 +294,12 @@ pub struct Sphere {
 }
 
 fn ring(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
-    (0..=32).map(|k| {
-        let a = k as f64 / 32.0 * std::f64::consts::TAU;
-        (c[0] + r * a.cos(), c[1] + r * a.sin())
-    }).collect()
+    (0..=32)
+        .map(|k| {
+            let a = k as f64 / 32.0 * std::f64::consts::TAU;
+            (c[0] + r * a.cos(), c[1] + r * a.sin())
+        })
+        .collect()
 }
 
 /// The obstacle scenario's plots: the 3D trajectory with the obstacles (wireframe spheres) and
@@ -382,12 +385,20 @@ pub fn obstacle_plots(
             chart.draw_series(LineSeries::new(pts, RGBColor(128, 80, 200).mix(0.4).stroke_width(1))).map_err(e)?;
         }
         let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(k).map(|j| (v[0][j], v[2][j], v[1][j])).collect::<Vec<_>>();
-        chart.draw_series(LineSeries::new(pts(&p), BLUE.stroke_width(2))).map_err(e)?.label("vehicle").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
+        chart
+            .draw_series(LineSeries::new(pts(&p), BLUE.stroke_width(2)))
+            .map_err(e)?
+            .label("vehicle")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
         if let Some(&first) = pts(&p).first() {
             mark_start(&mut chart, first)?;
         }
         if r[0].len() == t.len() {
-            chart.draw_series(LineSeries::new(pts(&r), BLACK.stroke_width(1))).map_err(e)?.label("reference").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
+            chart
+                .draw_series(LineSeries::new(pts(&r), BLACK.stroke_width(1)))
+                .map_err(e)?
+                .label("reference")
+                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
         }
         chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE).border_style(BLACK).draw().map_err(e)?;
         root.present().map_err(e)?;
@@ -411,7 +422,9 @@ pub fn obstacle_plots(
                 .map_err(e)?;
             chart.configure_mesh().x_desc(names[a]).y_desc(names[b]).x_label_formatter(&tick).y_label_formatter(&tick).draw().map_err(e)?;
             for i in (0..t.len()).step_by(k) {
-                chart.draw_series(std::iter::once(Polygon::new(ring([p[a][i], p[b][i]], vehicle_radius), RGBColor(128, 80, 200).mix(0.04).filled()))).map_err(e)?;
+                chart
+                    .draw_series(std::iter::once(Polygon::new(ring([p[a][i], p[b][i]], vehicle_radius), RGBColor(128, 80, 200).mix(0.04).filled())))
+                    .map_err(e)?;
             }
             for s in spheres {
                 chart.draw_series(std::iter::once(Polygon::new(ring([s.centre[a], s.centre[b]], s.radius), RED.mix(0.8).filled()))).map_err(e)?;
@@ -435,8 +448,26 @@ pub fn obstacle_plots(
         root.present().map_err(e)?;
     }
     written.push(path);
-    written.push(four_lines(o, out, "quaternion_error.svg", &format!("{title}: error quaternion q_d* x q (sign-fixed)"), "1", ["q_e0", "q_e1", "q_e2", "q_e3"], qe, &[])?);
-    written.push(four_lines(o, out, "rotor_speeds.svg", &format!("{title}: rotor speeds and their limits [0, w_max]"), "rad/s", ["w1", "w2", "w3", "w4"], rotors, &[0.0, w_max])?);
+    written.push(four_lines(
+        o,
+        out,
+        "quaternion_error.svg",
+        &format!("{title}: error quaternion q_d* x q (sign-fixed)"),
+        "1",
+        ["q_e0", "q_e1", "q_e2", "q_e3"],
+        qe,
+        &[],
+    )?);
+    written.push(four_lines(
+        o,
+        out,
+        "rotor_speeds.svg",
+        &format!("{title}: rotor speeds and their limits [0, w_max]"),
+        "rad/s",
+        ["w1", "w2", "w3", "w4"],
+        rotors,
+        &[0.0, w_max],
+    )?);
     Ok(written)
 }
 
@@ -460,7 +491,8 @@ fn four_lines(o: &Series, out: &Path, file: &str, title: &str, unit: &str, names
 /// whiskers as circles, and the sample count in each group's label.
 pub fn box_plot(path: &Path, title: &str, unit: &str, groups: &[(String, Vec<f64>)]) -> Result<(), String> {
     fonts();
-    let groups: Vec<(String, Vec<f64>)> = groups.iter().map(|(n, v)| (n.clone(), v.iter().copied().filter(|x| x.is_finite()).collect::<Vec<f64>>())).filter(|(_, v)| !v.is_empty()).collect();
+    let groups: Vec<(String, Vec<f64>)> =
+        groups.iter().map(|(n, v)| (n.clone(), v.iter().copied().filter(|x| x.is_finite()).collect::<Vec<f64>>())).filter(|(_, v)| !v.is_empty()).collect();
     if groups.is_empty() {
         return Ok(());
     }
@@ -511,7 +543,11 @@ pub fn obstacles_from(parameters: &std::collections::BTreeMap<String, f64>, inst
     let spheres: Vec<Sphere> = (1..=n)
         .filter_map(|i| {
             let d = p(&format!("obstacle_d[{i}]"))?;
-            Some(Sphere { centre: [p(&format!("obstacle_x[{i}]"))?, p(&format!("obstacle_y[{i}]"))?, p(&format!("obstacle_z[{i}]"))?], radius: d / 2.0, safety: d / 2.0 + eps })
+            Some(Sphere {
+                centre: [p(&format!("obstacle_x[{i}]"))?, p(&format!("obstacle_y[{i}]"))?, p(&format!("obstacle_z[{i}]"))?],
+                radius: d / 2.0,
+                safety: d / 2.0 + eps,
+            })
         })
         .collect();
     (!spheres.is_empty()).then_some((spheres, d_q / 2.0, eps))
@@ -520,9 +556,7 @@ pub fn obstacles_from(parameters: &std::collections::BTreeMap<String, f64>, inst
 /// The title of a run's figures: the scenario and the controller (`--controller`, else the
 /// FMU of the instance `ctrl`, when the scenario has one).
 pub fn run_title(scn: &crate::scenario::Scenario, controller: Option<&str>) -> String {
-    let from_file = || {
-        scn.fmu.iter().find(|f| f.name == "ctrl").and_then(|f| Path::new(&f.path).file_stem().map(|s| s.to_string_lossy().into_owned()))
-    };
+    let from_file = || scn.fmu.iter().find(|f| f.name == "ctrl").and_then(|f| Path::new(&f.path).file_stem().map(|s| s.to_string_lossy().into_owned()));
     match controller.map(str::to_string).or_else(from_file) {
         Some(c) => format!("{} with {c}", scn.name),
         None => scn.name.clone(),
@@ -538,7 +572,9 @@ pub const OBSTACLE_COLUMNS: [&str; 9] =
 pub fn study_plots(run: &crate::runner::Run, m: &MetricsSpec, title: &str, out: &Path) -> Result<Vec<PathBuf>, String> {
     let limits = run.metrics.limit_violations.as_ref().map(|v| (v.min.as_slice(), v.max.as_slice()));
     let mut written = run_plots(&run.series, m, limits, title, out)?;
-    if let (Some((spheres, radius, eps)), true, true) = (obstacles_from(&run.parameters, "ctrl"), m.position.len() == 3, run.series.get("ctrl.clearance").is_some()) {
+    if let (Some((spheres, radius, eps)), true, true) =
+        (obstacles_from(&run.parameters, "ctrl"), m.position.len() == 3, run.series.get("ctrl.clearance").is_some())
+    {
         let three = |v: &[String]| -> [String; 3] { [v[0].clone(), v[1].clone(), v[2].clone()] };
         let qe = ["ctrl.qe_w", "ctrl.qe_x", "ctrl.qe_y", "ctrl.qe_z"].map(String::from);
         let rotors = [1, 2, 3, 4].map(|i| format!("motors.omega[{i}]"));
@@ -547,4 +583,44 @@ pub fn study_plots(run: &crate::runner::Run, m: &MetricsSpec, title: &str, out: 
         written.extend(obstacle_plots(title, &run.series, &three(&m.position), &reference, &spheres, radius, eps, "ctrl.clearance", &qe, &rotors, w_max, out)?);
     }
     Ok(written)
+}
+
+/// The wind PSD figure (`quadsim wind-psd`): per axis u, v, w the ensemble Welch PSD against
+/// the analytic shape of the mode, log-log.
+pub fn wind_psd(p: &bundle::wind_tools::Psd, out: &Path) -> Result<(), String> {
+    fonts();
+    let root = SVGBackend::new(out, (1200, 420)).into_drawing_area();
+    root.fill(&WHITE).map_err(e)?;
+    let panels = root.split_evenly((1, 3));
+    for (i, area) in panels.iter().enumerate() {
+        let pts: Vec<(f64, f64)> = p.f.iter().zip(&p.measured[i]).skip(1).filter(|(_, v)| **v > 0.0).map(|(a, b)| (*a, *b)).collect();
+        let ana: Vec<(f64, f64)> = p.f.iter().zip(&p.analytic[i]).skip(1).map(|(a, b)| (*a, *b)).collect();
+        let ymax = pts.iter().chain(&ana).map(|q| q.1).fold(0.0, f64::max) * 3.0;
+        let ymin = ana.last().map(|q| q.1).unwrap_or(1e-12).min(ymax * 1e-9) / 3.0;
+        let mut chart = ChartBuilder::on(area)
+            .caption(format!("{} ({:?} mode)", ["u", "v", "w"][i], p.mode), ("sans-serif", 18))
+            .margin(10)
+            .margin_right(30)
+            .x_label_area_size(36)
+            .y_label_area_size(64)
+            .build_cartesian_2d((p.f[1]..p.f_max).log_scale(), (ymin..ymax).log_scale())
+            .map_err(e)?;
+        chart
+            .configure_mesh()
+            .x_desc("frequency (Hz)")
+            .y_desc("PSD ((m/s)^2/Hz)")
+            .x_label_formatter(&|x| format!("{x:.0e}"))
+            .y_label_formatter(&|y| format!("{y:.0e}"))
+            .draw()
+            .map_err(e)?;
+        chart.draw_series(LineSeries::new(pts, &BLUE)).map_err(e)?.label("Welch, ensemble").legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
+        chart
+            .draw_series(LineSeries::new(ana, RED.stroke_width(2)))
+            .map_err(e)?
+            .label("analytic")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], RED));
+        chart.configure_series_labels().position(SeriesLabelPosition::LowerLeft).background_style(WHITE).border_style(BLACK).draw().map_err(e)?;
+    }
+    root.present().map_err(|x| format!("{}: {x}", out.display()))?;
+    Ok(())
 }

@@ -94,7 +94,9 @@ macro_rules! sym {
 
 impl Api {
     fn load(id: &str) -> Api {
-        let dir = std::env::var_os("QUADSIM_LIB_DIR").map(std::path::PathBuf::from).unwrap_or_else(|| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/release"));
+        let dir = std::env::var_os("QUADSIM_LIB_DIR")
+            .map(std::path::PathBuf::from)
+            .unwrap_or_else(|| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/release"));
         let path = dir.join(format!("lib{id}.so"));
         // SAFETY: our own FMU library.
         let lib = unsafe { libloading::Library::new(&path) }.unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -229,7 +231,9 @@ impl Fuzz<'_> {
         let res = CString::new("file:///tmp/fuzz-resources").unwrap();
         let name = if self.rng.chance(0.05) { CString::new("").unwrap() } else { self.name.clone() };
         // SAFETY: valid strings and callbacks living as long as the instance.
-        let c = unsafe { (self.api.instantiate)(name.as_ptr(), FMI2_COSIMULATION, guid.as_ptr(), res.as_ptr(), &*self._callbacks, 0, self.rng.below(2) as fmi2Boolean) };
+        let c = unsafe {
+            (self.api.instantiate)(name.as_ptr(), FMI2_COSIMULATION, guid.as_ptr(), res.as_ptr(), &*self._callbacks, 0, self.rng.below(2) as fmi2Boolean)
+        };
         self.calls += 1;
         if (wrong_guid || name.as_bytes().is_empty()) && !c.is_null() {
             // SAFETY: the instance just made.
@@ -338,7 +342,12 @@ impl Fuzz<'_> {
             }
             10..=13 => {
                 // get: Real, Integer, Boolean, and the String call with no variables
-                let picks: Vec<(u32, Option<VarType>)> = (0..nvr).map(|_| { let (vr, v) = self.vr(); (vr, v.map(|v| v.ty)) }).collect();
+                let picks: Vec<(u32, Option<VarType>)> = (0..nvr)
+                    .map(|_| {
+                        let (vr, v) = self.vr();
+                        (vr, v.map(|v| v.ty))
+                    })
+                    .collect();
                 let vrs: Vec<u32> = picks.iter().map(|p| p.0).collect();
                 let ty = self.rng.pick(&[VarType::Real, VarType::Integer, VarType::Boolean, VarType::String]);
                 let types_ok = picks.iter().all(|p| p.1 == Some(ty));
@@ -367,7 +376,12 @@ impl Fuzz<'_> {
                 ok_if!("fmi2Get*", s, may(&k, INIT | STEP | TERM | ERR) && types_ok);
             }
             14..=19 => {
-                let picks: Vec<(u32, Option<quadsim::import::VarInfo>)> = (0..nvr).map(|_| { let (vr, v) = self.vr(); (vr, v.cloned()) }).collect();
+                let picks: Vec<(u32, Option<quadsim::import::VarInfo>)> = (0..nvr)
+                    .map(|_| {
+                        let (vr, v) = self.vr();
+                        (vr, v.cloned())
+                    })
+                    .collect();
                 let ty = if self.rng.chance(0.7) { VarType::Real } else { self.rng.pick(&[VarType::Integer, VarType::Boolean, VarType::String]) };
                 let vrs: Vec<u32> = picks.iter().map(|p| p.0).collect();
                 let reals: Vec<f64> = picks.iter().map(|p| self.real(p.1.as_ref())).collect();
@@ -377,7 +391,8 @@ impl Fuzz<'_> {
                 let each_ok = picks.iter().enumerate().all(|(i, (_, v))| match v {
                     None => false,
                     Some(v) => {
-                        let settable = matches!(v.causality, Causality::Input) || (matches!(v.causality, Causality::Parameter) && (!only_step || v.variability == "tunable"));
+                        let settable = matches!(v.causality, Causality::Input)
+                            || (matches!(v.causality, Causality::Parameter) && (!only_step || v.variability == "tunable"));
                         let value_ok = match ty {
                             VarType::Real => reals[i].is_finite() && v.min.is_none_or(|lo| reals[i] >= lo) && v.max.is_none_or(|hi| reals[i] <= hi),
                             VarType::Boolean => true,
@@ -539,7 +554,7 @@ impl Fuzz<'_> {
 }
 
 fn model_info(id: &str) -> ModelInfo {
-    let e = quadsim::catalog::all().into_iter().find(|e| e.identifier == id).unwrap_or_else(|| panic!("no FMU '{id}'"));
+    let e = bundle::catalog::all().into_iter().find(|e| e.identifier == id).unwrap_or_else(|| panic!("no FMU '{id}'"));
     quadsim::import::parse_model_description(&(e.model_description)()).unwrap()
 }
 
@@ -549,7 +564,12 @@ fn child(id: &str, seed: u64, sequences: u64) -> i32 {
     let logger: unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String) = logger;
     let callbacks = Box::new(fmi2CallbackFunctions {
         // SAFETY: see `logger`.
-        logger: Some(unsafe { std::mem::transmute::<unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String), unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(logger) }),
+        logger: Some(unsafe {
+            std::mem::transmute::<
+                unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String),
+                unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
+            >(logger)
+        }),
         allocate_memory: None,
         free_memory: None,
         step_finished: None,
@@ -592,7 +612,13 @@ fn run_fmu(exe: &std::path::Path, id: &str, seed: u64, until: Instant, memory_mb
     let chunk = 50u64;
     while Instant::now() < until || sequences == 0 {
         let cmd = format!("ulimit -v {}; exec '{}' child --fmu {id} --seed {next} --sequences {chunk}", memory_mb * 1024, exe.display());
-        let mut p = std::process::Command::new("sh").arg("-c").arg(&cmd).stdout(std::process::Stdio::piped()).stderr(std::process::Stdio::piped()).spawn().map_err(|e| e.to_string())?;
+        let mut p = std::process::Command::new("sh")
+            .arg("-c")
+            .arg(&cmd)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .map_err(|e| e.to_string())?;
         let started = Instant::now();
         let status = loop {
             if let Some(st) = p.try_wait().map_err(|e| e.to_string())? {
@@ -600,7 +626,9 @@ fn run_fmu(exe: &std::path::Path, id: &str, seed: u64, until: Instant, memory_mb
             }
             if started.elapsed() > Duration::from_secs(60) {
                 let _ = p.kill();
-                return Err(format!("{id}: HANG: sequences from seed {next} did not finish in 60 s (replay: fmi2-fuzz child --fmu {id} --seed {next} --sequences {chunk})"));
+                return Err(format!(
+                    "{id}: HANG: sequences from seed {next} did not finish in 60 s (replay: fmi2-fuzz child --fmu {id} --seed {next} --sequences {chunk})"
+                ));
             }
             std::thread::sleep(Duration::from_millis(5));
         };
@@ -610,7 +638,11 @@ fn run_fmu(exe: &std::path::Path, id: &str, seed: u64, until: Instant, memory_mb
             use std::os::unix::process::ExitStatusExt;
             let why = match status.signal() {
                 Some(sig) => format!("CRASH (signal {sig})"),
-                None => text.lines().find(|l| l.starts_with("VIOLATION")).map(String::from).unwrap_or_else(|| format!("exit {:?}: {}", status.code(), String::from_utf8_lossy(&out.stderr).trim())),
+                None => text
+                    .lines()
+                    .find(|l| l.starts_with("VIOLATION"))
+                    .map(String::from)
+                    .unwrap_or_else(|| format!("exit {:?}: {}", status.code(), String::from_utf8_lossy(&out.stderr).trim())),
             };
             return Err(format!("{id}: {why} in the sequences from seed {next} (replay: fmi2-fuzz child --fmu {id} --seed {next} --sequences {chunk})"));
         }
@@ -637,7 +669,7 @@ fn main() {
             let memory: u64 = opt("--memory-mb").and_then(|s| s.parse().ok()).unwrap_or(2048);
             let ids: Vec<String> = match opt("--fmus") {
                 Some(l) => l.split(',').map(String::from).collect(),
-                None => quadsim::catalog::all().iter().map(|e| e.identifier.to_string()).collect(),
+                None => bundle::catalog::all().iter().map(|e| e.identifier.to_string()).collect(),
             };
             let exe = std::env::current_exe().expect("the fuzzer's path");
             let per = seconds / ids.len() as f64;

@@ -86,13 +86,29 @@ struct Block {
     k_rate: f64,
 }
 
+// one per generator: the size difference of the variants does not matter
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 enum Filters {
     /// V = 0: the frozen field no longer convects past the vehicle; the gust holds its
     /// value (0 when the generator starts at V = 0).
     Frozen(Gust),
-    Matlab { a: [f64; 4], g: [f64; 4], a_q: f64, k_q: f64, a_r: f64, k_r: f64 },
-    Exact { a_u: f64, g_u: f64, a_p: f64, g_p: f64, v: Block, w: Block },
+    Matlab {
+        a: [f64; 4],
+        g: [f64; 4],
+        a_q: f64,
+        k_q: f64,
+        a_r: f64,
+        k_r: f64,
+    },
+    Exact {
+        a_u: f64,
+        g_u: f64,
+        a_p: f64,
+        g_p: f64,
+        v: Block,
+        w: Block,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -129,16 +145,9 @@ fn van_loan(a: &Matrix3<f64>, b: &Vector3<f64>, t: f64) -> (Matrix3<f64>, Matrix
 fn block(sigma: f64, l: f64, airspeed: f64, tau_rate: f64, sign: f64, t: f64) -> Result<Block, String> {
     let tau = l / airspeed;
     let c = [sigma * tau.sqrt() * 3f64.sqrt(), sigma * tau.sqrt() * (1.0 - 3f64.sqrt())];
-    let a = Matrix3::new(
-        -1.0 / tau, 0.0, 0.0,
-        1.0 / tau, -1.0 / tau, 0.0,
-        c[0] / tau_rate, c[1] / tau_rate, -1.0 / tau_rate,
-    );
+    let a = Matrix3::new(-1.0 / tau, 0.0, 0.0, 1.0 / tau, -1.0 / tau, 0.0, c[0] / tau_rate, c[1] / tau_rate, -1.0 / tau_rate);
     let (phi, q) = van_loan(&a, &Vector3::new(1.0 / tau, 0.0, 0.0), t);
-    let chol = q
-        .cholesky()
-        .ok_or_else(|| format!("exact discretisation failed: Q_d not positive definite (tau = {tau} s, T = {t} s)"))?
-        .l();
+    let chol = q.cholesky().ok_or_else(|| format!("exact discretisation failed: Q_d not positive definite (tau = {tau} s, T = {t} s)"))?.l();
     Ok(Block { phi, chol, c, k_rate: sign / (airspeed * tau_rate) })
 }
 

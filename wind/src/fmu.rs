@@ -86,11 +86,8 @@ pub struct DrydenWindFmu {
 /// Convection speed and altitude under the current inputs (WIND.md §4).
 fn conditions(v: &Values, mean: &Vector3<f64>) -> (f64, f64) {
     let altitude = if v.bool(ALTITUDE_FROM_INPUT) { v.real(Z) } else { v.real(ALTITUDE) };
-    let airspeed = if v.int(AIRSPEED_MODE) == 1 {
-        v.real(AIRSPEED)
-    } else {
-        (Vector3::new(v.real(VX), v.real(VY), v.real(VZ)) - mean).norm().max(v.real(V_MIN))
-    };
+    let airspeed =
+        if v.int(AIRSPEED_MODE) == 1 { v.real(AIRSPEED) } else { (Vector3::new(v.real(VX), v.real(VY), v.real(VZ)) - mean).norm().max(v.real(V_MIN)) };
     (airspeed, altitude)
 }
 

@@ -34,9 +34,7 @@ pub fn low_altitude(altitude: f64, w20: f64) -> Result<Scales, String> {
         return Err(format!("'W20' must be >= 0 m/s, got {w20}"));
     }
     if !(altitude <= MAX_ALTITUDE) {
-        return Err(format!(
-            "altitude {altitude} m is above 1000 ft ({MAX_ALTITUDE} m): the MIL-F-8785C medium/high-altitude model is not implemented"
-        ));
+        return Err(format!("altitude {altitude} m is above 1000 ft ({MAX_ALTITUDE} m): the MIL-F-8785C medium/high-altitude model is not implemented"));
     }
     let h_ft = (altitude / FT).max(10.0);
     let k = 0.177 + 0.000823 * h_ft;

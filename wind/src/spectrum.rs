@@ -17,9 +17,7 @@ pub struct Welch {
 
 impl Welch {
     pub fn new(nperseg: usize, fs: f64) -> Self {
-        let window: Vec<f64> = (0..nperseg)
-            .map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / nperseg as f64).cos())
-            .collect();
+        let window: Vec<f64> = (0..nperseg).map(|i| 0.5 - 0.5 * (2.0 * std::f64::consts::PI * i as f64 / nperseg as f64).cos()).collect();
         Welch {
             nperseg,
             fs,
@@ -55,12 +53,7 @@ impl Welch {
         let n = self.nperseg;
         let scale = 1.0 / (self.fs * self.window.iter().map(|w| w * w).sum::<f64>() * self.segments.max(1) as f64);
         let f = (0..=n / 2).map(|k| k as f64 * self.fs / n as f64).collect();
-        let p = self
-            .sum
-            .iter()
-            .enumerate()
-            .map(|(k, s)| s * scale * if k == 0 || k == n / 2 { 1.0 } else { 2.0 })
-            .collect();
+        let p = self.sum.iter().enumerate().map(|(k, s)| s * scale * if k == 0 || k == n / 2 { 1.0 } else { 2.0 }).collect();
         (f, p)
     }
 
@@ -130,7 +123,14 @@ pub fn analytic_psd(mode: crate::Mode, s: &crate::scales::Scales, airspeed: f64,
 }
 
 /// WIND.md §6.4 bands of u, v, w: `(channel, band low edge, error dB, tolerance dB)`.
-pub fn band_errors(mode: crate::Mode, s: &crate::scales::Scales, airspeed: f64, sample_time: f64, f: &[f64], psd: &[Vec<f64>; 3]) -> Vec<(usize, f64, f64, f64)> {
+pub fn band_errors(
+    mode: crate::Mode,
+    s: &crate::scales::Scales,
+    airspeed: f64,
+    sample_time: f64,
+    f: &[f64],
+    psd: &[Vec<f64>; 3],
+) -> Vec<(usize, f64, f64, f64)> {
     let mut out = Vec::new();
     for (i, l) in [s.l_u, s.l_v, s.l_w].into_iter().enumerate() {
         let fc = airspeed / (2.0 * std::f64::consts::PI * l);

@@ -20,12 +20,47 @@
 use nalgebra::{DMatrix, SMatrix, SVector, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
-pub use super::integrate::Dynamics;
 use super::integrate;
+pub use super::integrate::Dynamics;
 pub use super::ocp::{NU, U};
 
 pub const NX: usize = 12;
 pub type X = SVector<f64, NX>;
+
+/// Where each quantity is in the state `x`.
+pub mod ix {
+    pub const X: usize = 0;
+    pub const Y: usize = 1;
+    pub const Z: usize = 2;
+    pub const VX: usize = 3;
+    pub const VY: usize = 4;
+    pub const VZ: usize = 5;
+    pub const PHI: usize = 6;
+    pub const THETA: usize = 7;
+    pub const PSI: usize = 8;
+    pub const PHI_DOT: usize = 9;
+    pub const THETA_DOT: usize = 10;
+    pub const PSI_DOT: usize = 11;
+    /// The first of the three positions, velocities, angles and angle rates.
+    pub const POSITION: usize = X;
+    pub const VELOCITY: usize = VX;
+    pub const ANGLES: usize = PHI;
+    pub const ANGLE_RATES: usize = PHI_DOT;
+
+    /// The value of channel `i` (x, y, z, phi, theta, psi: the channels of MODEL.md §7.1).
+    pub const fn value(channel: usize) -> usize {
+        if channel < 3 {
+            POSITION + channel
+        } else {
+            ANGLES + channel - 3
+        }
+    }
+
+    /// The rate of channel `i`.
+    pub const fn rate(channel: usize) -> usize {
+        value(channel) + 3
+    }
+}
 pub type Ax = SMatrix<f64, NX, NX>;
 pub type Bu = SMatrix<f64, NX, NU>;
 
@@ -44,40 +79,40 @@ pub struct EulerModel {
 impl Dynamics<NX> for EulerModel {
     fn f(&self, x: &X, u: &U) -> X {
         let (m, j, k) = (self.mass, self.inertia, self.drag);
-        let (sf, cf) = x[6].sin_cos();
-        let (st, ct) = x[7].sin_cos();
-        let (sp, cp) = x[8].sin_cos();
-        let (pd, td, qd) = (x[9], x[10], x[11]);
+        let (sf, cf) = x[ix::PHI].sin_cos();
+        let (st, ct) = x[ix::THETA].sin_cos();
+        let (sp, cp) = x[ix::PSI].sin_cos();
+        let (pd, td, qd) = (x[ix::PHI_DOT], x[ix::THETA_DOT], x[ix::PSI_DOT]);
         let t = u[0];
         let mut d = X::zeros();
-        d[0] = x[3];
-        d[1] = x[4];
-        d[2] = x[5];
-        d[3] = (cf * st * cp + sf * sp) * t / m - k.x * x[3] / m;
-        d[4] = (cf * st * sp - sf * cp) * t / m - k.y * x[4] / m;
-        d[5] = cf * ct * t / m - self.gravity - k.z * x[5] / m;
-        d[6] = pd;
-        d[7] = td;
-        d[8] = qd;
-        d[9] = (j.y - j.z) / j.x * td * qd + u[1] / j.x;
-        d[10] = (j.z - j.x) / j.y * pd * qd + u[2] / j.y;
-        d[11] = (j.x - j.y) / j.z * pd * td + u[3] / j.z;
+        d[ix::X] = x[ix::VX];
+        d[ix::Y] = x[ix::VY];
+        d[ix::Z] = x[ix::VZ];
+        d[ix::VX] = (cf * st * cp + sf * sp) * t / m - k.x * x[ix::VX] / m;
+        d[ix::VY] = (cf * st * sp - sf * cp) * t / m - k.y * x[ix::VY] / m;
+        d[ix::VZ] = cf * ct * t / m - self.gravity - k.z * x[ix::VZ] / m;
+        d[ix::PHI] = pd;
+        d[ix::THETA] = td;
+        d[ix::PSI] = qd;
+        d[ix::PHI_DOT] = (j.y - j.z) / j.x * td * qd + u[1] / j.x;
+        d[ix::THETA_DOT] = (j.z - j.x) / j.y * pd * qd + u[2] / j.y;
+        d[ix::PSI_DOT] = (j.x - j.y) / j.z * pd * td + u[3] / j.z;
         d
     }
 
     /// `(df/dx, df/du)` at `(x, u)`.
     fn jacobians(&self, x: &X, u: &U) -> (Ax, Bu) {
         let (m, j, k) = (self.mass, self.inertia, self.drag);
-        let (sf, cf) = x[6].sin_cos();
-        let (st, ct) = x[7].sin_cos();
-        let (sp, cp) = x[8].sin_cos();
-        let (pd, td, qd) = (x[9], x[10], x[11]);
+        let (sf, cf) = x[ix::PHI].sin_cos();
+        let (st, ct) = x[ix::THETA].sin_cos();
+        let (sp, cp) = x[ix::PSI].sin_cos();
+        let (pd, td, qd) = (x[ix::PHI_DOT], x[ix::THETA_DOT], x[ix::PSI_DOT]);
         let t = u[0];
         let mut a = Ax::zeros();
         let mut b = Bu::zeros();
         for i in 0..3 {
-            a[(i, 3 + i)] = 1.0;
-            a[(6 + i, 9 + i)] = 1.0;
+            a[(ix::POSITION + i, ix::VELOCITY + i)] = 1.0;
+            a[(ix::ANGLES + i, ix::ANGLE_RATES + i)] = 1.0;
         }
         // thrust direction and its partial derivatives
         let r = Vector3::new(cf * st * cp + sf * sp, cf * st * sp - sf * cp, cf * ct);
@@ -85,22 +120,23 @@ impl Dynamics<NX> for EulerModel {
         let dr_dtheta = Vector3::new(cf * ct * cp, cf * ct * sp, -cf * st);
         let dr_dpsi = Vector3::new(-cf * st * sp + sf * cp, cf * st * cp + sf * sp, 0.0);
         for i in 0..3 {
-            a[(3 + i, 6)] = dr_dphi[i] * t / m;
-            a[(3 + i, 7)] = dr_dtheta[i] * t / m;
-            a[(3 + i, 8)] = dr_dpsi[i] * t / m;
-            a[(3 + i, 3 + i)] = -k[i] / m;
-            b[(3 + i, 0)] = r[i] / m;
+            let v = ix::VELOCITY + i;
+            a[(v, ix::PHI)] = dr_dphi[i] * t / m;
+            a[(v, ix::THETA)] = dr_dtheta[i] * t / m;
+            a[(v, ix::PSI)] = dr_dpsi[i] * t / m;
+            a[(v, v)] = -k[i] / m;
+            b[(v, 0)] = r[i] / m;
         }
         let (c1, c2, c3) = ((j.y - j.z) / j.x, (j.z - j.x) / j.y, (j.x - j.y) / j.z);
-        a[(9, 10)] = c1 * qd;
-        a[(9, 11)] = c1 * td;
-        a[(10, 9)] = c2 * qd;
-        a[(10, 11)] = c2 * pd;
-        a[(11, 9)] = c3 * td;
-        a[(11, 10)] = c3 * pd;
-        b[(9, 1)] = 1.0 / j.x;
-        b[(10, 2)] = 1.0 / j.y;
-        b[(11, 3)] = 1.0 / j.z;
+        a[(ix::PHI_DOT, ix::THETA_DOT)] = c1 * qd;
+        a[(ix::PHI_DOT, ix::PSI_DOT)] = c1 * td;
+        a[(ix::THETA_DOT, ix::PHI_DOT)] = c2 * qd;
+        a[(ix::THETA_DOT, ix::PSI_DOT)] = c2 * pd;
+        a[(ix::PSI_DOT, ix::PHI_DOT)] = c3 * td;
+        a[(ix::PSI_DOT, ix::THETA_DOT)] = c3 * pd;
+        b[(ix::PHI_DOT, 1)] = 1.0 / j.x;
+        b[(ix::THETA_DOT, 2)] = 1.0 / j.y;
+        b[(ix::PSI_DOT, 3)] = 1.0 / j.z;
         (a, b)
     }
 }
@@ -153,7 +189,10 @@ mod tests {
         let m = model();
         let x = X::from_column_slice(&[0.3, -0.2, 1.1, 0.4, -0.3, 0.2, 0.3, -0.4, 0.9, 0.7, -0.5, 0.6]);
         let u = U::new(5.3, 0.02, -0.03, 0.004);
-        for (name, worst) in [("rk4", integrate::worst_jacobian_error(|x, u| m.rk4(x, u, 0.01), &x, &u)), ("euler", integrate::worst_jacobian_error(|x, u| m.euler(x, u, 0.01), &x, &u))] {
+        for (name, worst) in [
+            ("rk4", integrate::worst_jacobian_error(|x, u| m.rk4(x, u, 0.01), &x, &u)),
+            ("euler", integrate::worst_jacobian_error(|x, u| m.euler(x, u, 0.01), &x, &u)),
+        ] {
             assert!(worst < 1e-6, "{name}: worst relative Jacobian error {worst}");
         }
     }
@@ -166,7 +205,17 @@ mod tests {
         assert_eq!((pattern.0.iter().filter(|v| **v).count(), pattern.1.iter().filter(|v| **v).count()), (66, 42));
         let mut seed = 7u64;
         let points: Vec<(X, U)> = (0..20)
-            .map(|_| (X::from_fn(|_, _| 2.0 * integrate::test_random(&mut seed)), U::new(5.0 + integrate::test_random(&mut seed), integrate::test_random(&mut seed), integrate::test_random(&mut seed), integrate::test_random(&mut seed))))
+            .map(|_| {
+                (
+                    X::from_fn(|_, _| 2.0 * integrate::test_random(&mut seed)),
+                    U::new(
+                        5.0 + integrate::test_random(&mut seed),
+                        integrate::test_random(&mut seed),
+                        integrate::test_random(&mut seed),
+                        integrate::test_random(&mut seed),
+                    ),
+                )
+            })
             .collect();
         let mut bad = integrate::outside_pattern(|x, u| m.rk4(x, u, 0.01), &pattern, &points);
         bad.extend(integrate::outside_pattern(|x, u| m.euler(x, u, 0.01), &pattern, &points));

@@ -20,14 +20,15 @@
 //! and the design drag); `psi, psi'` from the trajectory; `phi', theta'` references as the
 //! difference of successive stage references; `u_ref = [m |a_ref + g e3 + K v_ref/m|, 0, 0, 0]`.
 
+pub mod engine;
 pub mod euler_model;
 pub mod integrate;
 pub mod ocp;
 pub mod plan;
 pub mod qnmpc;
 pub mod quat_model;
-
-use std::time::Instant;
+mod sliding;
+mod tracking;
 
 use nalgebra::{DMatrix, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
@@ -35,9 +36,10 @@ use serde::{Deserialize, Serialize};
 use crate::attitude::{thrust_and_attitude, wrap_pi, TiltLimit};
 use crate::controller::{Command, CommandCache, InputLimits, Resume, SolveOnce, State};
 use crate::trajectory::{Reference, Trajectory};
-use euler_model::{EulerModel, NX, X};
-use ocp::{InputRow, Layout, Ocp, QpStatus, SoftRow, NU, U};
-use plan::{Plan, SolveStats};
+use engine::{Attempt, Engine};
+use euler_model::{ix, EulerModel, NX, X};
+use ocp::{InputRow, Layout, QpStatus, SoftRow, NU, U};
+use plan::SolveStats;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
@@ -51,7 +53,9 @@ pub enum Integrator {
     Euler,
 }
 
-/// What the cost penalises.
+/// What the cost penalises (one per controller, never in a hot collection: the size
+/// difference of the variants does not matter).
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Cost {
     /// NMPC (MODEL.md §7.2): `|x_j - r_j|²_Q`, terminal `terminal Q`.
@@ -119,29 +123,17 @@ pub struct Stats {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Nmpc {
     pub settings: NmpcSettings,
-    #[serde(skip)]
-    ocp: Option<Ocp>,
-    /// The plan (states and inputs over the horizon).
-    plan: Plan<NX>,
-    /// Stage references of the current step (buffers kept between steps).
-    #[serde(skip)]
-    ys: Vec<X>,
-    #[serde(skip)]
-    urefs: Vec<U>,
+    /// The OCP, the plan, the reference buffers and the fallback ([`engine`]).
+    pub engine: Engine<NX>,
     pub stats: Stats,
-    #[serde(skip)]
-    cache: CommandCache,
-    /// Force every QP to fail (tests of the fallback).
-    #[serde(skip)]
-    pub force_failure: bool,
 }
 
 fn to_x(s: &State) -> X {
     let mut x = X::zeros();
-    x.fixed_rows_mut::<3>(0).copy_from(&s.pos);
-    x.fixed_rows_mut::<3>(3).copy_from(&s.vel);
-    x.fixed_rows_mut::<3>(6).copy_from(&s.euler);
-    x.fixed_rows_mut::<3>(9).copy_from(&s.euler_rates);
+    x.fixed_rows_mut::<3>(ix::POSITION).copy_from(&s.pos);
+    x.fixed_rows_mut::<3>(ix::VELOCITY).copy_from(&s.vel);
+    x.fixed_rows_mut::<3>(ix::ANGLES).copy_from(&s.euler);
+    x.fixed_rows_mut::<3>(ix::ANGLE_RATES).copy_from(&s.euler_rates);
     x
 }
 
@@ -149,11 +141,9 @@ impl NmpcSettings {
     /// The map from the state to the sliding variables, `s = M (r - x)` (6 x NX).
     pub fn surface_map(lambda: &[f64; 6]) -> DMatrix<f64> {
         let mut m = DMatrix::<f64>::zeros(6, NX);
-        for i in 0..3 {
-            m[(i, i)] = lambda[i];
-            m[(i, 3 + i)] = 1.0;
-            m[(3 + i, 6 + i)] = lambda[3 + i];
-            m[(3 + i, 9 + i)] = 1.0;
+        for (i, l) in lambda.iter().enumerate() {
+            m[(i, ix::value(i))] = *l;
+            m[(i, ix::rate(i))] = 1.0;
         }
         m
     }
@@ -161,9 +151,7 @@ impl NmpcSettings {
     fn layout(&self) -> Layout {
         let (m, w) = match &self.cost {
             Cost::Tracking => (DMatrix::<f64>::identity(NX, NX), DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(&self.q))),
-            Cost::Sliding { lambda, weights, .. } => {
-                (Self::surface_map(lambda), DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(weights)))
-            }
+            Cost::Sliding { lambda, weights, .. } => (Self::surface_map(lambda), DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(weights))),
         };
         let inputs = input_rows(&self.inputs);
         let mut soft: Vec<SoftRow> = self.state_bounds.iter().map(|&(i, _, _)| SoftRow::state(NX, i, self.slack_l1, self.slack_l2)).collect();
@@ -202,29 +190,19 @@ pub fn reference_state(model: &EulerModel, limit: &TiltLimit, r: &Reference) -> 
     let v = r.acc + Vector3::new(0.0, 0.0, model.gravity) + model.drag.component_mul(&r.vel) / model.mass;
     let (thrust, d) = thrust_and_attitude(v, r.psi, model.mass, limit);
     let mut x = X::zeros();
-    x.fixed_rows_mut::<3>(0).copy_from(&r.pos);
-    x.fixed_rows_mut::<3>(3).copy_from(&r.vel);
-    x[6] = d.x;
-    x[7] = d.y;
-    x[8] = r.psi;
-    x[11] = r.psi_dot;
+    x.fixed_rows_mut::<3>(ix::POSITION).copy_from(&r.pos);
+    x.fixed_rows_mut::<3>(ix::VELOCITY).copy_from(&r.vel);
+    x[ix::PHI] = d.x;
+    x[ix::THETA] = d.y;
+    x[ix::PSI] = r.psi;
+    x[ix::PSI_DOT] = r.psi_dot;
     (x, Vector4::new(thrust, 0.0, 0.0, 0.0))
 }
 
 impl Nmpc {
     pub fn new(settings: NmpcSettings) -> Result<Nmpc, String> {
-        let ocp = Ocp::new(settings.layout())?;
-        let n = settings.horizon;
-        Ok(Nmpc {
-            settings,
-            ocp: Some(ocp),
-            plan: Plan::new(n),
-            ys: vec![X::zeros(); n + 1],
-            urefs: vec![U::zeros(); n],
-            stats: Stats::default(),
-            cache: CommandCache::default(),
-            force_failure: false,
-        })
+        let engine = Engine::new(settings.layout(), settings.horizon)?;
+        Ok(Nmpc { settings, engine, stats: Stats::default() })
     }
 
     fn step_model(s: &NmpcSettings, x: &X, u: &U) -> (X, euler_model::Ax, euler_model::Bu) {
@@ -235,116 +213,81 @@ impl Nmpc {
     }
 
     /// References over the horizon, angle errors taken relative to the measured state so that
-    /// a yaw near ±pi does not jump by 2 pi.
-    /// Written into `self.ys` (`N + 1`) and `self.urefs` (`N`).
+    /// a yaw near ±pi does not jump by 2 pi; the roll/pitch rate references are differences of
+    /// successive stage references. Written into the engine's `ys` (`N + 1`) and `urefs` (`N`).
     fn references(&mut self, t: f64, x0: &X, traj: &Trajectory) {
         let s = &self.settings;
         let n = s.horizon;
-        self.ys.resize(n + 1, X::zeros());
-        self.urefs.resize(n, U::zeros());
+        let e = &mut self.engine;
+        e.buffers(n);
         for j in 0..=n {
             let (mut y, u) = reference_state(&s.model, &s.limit, &traj.eval(t + j as f64 * s.h));
-            y[8] = x0[8] + wrap_pi(y[8] - x0[8]);
-            self.ys[j] = y;
+            y[ix::PSI] = x0[ix::PSI] + wrap_pi(y[ix::PSI] - x0[ix::PSI]);
+            e.ys[j] = y;
             if j < n {
-                self.urefs[j] = u;
+                e.urefs[j] = u;
             }
         }
         for j in 0..=n {
             let (a, b) = if j < n { (j, j + 1) } else { (j - 1, j) };
-            for k in [6, 7] {
-                self.ys[j][k + 3] = (self.ys[b][k] - self.ys[a][k]) / s.h;
+            for k in [ix::PHI, ix::THETA] {
+                e.ys[j][k + 3] = (e.ys[b][k] - e.ys[a][k]) / s.h;
             }
         }
     }
 
     /// Solve at `(t, x)`; returns the input to apply and the stage-0 reference.
     fn solve_at(&mut self, t: f64, state: &State, traj: &Trajectory) -> Command {
-        let started = Instant::now();
+        let attempt = self.engine.attempt();
         let x0 = to_x(state);
         self.references(t, &x0, traj);
-        let n = self.settings.horizon;
-        self.plan.start(&x0, &self.urefs);
-        let mut ocp = match self.ocp.take() {
-            Some(o) => o,
-            None => match Ocp::new(self.settings.layout()) {
-                Ok(o) => o,
-                Err(_) => return self.fallback(t, traj, started, 0, 0),
-            },
+        let Some(mut ocp) = self.engine.take_ocp(|| self.settings.layout()) else {
+            return self.fallback(t, traj, attempt);
         };
         ocp.set_initial_state(x0.as_slice());
-        let nb = self.settings.state_bounds.len();
+        for j in 0..self.settings.horizon {
+            ocp.set_input_reference(j, &self.engine.urefs[j]);
+        }
         let bounds = &self.settings.state_bounds;
-        let ys = &self.ys;
-        for j in 0..n {
-            ocp.set_input_reference(j, &self.urefs[j]);
-        }
         match &self.settings.cost {
-            Cost::Tracking => {
-                for j in 0..=n {
-                    ocp.set_target(j, ys[j].as_slice());
-                }
-                ocp.set_soft_bounds(|_, k| (bounds[k].1, bounds[k].2));
-            }
+            Cost::Tracking => tracking::set_up(&mut ocp, &self.engine.ys, bounds),
             Cost::Sliding { lambda, sigma, mu, eta, .. } => {
-                let h = self.settings.h;
-                // s = M x with M = surface_map(lambda): per channel lambda e + e'
-                let s_of = |x: &X| -> [f64; 6] { std::array::from_fn(|i| if i < 3 { lambda[i] * x[i] + x[3 + i] } else { lambda[i] * x[3 + i] + x[6 + i] }) };
-                // s = M (r - x) now, and the reaching law's references over the horizon
-                let mr0 = s_of(&ys[0]);
-                let mx0 = s_of(&x0);
-                let mut sref: [f64; 6] = std::array::from_fn(|i| mr0[i] - mx0[i]);
-                self.stats.surface = sref;
-                for j in 0..=n {
-                    let mr = s_of(&ys[j]);
-                    let target: [f64; 6] = std::array::from_fn(|i| mr[i] - sref[i]);
-                    ocp.set_target(j, &target);
-                    for i in 0..6 {
-                        sref[i] = (1.0 - h * sigma[i]) * sref[i] - h * mu[i] * crate::cascade::psign(sref[i], eta[i]);
-                    }
-                    if j == 0 {
-                        self.stats.surface_ref = sref;
-                    }
-                }
-                let band: [f64; 6] = std::array::from_fn(|i| h * mu[i] / (1.0 - h * sigma[i]));
-                let mrn = s_of(&ys[n]);
-                ocp.set_soft_bounds(|_, k| if k < nb { (bounds[k].1, bounds[k].2) } else { (mrn[k - nb] - band[k - nb], mrn[k - nb] + band[k - nb]) });
+                let law = sliding::ReachingLaw { lambda, sigma, mu, eta, h: self.settings.h };
+                (self.stats.surface, self.stats.surface_ref) = sliding::set_up(&mut ocp, &self.engine.ys, &x0, bounds, &law);
             }
         }
-        let max_iter = if self.settings.mode == Mode::Rti { 1 } else { self.settings.sqp_max_iter.max(1) };
         let settings = &self.settings;
-        let it = self.plan.iterate(&mut ocp, max_iter, settings.sqp_tol, self.force_failure, |x, u| Self::step_model(settings, x, u), |_, _| {});
-        let max_slack = ocp.max_slack();
-        let cost = ocp.objective;
-        self.ocp = Some(ocp);
+        let it =
+            self.engine.iterate(&mut ocp, &x0, (settings.mode, settings.sqp_max_iter, settings.sqp_tol), |x, u| Self::step_model(settings, x, u), |_, _| {});
+        let (max_slack, cost) = (ocp.max_slack(), ocp.objective);
+        self.engine.put_ocp(ocp);
         if it.status == QpStatus::Failed {
-            return self.fallback(t, traj, started, it.qp_iterations, it.sqp_iterations);
+            return self.fallback(t, traj, attempt.after(&it));
         }
-        let u0 = self.settings.inputs.limit(&self.plan.us[0]).0;
+        let u0 = self.settings.inputs.limit(&self.engine.plan.us[0]).0;
         self.stats = Stats {
-            solve: SolveStats::solved(started, &it, self.settings.mode == Mode::Rti, cost, self.stats.solve.failures),
+            solve: SolveStats::solved(attempt.started, &it, self.settings.mode == Mode::Rti, cost, self.stats.solve.failures),
             max_slack,
-            predicted: self.plan.xs[1].into(),
+            predicted: self.engine.plan.xs[1].into(),
             surface: self.stats.surface,
             surface_ref: self.stats.surface_ref,
         };
-        Command { wrench: u0, reference: traj.eval(t), desired: Vector3::new(self.ys[0][6], self.ys[0][7], self.ys[0][8]) }
+        let y0 = &self.engine.ys[0];
+        Command { wrench: u0, reference: traj.eval(t), desired: Vector3::new(y0[ix::PHI], y0[ix::THETA], y0[ix::PSI]) }
     }
 
-    fn fallback(&mut self, t: f64, traj: &Trajectory, started: Instant, qp: u32, sqp: u32) -> Command {
-        if !self.plan.us[0].iter().all(|v| v.is_finite()) {
-            self.plan.valid = false;
-        }
-        let (u, status) = if self.plan.valid { (self.plan.us[0], Status::ShiftedPlan) } else { (self.settings.model.hover(), Status::Hover) };
+    fn fallback(&mut self, t: f64, traj: &Trajectory, a: Attempt) -> Command {
+        let (u, status) = self.engine.fallback_input(self.settings.model.hover());
         let (y0, _) = reference_state(&self.settings.model, &self.settings.limit, &traj.eval(t));
+        let plan = &self.engine.plan;
         self.stats = Stats {
-            solve: self.stats.solve.failed(started, qp, sqp, status),
+            solve: self.stats.solve.failed(a.started, a.qp_iterations, a.sqp_iterations, status),
             max_slack: 0.0,
-            predicted: if self.plan.xs[1].iter().all(|v| v.is_finite()) { self.plan.xs[1].into() } else { self.plan.xs[0].into() },
+            predicted: if plan.xs[1].iter().all(|v| v.is_finite()) { plan.xs[1].into() } else { plan.xs[0].into() },
             surface: self.stats.surface,
             surface_ref: self.stats.surface_ref,
         };
-        Command { wrench: self.settings.inputs.limit(&u).0, reference: traj.eval(t), desired: Vector3::new(y0[6], y0[7], y0[8]) }
+        Command { wrench: self.settings.inputs.limit(&u).0, reference: traj.eval(t), desired: Vector3::new(y0[ix::PHI], y0[ix::THETA], y0[ix::PSI]) }
     }
 }
 
@@ -352,7 +295,7 @@ impl Resume for Nmpc {
     /// The stored plan (same horizon, finite) and failure count; the QP and its solver are
     /// this controller's own, built from the parameters.
     fn resume(&mut self, stored: &Self) -> Result<(), String> {
-        self.plan.resume(&stored.plan)?;
+        self.engine.resume(&stored.engine)?;
         self.stats.solve.failures = stored.stats.solve.failures;
         Ok(())
     }
@@ -364,13 +307,13 @@ impl SolveOnce for Nmpc {
     }
 
     fn cache(&mut self) -> &mut CommandCache {
-        &mut self.cache
+        self.engine.cache()
     }
 
     /// Shift the plan by one stage (warm start of the next linearisation).
     fn after_step(&mut self) {
         let settings = &self.settings;
-        self.plan.shift(|x, u| Self::step_model(settings, x, u));
+        self.engine.shift(|x, u| Self::step_model(settings, x, u));
     }
 }
 

@@ -104,6 +104,20 @@ struct SoftSlot {
     nz_count: usize,
 }
 
+/// What an entry of the constraint matrix is, when it is assembled: a constant, or an entry
+/// that the in-place setters rewrite (its place in `pos_a`, `pos_b` or `slot_nz`).
+#[derive(Clone, Copy, Debug)]
+enum Entry {
+    Constant,
+    /// `-A_j[r, c]` at `(j nx + r) nx + c`.
+    A(usize),
+    /// `-B_j[r, c]` at `(j nx + r) NU + c`.
+    B(usize),
+    /// A soft row's coefficient, upper and lower side (index into `slot_nz`).
+    SoftUpper(usize),
+    SoftLower(usize),
+}
+
 pub struct Ocp {
     pub layout: Layout,
     nx: usize,
@@ -201,24 +215,23 @@ impl Ocp {
         }
         let row_e = next_row;
         let n_row = row_e + ne;
-        // triplets (row, col, value, tag, slot); tags: 0 = constant, 1 = A entry, 2 = B entry,
-        // 3 = upper soft coefficient, 4 = lower soft coefficient (slot = index into slot_nz)
-        let mut trip: Vec<(usize, usize, f64, u8, usize)> = Vec::new();
+        // triplets (row, col, value, what the entry is); updated entries remember their place
+        let mut trip: Vec<(usize, usize, f64, Entry)> = Vec::new();
         for c in 0..nx {
-            trip.push((c, x_col + c, 1.0, 0, 0));
+            trip.push((c, x_col + c, 1.0, Entry::Constant));
         }
         for j in 0..n {
             for r in 0..nx {
                 let row = row_dyn + j * nx + r;
-                trip.push((row, x_col + (j + 1) * nx + r, 1.0, 0, 0));
+                trip.push((row, x_col + (j + 1) * nx + r, 1.0, Entry::Constant));
                 for c in 0..nx {
                     if layout.a_pattern[(r, c)] {
-                        trip.push((row, x_col + j * nx + c, 0.0, 1, (j * nx + r) * nx + c));
+                        trip.push((row, x_col + j * nx + c, 0.0, Entry::A((j * nx + r) * nx + c)));
                     }
                 }
                 for c in 0..NU {
                     if layout.b_pattern[(r, c)] {
-                        trip.push((row, u_col + j * NU + c, 0.0, 2, (j * nx + r) * NU + c));
+                        trip.push((row, u_col + j * NU + c, 0.0, Entry::B((j * nx + r) * NU + c)));
                     }
                 }
             }
@@ -228,35 +241,34 @@ impl Ocp {
                 let row = row_in + 2 * (j * layout.inputs.len() + k);
                 for c in 0..NU {
                     if g.g[c] != 0.0 {
-                        trip.push((row, u_col + j * NU + c, g.g[c], 0, 0));
-                        trip.push((row + 1, u_col + j * NU + c, -g.g[c], 0, 0));
+                        trip.push((row, u_col + j * NU + c, g.g[c], Entry::Constant));
+                        trip.push((row + 1, u_col + j * NU + c, -g.g[c], Entry::Constant));
                     }
                 }
             }
         }
         let mut slot_nz = Vec::new();
-        for (i, slot) in slots.iter_mut().enumerate() {
-            let _ = i;
+        for slot in slots.iter_mut() {
             let c = &layout.soft[slot.row].c;
             let lower = slot.base + slot.two_sided as usize;
             slot.nz_start = slot_nz.len();
             for s in 0..nx {
                 if c[s] != 0.0 {
                     if slot.two_sided {
-                        trip.push((slot.base, x_col + slot.stage * nx + s, c[s], 3, slot_nz.len()));
+                        trip.push((slot.base, x_col + slot.stage * nx + s, c[s], Entry::SoftUpper(slot_nz.len())));
                     }
-                    trip.push((lower, x_col + slot.stage * nx + s, -c[s], 4, slot_nz.len()));
+                    trip.push((lower, x_col + slot.stage * nx + s, -c[s], Entry::SoftLower(slot_nz.len())));
                     slot_nz.push((s, usize::MAX, 0));
                 }
             }
             slot.nz_count = slot_nz.len() - slot.nz_start;
             if slot.two_sided {
-                trip.push((slot.base, slot.slack, -1.0, 0, 0));
+                trip.push((slot.base, slot.slack, -1.0, Entry::Constant));
             }
-            trip.push((lower, slot.slack, -1.0, 0, 0));
+            trip.push((lower, slot.slack, -1.0, Entry::Constant));
         }
         for e in 0..ne {
-            trip.push((row_e + e, e_col + e, -1.0, 0, 0));
+            trip.push((row_e + e, e_col + e, -1.0, Entry::Constant));
         }
         trip.sort_by_key(|t| (t.1, t.0));
         let mut colptr = vec![0usize; n_var + 1];
@@ -264,16 +276,16 @@ impl Ocp {
         let mut nzval = Vec::with_capacity(trip.len());
         let mut pos_a = vec![usize::MAX; n * nx * nx];
         let mut pos_b = vec![usize::MAX; n * nx * NU];
-        for (i, &(r, c, v, tag, slot)) in trip.iter().enumerate() {
+        for (i, &(r, c, v, entry)) in trip.iter().enumerate() {
             colptr[c + 1] += 1;
             rowval.push(r);
             nzval.push(v);
-            match tag {
-                1 => pos_a[slot] = i,
-                2 => pos_b[slot] = i,
-                3 => slot_nz[slot].1 = i,
-                4 => slot_nz[slot].2 = i,
-                _ => {}
+            match entry {
+                Entry::A(k) => pos_a[k] = i,
+                Entry::B(k) => pos_b[k] = i,
+                Entry::SoftUpper(k) => slot_nz[k].1 = i,
+                Entry::SoftLower(k) => slot_nz[k].2 = i,
+                Entry::Constant => {}
             }
         }
         for c in 0..n_var {
@@ -498,7 +510,10 @@ impl Ocp {
         }
         let ok = match &mut self.solver {
             Some(s) => {
-                (!self.p_changed || s.update_P(&self.p.nzval).is_ok()) && s.update_A(&self.a.nzval).is_ok() && s.update_b(&self.b).is_ok() && s.update_q(&self.q).is_ok()
+                (!self.p_changed || s.update_P(&self.p.nzval).is_ok())
+                    && s.update_A(&self.a.nzval).is_ok()
+                    && s.update_b(&self.b).is_ok()
+                    && s.update_q(&self.q).is_ok()
             }
             None => false,
         };

@@ -48,7 +48,15 @@ impl SolveStats {
 
     /// A step that fell back to `status` (shifted plan or hover): one failure more than `self`.
     pub fn failed(&self, started: std::time::Instant, qp_iterations: u32, sqp_iterations: u32, status: Status) -> SolveStats {
-        SolveStats { solve_seconds: started.elapsed().as_secs_f64(), qp_seconds: 0.0, qp_iterations, sqp_iterations, status: status as u8, cost: 0.0, failures: self.failures + 1 }
+        SolveStats {
+            solve_seconds: started.elapsed().as_secs_f64(),
+            qp_seconds: 0.0,
+            qp_iterations,
+            sqp_iterations,
+            status: status as u8,
+            cost: 0.0,
+            failures: self.failures + 1,
+        }
     }
 }
 

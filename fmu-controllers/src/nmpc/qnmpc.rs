@@ -35,15 +35,14 @@
 //! Failure handling is the engine's: a failed QP applies the shifted plan, or hover thrust with
 //! zero torque when there is none.
 
-use std::time::Instant;
-
 use nalgebra::{DMatrix, UnitQuaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
-use super::ocp::{Layout, Ocp, QpStatus, SoftRow, NU, U};
-use super::plan::{Plan, SolveStats};
-use super::quat_model::{QuatModel, Xq, NQ};
-use super::{Mode, Status};
+use super::engine::{Attempt, Engine};
+use super::ocp::{Layout, QpStatus, SoftRow, NU, U};
+use super::plan::SolveStats;
+use super::quat_model::{ix, QuatModel, Xq, NQ};
+use super::Mode;
 use crate::attitude::{limited_thrust_and_attitude, TiltLimit};
 use crate::controller::{Command, CommandCache, InputLimits, Resume, SolveOnce, State};
 use crate::trajectory::Trajectory;
@@ -112,22 +111,14 @@ pub struct QnmpcStats {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Qnmpc {
     pub settings: QnmpcSettings,
-    #[serde(skip)]
-    ocp: Option<Ocp>,
-    plan: Plan<NQ>,
+    /// The OCP, the plan, the reference buffers and the fallback ([`super::engine`]).
+    pub engine: Engine<NQ>,
     /// Sign of the error quaternion (+1 or -1), kept on a tie.
     sign: f64,
     pub stats: QnmpcStats,
-    #[serde(skip)]
-    ys: Vec<Xq>,
-    #[serde(skip)]
-    urefs: Vec<U>,
+    /// The cost's output map `diag(I3, I3, s L(q_d*), I3)` (a buffer, rewritten per step).
     #[serde(skip)]
     output_map: Option<DMatrix<f64>>,
-    #[serde(skip)]
-    cache: CommandCache,
-    #[serde(skip)]
-    pub force_failure: bool,
 }
 
 /// `L(p)` with `p ⊗ q = L(p) q` (Hamilton, scalar first).
@@ -138,21 +129,16 @@ fn left_product(p: &Vector4<f64>) -> nalgebra::Matrix4<f64> {
 /// Write `diag(I3, I3, s L(q_d*), I3)` into `m`.
 fn fill_output_map(m: &mut DMatrix<f64>, qd: &Vector4<f64>, sign: f64) {
     m.fill(0.0);
-    for i in (0..6).chain(10..13) {
+    for i in (ix::POSITION..ix::QUATERNION).chain(ix::RATES..NQ) {
         m[(i, i)] = 1.0;
     }
     let l = left_product(&Vector4::new(qd[0], -qd[1], -qd[2], -qd[3])) * sign;
-    m.view_mut((6, 6), (4, 4)).copy_from(&l);
+    m.view_mut((ix::QUATERNION, ix::QUATERNION), (4, 4)).copy_from(&l);
 }
 
 impl QnmpcSettings {
     fn validate(&self) -> Result<(), String> {
-        let positive = [
-            ("h", self.h),
-            ("mass", self.model.mass),
-            ("v3_min", self.limit.v3_min),
-            ("tilt_max", self.limit.tilt_max),
-        ];
+        let positive = [("h", self.h), ("mass", self.model.mass), ("v3_min", self.limit.v3_min), ("tilt_max", self.limit.tilt_max)];
         if let Some((name, v)) = positive.iter().find(|(_, v)| !(v.is_finite() && *v > 0.0)) {
             return Err(format!("{name} must be finite and > 0, got {v}"));
         }
@@ -180,7 +166,8 @@ impl QnmpcSettings {
         let inputs = super::input_rows(&self.inputs);
         let mut c = vec![0.0; NQ];
         c[..3].fill(1.0);
-        let soft = self.obstacles.iter().map(|_| SoftRow { c: c.clone(), terminal_only: false, lower_only: true, l1: self.slack_l1, l2: self.slack_l2 }).collect();
+        let soft =
+            self.obstacles.iter().map(|_| SoftRow { c: c.clone(), terminal_only: false, lower_only: true, l1: self.slack_l1, l2: self.slack_l2 }).collect();
         let (a_pattern, b_pattern) = QuatModel::jacobian_pattern();
         Layout {
             nx: NQ,
@@ -217,35 +204,22 @@ pub fn desired_attitude(a: Vector3<f64>, psi: f64, mass: f64, limit: &TiltLimit)
     (thrust, d, UnitQuaternion::from_euler_angles(d.x, d.y, d.z))
 }
 
-impl QnmpcSettings {
-}
+impl QnmpcSettings {}
 
 impl Qnmpc {
     pub fn new(settings: QnmpcSettings) -> Result<Qnmpc, String> {
         settings.validate()?;
-        let ocp = Ocp::new(settings.layout())?;
-        let n = settings.horizon;
-        Ok(Qnmpc {
-            plan: Plan::new(n),
-            ocp: Some(ocp),
-            sign: 1.0,
-            stats: QnmpcStats::default(),
-            ys: vec![Xq::zeros(); n + 1],
-            urefs: vec![U::zeros(); n],
-            output_map: Some(DMatrix::zeros(NQ, NQ)),
-            cache: CommandCache::default(),
-            force_failure: false,
-            settings,
-        })
+        let engine = Engine::new(settings.layout(), settings.horizon)?;
+        Ok(Qnmpc { engine, sign: 1.0, stats: QnmpcStats::default(), output_map: Some(DMatrix::zeros(NQ, NQ)), settings })
     }
 
     fn measured(x: &State) -> Option<Xq> {
         let q = x.quat.try_normalize(1e-9)?;
         let mut v = Xq::zeros();
-        v.fixed_rows_mut::<3>(0).copy_from(&x.pos);
-        v.fixed_rows_mut::<3>(3).copy_from(&x.vel);
-        v.fixed_rows_mut::<4>(6).copy_from(&q);
-        v.fixed_rows_mut::<3>(10).copy_from(&x.body_rates);
+        v.fixed_rows_mut::<3>(ix::POSITION).copy_from(&x.pos);
+        v.fixed_rows_mut::<3>(ix::VELOCITY).copy_from(&x.vel);
+        v.fixed_rows_mut::<4>(ix::QUATERNION).copy_from(&q);
+        v.fixed_rows_mut::<3>(ix::RATES).copy_from(&x.body_rates);
         v.iter().all(|c| c.is_finite()).then_some(v)
     }
 
@@ -259,84 +233,92 @@ impl Qnmpc {
     }
 
     fn solve_at(&mut self, t: f64, state: &State, traj: &Trajectory) -> Command {
-        let started = Instant::now();
+        let attempt = self.engine.attempt();
         let s = &self.settings;
         let (_, desired, qd) = s.desired(state, traj, t);
         let Some(x0) = Self::measured(state) else {
-            return self.fallback(t, traj, state, started, desired, 0, 0);
+            return self.fallback(t, traj, state, desired, attempt);
         };
         let n = s.horizon;
         let qd = Vector4::new(qd.w, qd.i, qd.j, qd.k);
-        let qm = Vector4::new(x0[6], x0[7], x0[8], x0[9]);
+        let qm = x0.fixed_rows::<4>(ix::QUATERNION).into_owned();
         let qe = left_product(&Vector4::new(qd[0], -qd[1], -qd[2], -qd[3])) * qm;
         if qe[0].abs() > 1e-12 {
             self.sign = qe[0].signum();
         }
         let g = Vector3::new(0.0, 0.0, s.model.gravity);
-        // the buffers are not serialised (FMU state): sized here, allocated only once
-        self.ys.resize(n + 1, Xq::zeros());
-        self.urefs.resize(n, U::zeros());
+        let e = &mut self.engine;
+        e.buffers(n);
         for j in 0..=n {
             let r = traj.eval(t + j as f64 * s.h);
             let mut y = Xq::zeros();
-            y.fixed_rows_mut::<3>(0).copy_from(&r.pos);
-            y.fixed_rows_mut::<3>(3).copy_from(&r.vel);
-            y[6] = 1.0;
-            self.ys[j] = y;
+            y.fixed_rows_mut::<3>(ix::POSITION).copy_from(&r.pos);
+            y.fixed_rows_mut::<3>(ix::VELOCITY).copy_from(&r.vel);
+            y[ix::QUATERNION] = 1.0;
+            e.ys[j] = y;
             if j < n {
-                self.urefs[j] = U::new(s.model.mass * (r.acc + g).norm(), 0.0, 0.0, 0.0);
+                e.urefs[j] = U::new(s.model.mass * (r.acc + g).norm(), 0.0, 0.0, 0.0);
             }
         }
-        let mut ocp = match self.ocp.take() {
-            Some(o) => o,
-            None => match Ocp::new(s.layout()) {
-                Ok(o) => o,
-                Err(_) => return self.fallback(t, traj, state, started, desired, 0, 0),
-            },
+        let Some(mut ocp) = e.take_ocp(|| s.layout()) else {
+            return self.fallback(t, traj, state, desired, attempt);
         };
         let mut m = self.output_map.take().unwrap_or_else(|| DMatrix::zeros(NQ, NQ));
         fill_output_map(&mut m, &qd, self.sign);
         let mapped = ocp.set_output_map(&m);
         self.output_map = Some(m);
         if mapped.is_err() {
-            self.ocp = Some(ocp);
-            return self.fallback(t, traj, state, started, desired, 0, 0);
+            self.engine.put_ocp(ocp);
+            return self.fallback(t, traj, state, desired, attempt);
         }
+        let e = &mut self.engine;
         ocp.set_initial_state(x0.as_slice());
         for j in 0..=n {
-            ocp.set_target(j, self.ys[j].as_slice());
+            ocp.set_target(j, e.ys[j].as_slice());
         }
         for j in 0..n {
-            ocp.set_input_reference(j, &self.urefs[j]);
+            ocp.set_input_reference(j, &e.urefs[j]);
         }
-        self.plan.start(&x0, &self.urefs);
-        let max_iter = if s.mode == Mode::Rti { 1 } else { s.sqp_max_iter.max(1) };
         let (model, h) = (s.model, s.h);
-        let it = self.plan.iterate(&mut ocp, max_iter, s.sqp_tol, self.force_failure, |x, u| model.step(x, u, h), |ocp, plan| {
-            for j in 1..=n {
-                let p = plan.xs[j].fixed_rows::<3>(0).into_owned();
-                for (i, o) in s.obstacles.iter().enumerate() {
-                    let nrm = (p - o.centre).try_normalize(1e-9).or_else(|| (x0.fixed_rows::<3>(0) - o.centre).try_normalize(1e-9)).unwrap_or(Vector3::z());
-                    // before `first_stage` the row is kept but inactive: 1 m below the iterate
-                    let lo = if j < s.first_stage { nrm.dot(&p) - 1.0 } else { nrm.dot(&o.centre) + 0.5 * (s.vehicle_diameter + o.diameter) + s.eps + s.backoff };
-                    ocp.set_soft_row(j, i, |k| nrm[k], lo, f64::INFINITY);
+        let it = e.iterate(
+            &mut ocp,
+            &x0,
+            (s.mode, s.sqp_max_iter, s.sqp_tol),
+            |x, u| model.step(x, u, h),
+            |ocp, plan| {
+                for j in 1..=n {
+                    let p = plan.xs[j].fixed_rows::<3>(ix::POSITION).into_owned();
+                    for (i, o) in s.obstacles.iter().enumerate() {
+                        let nrm = (p - o.centre)
+                            .try_normalize(1e-9)
+                            .or_else(|| (x0.fixed_rows::<3>(ix::POSITION) - o.centre).try_normalize(1e-9))
+                            .unwrap_or(Vector3::z());
+                        // before `first_stage` the row is kept but inactive: 1 m below the iterate
+                        let lo = if j < s.first_stage {
+                            nrm.dot(&p) - 1.0
+                        } else {
+                            nrm.dot(&o.centre) + 0.5 * (s.vehicle_diameter + o.diameter) + s.eps + s.backoff
+                        };
+                        ocp.set_soft_row(j, i, |k| nrm[k], lo, f64::INFINITY);
+                    }
                 }
-            }
-        });
+            },
+        );
         let (max_slack, cost) = (ocp.max_slack(), ocp.objective);
-        self.ocp = Some(ocp);
+        self.engine.put_ocp(ocp);
         if it.status == QpStatus::Failed {
-            return self.fallback(t, traj, state, started, desired, it.qp_iterations, it.sqp_iterations);
+            return self.fallback(t, traj, state, desired, attempt.after(&it));
         }
         let s = &self.settings;
-        let (u0, speeds) = self.feasible(&self.plan.us[0]);
+        let plan = &self.engine.plan;
+        let (u0, speeds) = self.feasible(&plan.us[0]);
         let mut min_h = f64::INFINITY;
         let mut active = 0;
         for o in &s.obstacles {
             let r = 0.5 * (s.vehicle_diameter + o.diameter) + s.eps + s.backoff;
             let mut is_active = false;
             for j in s.first_stage..=n {
-                let d = (self.plan.xs[j].fixed_rows::<3>(0) - o.centre).norm() - 0.5 * (s.vehicle_diameter + o.diameter);
+                let d = (plan.xs[j].fixed_rows::<3>(ix::POSITION) - o.centre).norm() - 0.5 * (s.vehicle_diameter + o.diameter);
                 min_h = min_h.min(d);
                 is_active |= d + 0.5 * (s.vehicle_diameter + o.diameter) < r + 1e-3;
             }
@@ -344,26 +326,23 @@ impl Qnmpc {
         }
         let qe = qe * self.sign;
         self.stats = QnmpcStats {
-            solve: SolveStats::solved(started, &it, s.mode == Mode::Rti, cost, self.stats.solve.failures),
+            solve: SolveStats::solved(attempt.started, &it, s.mode == Mode::Rti, cost, self.stats.solve.failures),
             max_slack,
             clearance: s.clearance(&state.pos),
             min_clearance_horizon: min_h,
             active_obstacles: active,
             q_error: qe.into(),
             rotor_speeds: speeds,
-            predicted: self.plan.xs[1].into(),
+            predicted: plan.xs[1].into(),
         };
         Command { wrench: u0, reference: traj.eval(t), desired }
     }
 
-    fn fallback(&mut self, t: f64, traj: &Trajectory, state: &State, started: Instant, desired: Vector3<f64>, qp: u32, sqp: u32) -> Command {
-        if !self.plan.us[0].iter().all(|v| v.is_finite()) {
-            self.plan.valid = false;
-        }
-        let (u, status) = if self.plan.valid { (self.plan.us[0], Status::ShiftedPlan) } else { (self.settings.model.hover(), Status::Hover) };
+    fn fallback(&mut self, t: f64, traj: &Trajectory, state: &State, desired: Vector3<f64>, a: Attempt) -> Command {
+        let (u, status) = self.engine.fallback_input(self.settings.model.hover());
         let (u, speeds) = self.feasible(&u);
         self.stats = QnmpcStats {
-            solve: self.stats.solve.failed(started, qp, sqp, status),
+            solve: self.stats.solve.failed(a.started, a.qp_iterations, a.sqp_iterations, status),
             clearance: self.settings.clearance(&state.pos),
             rotor_speeds: speeds,
             ..self.stats
@@ -378,7 +357,7 @@ impl Resume for Qnmpc {
         if stored.sign != 1.0 && stored.sign != -1.0 {
             return Err(format!("stored state: the error-quaternion sign is {}", stored.sign));
         }
-        self.plan.resume(&stored.plan)?;
+        self.engine.resume(&stored.engine)?;
         self.sign = stored.sign;
         self.stats.solve.failures = stored.stats.solve.failures;
         Ok(())
@@ -391,13 +370,13 @@ impl SolveOnce for Qnmpc {
     }
 
     fn cache(&mut self) -> &mut CommandCache {
-        &mut self.cache
+        self.engine.cache()
     }
 
     /// Shift the plan by one stage (warm start of the next linearisation).
     fn after_step(&mut self) {
         let (model, h) = (self.settings.model, self.settings.h);
-        self.plan.shift(|x, u| model.step(x, u, h));
+        self.engine.shift(|x, u| model.step(x, u, h));
     }
 }
 

@@ -30,6 +30,18 @@ use super::ocp::{NU, U};
 pub const NQ: usize = 13;
 pub type Xq = SVector<f64, NQ>;
 
+/// Where each block of the state `x` starts.
+pub mod ix {
+    /// Position `xi` (3).
+    pub const POSITION: usize = 0;
+    /// Velocity `v` (3).
+    pub const VELOCITY: usize = 3;
+    /// Quaternion `q0..q3` (4).
+    pub const QUATERNION: usize = 6;
+    /// Body rates `Omega` (3).
+    pub const RATES: usize = 10;
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct QuatModel {
     /// kg
@@ -49,10 +61,10 @@ fn skew(w: &Vector3<f64>) -> Matrix3<f64> {
 impl Dynamics<NQ> for QuatModel {
     fn f(&self, x: &Xq, u: &U) -> Xq {
         let (m, j) = (self.mass, self.inertia);
-        let q = Vector4::new(x[6], x[7], x[8], x[9]);
-        let w = Vector3::new(x[10], x[11], x[12]);
+        let q = x.fixed_rows::<4>(ix::QUATERNION).into_owned();
+        let w = x.fixed_rows::<3>(ix::RATES).into_owned();
         let re3 = Vector3::new(2.0 * (q[1] * q[3] + q[0] * q[2]), 2.0 * (q[2] * q[3] - q[0] * q[1]), 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]));
-        let v = Vector3::new(x[3], x[4], x[5]);
+        let v = x.fixed_rows::<3>(ix::VELOCITY).into_owned();
         let acc = re3 * (u[0] / m) - self.drag.component_mul(&v) / m - Vector3::new(0.0, 0.0, self.gravity);
         let qd = 0.5
             * Vector4::new(
@@ -73,8 +85,8 @@ impl Dynamics<NQ> for QuatModel {
 
     fn jacobians(&self, x: &Xq, u: &U) -> (SMatrix<f64, NQ, NQ>, SMatrix<f64, NQ, NU>) {
         let (m, j) = (self.mass, self.inertia);
-        let q = [x[6], x[7], x[8], x[9]];
-        let w = Vector3::new(x[10], x[11], x[12]);
+        let q = [x[ix::QUATERNION], x[ix::QUATERNION + 1], x[ix::QUATERNION + 2], x[ix::QUATERNION + 3]];
+        let w = x.fixed_rows::<3>(ix::RATES).into_owned();
         let t = u[0];
         let mut a = SMatrix::<f64, NQ, NQ>::zeros();
         let mut b = SMatrix::<f64, NQ, NU>::zeros();
@@ -154,7 +166,7 @@ mod tests {
 
     fn random_point(seed: &mut u64) -> (Xq, U) {
         let mut x = Xq::from_fn(|_, _| 2.0 * test_random(seed));
-        let q = Vector4::new(x[6], x[7], x[8], x[9]).normalize();
+        let q = x.fixed_rows::<4>(ix::QUATERNION).into_owned().normalize();
         x.fixed_rows_mut::<4>(6).copy_from(&q);
         (x, U::new(5.0 + test_random(seed), test_random(seed), test_random(seed), test_random(seed)))
     }

@@ -110,25 +110,24 @@ fn a_failed_qp_falls_back_and_says_so() {
     let mut c = Nmpc::new(settings(Mode::Rti)).unwrap();
     let tr = Trajectory::new(Shape::Line);
     let x = state_at(Vector3::new(1.0, 1.0, 1.0), Vector3::new(0.0, 0.0, std::f64::consts::PI / 3.0));
-    c.force_failure = true;
+    c.engine.force_failure = true;
     let cmd = c.command(0.0, &x, &tr);
     assert_eq!(c.stats.solve.status, Status::Hover as u8);
     assert_eq!(cmd.wrench, c.settings.model.hover());
     assert_eq!(c.stats.solve.failures, 1);
     c.advance(0.0, 0.01, &x, &tr);
-    c.force_failure = false;
+    c.engine.force_failure = false;
     let _ = c.command(0.01, &x, &tr);
     assert_eq!(c.stats.solve.status, Status::Solved as u8);
     c.advance(0.01, 0.01, &x, &tr);
-    c.force_failure = true;
+    c.engine.force_failure = true;
     let cmd = c.command(0.02, &x, &tr);
     assert_eq!(c.stats.solve.status, Status::ShiftedPlan as u8);
     assert_eq!(c.stats.solve.failures, 2);
     assert!(cmd.wrench.iter().all(|v| v.is_finite()));
 }
 
-
-fn timing(label: &str, samples: &mut Vec<f64>) {
+fn timing(label: &str, samples: &mut [f64]) {
     samples.sort_by(f64::total_cmp);
     let p = |q: f64| samples[((samples.len() - 1) as f64 * q).round() as usize] * 1e3;
     println!("{label}: solve median {:.3} ms, p95 {:.3} ms, p99 {:.3} ms, max {:.3} ms", p(0.5), p(0.95), p(0.99), p(1.0));
@@ -139,7 +138,14 @@ fn closed_loop(mode: Mode, seconds: f64) -> (crate::closed_loop_tests::Trace, Ve
     let mut c = Nmpc::new(settings(mode)).unwrap();
     let tr = Trajectory::new(Shape::Helix);
     let trace = fly(&mut c, &tr, &initial_ch3(), seconds, true, &|c: &Nmpc, _, _| {
-        [c.stats.solve.solve_seconds, c.stats.solve.status as f64, c.stats.solve.qp_iterations as f64, c.stats.solve.sqp_iterations as f64, c.stats.max_slack, 0.0]
+        [
+            c.stats.solve.solve_seconds,
+            c.stats.solve.status as f64,
+            c.stats.solve.qp_iterations as f64,
+            c.stats.solve.sqp_iterations as f64,
+            c.stats.max_slack,
+            0.0,
+        ]
     });
     let times: Vec<f64> = trace.surfaces.iter().map(|s| s[0]).collect();
     (trace, times, c)
@@ -172,7 +178,6 @@ fn nmpc_runs_are_deterministic() {
     assert_eq!(a.wrench, b.wrench);
 }
 
-
 pub fn psmc_settings(mode: Mode) -> NmpcSettings {
     NmpcSettings {
         cost: Cost::Sliding {
@@ -204,8 +209,6 @@ fn psmc_tracks_the_helix_within_the_rotor_limits() {
         assert!(v.is_feasible(w), "psmc: command {w:?} outside the rotor set");
     }
 }
-
-
 
 /// Counts heap allocations per thread, for the no-allocation test below.
 pub(crate) mod counting_allocator {

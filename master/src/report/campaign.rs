@@ -95,7 +95,12 @@ impl Campaign {
     pub fn thesis_gains(controller: &str) -> Result<Vec<(String, Value)>, String> {
         let t: toml::Table = toml::from_str(THESIS_GAINS).map_err(|e| format!("thesis_gains.toml: {e}"))?;
         let table = t.get(controller).and_then(|v| v.as_table()).ok_or_else(|| format!("thesis_gains.toml has no table [{controller}]"))?;
-        table.iter().map(|(k, v)| v.as_float().map(|x| (format!("ctrl.{k}"), Value::Float(x))).ok_or_else(|| format!("thesis_gains.toml: [{controller}] {k} is not a number"))).collect()
+        table
+            .iter()
+            .map(|(k, v)| {
+                v.as_float().map(|x| (format!("ctrl.{k}"), Value::Float(x))).ok_or_else(|| format!("thesis_gains.toml: [{controller}] {k} is not a number"))
+            })
+            .collect()
     }
 
     /// Every run, in the campaign's order.

@@ -79,7 +79,8 @@ fn extra_figures(s: &Series, scn: &Scenario) -> Extra {
     x.failures = s.get("ctrl.failures").and_then(|v| v.last().copied()).unwrap_or(0.0);
     let m = &scn.metrics;
     let col = |names: &[String]| -> Option<Vec<&[f64]>> { names.iter().map(|n| s.get(n)).collect() };
-    let tilt: Option<Vec<f64>> = col(&m.attitude).filter(|a| a.len() == 3).map(|a| (0..s.time.len()).map(|k| (a[0][k].cos() * a[1][k].cos()).clamp(-1.0, 1.0).acos()).collect());
+    let tilt: Option<Vec<f64>> =
+        col(&m.attitude).filter(|a| a.len() == 3).map(|a| (0..s.time.len()).map(|k| (a[0][k].cos() * a[1][k].cos()).clamp(-1.0, 1.0).acos()).collect());
     if let Some(tilt) = &tilt {
         x.tilt_settled = settled(&s.time, |k| tilt[k] >= 2f64.to_radians());
     }
@@ -94,7 +95,10 @@ fn extra_figures(s: &Series, scn: &Scenario) -> Extra {
         x.altitude_loss = p[2].iter().map(|z| z0 - z).fold(0.0, f64::max);
         if scn.name == "ch4-mismatch" {
             let in_window = |t: f64| (40.0 - 1e-9..50.0 - 1e-9).contains(&t);
-            let max_tilt = tilt.as_ref().map(|tl| s.time.iter().zip(tl).filter(|(t, _)| in_window(**t)).map(|(_, a)| a.to_degrees()).fold(0.0, f64::max)).unwrap_or(f64::NAN);
+            let max_tilt = tilt
+                .as_ref()
+                .map(|tl| s.time.iter().zip(tl).filter(|(t, _)| in_window(**t)).map(|(_, a)| a.to_degrees()).fold(0.0, f64::max))
+                .unwrap_or(f64::NAN);
             let worst = s.time.iter().zip(&err).filter(|(t, _)| **t >= 40.0 - 1e-9).map(|(_, e)| *e).fold(0.0, f64::max);
             let after: Vec<(f64, f64)> = s.time.iter().copied().zip(err.iter().copied()).filter(|(t, _)| *t >= 50.0 - 1e-9).collect();
             let back = match after.iter().rposition(|(_, e)| !(*e < 0.1)) {
@@ -117,8 +121,13 @@ fn run_case(case: Case, fmu_dir: Option<&Path>, out: &Path) -> Done {
         let run = crate::runner::execute(&scn, &opts, &keep)?;
         let mut solve = run.series.get("ctrl.solve_time").map(|v| v[1..].to_vec()).unwrap_or_default();
         solve.sort_by(f64::total_cmp);
-        std::fs::write(dir.join("metrics.json"), serde_json::to_string_pretty(&run.metrics).map_err(|e| e.to_string())? + "\n").map_err(|e| format!("{}: {e}", dir.display()))?;
-        let title = if case.variant.is_empty() { format!("{} with {}", case.scenario, case.controller) } else { format!("{} with {} ({})", case.scenario, case.controller, case.variant) };
+        std::fs::write(dir.join("metrics.json"), serde_json::to_string_pretty(&run.metrics).map_err(|e| e.to_string())? + "\n")
+            .map_err(|e| format!("{}: {e}", dir.display()))?;
+        let title = if case.variant.is_empty() {
+            format!("{} with {}", case.scenario, case.controller)
+        } else {
+            format!("{} with {} ({})", case.scenario, case.controller, case.variant)
+        };
         crate::plots::study_plots(&run, &scn.metrics, &title, &dir)?;
         Ok(Figures { extra: extra_figures(&run.series, &scn), metrics: run.metrics, solve })
     })();
@@ -182,7 +191,12 @@ fn monte_carlo(campaign: &Campaign, fmu_dir: Option<&Path>, out: &Path, seeds: &
         let scn = Scenario::load(&mc.scenario)?;
         let name = if mc.variant.is_empty() { mc.scenario.clone() } else { format!("{}-{}", mc.scenario, mc.variant) };
         eprintln!("report: Monte Carlo {name}, {} seeds x {} controllers", seeds.len(), scn.controllers.len());
-        let base = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), minimal_record: true, set: mc.set.iter().map(|(k, v)| (k.clone(), v.clone())).collect(), ..Default::default() };
+        let base = RunOptions {
+            fmu_dir: fmu_dir.map(Path::to_path_buf),
+            minimal_record: true,
+            set: mc.set.iter().map(|(k, v)| (k.clone(), v.clone())).collect(),
+            ..Default::default()
+        };
         let runs = crate::sweep::sweep(&scn, &base, seeds, &scn.controllers, "ctrl", jobs)?;
         crate::sweep::write_table(&dir.join(format!("{name}.csv")), &mc.scenario, &runs)?;
         let mut boxes = Vec::new();

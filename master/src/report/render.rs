@@ -158,7 +158,13 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
         }
         seen.push(&case.scenario);
         let s = Scenario::load(&case.scenario)?;
-        let _ = writeln!(w, "| `{}` | {} | {} |", s.name, s.description.replace('|', "\\|"), s.deviations.iter().map(|d| format!("• {d}")).collect::<Vec<_>>().join("<br>").replace('|', "\\|"));
+        let _ = writeln!(
+            w,
+            "| `{}` | {} | {} |",
+            s.name,
+            s.description.replace('|', "\\|"),
+            s.deviations.iter().map(|d| format!("• {d}")).collect::<Vec<_>>().join("<br>").replace('|', "\\|")
+        );
     }
 
     // ---------------------------------------------------------------- gains
@@ -180,7 +186,9 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
     let _ = writeln!(w, "\n## Table 3.2 (ch3-robust): RMSE% under mass/inertia steps, force and torque steps and Dryden wind\n");
     let _ = writeln!(w, "| trajectory | controller | verdict | x% | y% | z% | psi% | thesis x% | y% | z% | psi% | PRMSE cm | ARMSE deg | plots |");
     let _ = writeln!(w, "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
-    for (traj, s) in [("line", "ch3-robust-line"), ("helix", "ch3-robust-helix"), ("spiral", "ch3-robust-spiral"), ("line, 0.25 N.m steps", "ch3-robust-line-inside")] {
+    for (traj, s) in
+        [("line", "ch3-robust-line"), ("helix", "ch3-robust-helix"), ("spiral", "ch3-robust-spiral"), ("line, 0.25 N.m steps", "ch3-robust-line-inside")]
+    {
         for c in ["smc", "ibc", "nmpc", "pid"] {
             let th = campaign.thesis.table_3_2.iter().find(|r| r.0 == traj && r.1 == c).map(|r| [r.2, r.3, r.4, r.5]);
             let ths = th.map(|v| v.iter().map(|x| format!("{x:.4}")).collect::<Vec<_>>()).unwrap_or_else(|| vec!["–".into(); 4]);
@@ -228,11 +236,24 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
     let _ = writeln!(w, "| case | controller | verdict | CSE | CEE | time ms | PRMSE cm | ARMSE deg |");
     let _ = writeln!(w, "|---|---|---|---|---|---|---|---|");
     let t33 = campaign.table_3_3()?;
-    for (case, label, s) in [("without", "without, from rest", "ch3-compare-line"), ("without", "without, on the reference", "ch3-compare-line-on-reference"), ("with", "with", "ch3-robust-line")] {
+    for (case, label, s) in [
+        ("without", "without, from rest", "ch3-compare-line"),
+        ("without", "without, on the reference", "ch3-compare-line-on-reference"),
+        ("with", "with", "ch3-robust-line"),
+    ] {
         for c in ["ibc", "smc", "nmpc", "pid"] {
             if label != "without, on the reference" {
                 if let Some(r) = t33.iter().find(|r| r.case == case && r.controller == c) {
-                    let _ = writeln!(w, "| {case} | {} (thesis) | | {} | {} | {} | {} | {} |", c.to_uppercase(), sci(&r.cse), sci(&r.cee), r.time_ms, r.prmse_cm, r.armse_deg);
+                    let _ = writeln!(
+                        w,
+                        "| {case} | {} (thesis) | | {} | {} | {} | {} | {} |",
+                        c.to_uppercase(),
+                        sci(&r.cse),
+                        sci(&r.cee),
+                        r.time_ms,
+                        r.prmse_cm,
+                        r.armse_deg
+                    );
                 }
             }
             if let Some(m) = met(done, s, c, "") {
@@ -277,7 +298,16 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
         } else {
             "no"
         };
-        let _ = writeln!(w, "| {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {rt} |", d.case.scenario, d.case.controller.to_uppercase(), p(50.0), p(95.0), p(99.0), p(100.0));
+        let _ = writeln!(
+            w,
+            "| {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {rt} |",
+            d.case.scenario,
+            d.case.controller.to_uppercase(),
+            p(50.0),
+            p(95.0),
+            p(99.0),
+            p(100.0)
+        );
     }
 
     // ---------------------------------------------------------------- Monte Carlo
@@ -289,7 +319,10 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
             seeds.first().copied().unwrap_or(0),
             seeds.last().copied().unwrap_or(0) + 1
         );
-        let _ = writeln!(w, "| scenario | controller | ok / lost / failed | PRMSE cm median / p95 | ARMSE deg median / p95 | samples over the limits median / p95 | box plot |");
+        let _ = writeln!(
+            w,
+            "| scenario | controller | ok / lost / failed | PRMSE cm median / p95 | ARMSE deg median / p95 | samples over the limits median / p95 | box plot |"
+        );
         let _ = writeln!(w, "|---|---|---|---|---|---|---|");
         for r in mc {
             let name = if r.variant.is_empty() { r.scenario.clone() } else { format!("{}-{}", r.scenario, r.variant) };
@@ -318,7 +351,11 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
 }
 
 /// The three actuator settings of the chapter-4 comparison: (variant, label).
-const SETTINGS: [(&str, &str); 3] = [("", "ideal actuators, thesis formulation"), ("saturated", "rotor saturation, thesis formulation"), ("rotor-set", "rotor saturation, commands in the rotor set")];
+const SETTINGS: [(&str, &str); 3] = [
+    ("", "ideal actuators, thesis formulation"),
+    ("saturated", "rotor saturation, thesis formulation"),
+    ("rotor-set", "rotor saturation, commands in the rotor set"),
+];
 
 fn cell(m: Option<&Metrics>) -> String {
     match m {
@@ -379,7 +416,8 @@ fn mismatch(w: &mut String, done: &[Done], v: &vehicle::Vehicle) {
             let d = find(done, "ch4-mismatch", c, variant);
             match fig(done, "ch4-mismatch", c, variant).and_then(|f| f.extra.bias.map(|b| (f, b))) {
                 Some((f, (tilt, worst, back))) => {
-                    let _ = writeln!(w, "| {} | {label} | {} | {tilt:.1} | {} | {} |", c.to_uppercase(), verdict_of(&f.metrics), num(Some(worst), 3), secs(back));
+                    let _ =
+                        writeln!(w, "| {} | {label} | {} | {tilt:.1} | {} | {} |", c.to_uppercase(), verdict_of(&f.metrics), num(Some(worst), 3), secs(back));
                 }
                 None => {
                     let _ = writeln!(w, "| {} | {label} | {} | | | |", c.to_uppercase(), verdict(d));
@@ -422,14 +460,22 @@ fn qnmpc_section(w: &mut String, done: &[Done]) {
     );
     let _ = writeln!(w, "| run | verdict | PRMSE cm | ARMSE deg | error after 5 s: RMS / worst mm | smallest clearance m (eps 0.05) | rotor speeds rad/s (limit [0, 600]) | failed solves | solve median / p99 ms | plots |");
     let _ = writeln!(w, "|---|---|---|---|---|---|---|---|---|---|");
-    for (s, v, label) in [("ch4-qnmpc", "", "ch4-qnmpc (mass/inertia varying)"), ("ch4-qnmpc-nominal", "", "ch4-qnmpc-nominal"), ("ch4-qnmpc-nominal", "no-obstacles", "nominal, no obstacles")] {
+    for (s, v, label) in [
+        ("ch4-qnmpc", "", "ch4-qnmpc (mass/inertia varying)"),
+        ("ch4-qnmpc-nominal", "", "ch4-qnmpc-nominal"),
+        ("ch4-qnmpc-nominal", "no-obstacles", "nominal, no obstacles"),
+    ] {
         let d = find(done, s, "qnmpc", v);
         match d.and_then(|d| d.result.as_ref().ok().map(|f| (d, f))) {
             Some((d, f)) => {
                 let (m, x) = (&f.metrics, &f.extra);
                 let p = |q: f64| if f.solve.is_empty() { f64::NAN } else { percentile(&f.solve, q) * 1e3 };
                 let plots = if v.is_empty() {
-                    ["obstacles_3d.svg", "obstacles_top.svg", "obstacles_side.svg", "clearance.svg", "quaternion_error.svg", "rotor_speeds.svg", "position.svg"].iter().map(|f| link(&d.case, f)).collect::<Vec<_>>().join(" ")
+                    ["obstacles_3d.svg", "obstacles_top.svg", "obstacles_side.svg", "clearance.svg", "quaternion_error.svg", "rotor_speeds.svg", "position.svg"]
+                        .iter()
+                        .map(|f| link(&d.case, f))
+                        .collect::<Vec<_>>()
+                        .join(" ")
                 } else {
                     [link(&d.case, "trajectory_3d.svg"), link(&d.case, "position.svg")].join(" ")
                 };
@@ -463,7 +509,10 @@ fn qnmpc_section(w: &mut String, done: &[Done]) {
         w,
         "Scenario `recovery`: at rest at the line's setpoint (1, 1, 1), heading pi/3, real motors limited to 600 rad/s, 5 s; both controllers limit their commands to the same rotor set. The quaternion NMPC (no obstacles) against the Euler-model NMPC of §7.2 (its soft |phi|, |theta| <= 80° bound is violated at the start and paid for with slack). Settled: the time after which the tilt stays below 2° and the position error below 1 cm (\"never\": not by the end of the run). The tilt criterion of a lost vehicle is off in this scenario.\n"
     );
-    let _ = writeln!(w, "| start | controller | verdict | tilt < 2° after s | position < 1 cm after s | largest altitude loss m | final error m | failed solves | plots |");
+    let _ = writeln!(
+        w,
+        "| start | controller | verdict | tilt < 2° after s | position < 1 cm after s | largest altitude loss m | final error m | failed solves | plots |"
+    );
     let _ = writeln!(w, "|---|---|---|---|---|---|---|---|---|");
     let starts = ["pitch-85", "pitch-89", "tilt-120", "tilt-150", "upside-down"];
     let name = |c: &str| if c == "qnmpc" { "quaternion NMPC" } else { "Euler NMPC" };
@@ -539,19 +588,29 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
         .flatten()
         .map(|m| m.limit_violations.as_ref().map_or(0, |x| x.count))
         .sum();
-    let rotor_outside: u64 = ["ch4-nominal", "ch4-wind", "ch4-mismatch"].iter().flat_map(|s| ["nmpc", "psmc"].map(|c| met(done, s, c, ""))).flatten().map(|m| m.rotor_saturation.as_ref().map_or(0, |x| x.count)).sum();
+    let rotor_outside: u64 = ["ch4-nominal", "ch4-wind", "ch4-mismatch"]
+        .iter()
+        .flat_map(|s| ["nmpc", "psmc"].map(|c| met(done, s, c, "")))
+        .flatten()
+        .map(|m| m.rotor_saturation.as_ref().map_or(0, |x| x.count))
+        .sum();
     let lost_on_rotors: Vec<String> = ["ch4-nominal", "ch4-wind", "ch4-mismatch"]
         .iter()
         .flat_map(|s| ["nmpc", "psmc"].map(move |c| (*s, c)))
         .filter(|(s, c)| !ok(s, c, "saturated"))
         .map(|(s, c)| format!("{} in {s}", c.to_uppercase()))
         .collect();
-    let kept_rotor_set = ["ch4-nominal", "ch4-wind", "ch4-mismatch"].iter().flat_map(|s| ["nmpc", "psmc"].map(|c| met(done, s, c, "rotor-set"))).flatten().all(|m| m.rotor_saturation.as_ref().is_some_and(|x| x.count == 0));
+    let kept_rotor_set = ["ch4-nominal", "ch4-wind", "ch4-mismatch"]
+        .iter()
+        .flat_map(|s| ["nmpc", "psmc"].map(|c| met(done, s, c, "rotor-set")))
+        .flatten()
+        .all(|m| m.rotor_saturation.as_ref().is_some_and(|x| x.count == 0));
     let mut effort = Vec::new();
     let mut nmpc_lowest = 0;
     for s in ["ch3-compare-line", "ch4-nominal", "ch4-wind"] {
         let cee = |m: &Metrics| m.cee.as_ref().map(|v| v.iter().skip(1).sum::<f64>()).unwrap_or(f64::NAN);
-        let mut r: Vec<(String, f64)> = ["ibc", "smc", "dsmc", "nmpc", "psmc", "pid"].iter().filter_map(|c| met(done, s, c, "").map(|m| (c.to_uppercase(), cee(m)))).collect();
+        let mut r: Vec<(String, f64)> =
+            ["ibc", "smc", "dsmc", "nmpc", "psmc", "pid"].iter().filter_map(|c| met(done, s, c, "").map(|m| (c.to_uppercase(), cee(m)))).collect();
         r.sort_by(|a, b| a.1.total_cmp(&b.1));
         if let Some((c, x)) = r.first() {
             nmpc_lowest += usize::from(c == "NMPC");
@@ -567,8 +626,12 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
         if nmpc_lowest == effort.len() { "confirmed" } else { "not confirmed" }
     );
     // 3. DSMC
-    let dsmc_box: Vec<String> = ["ch4-nominal", "ch4-wind", "ch4-mismatch"].iter().filter_map(|s| met(done, s, "dsmc", "").map(|m| format!("{s} {}", m.limit_violations.as_ref().map_or(0, |x| x.count)))).collect();
-    let sat_verdicts: Vec<String> = ["ch4-nominal", "ch4-wind", "ch4-mismatch"].iter().map(|s| format!("{s} {}", verdict(find(done, s, "dsmc", "saturated")))).collect();
+    let dsmc_box: Vec<String> = ["ch4-nominal", "ch4-wind", "ch4-mismatch"]
+        .iter()
+        .filter_map(|s| met(done, s, "dsmc", "").map(|m| format!("{s} {}", m.limit_violations.as_ref().map_or(0, |x| x.count))))
+        .collect();
+    let sat_verdicts: Vec<String> =
+        ["ch4-nominal", "ch4-wind", "ch4-mismatch"].iter().map(|s| format!("{s} {}", verdict(find(done, s, "dsmc", "saturated")))).collect();
     let wind_lost = !ok("ch4-wind", "dsmc", "saturated");
     let _ = writeln!(
         w,
@@ -622,7 +685,17 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
     if !mc.is_empty() {
         let parts: Vec<String> = mc
             .iter()
-            .map(|r| format!("{}{} {}: {} of {} ok, PRMSE median {} cm", r.scenario, if r.variant.is_empty() { String::new() } else { format!(" ({})", r.variant) }, r.controller, r.ok, r.runs, num(Some(r.prmse.0), 2)))
+            .map(|r| {
+                format!(
+                    "{}{} {}: {} of {} ok, PRMSE median {} cm",
+                    r.scenario,
+                    if r.variant.is_empty() { String::new() } else { format!(" ({})", r.variant) },
+                    r.controller,
+                    r.ok,
+                    r.runs,
+                    num(Some(r.prmse.0), 2)
+                )
+            })
             .collect();
         let _ = writeln!(w, "- **Over the Monte-Carlo seeds.** {}.", parts.join("; "));
     }

@@ -5,8 +5,9 @@
 use nalgebra::{UnitQuaternion, Vector3};
 
 use super::*;
-use crate::controller::Controller;
 use crate::closed_loop_tests::{fly_with, Flight, Trace};
+use crate::controller::Controller;
+use crate::nmpc::Status;
 use crate::trajectory::{Shape, Trajectory};
 use fmu_plant::plant::Initial;
 
@@ -28,7 +29,14 @@ fn no_obstacles() -> QnmpcSettings {
 
 fn figures(c: &Qnmpc, _t: f64, _x: &State) -> [f64; 6] {
     let s = &c.stats;
-    [s.solve.solve_seconds, s.rotor_speeds.iter().copied().fold(0.0, f64::max), s.rotor_speeds.iter().copied().fold(f64::INFINITY, f64::min), s.solve.status as f64, s.max_slack, s.solve.failures as f64]
+    [
+        s.solve.solve_seconds,
+        s.rotor_speeds.iter().copied().fold(0.0, f64::max),
+        s.rotor_speeds.iter().copied().fold(f64::INFINITY, f64::min),
+        s.solve.status as f64,
+        s.max_slack,
+        s.solve.failures as f64,
+    ]
 }
 
 fn run(settings: QnmpcSettings, shape: Shape, init: &Initial, seconds: f64, scales: Option<&dyn Fn(f64) -> (f64, f64)>) -> (Trace, Qnmpc) {
@@ -78,7 +86,11 @@ fn settle_times(tr: &Trace, tilt: f64, err: f64) -> (f64, f64) {
 fn recovers_from_attitudes_near_and_past_the_euler_singularity() {
     let psi = std::f64::consts::FRAC_PI_3;
     let deg = std::f64::consts::PI / 180.0;
-    for (name, angles) in [("pitch 85°", Vector3::new(0.0, 85.0 * deg, psi)), ("pitch 89°", Vector3::new(0.0, 89.0 * deg, psi)), ("tilt 120°", Vector3::new(120.0 * deg, 0.0, psi))] {
+    for (name, angles) in [
+        ("pitch 85°", Vector3::new(0.0, 85.0 * deg, psi)),
+        ("pitch 89°", Vector3::new(0.0, 89.0 * deg, psi)),
+        ("tilt 120°", Vector3::new(120.0 * deg, 0.0, psi)),
+    ] {
         let (tr, c) = run(no_obstacles(), Shape::Line, &at_hover_point(angles), 5.0, None);
         let (t_tilt, t_pos) = settle_times(&tr, 2.0 * deg, 0.01);
         let drop = tr.pos.iter().map(|p| 1.0 - p.z).fold(0.0, f64::max);
@@ -125,7 +137,12 @@ fn avoids_the_thesis_obstacles_with_the_clearance_and_within_the_rotor_limits() 
 
 #[test]
 fn tracks_the_eight_without_obstacles() {
-    let init = Initial { position: Vector3::new(0.0, 0.8, 0.0), velocity: Vector3::zeros(), angles: Vector3::new(0.0, 0.0, std::f64::consts::PI), rates: Vector3::zeros() };
+    let init = Initial {
+        position: Vector3::new(0.0, 0.8, 0.0),
+        velocity: Vector3::zeros(),
+        angles: Vector3::new(0.0, 0.0, std::f64::consts::PI),
+        rates: Vector3::zeros(),
+    };
     let (tr, c) = run(no_obstacles(), Shape::Eight, &init, 40.0, None);
     let late: Vec<f64> = tr.t.iter().zip(&tr.error).filter(|(t, _)| **t >= 5.0).map(|(_, e)| *e).collect();
     let rms = (late.iter().map(|e| e * e).sum::<f64>() / late.len() as f64).sqrt();
@@ -139,20 +156,20 @@ fn a_failed_qp_falls_back_to_hover_thrust_then_to_the_shifted_plan() {
     let mut c = Qnmpc::new(no_obstacles()).unwrap();
     let tr = Trajectory::new(Shape::Line);
     let x = State { pos: Vector3::new(1.0, 1.0, 1.0), quat: nalgebra::Vector4::new(1.0, 0.0, 0.0, 0.0), ..Default::default() };
-    c.force_failure = true;
+    c.engine.force_failure = true;
     let cmd = c.command(0.0, &x, &tr);
     assert_eq!(c.stats.solve.status, Status::Hover as u8);
     assert!((cmd.wrench - c.settings.model.hover()).amax() < 1e-12);
     c.advance(0.0, 0.01, &x, &tr);
-    c.force_failure = false;
+    c.engine.force_failure = false;
     c.command(0.01, &x, &tr);
     assert_eq!(c.stats.solve.status, Status::Solved as u8);
     c.advance(0.01, 0.01, &x, &tr);
-    c.force_failure = true;
+    c.engine.force_failure = true;
     c.command(0.02, &x, &tr);
     assert_eq!((c.stats.solve.status, c.stats.solve.failures), (Status::ShiftedPlan as u8, 2));
     // a degenerate quaternion is a failure too, not a NaN
-    c.force_failure = false;
+    c.engine.force_failure = false;
     let bad = State { quat: nalgebra::Vector4::zeros(), ..x };
     let cmd = c.command(0.03, &bad, &tr);
     assert!(cmd.wrench.iter().all(|v| v.is_finite()));
@@ -200,4 +217,3 @@ fn the_per_step_path_allocates_only_inside_clarabel() {
     assert_eq!(c.stats.solve.failures, 0);
     assert!(counted <= qps, "{counted} allocations in steps 2..60 for {qps} QPs");
 }
-

@@ -88,10 +88,8 @@ fn levels(g: &Graph<'_>) -> Result<(Vec<usize>, Vec<usize>), String> {
                     Mark::Active => {
                         // the cycle is the part of the stack from p to the top
                         let start = stack.iter().position(|(n, _)| *n == p).unwrap_or(0);
-                        let mut names: Vec<String> = stack[start..]
-                            .iter()
-                            .map(|(n, _)| if *n < ng { (g.name)(g.gets[*n].0) } else { (g.name)(g.sets[*n - ng].0) })
-                            .collect();
+                        let mut names: Vec<String> =
+                            stack[start..].iter().map(|(n, _)| if *n < ng { (g.name)(g.gets[*n].0) } else { (g.name)(g.sets[*n - ng].0) }).collect();
                         names.reverse();
                         names.push(names[0].clone());
                         return Err(format!("algebraic loop: {}", names.join(" -> ")));
@@ -175,10 +173,7 @@ mod tests {
         let graph = Graph { gets, sets, feedthrough: &ft, name: &name, vr: &|v: VarId| v.1 as u32 };
         let ops = build(&graph, Order::GaussSeidel).unwrap();
         let seq: Vec<(usize, Dir, usize)> = ops.iter().map(|o| (o.slave, o.dir, o.level)).collect();
-        assert_eq!(
-            seq,
-            vec![(0, Dir::Get, 0), (1, Dir::Set, 1), (1, Dir::Get, 2), (2, Dir::Set, 3), (2, Dir::Get, 4), (0, Dir::Set, 5)]
-        );
+        assert_eq!(seq, vec![(0, Dir::Get, 0), (1, Dir::Set, 1), (1, Dir::Get, 2), (2, Dir::Set, 3), (2, Dir::Get, 4), (0, Dir::Set, 5)]);
         let jacobi = build(&graph, Order::Jacobi).unwrap();
         assert!(jacobi.iter().take(3).all(|o| o.dir == Dir::Get));
         assert!(jacobi.iter().skip(3).all(|o| o.dir == Dir::Set));

@@ -5,7 +5,7 @@
 //!   (never a crash at the first call).
 //! - Statuses come back as the `int` the FMU returned ([`fmi2Status`] is a transparent C int):
 //!   an unknown value is reported by the safe layer, it cannot be undefined behaviour here.
-//! - The logger is the C shim `quadsim_fmi2_logger` (`logger.c`, C-variadic), which formats the
+//! - The logger is the C shim `cosim_fmi2_logger` (`logger.c`, C-variadic), which formats the
 //!   message and calls [`log_sink`] with the instance's [`LogEnv`]; the sink accepts NULL
 //!   strings and any status, and never unwinds into C.
 //! - An instance is freed when its [`Component`] drops, except after `fmi2Fatal` (the standard
@@ -87,7 +87,7 @@ api! {
 
 extern "C" {
     /// `logger.c`: formats the variadic message and calls the env's sink.
-    fn quadsim_fmi2_logger(env: fmi2ComponentEnvironment, instance: fmi2String, status: fmi2Status, category: fmi2String, format: fmi2String, ...);
+    fn cosim_fmi2_logger(env: fmi2ComponentEnvironment, instance: fmi2String, status: fmi2Status, category: fmi2String, format: fmi2String, ...);
     fn calloc(n: usize, size: usize) -> *mut c_void;
     fn free(p: *mut c_void);
 }
@@ -190,7 +190,7 @@ impl Binary {
             (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => return Err((e, log)),
         };
         let callbacks = Box::new(fmi2CallbackFunctions {
-            logger: Some(quadsim_fmi2_logger),
+            logger: Some(cosim_fmi2_logger),
             allocate_memory: Some(allocate_memory),
             free_memory: Some(free_memory),
             step_finished: None,

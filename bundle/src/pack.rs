@@ -18,9 +18,8 @@ pub fn library_path(lib_dir: &Path, identifier: &str) -> PathBuf {
 /// Write `out_dir/<id>.fmu` for one model; returns its path.
 pub fn pack_one(entry: &Entry, lib_dir: &Path, out_dir: &Path) -> Result<PathBuf, String> {
     let lib = library_path(lib_dir, entry.identifier);
-    let binary = std::fs::read(&lib).map_err(|e| {
-        format!("{}: cannot read the FMU library ({e}); build it first with `cargo build --release`", lib.display())
-    })?;
+    let binary =
+        std::fs::read(&lib).map_err(|e| format!("{}: cannot read the FMU library ({e}); build it first with `cargo build --release`", lib.display()))?;
     std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", entry.identifier));
     let file = File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;

@@ -13,6 +13,8 @@ use std::fs::File;
 use std::io::Read;
 use std::path::{Path, PathBuf};
 
+use crate::Error;
+
 /// Entries an archive may have.
 pub const MAX_ENTRIES: usize = 100_000;
 /// Bytes an archive may unpack to (256 MiB).
@@ -28,7 +30,7 @@ pub fn safe_entry_name(name: &str) -> bool {
         && !name.starts_with('/')
         && !name.starts_with('\\')
         && !name.contains('\0')
-        && !name.as_bytes().get(1).is_some_and(|&b| b == b':')
+        && name.as_bytes().get(1).is_none_or(|&b| b != b':')
         && !name.split(['/', '\\']).any(|c| c == "..")
 }
 
@@ -38,13 +40,13 @@ pub struct Archive {
     zip: zip::ZipArchive<File>,
 }
 
-fn err(path: &Path, msg: impl std::fmt::Display) -> String {
-    format!("{}: {msg}", path.display())
+fn err(path: &Path, msg: impl std::fmt::Display) -> Error {
+    Error::Import { file: path.to_path_buf(), message: msg.to_string() }
 }
 
 impl Archive {
     /// Open `path` and check every entry (nothing is unpacked yet).
-    pub fn open(path: &Path, kind: &str) -> Result<Archive, String> {
+    pub fn open(path: &Path, kind: &str) -> Result<Archive, Error> {
         let file = File::open(path).map_err(|e| err(path, format!("cannot open the {kind}: {e}")))?;
         let mut zip = zip::ZipArchive::new(file).map_err(|e| err(path, format!("not a zip archive (an {kind} must be one): {e}")))?;
         if zip.len() > MAX_ENTRIES {
@@ -82,7 +84,7 @@ impl Archive {
     }
 
     /// A text entry of at most [`MAX_DESCRIPTION`] bytes.
-    pub fn read_text(&mut self, name: &str) -> Result<String, String> {
+    pub fn read_text(&mut self, name: &str) -> Result<String, Error> {
         let path = self.path.clone();
         let f = self.zip.by_name(name).map_err(|_| err(&path, format!("no {name} at the top of the archive")))?;
         let mut bytes = Vec::new();
@@ -94,7 +96,7 @@ impl Archive {
     }
 
     /// Unpack everything into a new temporary folder.
-    pub fn unpack(&mut self, prefix: &str) -> Result<tempfile::TempDir, String> {
+    pub fn unpack(&mut self, prefix: &str) -> Result<tempfile::TempDir, Error> {
         let path = self.path.clone();
         let dir = tempfile::Builder::new().prefix(prefix).tempdir().map_err(|e| err(&path, format!("temporary folder: {e}")))?;
         let mut written = 0u64;
@@ -111,11 +113,8 @@ impl Archive {
             if let Some(parent) = target.parent() {
                 std::fs::create_dir_all(parent).map_err(|e| err(&path, format!("unpacking {}: {e}", entry.name())))?;
             }
-            let mut out = std::fs::OpenOptions::new()
-                .write(true)
-                .create_new(true)
-                .open(&target)
-                .map_err(|e| err(&path, format!("unpacking {}: {e}", entry.name())))?;
+            let mut out =
+                std::fs::OpenOptions::new().write(true).create_new(true).open(&target).map_err(|e| err(&path, format!("unpacking {}: {e}", entry.name())))?;
             let left = MAX_UNPACKED - written;
             let n = std::io::copy(&mut (&mut entry).take(left + 1), &mut out).map_err(|e| err(&path, format!("unpacking {}: {e}", entry.name())))?;
             written += n;

@@ -29,6 +29,7 @@ pub use description::{parse_model_description, Causality, ModelInfo, VarInfo, Va
 use fmi2_sys::fmi2Status;
 
 use crate::logging::LogBook;
+use crate::Error;
 
 /// The platform folder this master loads binaries from.
 pub const PLATFORM: &str = "linux64";
@@ -43,13 +44,13 @@ pub struct FmuFile {
     dir: tempfile::TempDir,
 }
 
-fn err(path: &Path, msg: impl std::fmt::Display) -> String {
-    format!("{}: {msg}", path.display())
+fn err(path: &Path, msg: impl std::fmt::Display) -> Error {
+    Error::Import { file: path.to_path_buf(), message: msg.to_string() }
 }
 
 impl FmuFile {
     /// Open, check, unpack and load `path`.
-    pub fn open(path: &Path) -> Result<FmuFile, String> {
+    pub fn open(path: &Path) -> Result<FmuFile, Error> {
         let mut archive = archive::Archive::open(path, "FMU")?;
         let xml = archive.read_text("modelDescription.xml")?;
         let info = parse_model_description(&xml).map_err(|e| err(path, e))?;
@@ -61,7 +62,7 @@ impl FmuFile {
                 format!("no {binary_entry} in the archive (binaries found: {})", if found.is_empty() { "none".into() } else { found.join(", ") }),
             ));
         }
-        let dir = archive.unpack("quadsim-fmu")?;
+        let dir = archive.unpack("cosim-fmu")?;
         let binary = ffi::Binary::load(&dir.path().join(&binary_entry)).map_err(|e| err(path, e))?;
         match binary.version().as_deref() {
             Some("2.0") => {}
@@ -80,14 +81,14 @@ impl FmuFile {
     }
 
     /// Create a Co-Simulation instance (the FMU checks the GUID of the description).
-    pub fn instantiate(&self, instance_name: &str) -> Result<Slave<'_>, String> {
+    pub fn instantiate(&self, instance_name: &str) -> Result<Slave<'_>, Error> {
         let log = ffi::LogEnv::new(LogBook::new(instance_name));
         let resources = archive::file_uri(&self.dir.path().join("resources"));
         match self.binary.instantiate(instance_name, &self.info.guid, &resources, log) {
             Ok(comp) => Ok(Slave { file: self, name: instance_name.to_string(), comp }),
             Err((e, log)) => {
                 let why = log.with(|b| b.take_last_error()).map(|m| format!(": {m}")).unwrap_or_default();
-                Err(format!("{}: instance '{instance_name}': {e}{why}", self.path.display()))
+                Err(Error::Call { file: self.path.clone(), instance: instance_name.to_string(), call: e, status: None, time: None, detail: why })
             }
         }
     }
@@ -112,42 +113,48 @@ pub struct Slave<'a> {
 
 impl Slave<'_> {
     /// The error for a call that did not succeed, with the instance's last logged error.
-    fn failure(&mut self, call: &str, s: fmi2Status, t: f64, extra: &str) -> String {
+    fn failure(&mut self, call: &str, s: fmi2Status, t: f64, extra: &str) -> Error {
         let why = self.comp.log.with(|b| b.take_last_error()).map(|m| format!(": {m}")).unwrap_or_default();
-        let at = if t.is_finite() { format!(" at t = {t} s") } else { String::new() };
-        format!("{}: instance '{}': {call} returned {}{at}{extra}{why}", self.file.path.display(), self.name, s.name())
+        Error::Call {
+            file: self.file.path.clone(),
+            instance: self.name.clone(),
+            call: call.to_string(),
+            status: Some(s),
+            time: t.is_finite().then_some(t),
+            detail: format!("{extra}{why}"),
+        }
     }
 
-    fn check(&mut self, call: &str, s: fmi2Status, t: f64) -> Result<(), String> {
+    fn check(&mut self, call: &str, s: fmi2Status, t: f64) -> Result<(), Error> {
         match s {
             fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(()),
             _ => Err(self.failure(call, s, t, "")),
         }
     }
 
-    pub fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
+    pub fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
         let s = self.comp.setup_experiment(start, stop);
         self.check("fmi2SetupExperiment", s, start)?;
         let s = self.comp.enter_initialization_mode();
         self.check("fmi2EnterInitializationMode", s, start)
     }
 
-    pub fn exit_initialization(&mut self, t: f64) -> Result<(), String> {
+    pub fn exit_initialization(&mut self, t: f64) -> Result<(), Error> {
         let s = self.comp.exit_initialization_mode();
         self.check("fmi2ExitInitializationMode", s, t)
     }
 
-    pub fn terminate(&mut self) -> Result<(), String> {
+    pub fn terminate(&mut self) -> Result<(), Error> {
         let s = self.comp.terminate();
         self.check("fmi2Terminate", s, f64::NAN)
     }
 
-    pub fn reset(&mut self) -> Result<(), String> {
+    pub fn reset(&mut self) -> Result<(), Error> {
         let s = self.comp.reset();
         self.check("fmi2Reset", s, f64::NAN)
     }
 
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<StepEnd, String> {
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<StepEnd, Error> {
         match self.comp.do_step(t, h) {
             fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(StepEnd::Completed),
             fmi2Status::fmi2Discard => match self.comp.terminated() {
@@ -157,37 +164,39 @@ impl Slave<'_> {
                     Err(self.failure("fmi2DoStep", fmi2Status::fmi2Discard, t, &extra))
                 }
             },
-            fmi2Status::fmi2Pending => Err(self.failure("fmi2DoStep", fmi2Status::fmi2Pending, t, " (asynchronous steps are not supported: the FMU declares canRunAsynchronuously?)")),
+            fmi2Status::fmi2Pending => {
+                Err(self.failure("fmi2DoStep", fmi2Status::fmi2Pending, t, " (asynchronous steps are not supported: the FMU declares canRunAsynchronuously?)"))
+            }
             s => Err(self.failure("fmi2DoStep", s, t, "")),
         }
     }
 
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64], t: f64) -> Result<(), String> {
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64], t: f64) -> Result<(), Error> {
         let s = self.comp.get_real(vrs, out);
         self.check("fmi2GetReal", s, t)
     }
 
-    pub fn set_real(&mut self, vrs: &[u32], v: &[f64], t: f64) -> Result<(), String> {
+    pub fn set_real(&mut self, vrs: &[u32], v: &[f64], t: f64) -> Result<(), Error> {
         let s = self.comp.set_real(vrs, v);
         self.check("fmi2SetReal", s, t)
     }
 
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32], t: f64) -> Result<(), String> {
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32], t: f64) -> Result<(), Error> {
         let s = self.comp.get_integer(vrs, out);
         self.check("fmi2GetInteger", s, t)
     }
 
-    pub fn set_integer(&mut self, vrs: &[u32], v: &[i32], t: f64) -> Result<(), String> {
+    pub fn set_integer(&mut self, vrs: &[u32], v: &[i32], t: f64) -> Result<(), Error> {
         let s = self.comp.set_integer(vrs, v);
         self.check("fmi2SetInteger", s, t)
     }
 
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32], t: f64) -> Result<(), String> {
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32], t: f64) -> Result<(), Error> {
         let s = self.comp.get_boolean(vrs, out);
         self.check("fmi2GetBoolean", s, t)
     }
 
-    pub fn set_boolean(&mut self, vrs: &[u32], v: &[i32], t: f64) -> Result<(), String> {
+    pub fn set_boolean(&mut self, vrs: &[u32], v: &[i32], t: f64) -> Result<(), Error> {
         let s = self.comp.set_boolean(vrs, v);
         self.check("fmi2SetBoolean", s, t)
     }

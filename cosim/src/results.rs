@@ -10,6 +10,7 @@ use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
 use crate::sim::Column;
+use crate::Error;
 
 pub const FLUSH_ROWS: u64 = 100;
 
@@ -47,8 +48,8 @@ pub struct CsvWriter {
 }
 
 impl CsvWriter {
-    pub fn create(path: &Path, columns: &[Column]) -> Result<CsvWriter, String> {
-        let file = File::create(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    pub fn create(path: &Path, columns: &[Column]) -> Result<CsvWriter, Error> {
+        let file = File::create(path).map_err(|e| Error::Output { path: path.to_path_buf(), message: e.to_string() })?;
         let mut w = CsvWriter { path: path.to_path_buf(), out: BufWriter::new(file), rows: 0, line: String::new() };
         w.line.push_str("time");
         for c in columns {
@@ -61,7 +62,8 @@ impl CsvWriter {
         let sidecar = path.with_file_name("columns.json");
         let mut desc = vec![serde_json::json!({"name": "time", "unit": "s", "description": "Communication point"})];
         desc.extend(columns.iter().map(|c| serde_json::json!({"name": c.name, "unit": c.unit, "description": c.description})));
-        std::fs::write(&sidecar, serde_json::to_string_pretty(&desc).unwrap_or_default() + "\n").map_err(|e| format!("{}: {e}", sidecar.display()))?;
+        std::fs::write(&sidecar, serde_json::to_string_pretty(&desc).unwrap_or_default() + "\n")
+            .map_err(|e| Error::Output { path: sidecar.clone(), message: e.to_string() })?;
         Ok(w)
     }
 
@@ -74,13 +76,13 @@ impl CsvWriter {
         self.rows
     }
 
-    fn write_line(&mut self) -> Result<(), String> {
+    fn write_line(&mut self) -> Result<(), Error> {
         let r = self.out.write_all(self.line.as_bytes());
         self.line.clear();
-        r.map_err(|e| format!("{}: {e} after {} rows", self.path.display(), self.rows))
+        r.map_err(|e| Error::Output { path: self.path.clone(), message: format!("{e} after {} rows", self.rows) })
     }
 
-    pub fn row(&mut self, t: f64, values: impl Iterator<Item = f64>) -> Result<(), String> {
+    pub fn row(&mut self, t: f64, values: impl Iterator<Item = f64>) -> Result<(), Error> {
         number(t, &mut self.line);
         for v in values {
             self.line.push(',');
@@ -95,9 +97,9 @@ impl CsvWriter {
         Ok(())
     }
 
-    pub fn flush(&mut self) -> Result<(), String> {
+    pub fn flush(&mut self) -> Result<(), Error> {
         let rows = self.rows;
-        self.out.flush().map_err(|e| format!("{}: {e} (about {rows} rows were written before)", self.path.display()))
+        self.out.flush().map_err(|e| Error::Output { path: self.path.clone(), message: format!("{e} (about {rows} rows were written before)") })
     }
 }
 

@@ -19,7 +19,7 @@
 //! batch buffers and the per-instance step-time histograms are sized before the first step.
 
 use std::collections::{BTreeMap, HashMap};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use crate::import::{Causality, FmuFile, Slave, StepEnd, VarType};
@@ -28,6 +28,7 @@ use crate::scenario::{split_name, Order, Scenario, Value};
 use crate::schedule::{self, Dir, Op, VarId};
 use crate::signals::{Draws, Source};
 use crate::timing::Histogram;
+use crate::Error;
 
 /// How to run (from the command line).
 #[derive(Clone, Debug, Default)]
@@ -114,7 +115,7 @@ pub struct Outcome {
     /// An FMU ended the simulation before the stop time.
     pub terminated: Option<Terminated>,
     /// The run stopped here: file, instance, call, time, and the rows kept.
-    pub error: Option<String>,
+    pub error: Option<Error>,
 }
 
 /// Every exchanged value, one f64 slot each (Integer and Boolean values are exact in an f64).
@@ -190,7 +191,9 @@ fn value_of(full: &str, v: &Value, ty: VarType) -> Result<f64, String> {
                 Err(format!("{full} = {x} is not finite"))
             }
         }
-        (VarType::Integer | VarType::Enumeration, Value::Int(i)) => i32::try_from(*i).map(f64::from).map_err(|_| format!("{full} = {i} does not fit an Integer")),
+        (VarType::Integer | VarType::Enumeration, Value::Int(i)) => {
+            i32::try_from(*i).map(f64::from).map_err(|_| format!("{full} = {i} does not fit an Integer"))
+        }
         (VarType::Boolean, Value::Bool(b)) => Ok(*b as i32 as f64),
         (VarType::Boolean, Value::Int(i @ (0 | 1))) => Ok(*i as f64),
         (ty, v) => Err(format!("{full} is a {} variable; {v} does not fit", ty.name())),
@@ -198,7 +201,7 @@ fn value_of(full: &str, v: &Value, ty: VarType) -> Result<f64, String> {
 }
 
 /// Run the batched calls of one communication point.
-fn exchange(slaves: &mut [Slave<'_>], ops: &[Op], bus: &mut Bus, driven: &[Driven], t: f64, mut clock: Option<&mut f64>) -> Result<(), String> {
+fn exchange(slaves: &mut [Slave<'_>], ops: &[Op], bus: &mut Bus, driven: &[Driven], t: f64, mut clock: Option<&mut f64>) -> Result<(), Error> {
     for d in driven {
         bus.values[d.slot] = d.parts.iter().map(|p| p.value(t)).sum();
     }
@@ -215,12 +218,14 @@ fn exchange(slaves: &mut [Slave<'_>], ops: &[Op], bus: &mut Bus, driven: &[Drive
                     for k in 0..m {
                         let x = scratch[k];
                         if !x.is_finite() {
-                            return Err(format!(
-                                "{}: instance '{}': output '{}' is {x} at t = {t} s",
-                                slave.file.path.display(),
-                                slave.name,
-                                slave.file.info.variables[op.vars[done + k].1].name
-                            ));
+                            return Err(Error::Call {
+                                file: slave.file.path.clone(),
+                                instance: slave.name.clone(),
+                                call: format!("output '{}' is {x}", slave.file.info.variables[op.vars[done + k].1].name),
+                                status: None,
+                                time: Some(t),
+                                detail: String::new(),
+                            });
                         }
                         bus.values[op.slots[done + k]] = x;
                     }
@@ -308,7 +313,8 @@ impl Progress {
         if self.bar.is_none() && self.start.elapsed() > Duration::from_secs(1) {
             let bar = indicatif::ProgressBar::new(self.total);
             bar.set_style(
-                indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} steps ({eta} left)").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+                indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} steps ({eta} left)")
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
             );
             self.bar = Some(bar);
         }
@@ -346,6 +352,8 @@ pub struct Plan {
     watched: Vec<Option<usize>>,
     /// String outputs that are not recorded (the CSV holds numbers).
     pub skipped_strings: Vec<String>,
+    /// `parameters_if_present` the instance's FMU does not have (not set).
+    pub skipped_parameters: Vec<String>,
     start: f64,
     stop: f64,
     step: f64,
@@ -355,16 +363,16 @@ pub struct Plan {
 impl Plan {
     /// Import, resolve and schedule `scn` (module docs). `watch` are the variables the caller's
     /// observer gets each row of, in that order.
-    pub fn compile(scn: &Scenario, opts: &RunOptions, watch: &[Watch]) -> Result<Plan, String> {
+    pub fn compile(scn: &Scenario, opts: &RunOptions, watch: &[Watch]) -> Result<Plan, Error> {
         let order = opts.order.unwrap_or(scn.order);
         let seed = opts.seed.unwrap_or(scn.seed);
         let stop = opts.stop.unwrap_or(scn.stop);
         if !(stop.is_finite() && stop >= scn.start) {
-            return Err(format!("stop time {stop} s must be finite and not before the start {} s", scn.start));
+            return Err(format!("stop time {stop} s must be finite and not before the start {} s", scn.start).into());
         }
         let steps_f = ((stop - scn.start) / scn.step).round();
         if !(steps_f <= crate::scenario::MAX_STEPS) || (scn.start + steps_f * scn.step - stop).abs() > 1e-6 * scn.step + 8.0 * f64::EPSILON * stop.abs() {
-            return Err(format!("stop time {stop} s is not a whole number of steps of {} s from {} s (or too many of them)", scn.step, scn.start));
+            return Err(format!("stop time {stop} s is not a whole number of steps of {} s from {} s (or too many of them)", scn.step, scn.start).into());
         }
 
         // --- import (each file once)
@@ -394,7 +402,9 @@ impl Plan {
                     "'{full}': FMU {} ({}) has no variable '{var}'{}",
                     f.info.identifier,
                     f.path.display(),
-                    crate::suggest::closest(var, f.info.variables.iter().map(|v| v.name.as_str())).map(|c| format!("; did you mean '{c}'?")).unwrap_or_default()
+                    crate::suggest::closest(var, f.info.variables.iter().map(|v| v.name.as_str()))
+                        .map(|c| format!("; did you mean '{c}'?"))
+                        .unwrap_or_default()
                 )
             })?;
             Ok((s, v))
@@ -421,7 +431,18 @@ impl Plan {
         for (k, v) in &scn.parameters {
             global(k, v, "[parameters]", &mut assignments)?;
         }
+        let mut skipped_parameters = Vec::new();
         for spec in &scn.fmu {
+            // set where the instance's FMU has them (an instance whose FMU was swapped keeps
+            // the parameters the two FMUs share), then its own
+            let file = instances.iter().find(|i| i.name == spec.name).map(|i| &files[i.file]);
+            for (k, v) in &spec.parameters_if_present {
+                if file.is_some_and(|f| f.info.variable(k).is_some_and(|x| x.causality == Causality::Parameter || x.causality == Causality::Input)) {
+                    assignments.push((format!("{}.{k}", spec.name), v.clone()));
+                } else {
+                    skipped_parameters.push(format!("{}.{k}", spec.name));
+                }
+            }
             for (k, v) in &spec.parameters {
                 assignments.push((format!("{}.{k}", spec.name), v.clone()));
             }
@@ -447,17 +468,22 @@ impl Plan {
             let id = resolve(full)?;
             let vi = info(id);
             if !matches!(vi.causality, Causality::Parameter | Causality::Input) {
-                return Err(format!("'{full}' is a {} variable; only parameters and inputs can be set before the run", vi.causality.name()));
+                return Err(format!("'{full}' is a {} variable; only parameters and inputs can be set before the run", vi.causality.name()).into());
             }
             if vi.variability == "constant" {
-                return Err(format!("'{full}' is a constant and cannot be set"));
+                return Err(format!("'{full}' is a constant and cannot be set").into());
             }
             if vi.ty == VarType::String {
-                return Err(format!("'{full}' is a String variable; this master does not set strings"));
+                return Err(format!("'{full}' is a String variable; this master does not set strings").into());
             }
             let x = value_of(full, v, vi.ty)?;
             if vi.min.is_some_and(|lo| x < lo) || vi.max.is_some_and(|hi| x > hi) {
-                return Err(format!("'{full}' = {v} is outside its declared range [{}, {}]", vi.min.map_or("-inf".into(), |m| m.to_string()), vi.max.map_or("inf".into(), |m| m.to_string())));
+                return Err(format!(
+                    "'{full}' = {v} is outside its declared range [{}, {}]",
+                    vi.min.map_or("-inf".into(), |m| m.to_string()),
+                    vi.max.map_or("inf".into(), |m| m.to_string())
+                )
+                .into());
             }
             parameters.retain(|p| p.var != id);
             parameters.push(ParameterSet { var: id, value: x });
@@ -466,7 +492,13 @@ impl Plan {
         for (s, inst) in instances.iter().enumerate() {
             for (v, vi) in files[inst.file].info.variables.iter().enumerate() {
                 if is_parameter((s, v)) && vi.ty != VarType::String {
-                    let start = vi.start.as_deref().and_then(|x| if vi.ty == VarType::Boolean { Some(f64::from(u8::from(x == "true" || x == "1"))) } else { x.trim().parse().ok() });
+                    let start = vi.start.as_deref().and_then(|x| {
+                        if vi.ty == VarType::Boolean {
+                            Some(f64::from(u8::from(x == "true" || x == "1")))
+                        } else {
+                            x.trim().parse().ok()
+                        }
+                    });
                     if let Some(x) = parameters.iter().find(|p| p.var == (s, v)).map(|p| p.value).or(start) {
                         parameter_values.insert(name_of((s, v)), x);
                     }
@@ -482,20 +514,20 @@ impl Plan {
             let to = resolve(&to_name)?;
             let (fi, ti) = (info(from), info(to));
             if fi.causality != Causality::Output {
-                return Err(format!("connection {from_name} -> {to_name}: '{from_name}' is a {}, not an output", fi.causality.name()));
+                return Err(format!("connection {from_name} -> {to_name}: '{from_name}' is a {}, not an output", fi.causality.name()).into());
             }
             if ti.causality != Causality::Input {
-                return Err(format!("connection {from_name} -> {to_name}: '{to_name}' is a {}, not an input", ti.causality.name()));
+                return Err(format!("connection {from_name} -> {to_name}: '{to_name}' is a {}, not an input", ti.causality.name()).into());
             }
             if fi.ty != ti.ty {
-                return Err(format!("connection {from_name} -> {to_name}: type mismatch ({} -> {})", fi.ty.name(), ti.ty.name()));
+                return Err(format!("connection {from_name} -> {to_name}: type mismatch ({} -> {})", fi.ty.name(), ti.ty.name()).into());
             }
             if fi.ty == VarType::String {
-                return Err(format!("connection {from_name} -> {to_name}: String connections are not supported"));
+                return Err(format!("connection {from_name} -> {to_name}: String connections are not supported").into());
             }
             if let (Some(uf), Some(ut)) = (&fi.unit, &ti.unit) {
                 if uf != ut {
-                    return Err(format!("connection {from_name} -> {to_name}: unit mismatch ({uf} -> {ut})"));
+                    return Err(format!("connection {from_name} -> {to_name}: unit mismatch ({uf} -> {ut})").into());
                 }
             }
             let (slot, gi) = slots.get(from, fi.ty);
@@ -507,14 +539,18 @@ impl Plan {
             let to = resolve(&i.to)?;
             let ti = info(to);
             if ti.causality != Causality::Input {
-                return Err(format!("[[input]] '{}' is a {}, not an input (set parameters under [fmu.parameters])", i.to, ti.causality.name()));
+                return Err(format!("[[input]] '{}' is a {}, not an input (set parameters under [fmu.parameters])", i.to, ti.causality.name()).into());
             }
             if ti.ty == VarType::String {
-                return Err(format!("[[input]] '{}': String inputs are not supported", i.to));
+                return Err(format!("[[input]] '{}': String inputs are not supported", i.to).into());
             }
             let spec = i.signal()?;
-            let parts: Vec<Source> =
-                spec.parts().iter().map(|s| Source::build(s, &scn.base_dir, &mut draws)).collect::<Result<_, _>>().map_err(|e| format!("[[input]] '{}': {e}", i.to))?;
+            let parts: Vec<Source> = spec
+                .parts()
+                .iter()
+                .map(|s| Source::build(s, &scn.base_dir, &mut draws))
+                .collect::<Result<_, _>>()
+                .map_err(|e| format!("[[input]] '{}': {e}", i.to))?;
             let slot = slots.fresh();
             driven.push(Driven { slot, parts });
             sets.push(Set { var: to, slot, ty: ti.ty, from: None });
@@ -547,7 +583,7 @@ impl Plan {
                     } else {
                         let id = resolve(r)?;
                         if info(id).ty == VarType::String {
-                            return Err(format!("record '{}': String variables cannot be recorded (results.csv holds numbers)", name_of(id)));
+                            return Err(format!("record '{}': String variables cannot be recorded (results.csv holds numbers)", name_of(id)).into());
                         }
                         record.push(id);
                     }
@@ -566,9 +602,9 @@ impl Plan {
         for w in watch {
             match resolve(&w.name) {
                 Ok(id) if info(id).ty != VarType::String => watched.push(Some(slot_of(id, &mut slots))),
-                Ok(_) => return Err(format!("'{}' is a String variable and cannot be watched", w.name)),
+                Ok(_) => return Err(format!("'{}' is a String variable and cannot be watched", w.name).into()),
                 Err(_) if !w.required => watched.push(None),
-                Err(e) => return Err(format!("metrics: {e}")),
+                Err(e) => return Err(format!("metrics: {e}").into()),
             }
         }
         let columns: Vec<Column> = record
@@ -608,6 +644,7 @@ impl Plan {
             columns,
             watched,
             skipped_strings,
+            skipped_parameters,
             start: scn.start,
             stop,
             step: scn.step,
@@ -647,7 +684,7 @@ impl Plan {
     /// Run the plan; `observe(t, watched)` sees every recorded row. `Err` only when the run could
     /// not start (instantiation, parameters, initialisation, the output folder); a failure during
     /// the step loop is [`Outcome::error`].
-    pub fn run(&self, opts: &RunOptions, observe: &mut dyn FnMut(f64, &[f64])) -> Result<Outcome, String> {
+    pub fn run(&self, opts: &RunOptions, observe: &mut dyn FnMut(f64, &[f64])) -> Result<Outcome, Error> {
         let wall = Instant::now();
         let h = self.step;
         let info = |v: VarId| &self.files[self.instances[v.0].file].info.variables[v.1];
@@ -689,7 +726,7 @@ impl Plan {
         let mut step_times: Vec<StepTimes> = self.instances.iter().map(|f| StepTimes { instance: f.name.clone(), seconds: Histogram::default() }).collect();
         let mut progress = Progress::new(opts.progress, self.steps);
         let mut rows = 0u64;
-        let mut record_row = |t: f64, bus: &Bus, csv: &mut Option<CsvWriter>| -> Result<(), String> {
+        let mut record_row = |t: f64, bus: &Bus, csv: &mut Option<CsvWriter>| -> Result<(), Error> {
             if let Some(w) = csv {
                 w.row(t, self.columns.iter().map(|c| bus.values[c.slot]))?;
             }
@@ -748,14 +785,16 @@ impl Plan {
         if let (None, Err(e)) = (&error, flushed) {
             error = Some(e);
         }
-        if let (Some(e), Some(w)) = (&mut error, &csv) {
-            e.push_str(&format!(" ({} rows kept in {})", w.rows(), w.path().display()));
+        if let Some(w) = &csv {
+            if let Some(e) = error.take() {
+                error = Some(Error::Kept { error: Box::new(e), rows: w.rows(), results: w.path().to_path_buf() });
+            }
         }
         let mut warnings = Vec::new();
         if error.is_none() {
             for s in slaves.iter_mut() {
                 if let Err(e) = s.terminate() {
-                    warnings.push(e);
+                    warnings.push(e.to_string());
                 }
             }
         }
@@ -778,17 +817,11 @@ impl Plan {
 }
 
 /// Compile and run `scn` with no observer; a failure during the loop is an `Err` too.
-pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, String> {
+pub fn run(scn: &Scenario, opts: &RunOptions) -> Result<Outcome, Error> {
     let plan = Plan::compile(scn, opts, &[])?;
     let o = plan.run(opts, &mut |_, _| {})?;
     match &o.error {
         Some(e) => Err(e.clone()),
         None => Ok(o),
     }
-}
-
-/// Convenience for tests and tools: load a scenario and run it with results in `out`.
-pub fn run_file(scenario: &Path, fmu_dir: Option<&Path>, out: &Path) -> Result<Outcome, String> {
-    let scn = Scenario::load(&scenario.to_string_lossy())?;
-    run(&scn, &RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), out: Some(out.to_path_buf()), ..Default::default() })
 }

@@ -75,9 +75,7 @@ impl ModelInfo {
 
     /// Inputs (indices into `variables`) that output `output` depends on directly.
     pub fn feedthrough_inputs(&self, output: usize) -> Vec<usize> {
-        let all_inputs = || {
-            (0..self.variables.len()).filter(|&i| self.variables[i].causality == Causality::Input).collect()
-        };
+        let all_inputs = || (0..self.variables.len()).filter(|&i| self.variables[i].causality == Causality::Input).collect();
         match self.output_dependencies.get(&output) {
             Some(Some(deps)) => deps.iter().copied().filter(|&i| self.variables[i].causality == Causality::Input).collect(),
             Some(None) | None => all_inputs(),
@@ -280,4 +278,3 @@ pub fn parse_model_description(xml: &str) -> Result<ModelInfo, String> {
         structure_outputs,
     })
 }
-
