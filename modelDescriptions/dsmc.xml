@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="dsmc" guid="{94db2435-4c92-55b6-a9ca-a0e4df23304b}" description="Discrete sliding-mode cascade controller with reaching law (MODEL.md §7.1, thesis 4.2)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="dsmc" guid="{bdb44ccf-22ea-5602-b7b2-10590ed7b9c5}" description="Discrete sliding-mode cascade controller with reaching law (MODEL.md §7.1, thesis 4.2)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="dsmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -279,27 +279,27 @@
       <Real unit="N.m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="lambda_x" valueReference="63" description="DSMC surface slope lambda, x (Table 4.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_x" valueReference="63" description="DSMC surface slope lambda (Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="2.5"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="lambda_y" valueReference="64" description="DSMC surface slope lambda, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_y" valueReference="64" description="DSMC surface slope lambda (Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="2.5"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="lambda_z" valueReference="65" description="DSMC surface slope lambda, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_z" valueReference="65" description="DSMC surface slope lambda (Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="lambda_phi" valueReference="66" description="DSMC surface slope lambda, roll" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_phi" valueReference="66" description="DSMC surface slope lambda (Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="lambda_theta" valueReference="67" description="DSMC surface slope lambda, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_theta" valueReference="67" description="DSMC surface slope lambda (Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="lambda_psi" valueReference="68" description="DSMC surface slope lambda, yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_psi" valueReference="68" description="DSMC surface slope lambda (Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 70 -->
@@ -363,23 +363,23 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="s_y" valueReference="84" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_y" valueReference="84" description="Sliding variable s = e&apos; + lambda e, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="s_z" valueReference="85" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_z" valueReference="85" description="Sliding variable s = e&apos; + lambda e, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="s_phi" valueReference="86" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_phi" valueReference="86" description="Sliding variable s = e&apos; + lambda e, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="s_theta" valueReference="87" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_theta" valueReference="87" description="Sliding variable s = e&apos; + lambda e, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="s_psi" valueReference="88" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_psi" valueReference="88" description="Sliding variable s = e&apos; + lambda e, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 90 -->
@@ -387,23 +387,23 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="band_y" valueReference="90" description="Quasi-sliding band, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="band_y" valueReference="90" description="Quasi-sliding band h mu/(1 - h sigma), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="band_z" valueReference="91" description="Quasi-sliding band, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="band_z" valueReference="91" description="Quasi-sliding band h mu/(1 - h sigma), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="band_phi" valueReference="92" description="Quasi-sliding band, roll" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="band_phi" valueReference="92" description="Quasi-sliding band h mu/(1 - h sigma), roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="band_theta" valueReference="93" description="Quasi-sliding band, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="band_theta" valueReference="93" description="Quasi-sliding band h mu/(1 - h sigma), pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="band_psi" valueReference="94" description="Quasi-sliding band, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="band_psi" valueReference="94" description="Quasi-sliding band h mu/(1 - h sigma), yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ibc" guid="{f9d3884a-996a-5f30-b6eb-320a1b2df50e}" description="Integral backstepping cascade controller (MODEL.md §7.1, thesis 3.3)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ibc" guid="{c1238d5e-8ca5-53c2-bd8d-fb50feecd45b}" description="Integral backstepping cascade controller (MODEL.md §7.1, thesis 3.3)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ibc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -281,27 +281,27 @@
       <Real unit="N.m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="beta_x" valueReference="63" description="IBC integral gain beta, x (Table 3.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beta_x" valueReference="63" description="IBC integral gain beta (Table 3.1), x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="3.61"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="beta_y" valueReference="64" description="IBC integral gain beta, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beta_y" valueReference="64" description="IBC integral gain beta (Table 3.1), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="3.61"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="beta_z" valueReference="65" description="IBC integral gain beta, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beta_z" valueReference="65" description="IBC integral gain beta (Table 3.1), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="beta_phi" valueReference="66" description="IBC integral gain beta, roll" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beta_phi" valueReference="66" description="IBC integral gain beta (Table 3.1), roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="180.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="beta_theta" valueReference="67" description="IBC integral gain beta, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beta_theta" valueReference="67" description="IBC integral gain beta (Table 3.1), pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="180.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="beta_psi" valueReference="68" description="IBC integral gain beta, yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="beta_psi" valueReference="68" description="IBC integral gain beta (Table 3.1), yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="24.0"/>
     </ScalarVariable>
     <!-- index 70 -->
@@ -353,27 +353,27 @@
       <Real unit="1/s" min="0.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="p_x" valueReference="81" description="Integral of the x error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p_x" valueReference="81" description="Integral of the error, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m.s"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="p_y" valueReference="82" description="Integral of the y error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p_y" valueReference="82" description="Integral of the error, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m.s"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="p_z" valueReference="83" description="Integral of the z error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p_z" valueReference="83" description="Integral of the error, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m.s"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="p_phi" valueReference="84" description="Integral of the roll error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p_phi" valueReference="84" description="Integral of the error, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad.s"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="p_theta" valueReference="85" description="Integral of the pitch error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p_theta" valueReference="85" description="Integral of the error, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad.s"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="p_psi" valueReference="86" description="Integral of the yaw error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p_psi" valueReference="86" description="Integral of the error, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad.s"/>
     </ScalarVariable>
   </ModelVariables>

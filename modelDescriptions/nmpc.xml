@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{f0de3e79-e0df-5d2e-86d2-169fbea473d9}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{85d78b86-6f0e-5ad7-a486-e3bb847f7d18}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="nmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -327,27 +327,27 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="pred_x" valueReference="74" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_x" valueReference="74" description="Predicted state one step ahead, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="pred_y" valueReference="75" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_y" valueReference="75" description="Predicted state one step ahead, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="pred_z" valueReference="76" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_z" valueReference="76" description="Predicted state one step ahead, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="pred_phi" valueReference="77" description="Predicted roll one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_phi" valueReference="77" description="Predicted state one step ahead, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="pred_theta" valueReference="78" description="Predicted pitch one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_theta" valueReference="78" description="Predicted state one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="pred_psi" valueReference="79" description="Predicted yaw one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_psi" valueReference="79" description="Predicted state one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 81 -->
@@ -375,15 +375,15 @@
       <Real unit="s2/m2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="q_phi" valueReference="86" description="State weight Q, phi" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_phi" valueReference="86" description="State weight Q, roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad2" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="q_theta" valueReference="87" description="State weight Q, theta" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_theta" valueReference="87" description="State weight Q, pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="q_psi" valueReference="88" description="State weight Q, psi" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_psi" valueReference="88" description="State weight Q, yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 90 -->
@@ -407,15 +407,15 @@
       <Real unit="1/N2" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="r_tau_x" valueReference="94" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_x" valueReference="94" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="r_tau_y" valueReference="95" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_y" valueReference="95" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="r_tau_z" valueReference="96" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_z" valueReference="96" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
     </ScalarVariable>
   </ModelVariables>

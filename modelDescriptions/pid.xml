@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="pid" guid="{ea39dd64-5b9f-5003-be77-0ef9c42516a9}" description="PID cascade: position PID, desired angles, angle P, rate PID, with anti-windup (MODEL.md §7.1, thesis ch. 5 structure; our gains)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="pid" guid="{d50b8ac0-b823-5698-a058-73a456eb45d8}" description="PID cascade: position PID, desired angles, angle P, rate PID, with anti-windup (MODEL.md §7.1, thesis ch. 5 structure; our gains)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="pid" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -310,11 +310,11 @@
       <Real unit="1/s" min="0.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="kd_y" valueReference="70" description="Position D gain, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_y" valueReference="70" description="Position D gain (on the velocity error), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="6.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="kd_z" valueReference="71" description="Position D gain, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kd_z" valueReference="71" description="Position D gain (on the velocity error), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="7.5"/>
     </ScalarVariable>
     <!-- index 73 -->
@@ -322,11 +322,11 @@
       <Real unit="1/s" min="0.0" start="12.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="ka_theta" valueReference="73" description="Angle P gain, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka_theta" valueReference="73" description="Angle P gain to the rate set-point, pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="12.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="ka_psi" valueReference="74" description="Angle P gain, yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ka_psi" valueReference="74" description="Angle P gain to the rate set-point, yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 76 -->
@@ -390,27 +390,27 @@
       <Real unit="rad/s2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="i_x" valueReference="90" description="Integral of the x error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_x" valueReference="90" description="Integral of the error (position; the rate error for the angles), x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m.s"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="i_y" valueReference="91" description="Integral of the y error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_y" valueReference="91" description="Integral of the error (position; the rate error for the angles), y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m.s"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="i_z" valueReference="92" description="Integral of the z error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_z" valueReference="92" description="Integral of the error (position; the rate error for the angles), z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m.s"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="i_phi" valueReference="93" description="Integral of the roll-rate error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_phi" valueReference="93" description="Integral of the error (position; the rate error for the angles), roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="i_theta" valueReference="94" description="Integral of the pitch-rate error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_theta" valueReference="94" description="Integral of the error (position; the rate error for the angles), pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="i_psi" valueReference="95" description="Integral of the yaw-rate error" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="i_psi" valueReference="95" description="Integral of the error (position; the rate error for the angles), yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{bdd7d4c9-dd74-5f37-a5ac-a5993a5903b6}" description="Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{ab97e0e1-3c20-5ab2-bd6e-365572fcb9c0}" description="Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="psmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -327,123 +327,123 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="pred_x" valueReference="74" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_x" valueReference="74" description="Predicted state one step ahead, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="pred_y" valueReference="75" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_y" valueReference="75" description="Predicted state one step ahead, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="pred_z" valueReference="76" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_z" valueReference="76" description="Predicted state one step ahead, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="pred_phi" valueReference="77" description="Predicted roll one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_phi" valueReference="77" description="Predicted state one step ahead, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="pred_theta" valueReference="78" description="Predicted pitch one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_theta" valueReference="78" description="Predicted state one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="pred_psi" valueReference="79" description="Predicted yaw one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_psi" valueReference="79" description="Predicted state one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="lambda_x" valueReference="80" description="Surface slope lambda of s = e&apos; + lambda e, x (DSMC&apos;s, Table 4.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_x" valueReference="80" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="71.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="lambda_y" valueReference="81" description="Surface slope, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_y" valueReference="81" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="71.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="lambda_z" valueReference="82" description="Surface slope, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_z" valueReference="82" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="18.5"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="lambda_phi" valueReference="83" description="Surface slope, roll" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_phi" valueReference="83" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="lambda_theta" valueReference="84" description="Surface slope, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_theta" valueReference="84" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="lambda_psi" valueReference="85" description="Surface slope, yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_psi" valueReference="85" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="25.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="sigma_x" valueReference="86" description="Reaching-law rate sigma, x (MODEL.md §7.3: 20 on every channel)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_x" valueReference="86" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="sigma_y" valueReference="87" description="Reaching-law rate sigma, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_y" valueReference="87" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="sigma_z" valueReference="88" description="Reaching-law rate sigma, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_z" valueReference="88" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="sigma_phi" valueReference="89" description="Reaching-law rate sigma, roll" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_phi" valueReference="89" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="sigma_theta" valueReference="90" description="Reaching-law rate sigma, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_theta" valueReference="90" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="sigma_psi" valueReference="91" description="Reaching-law rate sigma, yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_psi" valueReference="91" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="mu_x" valueReference="92" description="Reaching-law gain mu, x (Table 4.1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_x" valueReference="92" description="Reaching-law gain mu (Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="7.9"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="mu_y" valueReference="93" description="Reaching-law gain mu, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_y" valueReference="93" description="Reaching-law gain mu (Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="7.9"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="mu_z" valueReference="94" description="Reaching-law gain mu, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_z" valueReference="94" description="Reaching-law gain mu (Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="0.0" start="0.9"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="mu_phi" valueReference="95" description="Reaching-law gain mu, roll" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_phi" valueReference="95" description="Reaching-law gain mu (Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.9"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="mu_theta" valueReference="96" description="Reaching-law gain mu, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_theta" valueReference="96" description="Reaching-law gain mu (Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="1.9"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="mu_psi" valueReference="97" description="Reaching-law gain mu, yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mu_psi" valueReference="97" description="Reaching-law gain mu (Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s2" min="0.0" start="6.9"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="w_x" valueReference="98" description="Cost weight Lambda on s_pred - s_ref, x (Table 4.1&apos;s PSMC &apos;lambda&apos; row)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_x" valueReference="98" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="w_y" valueReference="99" description="Cost weight Lambda, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_y" valueReference="99" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="w_z" valueReference="100" description="Cost weight Lambda, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_z" valueReference="100" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="18.5"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="w_phi" valueReference="101" description="Cost weight Lambda, roll" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_phi" valueReference="101" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="w_theta" valueReference="102" description="Cost weight Lambda, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_theta" valueReference="102" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="w_psi" valueReference="103" description="Cost weight Lambda, yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w_psi" valueReference="103" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="11.0"/>
     </ScalarVariable>
     <!-- index 105 -->
@@ -463,15 +463,15 @@
       <Real unit="1/N2" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="r_tau_x" valueReference="108" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_x" valueReference="108" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="r_tau_y" valueReference="109" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_y" valueReference="109" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="r_tau_z" valueReference="110" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_z" valueReference="110" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 112 -->
@@ -479,23 +479,23 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="s_y" valueReference="112" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_y" valueReference="112" description="Sliding variable s = e&apos; + lambda e, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="s_z" valueReference="113" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_z" valueReference="113" description="Sliding variable s = e&apos; + lambda e, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="s_phi" valueReference="114" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_phi" valueReference="114" description="Sliding variable s = e&apos; + lambda e, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="s_theta" valueReference="115" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_theta" valueReference="115" description="Sliding variable s = e&apos; + lambda e, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="s_psi" valueReference="116" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_psi" valueReference="116" description="Sliding variable s = e&apos; + lambda e, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 118 -->
@@ -503,23 +503,23 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="s_ref_y" valueReference="118" description="Reaching-law reference, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_y" valueReference="118" description="Reaching-law reference of s one step ahead, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="s_ref_z" valueReference="119" description="Reaching-law reference, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_z" valueReference="119" description="Reaching-law reference of s one step ahead, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="s_ref_phi" valueReference="120" description="Reaching-law reference, roll" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_phi" valueReference="120" description="Reaching-law reference of s one step ahead, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="s_ref_theta" valueReference="121" description="Reaching-law reference, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_theta" valueReference="121" description="Reaching-law reference of s one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="s_ref_psi" valueReference="122" description="Reaching-law reference, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_psi" valueReference="122" description="Reaching-law reference of s one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>

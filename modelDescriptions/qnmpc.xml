@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{08519962-5063-5814-8193-44adb53b1f69}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{4b529ccc-2a91-5ce7-a4b0-36974697012e}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="qnmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -309,15 +309,15 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="kp_x" valueReference="69" description="Outer PD position gain K_p, x (eq. 4.28)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_x" valueReference="69" description="Outer PD position gain K_p (eq. 4.28), x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="kp_y" valueReference="70" description="Outer PD position gain K_p, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_y" valueReference="70" description="Outer PD position gain K_p (eq. 4.28), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="kp_z" valueReference="71" description="Outer PD position gain K_p, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_z" valueReference="71" description="Outer PD position gain K_p (eq. 4.28), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s2" min="0.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 73 -->
@@ -385,15 +385,15 @@
       <Real unit="s2/rad2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="qt_x" valueReference="88" description="Terminal weight Q_T, x (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qt_x" valueReference="88" description="Terminal weight Q_T (thesis), x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="75.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="qt_y" valueReference="89" description="Terminal weight Q_T, y (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qt_y" valueReference="89" description="Terminal weight Q_T (thesis), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="75.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="qt_z" valueReference="90" description="Terminal weight Q_T, z (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qt_z" valueReference="90" description="Terminal weight Q_T (thesis), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 92 -->
@@ -441,15 +441,15 @@
       <Real unit="1/N2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="r_tau_x" valueReference="102" description="Input weight R, tau_x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_x" valueReference="102" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="r_tau_y" valueReference="103" description="Input weight R, tau_y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_y" valueReference="103" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="r_tau_z" valueReference="104" description="Input weight R, tau_z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_z" valueReference="104" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 106 -->

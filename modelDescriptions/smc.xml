@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="smc" guid="{3024b799-b435-5baa-af6a-7ee6e85367c4}" description="Sliding-mode cascade controller with psign boundary layer (MODEL.md §7.1, thesis 3.4)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="smc" guid="{75cdc0fa-8e19-5222-aaf6-6406726292d0}" description="Sliding-mode cascade controller with psign boundary layer (MODEL.md §7.1, thesis 3.4)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="smc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -279,27 +279,27 @@
       <Real unit="N.m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="lambda_x" valueReference="63" description="SMC surface slope lambda, x (3.4.3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_x" valueReference="63" description="SMC surface slope lambda (3.4.3), x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="lambda_y" valueReference="64" description="SMC surface slope lambda, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_y" valueReference="64" description="SMC surface slope lambda (3.4.3), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="lambda_z" valueReference="65" description="SMC surface slope lambda, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_z" valueReference="65" description="SMC surface slope lambda (3.4.3), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="4.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="lambda_phi" valueReference="66" description="SMC surface slope lambda, roll" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_phi" valueReference="66" description="SMC surface slope lambda (3.4.3), roll" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="lambda_theta" valueReference="67" description="SMC surface slope lambda, pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_theta" valueReference="67" description="SMC surface slope lambda (3.4.3), pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="15.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="lambda_psi" valueReference="68" description="SMC surface slope lambda, yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lambda_psi" valueReference="68" description="SMC surface slope lambda (3.4.3), yaw" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 70 -->
@@ -363,23 +363,23 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="s_y" valueReference="84" description="Sliding variable, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_y" valueReference="84" description="Sliding variable S = e&apos; + lambda e, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="s_z" valueReference="85" description="Sliding variable, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_z" valueReference="85" description="Sliding variable S = e&apos; + lambda e, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="s_phi" valueReference="86" description="Sliding variable, roll" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_phi" valueReference="86" description="Sliding variable S = e&apos; + lambda e, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="s_theta" valueReference="87" description="Sliding variable, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_theta" valueReference="87" description="Sliding variable S = e&apos; + lambda e, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="s_psi" valueReference="88" description="Sliding variable, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_psi" valueReference="88" description="Sliding variable S = e&apos; + lambda e, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>

@@ -13,6 +13,25 @@ use std::sync::Mutex;
 use fmi2_export::types::*;
 use libloading::{Library, Symbol};
 
+/// A logger with its arguments declared: what our FMUs pass after the format (always `"%s"`,
+/// then the message).
+pub type Logger = unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String);
+
+/// The callbacks of an instance: `logger` with `env` as its environment, no allocator.
+pub fn callbacks(logger: Logger, env: *mut c_void) -> Box<fmi2CallbackFunctions> {
+    Box::new(fmi2CallbackFunctions {
+        // SAFETY: a variadic logger called with `"%s"` and one string receives exactly the
+        // arguments `Logger` declares, in the registers the C calling convention gives them.
+        logger: Some(unsafe {
+            std::mem::transmute::<Logger, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(logger)
+        }),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: env,
+    })
+}
+
 pub fn lib_dir() -> PathBuf {
     std::env::var_os("QUADSIM_LIB_DIR").map(PathBuf::from).unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/release"))
 }
@@ -63,20 +82,7 @@ impl Fmu {
 
     pub fn instantiate(&self, name: &str, guid: &str) -> Instance<'_> {
         let log: Box<LogBook> = Box::default();
-        let logger: unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String) = record;
-        let callbacks = Box::new(fmi2CallbackFunctions {
-            // SAFETY: see `record`.
-            logger: Some(unsafe {
-                std::mem::transmute::<
-                    unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String),
-                    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
-                >(logger)
-            }),
-            allocate_memory: None,
-            free_memory: None,
-            step_finished: None,
-            component_environment: &*log as *const LogBook as *mut c_void,
-        });
+        let callbacks = callbacks(record, &*log as *const LogBook as *mut c_void);
         let f: Symbol<
             unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component,
         > = self.sym("fmi2Instantiate");

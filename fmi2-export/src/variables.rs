@@ -131,25 +131,81 @@ impl Variable {
 /// Declare a model's variables: one `u32` value-reference constant per variable, in table
 /// order, and `pub const VARIABLES: &[Variable]`.
 ///
+/// A family of one quantity per control channel is one line: `NAME[channels] =
+/// parameter("name", [x, y, z, phi, theta, psi], "position unit", "attitude unit",
+/// "description")` declares `NAME_X, NAME_Y, NAME_Z, NAME_PHI, NAME_THETA, NAME_PSI` (the
+/// variables `name_x` ... `name_psi`, described "description, x" ... "description, yaw"), and
+/// `output("name", "position unit", "attitude unit", "description")` the same for outputs;
+/// `[xyz]` and `[angles]` declare the three position or the three attitude channels with one
+/// unit. Methods after the call (`.min(0.0)`, `.feedthrough()`) apply to each member.
+///
 /// ```
 /// mod vars {
 ///     use fmi2_export::Variable;
 ///     fmi2_export::variables! {
 ///         MASS = Variable::parameter("m", 0.486, "kg", "Nominal vehicle mass"),
+///         GAIN[channels] = parameter("k", [1.0, 1.0, 2.0, 10.0, 10.0, 3.0], "1/s", "1/s", "Gain").min(0.0),
 ///         Z = Variable::output("z", "m", "Altitude (inertial, z up)"),
 ///     }
 /// }
-/// assert_eq!(vars::Z, 1);
+/// assert_eq!((vars::GAIN_X, vars::GAIN_PSI, vars::Z), (1, 6, 7));
+/// assert_eq!(vars::VARIABLES[vars::GAIN_THETA as usize].name, "k_theta");
+/// assert_eq!(vars::VARIABLES[vars::GAIN_PHI as usize].description, "Gain, roll");
 /// assert_eq!(vars::VARIABLES[vars::Z as usize].name, "z");
 /// ```
 #[macro_export]
 macro_rules! variables {
-    ($( $(#[$meta:meta])* $id:ident = $decl:expr ),+ $(,)?) => {
+    // every entry read: the value references and the table
+    (@munch [$($ids:ident)*] [$($decls:expr,)*]) => {
         #[allow(non_camel_case_types, clippy::upper_case_acronyms, dead_code)]
         #[repr(u32)]
-        enum __ValueReference { $($id),+ }
-        $( $(#[$meta])* #[allow(dead_code)] pub const $id: u32 = __ValueReference::$id as u32; )+
+        enum __ValueReference { $($ids),* }
+        $( #[allow(dead_code)] pub const $ids: u32 = __ValueReference::$ids as u32; )*
         /// The variable table; a variable's value reference is its index.
-        pub const VARIABLES: &[$crate::Variable] = &[ $($decl),+ ];
+        pub const VARIABLES: &[$crate::Variable] = &[ $($decls,)* ];
     };
+    // six channel parameters
+    (@munch [$($ids:ident)*] [$($decls:expr,)*] $base:ident[channels] = parameter($name:literal, [$x:expr, $y:expr, $z:expr, $phi:expr, $theta:expr, $psi:expr], $up:literal, $ua:literal, $d:literal) $(.$m:ident($($a:expr),*))* $(, $($rest:tt)*)?) => {
+        $crate::paste::paste! { $crate::variables!(@munch [$($ids)* [<$base _X>] [<$base _Y>] [<$base _Z>] [<$base _PHI>] [<$base _THETA>] [<$base _PSI>]] [$($decls,)*
+            $crate::Variable::parameter(concat!($name, "_x"), $x, $up, concat!($d, ", x")) $(.$m($($a),*))*,
+            $crate::Variable::parameter(concat!($name, "_y"), $y, $up, concat!($d, ", y")) $(.$m($($a),*))*,
+            $crate::Variable::parameter(concat!($name, "_z"), $z, $up, concat!($d, ", z")) $(.$m($($a),*))*,
+            $crate::Variable::parameter(concat!($name, "_phi"), $phi, $ua, concat!($d, ", roll")) $(.$m($($a),*))*,
+            $crate::Variable::parameter(concat!($name, "_theta"), $theta, $ua, concat!($d, ", pitch")) $(.$m($($a),*))*,
+            $crate::Variable::parameter(concat!($name, "_psi"), $psi, $ua, concat!($d, ", yaw")) $(.$m($($a),*))*,
+        ] $($($rest)*)?); }
+    };
+    // six channel outputs
+    (@munch [$($ids:ident)*] [$($decls:expr,)*] $base:ident[channels] = output($name:literal, $up:literal, $ua:literal, $d:literal) $(.$m:ident($($a:expr),*))* $(, $($rest:tt)*)?) => {
+        $crate::paste::paste! { $crate::variables!(@munch [$($ids)* [<$base _X>] [<$base _Y>] [<$base _Z>] [<$base _PHI>] [<$base _THETA>] [<$base _PSI>]] [$($decls,)*
+            $crate::Variable::output(concat!($name, "_x"), $up, concat!($d, ", x")) $(.$m($($a),*))*,
+            $crate::Variable::output(concat!($name, "_y"), $up, concat!($d, ", y")) $(.$m($($a),*))*,
+            $crate::Variable::output(concat!($name, "_z"), $up, concat!($d, ", z")) $(.$m($($a),*))*,
+            $crate::Variable::output(concat!($name, "_phi"), $ua, concat!($d, ", roll")) $(.$m($($a),*))*,
+            $crate::Variable::output(concat!($name, "_theta"), $ua, concat!($d, ", pitch")) $(.$m($($a),*))*,
+            $crate::Variable::output(concat!($name, "_psi"), $ua, concat!($d, ", yaw")) $(.$m($($a),*))*,
+        ] $($($rest)*)?); }
+    };
+    // the three position channels
+    (@munch [$($ids:ident)*] [$($decls:expr,)*] $base:ident[xyz] = parameter($name:literal, [$x:expr, $y:expr, $z:expr], $u:literal, $d:literal) $(.$m:ident($($a:expr),*))* $(, $($rest:tt)*)?) => {
+        $crate::paste::paste! { $crate::variables!(@munch [$($ids)* [<$base _X>] [<$base _Y>] [<$base _Z>]] [$($decls,)*
+            $crate::Variable::parameter(concat!($name, "_x"), $x, $u, concat!($d, ", x")) $(.$m($($a),*))*,
+            $crate::Variable::parameter(concat!($name, "_y"), $y, $u, concat!($d, ", y")) $(.$m($($a),*))*,
+            $crate::Variable::parameter(concat!($name, "_z"), $z, $u, concat!($d, ", z")) $(.$m($($a),*))*,
+        ] $($($rest)*)?); }
+    };
+    // the three attitude channels
+    (@munch [$($ids:ident)*] [$($decls:expr,)*] $base:ident[angles] = parameter($name:literal, [$phi:expr, $theta:expr, $psi:expr], $u:literal, $d:literal) $(.$m:ident($($a:expr),*))* $(, $($rest:tt)*)?) => {
+        $crate::paste::paste! { $crate::variables!(@munch [$($ids)* [<$base _PHI>] [<$base _THETA>] [<$base _PSI>]] [$($decls,)*
+            $crate::Variable::parameter(concat!($name, "_phi"), $phi, $u, concat!($d, ", roll")) $(.$m($($a),*))*,
+            $crate::Variable::parameter(concat!($name, "_theta"), $theta, $u, concat!($d, ", pitch")) $(.$m($($a),*))*,
+            $crate::Variable::parameter(concat!($name, "_psi"), $psi, $u, concat!($d, ", yaw")) $(.$m($($a),*))*,
+        ] $($($rest)*)?); }
+    };
+    // one variable
+    (@munch [$($ids:ident)*] [$($decls:expr,)*] $id:ident = $decl:expr $(, $($rest:tt)*)?) => {
+        $crate::variables!(@munch [$($ids)* $id] [$($decls,)* $decl,] $($($rest)*)?);
+    };
+    // the entry point (last: the rules above must see the `@munch` form first)
+    ($($body:tt)*) => { $crate::variables!(@munch [] [] $($body)*); };
 }

@@ -1,3 +1,5 @@
+// the variable tables are read by a recursive macro, one entry per step
+#![recursion_limit = "512"]
 //! Trajectories and controllers (MODEL.md §6, §7).
 //!
 //! - [`trajectory`]: the six reference trajectories with exact derivatives;

@@ -1,3 +1,5 @@
+// the variable tables are read by a recursive macro, one entry per step
+#![recursion_limit = "512"]
 //! # fmu-plant: the quadrotor plant and its motors
 //!
 //! Pure Rust physics (MODEL.md §1–§4; the vehicle's constants, mixer and allocation are the

@@ -561,20 +561,7 @@ fn model_info(id: &str) -> ModelInfo {
 fn child(id: &str, seed: u64, sequences: u64) -> i32 {
     let api = Api::load(id);
     let info = model_info(id);
-    let logger: unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String) = logger;
-    let callbacks = Box::new(fmi2CallbackFunctions {
-        // SAFETY: see `logger`.
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                unsafe extern "C" fn(*mut c_void, fmi2String, c_int, fmi2String, fmi2String, fmi2String),
-                unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
-            >(logger)
-        }),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: std::ptr::null_mut(),
-    });
+    let callbacks = integration_tests::callbacks(logger, std::ptr::null_mut());
     let mut total = 0u64;
     for k in 0..sequences {
         let s = seed.wrapping_add(k);

@@ -1,3 +1,5 @@
+// the variable tables are read by a recursive macro, one entry per step
+#![recursion_limit = "512"]
 //! # wind: Dryden wind turbulence (MIL-F-8785C), WIND.md
 //!
 //! A plain Rust library — [`scales`] (scale lengths, intensities), [`dryden`] (both discrete
