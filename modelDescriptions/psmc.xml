@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{ab97e0e1-3c20-5ab2-bd6e-365572fcb9c0}" description="Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{c12d6fbf-9e8c-5cee-8541-6dd3d1a41023}" description="Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="psmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -275,251 +275,263 @@
       <Real unit="1" min="0.0" start="1e-6"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="qp_max_iter" valueReference="61" description="Clarabel iterations at most per QP" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qp_max_iter" valueReference="61" description="QP solver iterations at most per QP" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="1000" start="50"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="solve_time" valueReference="62" description="Wall time of the last solve (references, linearisation and all its QPs)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="qp_tol" valueReference="62" description="QP solver tolerance: complementarity, primal and dual residuals (relative), for either solver" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-12" max="0.01" start="1e-6"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="qp_time" valueReference="63" description="Of solve_time, the time inside the QP solver (Clarabel)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="qp_solver" valueReference="63" description="QP solver: 0 = the stage-structured interior-point method with a Riccati recursion (ours), 1 = Clarabel (the reference)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="qp_iterations" valueReference="64" description="Clarabel iterations of the last solve" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="solve_time" valueReference="64" description="Wall time of the last solve (references, linearisation and all its QPs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="sqp_iterations" valueReference="65" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="qp_time" valueReference="65" description="Of solve_time, the time inside the QP solver" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="status" valueReference="66" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="qp_iterations" valueReference="66" description="QP solver iterations of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="cost" valueReference="67" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="sqp_iterations" valueReference="67" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="failures" valueReference="68" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="status" valueReference="68" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="integrator" valueReference="69" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="qp_status" valueReference="69" description="How the last QP ended: 0 solved, 1 almost solved, 2 iteration limit, 3 infeasible, 4 numerical error, 5 invalid data, 6 forced (tests)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="state_set" valueReference="70" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
-    </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="slack_l1" valueReference="71" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1000.0"/>
-    </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="slack_l2" valueReference="72" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10000.0"/>
-    </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="slack" valueReference="73" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cost" valueReference="70" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="failures" valueReference="71" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="integrator" valueReference="72" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="state_set" valueReference="73" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="pred_x" valueReference="74" description="Predicted state one step ahead, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="slack_l1" valueReference="74" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="pred_y" valueReference="75" description="Predicted state one step ahead, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="slack_l2" valueReference="75" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="pred_z" valueReference="76" description="Predicted state one step ahead, z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="slack" valueReference="76" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="pred_phi" valueReference="77" description="Predicted state one step ahead, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="pred_x" valueReference="77" description="Predicted state one step ahead, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="pred_theta" valueReference="78" description="Predicted state one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="pred_y" valueReference="78" description="Predicted state one step ahead, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="pred_psi" valueReference="79" description="Predicted state one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="pred_z" valueReference="79" description="Predicted state one step ahead, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="lambda_x" valueReference="80" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="71.0"/>
+    <ScalarVariable name="pred_phi" valueReference="80" description="Predicted state one step ahead, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="lambda_y" valueReference="81" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="71.0"/>
+    <ScalarVariable name="pred_theta" valueReference="81" description="Predicted state one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="lambda_z" valueReference="82" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="18.5"/>
+    <ScalarVariable name="pred_psi" valueReference="82" description="Predicted state one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="lambda_phi" valueReference="83" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="10.0"/>
+    <ScalarVariable name="lambda_x" valueReference="83" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="71.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="lambda_theta" valueReference="84" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="10.0"/>
+    <ScalarVariable name="lambda_y" valueReference="84" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="71.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="lambda_psi" valueReference="85" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="25.0"/>
+    <ScalarVariable name="lambda_z" valueReference="85" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="18.5"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="sigma_x" valueReference="86" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="lambda_phi" valueReference="86" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="sigma_y" valueReference="87" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="lambda_theta" valueReference="87" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="sigma_z" valueReference="88" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="lambda_psi" valueReference="88" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="25.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="sigma_phi" valueReference="89" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), roll" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_x" valueReference="89" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="sigma_theta" valueReference="90" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), pitch" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_y" valueReference="90" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="sigma_psi" valueReference="91" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="sigma_z" valueReference="91" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="mu_x" valueReference="92" description="Reaching-law gain mu (Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="7.9"/>
+    <ScalarVariable name="sigma_phi" valueReference="92" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="mu_y" valueReference="93" description="Reaching-law gain mu (Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="7.9"/>
+    <ScalarVariable name="sigma_theta" valueReference="93" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="mu_z" valueReference="94" description="Reaching-law gain mu (Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="0.9"/>
+    <ScalarVariable name="sigma_psi" valueReference="94" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="mu_phi" valueReference="95" description="Reaching-law gain mu (Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="1.9"/>
+    <ScalarVariable name="mu_x" valueReference="95" description="Reaching-law gain mu (Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="7.9"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="mu_theta" valueReference="96" description="Reaching-law gain mu (Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="1.9"/>
+    <ScalarVariable name="mu_y" valueReference="96" description="Reaching-law gain mu (Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="7.9"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="mu_psi" valueReference="97" description="Reaching-law gain mu (Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="6.9"/>
+    <ScalarVariable name="mu_z" valueReference="97" description="Reaching-law gain mu (Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.9"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="w_x" valueReference="98" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="0.05"/>
+    <ScalarVariable name="mu_phi" valueReference="98" description="Reaching-law gain mu (Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="1.9"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="w_y" valueReference="99" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="0.05"/>
+    <ScalarVariable name="mu_theta" valueReference="99" description="Reaching-law gain mu (Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="1.9"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="w_z" valueReference="100" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="18.5"/>
+    <ScalarVariable name="mu_psi" valueReference="100" description="Reaching-law gain mu (Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="6.9"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="w_phi" valueReference="101" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="10.0"/>
+    <ScalarVariable name="w_x" valueReference="101" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="w_theta" valueReference="102" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="10.0"/>
+    <ScalarVariable name="w_y" valueReference="102" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="w_psi" valueReference="103" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="11.0"/>
+    <ScalarVariable name="w_z" valueReference="103" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="18.5"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="terminal" valueReference="104" description="Terminal weight Eta = terminal Lambda" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10.0"/>
+    <ScalarVariable name="w_phi" valueReference="104" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="eta_pos" valueReference="105" description="Boundary layer eta of psign in the reaching law, position channels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.0" start="0.05"/>
+    <ScalarVariable name="w_theta" valueReference="105" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="eta_att" valueReference="106" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" start="0.05"/>
+    <ScalarVariable name="w_psi" valueReference="106" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="11.0"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="r_T" valueReference="107" description="Input weight R, thrust (Table 4.1, legible part)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/N2" min="0.0" start="1.0"/>
+    <ScalarVariable name="terminal" valueReference="107" description="Terminal weight Eta = terminal Lambda" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="r_tau_x" valueReference="108" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
+    <ScalarVariable name="eta_pos" valueReference="108" description="Boundary layer eta of psign in the reaching law, position channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="r_tau_y" valueReference="109" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
+    <ScalarVariable name="eta_att" valueReference="109" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="r_tau_z" valueReference="110" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.001"/>
+    <ScalarVariable name="r_T" valueReference="110" description="Input weight R, thrust (Table 4.1, legible part)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="s_x" valueReference="111" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="r_tau_x" valueReference="111" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="s_y" valueReference="112" description="Sliding variable s = e&apos; + lambda e, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="r_tau_y" valueReference="112" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="s_z" valueReference="113" description="Sliding variable s = e&apos; + lambda e, z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="r_tau_z" valueReference="113" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="s_phi" valueReference="114" description="Sliding variable s = e&apos; + lambda e, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="s_x" valueReference="114" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="s_theta" valueReference="115" description="Sliding variable s = e&apos; + lambda e, pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="s_y" valueReference="115" description="Sliding variable s = e&apos; + lambda e, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="s_psi" valueReference="116" description="Sliding variable s = e&apos; + lambda e, yaw" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="s_z" valueReference="116" description="Sliding variable s = e&apos; + lambda e, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="s_ref_x" valueReference="117" description="Reaching-law reference of s one step ahead, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="s_phi" valueReference="117" description="Sliding variable s = e&apos; + lambda e, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="s_ref_y" valueReference="118" description="Reaching-law reference of s one step ahead, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="s_theta" valueReference="118" description="Sliding variable s = e&apos; + lambda e, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="s_ref_z" valueReference="119" description="Reaching-law reference of s one step ahead, z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="s_psi" valueReference="119" description="Sliding variable s = e&apos; + lambda e, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="s_ref_phi" valueReference="120" description="Reaching-law reference of s one step ahead, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="s_ref_x" valueReference="120" description="Reaching-law reference of s one step ahead, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="s_ref_theta" valueReference="121" description="Reaching-law reference of s one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="s_ref_y" valueReference="121" description="Reaching-law reference of s one step ahead, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="s_ref_psi" valueReference="122" description="Reaching-law reference of s one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_ref_z" valueReference="122" description="Reaching-law reference of s one step ahead, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="s_ref_phi" valueReference="123" description="Reaching-law reference of s one step ahead, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="s_ref_theta" valueReference="124" description="Reaching-law reference of s one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="s_ref_psi" valueReference="125" description="Reaching-law reference of s one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -542,23 +554,21 @@
       <Unknown index="55" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="56" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="57" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="63" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="64" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="65" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="66" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="67" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="68" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="69" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="74" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="75" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="76" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="70" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="71" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="72" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="77" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="78" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="79" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="80" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="112" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="113" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="114" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="81" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="82" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="83" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="115" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="116" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="117" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
@@ -568,51 +578,55 @@
       <Unknown index="121" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="122" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="123" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="124" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="125" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="126" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
-      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 70 71 72 73 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -522,3 +522,55 @@ fn the_build_needs_no_libclang() {
     }
     assert!(lock.contains("name = \"libloading\"\n"));
 }
+
+#[test]
+fn both_qp_solvers_fly_the_predictive_scenarios_alike() {
+    // our Riccati interior-point method (qp_solver = 0, the default) against Clarabel (1) on
+    // the scenarios where the predictive controllers track (20 s each; the report has the
+    // rest, and the README the comparison over all of them): the same status and failed
+    // solves, PRMSE, ARMSE and the obstacle clearance within 0.5%
+    let cases = [
+        ("default", "nmpc"),
+        ("default", "psmc"),
+        ("default", "qnmpc"),
+        ("ch3-nominal", "nmpc"),
+        ("ch3-compare-line", "nmpc"),
+        ("ch4-nominal", "nmpc"),
+        ("ch4-nominal", "psmc"),
+        ("ch4-wind", "nmpc"),
+        ("ch4-wind", "psmc"),
+        ("ch4-qnmpc-nominal", "qnmpc"),
+        ("recovery", "nmpc"),
+    ];
+    let run = |scenario: &str, controller: &str, solver: i64| {
+        let mut scn = Scenario::load(scenario).unwrap().with_controller("ctrl", controller).unwrap();
+        scn.stop = scn.stop.min(20.0);
+        let mut o = opts(None);
+        o.set = vec![("ctrl.qp_solver".into(), quadsim::scenario::Value::Int(solver))];
+        fly(&scn, &o, &[]).metrics
+    };
+    let results: Vec<_> = std::thread::scope(|s| {
+        let handles: Vec<_> = cases.iter().map(|&(sc, c)| s.spawn(move || (sc, c, run(sc, c, 0), run(sc, c, 1)))).collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for (sc, c, ours, clarabel) in results {
+        let rel = |a: Option<f64>, b: Option<f64>| (a.unwrap() - b.unwrap()).abs() / b.unwrap().abs().max(1e-9);
+        let clearance = |m: &quadsim::metrics::Metrics| m.clearance.as_ref().map(|c| c.min_m);
+        println!(
+            "{sc} with {c}: PRMSE {:.4} / {:.4} cm, ARMSE {:.4} / {:.4} deg, clearance {:?} / {:?}",
+            ours.prmse_cm.unwrap(),
+            clarabel.prmse_cm.unwrap(),
+            ours.armse_deg.unwrap(),
+            clarabel.armse_deg.unwrap(),
+            clearance(&ours),
+            clearance(&clarabel)
+        );
+        assert_eq!(ours.status, clarabel.status, "{sc} with {c}");
+        assert_eq!((ours.failed_solves, clarabel.failed_solves), (Some(0), Some(0)), "{sc} with {c}");
+        assert!(rel(ours.prmse_cm, clarabel.prmse_cm) < 5e-3, "{sc} with {c}: PRMSE");
+        assert!(rel(ours.armse_deg, clarabel.armse_deg) < 5e-3, "{sc} with {c}: ARMSE");
+        if let (Some(a), Some(b)) = (clearance(&ours), clearance(&clarabel)) {
+            assert!((a - b).abs() < 5e-3 * b, "{sc} with {c}: clearance {a} / {b}");
+        }
+    }
+}

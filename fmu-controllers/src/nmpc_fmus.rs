@@ -23,12 +23,15 @@ macro_rules! engine_variables {
             MODE = V::parameter("mode", 0.0, "", "0 = real-time iteration (one QP per step), 1 = converged SQP").integer().range(0.0, 1.0),
             SQP_MAX_ITER = V::parameter("sqp_max_iter", 10.0, "", "SQP iterations at most (mode 1)").integer().range(1.0, 100.0),
             SQP_TOL = V::parameter("sqp_tol", 1e-6, "1", "SQP stops when no input changes by more than this (N or N.m)").min(0.0),
-            QP_MAX_ITER = V::parameter("qp_max_iter", 50.0, "", "Clarabel iterations at most per QP").integer().range(1.0, 1000.0),
+            QP_MAX_ITER = V::parameter("qp_max_iter", 50.0, "", "QP solver iterations at most per QP").integer().range(1.0, 1000.0),
+            QP_TOL = V::parameter("qp_tol", 1e-6, "1", "QP solver tolerance: complementarity, primal and dual residuals (relative), for either solver").range(1e-12, 1e-2),
+            QP_SOLVER = V::parameter("qp_solver", 0.0, "", "QP solver: 0 = the stage-structured interior-point method with a Riccati recursion (ours), 1 = Clarabel (the reference)").integer().range(0.0, 1.0),
             SOLVE_TIME = V::output("solve_time", "s", "Wall time of the last solve (references, linearisation and all its QPs)").feedthrough(),
-            QP_TIME = V::output("qp_time", "s", "Of solve_time, the time inside the QP solver (Clarabel)").feedthrough(),
-            QP_ITERATIONS = V::output("qp_iterations", "", "Clarabel iterations of the last solve").integer().feedthrough(),
+            QP_TIME = V::output("qp_time", "s", "Of solve_time, the time inside the QP solver").feedthrough(),
+            QP_ITERATIONS = V::output("qp_iterations", "", "QP solver iterations of the last solve").integer().feedthrough(),
             SQP_ITERATIONS = V::output("sqp_iterations", "", "QPs of the last solve").integer().feedthrough(),
             STATUS = V::output("status", "", "0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover").integer().feedthrough(),
+            QP_STATUS = V::output("qp_status", "", "How the last QP ended: 0 solved, 1 almost solved, 2 iteration limit, 3 infeasible, 4 numerical error, 5 invalid data, 6 forced (tests)").integer().feedthrough(),
             COST = V::output("cost", "1", "QP objective of the last solve").feedthrough(),
             FAILURES = V::output("failures", "", "Failed solves so far").integer().feedthrough(),
             $($rest)*
@@ -118,8 +121,20 @@ fn base(v: &Values, s: &ShellSettings, cost: Cost, r: [f64; 4], q: [f64; 12], te
         slack_l2: v.real(c::SLACK_L2),
         band_l1: 1e3,
         max_qp_iter: v.int(c::QP_MAX_ITER) as u32,
+        qp_solver: qp_solver(v),
+        qp_tol: v.real(c::QP_TOL),
         limit: s.limit,
     })
+}
+
+/// The QP solver of `qp_solver` (same value reference in every table built by
+/// `engine_variables!`).
+pub fn qp_solver(v: &Values) -> crate::nmpc::ocp::QpSolver {
+    if v.int(nmpc_vars::QP_SOLVER) == 1 {
+        crate::nmpc::ocp::QpSolver::Clarabel
+    } else {
+        crate::nmpc::ocp::QpSolver::Riccati
+    }
 }
 
 /// The engine's outputs (same value references in every table built by `engine_variables!`).
@@ -130,6 +145,7 @@ pub fn write_engine_stats(v: &mut Values, s: &SolveStats) {
     v.set_int(n::QP_ITERATIONS, s.qp_iterations as i32);
     v.set_int(n::SQP_ITERATIONS, s.sqp_iterations as i32);
     v.set_int(n::STATUS, s.status as i32);
+    v.set_int(n::QP_STATUS, s.qp_status as i32);
     v.set_real(n::COST, if s.cost.is_finite() { s.cost } else { 0.0 });
     v.set_int(n::FAILURES, s.failures as i32);
 }
@@ -153,7 +169,7 @@ pub struct NmpcDecl;
 impl Declaration for NmpcDecl {
     type C = Nmpc;
     const IDENTIFIER: &'static str = "nmpc";
-    const DESCRIPTION: &'static str = "NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by Clarabel";
+    const DESCRIPTION: &'static str = "NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)";
     const VARIABLES: &'static [Variable] = nmpc_vars::VARIABLES;
 
     fn build(v: &Values, s: ShellSettings) -> Result<Nmpc, ModelError> {

@@ -119,6 +119,8 @@ pub fn settings(v: &Values, s: &ShellSettings) -> Result<QnmpcSettings, ModelErr
         sqp_max_iter: v.int(SQP_MAX_ITER) as usize,
         sqp_tol: v.real(SQP_TOL),
         max_qp_iter: v.int(QP_MAX_ITER) as u32,
+        qp_solver: crate::nmpc_fmus::qp_solver(v),
+        qp_tol: v.real(QP_TOL),
         kp: Vector3::from(v.reals::<3>(KP_X)),
         kd: Vector3::from(v.reals::<3>(KD_X)),
         limit: s.limit,
@@ -142,7 +144,7 @@ pub struct QnmpcDecl;
 impl Declaration for QnmpcDecl {
     type C = Qnmpc;
     const IDENTIFIER: &'static str = "qnmpc";
-    const DESCRIPTION: &'static str = "Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel";
+    const DESCRIPTION: &'static str = "Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)";
     const VARIABLES: &'static [Variable] = qnmpc_vars::VARIABLES;
 
     fn build(v: &Values, s: ShellSettings) -> Result<Qnmpc, ModelError> {

@@ -1,6 +1,9 @@
 //! `quadsim bench-mpc`: per-step solve time, iterations and tracking of NMPC and PSMC on the
 //! `ch3-compare-line` line and the `ch3-nominal` helix, and of the quaternion NMPC on
-//! `ch4-qnmpc` (N = 30, three obstacles), in real-time-iteration and converged-SQP mode; with `--python`, the same OCP solved by CasADi + IPOPT (`tools/nmpc_ipopt.py`) on the
+//! `ch4-qnmpc` (N = 30, three obstacles), in real-time-iteration and converged-SQP mode, each
+//! row with both QP solvers (`qp_solver` 0, our Riccati interior-point method, and 1,
+//! Clarabel) in the same run and the ratio of their median times; `--json FILE` writes the
+//! rows; with `--python`, the same OCP solved by CasADi + IPOPT (`tools/nmpc_ipopt.py`) on the
 //! helix in the same run, for the timing ratio and the quality comparison of MODEL.md §7.2.
 //!
 //! The quality comparison runs both on the thesis' Euler model as the plant (`plant.model = 1`)
@@ -9,30 +12,45 @@
 
 use std::path::Path;
 
+use serde::Serialize;
+
 use crate::metrics::percentile;
 use crate::scenario::{Scenario, Value};
 use crate::sim::RunOptions;
 
 pub const IPOPT_REFERENCE: &str = include_str!("../../tools/nmpc_ipopt.py");
 
+#[derive(Clone, Debug, Serialize)]
 pub struct Row {
     pub scenario: String,
     pub controller: String,
     pub mode: &'static str,
+    pub qp_solver: &'static str,
+    /// Median, p95, p99 and maximum solve time per control step (ms).
+    #[serde(skip)]
     pub solve_ms: [f64; 4],
+    pub median_ms: f64,
+    pub p95_ms: f64,
+    pub p99_ms: f64,
+    pub max_ms: f64,
     pub qp_iterations: f64,
     pub sqp_iterations: f64,
     pub prmse_cm: f64,
     pub armse_deg: f64,
+    #[serde(rename = "failed_solves")]
     pub failures: f64,
-    /// Share of the solve time inside Clarabel.
+    /// Share of the solve time inside the QP solver.
     pub qp_share: f64,
 }
 
-fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, set: Vec<(String, Value)>) -> Result<Row, String> {
+/// The QP solvers of the predictive FMUs (`qp_solver`): (value, name).
+const SOLVERS: [(i64, &str); 2] = [(0, "riccati"), (1, "clarabel")];
+
+fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, solver: (i64, &'static str), set: Vec<(String, Value)>) -> Result<Row, String> {
     let s = scn.with_controller("ctrl", controller)?;
     let mut set = set;
     set.push(("ctrl.mode".into(), Value::Int(mode)));
+    set.push(("ctrl.qp_solver".into(), Value::Int(solver.0)));
     let keep = ["ctrl.solve_time", "ctrl.qp_time", "ctrl.qp_iterations", "ctrl.sqp_iterations", "ctrl.failures"].map(String::from).to_vec();
     let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), set, minimal_record: true, ..Default::default() };
     let r = crate::runner::execute(&s, &opts, &keep)?;
@@ -45,11 +63,17 @@ fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, 
     let qp_share = col("ctrl.qp_time").iter().sum::<f64>() / t.iter().sum::<f64>().max(1e-300);
     t.sort_by(f64::total_cmp);
     let mean = |v: Vec<f64>| v.iter().sum::<f64>() / v.len().max(1) as f64;
+    let solve_ms = [50.0, 95.0, 99.0, 100.0].map(|p| percentile(&t, p) * 1e3);
     Ok(Row {
+        median_ms: solve_ms[0],
+        p95_ms: solve_ms[1],
+        p99_ms: solve_ms[2],
+        max_ms: solve_ms[3],
         scenario: scn.name.clone(),
         controller: controller.to_uppercase(),
         mode: if mode == 0 { "RTI" } else { "SQP" },
-        solve_ms: [50.0, 95.0, 99.0, 100.0].map(|p| percentile(&t, p) * 1e3),
+        qp_solver: solver.1,
+        solve_ms,
         qp_iterations: mean(col("ctrl.qp_iterations")),
         sqp_iterations: mean(col("ctrl.sqp_iterations")),
         prmse_cm: m.prmse_cm.unwrap_or(f64::NAN),
@@ -60,13 +84,20 @@ fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, 
 }
 
 pub fn table(rows: &[Row]) -> String {
-    let mut s = String::from("| scenario | controller | mode | median ms | p95 ms | p99 ms | max ms | QP iterations | SQP iterations | in Clarabel | PRMSE cm | ARMSE deg | failed solves |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    let mut s = String::from("| scenario | controller | mode | QP solver | median ms | p95 ms | p99 ms | max ms | QP iterations | SQP iterations | in the QP solver | PRMSE cm | ARMSE deg | failed solves | Clarabel / ours (median) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for r in rows {
+        // the ratio on the row of our solver: the Clarabel row of the same case
+        let ratio = rows
+            .iter()
+            .find(|o| o.qp_solver == "clarabel" && r.qp_solver == "riccati" && o.scenario == r.scenario && o.controller == r.controller && o.mode == r.mode)
+            .map(|o| format!("{:.2}x", o.solve_ms[0] / r.solve_ms[0]))
+            .unwrap_or_default();
         s.push_str(&format!(
-            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.2} | {:.0}% | {:.3} | {:.3} | {} |\n",
+            "| {} | {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.2} | {:.0}% | {:.3} | {:.3} | {} | {ratio} |\n",
             r.scenario,
             r.controller,
             r.mode,
+            r.qp_solver,
             r.solve_ms[0],
             r.solve_ms[1],
             r.solve_ms[2],
@@ -83,14 +114,16 @@ pub fn table(rows: &[Row]) -> String {
 }
 
 /// The benchmark table, then (with `python`) the IPOPT comparison.
-pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds: f64) -> Result<String, String> {
+pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds: f64, json: Option<&Path>) -> Result<String, String> {
     let mut rows = Vec::new();
     for name in ["ch3-compare-line", "ch3-nominal"] {
         let scn = Scenario::load(name)?;
         for c in ["nmpc", "psmc"] {
             for mode in [0, 1] {
-                eprintln!("bench-mpc: {name} {c} mode {mode}");
-                rows.push(run_one(&scn, fmu_dir, c, mode, vec![])?);
+                for solver in SOLVERS {
+                    eprintln!("bench-mpc: {name} {c} mode {mode} {}", solver.1);
+                    rows.push(run_one(&scn, fmu_dir, c, mode, solver, vec![])?);
+                }
             }
         }
     }
@@ -99,15 +132,22 @@ pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds:
     let q = Scenario::load("ch4-qnmpc")?;
     let mut qrows = Vec::new();
     for mode in [0, 1] {
-        eprintln!("bench-mpc: ch4-qnmpc qnmpc mode {mode}");
-        qrows.push(run_one(&q, fmu_dir, "qnmpc", mode, vec![])?);
+        for solver in SOLVERS {
+            eprintln!("bench-mpc: ch4-qnmpc qnmpc mode {mode} {}", solver.1);
+            qrows.push(run_one(&q, fmu_dir, "qnmpc", mode, solver, vec![])?);
+        }
     }
     out.push_str(&format!("\nQuaternion NMPC per control step (N = 30, three obstacles, one thread):\n\n{}", table(&qrows)));
     // the same OCP on the Euler-model plant: ours in both modes, and IPOPT
     let mut scn = Scenario::load("ch3-nominal")?;
     scn.stop = quality_seconds;
     let euler_plant = || vec![("plant.model".to_string(), Value::Int(1)), ("ctrl.state_set".to_string(), Value::Int(0))];
-    let ours: Vec<Row> = [0, 1].iter().map(|&m| run_one(&scn, fmu_dir, "nmpc", m, euler_plant())).collect::<Result<_, _>>()?;
+    let mut ours: Vec<Row> = Vec::new();
+    for m in [0, 1] {
+        for solver in SOLVERS {
+            ours.push(run_one(&scn, fmu_dir, "nmpc", m, solver, euler_plant())?);
+        }
+    }
     out.push_str(&format!("\nNMPC on the Euler-model plant, ch3-nominal helix, {quality_seconds} s:\n\n{}", table(&ours)));
     if let Some(py) = python {
         let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
@@ -126,13 +166,20 @@ pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds:
         out.push_str(&format!("\nCasADi + IPOPT, same OCP and plant: PRMSE {p:.3} cm, ARMSE {a:.3} deg, solve median {med:.3} ms, p99 {p99:.3} ms\n"));
         for r in &ours {
             out.push_str(&format!(
-                "  ours {}: PRMSE {:+.2}%, ARMSE {:+.2}% against IPOPT; median solve {:.1}x faster\n",
+                "  ours {} ({}): PRMSE {:+.2}%, ARMSE {:+.2}% against IPOPT; median solve {:.1}x faster\n",
                 r.mode,
+                r.qp_solver,
                 100.0 * (r.prmse_cm - p) / p,
                 100.0 * (r.armse_deg - a) / a,
                 med / r.solve_ms[0]
             ));
         }
+    }
+    if let Some(path) = json {
+        let all: Vec<&Row> = rows.iter().chain(&qrows).chain(&ours).collect();
+        let text = serde_json::to_string_pretty(&all).map_err(|e| e.to_string())?;
+        std::fs::write(path, text + "\n").map_err(|e| format!("{}: {e}", path.display()))?;
+        out.push_str(&format!("\nwrote {}\n", path.display()));
     }
     Ok(out)
 }

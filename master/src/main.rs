@@ -115,6 +115,9 @@ enum Command {
         /// Length of the IPOPT comparison run (s).
         #[arg(long, default_value_t = 10.0)]
         seconds: f64,
+        /// Also write the rows as JSON (scenario, controller, mode, qp_solver, solve_ms, qp_iterations, prmse_cm, armse_deg, failures, ...).
+        #[arg(long)]
+        json: Option<PathBuf>,
     },
     /// Benchmark the master: per-step overhead on the `bench` scenario, and the ratio to an fmpy loop.
     Bench {
@@ -398,9 +401,9 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             say!("wrote {} in {:.1} s", path.display(), t0.elapsed().as_secs_f64());
             Ok(ExitCode::SUCCESS)
         }
-        Command::BenchMpc { fmu_dir, python, seconds } => {
+        Command::BenchMpc { fmu_dir, python, seconds, json } => {
             logging::init(true);
-            emit(&quadsim::bench_mpc::bench_mpc(fmu_dir.as_deref(), python.as_deref(), seconds)?);
+            emit(&quadsim::bench_mpc::bench_mpc(fmu_dir.as_deref(), python.as_deref(), seconds, json.as_deref())?);
             Ok(ExitCode::SUCCESS)
         }
         Command::Bench { fmu_dir, repeat, python } => {

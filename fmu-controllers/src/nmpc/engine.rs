@@ -20,7 +20,7 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use super::integrate::Step;
-use super::ocp::{Layout, Ocp, U};
+use super::ocp::{Layout, Ocp, QpStatus, U};
 use super::plan::{Iterated, Plan};
 use super::{Mode, Status};
 use crate::controller::CommandCache;
@@ -31,12 +31,14 @@ pub struct Attempt {
     pub started: Instant,
     pub qp_iterations: u32,
     pub sqp_iterations: u32,
+    /// How the last QP ended (`InvalidData` before any QP: no OCP, no valid measurement).
+    pub qp_status: QpStatus,
 }
 
 impl Attempt {
     /// The attempt after the SQP ran (`it`).
     pub fn after(self, it: &Iterated) -> Attempt {
-        Attempt { qp_iterations: it.qp_iterations, sqp_iterations: it.sqp_iterations, ..self }
+        Attempt { qp_iterations: it.qp_iterations, sqp_iterations: it.sqp_iterations, qp_status: it.status, ..self }
     }
 }
 
@@ -74,7 +76,7 @@ impl<const N: usize> Engine<N> {
 
     /// A step begins now.
     pub fn attempt(&self) -> Attempt {
-        Attempt { started: Instant::now(), qp_iterations: 0, sqp_iterations: 0 }
+        Attempt { started: Instant::now(), qp_iterations: 0, sqp_iterations: 0, qp_status: QpStatus::InvalidData }
     }
 
     /// Size the reference buffers for `n` stages (they are not serialised: after a restore
@@ -131,6 +133,11 @@ impl<const N: usize> Engine<N> {
     /// Take the stored plan (same horizon, finite) of a restored FMU state.
     pub fn resume(&mut self, stored: &Engine<N>) -> Result<(), String> {
         self.plan.resume(&stored.plan)
+    }
+
+    /// The OCP of the last step (its data still set), for the tests' cross-checks.
+    pub fn last_ocp(&self) -> Option<&Ocp> {
+        self.ocp.as_ref()
     }
 
     pub fn cache(&mut self) -> &mut CommandCache {

@@ -27,6 +27,7 @@ pub mod ocp;
 pub mod plan;
 pub mod qnmpc;
 pub mod quat_model;
+pub mod riccati;
 mod sliding;
 mod tracking;
 
@@ -38,7 +39,7 @@ use crate::controller::{Command, CommandCache, InputLimits, Resume, SolveOnce, S
 use crate::trajectory::{Reference, Trajectory};
 use engine::{Attempt, Engine};
 use euler_model::{ix, EulerModel, NX, X};
-use ocp::{InputRow, Layout, QpStatus, SoftRow, NU, U};
+use ocp::{InputRow, Layout, QpSolver, SoftRow, NU, U};
 use plan::SolveStats;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -105,6 +106,9 @@ pub struct NmpcSettings {
     /// PSMC: linear penalty of the terminal band's slack (no quadratic term, MODEL.md §7.3).
     pub band_l1: f64,
     pub max_qp_iter: u32,
+    /// Which QP solver (the FMUs' `qp_solver`) and its tolerance (`qp_tol`).
+    pub qp_solver: QpSolver,
+    pub qp_tol: f64,
     /// For the angle references (§7.1).
     pub limit: TiltLimit,
 }
@@ -174,6 +178,8 @@ impl NmpcSettings {
             inputs,
             soft,
             max_qp_iter: self.max_qp_iter,
+            qp_tol: self.qp_tol,
+            solver: self.qp_solver,
         }
     }
 }
@@ -261,7 +267,7 @@ impl Nmpc {
             self.engine.iterate(&mut ocp, &x0, (settings.mode, settings.sqp_max_iter, settings.sqp_tol), |x, u| Self::step_model(settings, x, u), |_, _| {});
         let (max_slack, cost) = (ocp.max_slack(), ocp.objective);
         self.engine.put_ocp(ocp);
-        if it.status == QpStatus::Failed {
+        if !it.status.ok() {
             return self.fallback(t, traj, attempt.after(&it));
         }
         let u0 = self.settings.inputs.limit(&self.engine.plan.us[0]).0;
@@ -281,7 +287,7 @@ impl Nmpc {
         let (y0, _) = reference_state(&self.settings.model, &self.settings.limit, &traj.eval(t));
         let plan = &self.engine.plan;
         self.stats = Stats {
-            solve: self.stats.solve.failed(a.started, a.qp_iterations, a.sqp_iterations, status),
+            solve: self.stats.solve.failed(a.started, a.qp_iterations, a.sqp_iterations, status, a.qp_status),
             max_slack: 0.0,
             predicted: if plan.xs[1].iter().all(|v| v.is_finite()) { plan.xs[1].into() } else { plan.xs[0].into() },
             surface: self.stats.surface,
@@ -319,3 +325,6 @@ impl SolveOnce for Nmpc {
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod riccati_tests;

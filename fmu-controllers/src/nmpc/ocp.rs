@@ -25,7 +25,9 @@
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
-use nalgebra::{DMatrix, Vector4};
+use nalgebra::{DMatrix, SMatrix, SVector, Vector4};
+
+use super::riccati::{self, Riccati};
 
 pub const NU: usize = 4;
 pub type U = Vector4<f64>;
@@ -75,17 +77,62 @@ pub struct Layout {
     pub inputs: Vec<InputRow>,
     pub soft: Vec<SoftRow>,
     pub max_qp_iter: u32,
+    /// The QP solver's tolerance (both backends: complementarity, primal and dual residuals).
+    pub qp_tol: f64,
+    pub solver: QpSolver,
 }
 
-/// How one QP ended.
+/// How one QP ended (the backends' statuses, the reason kept).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum QpStatus {
-    Solved,
+    Solved = 0,
     /// Solved to reduced accuracy.
-    Inaccurate,
-    /// Anything else (infeasible, iteration limit, numerical trouble, non-finite result, a
-    /// Jacobian entry outside the declared pattern).
-    Failed,
+    Inaccurate = 1,
+    /// The iteration limit came first.
+    MaxIterations = 2,
+    /// The hard rows cannot all hold (the soft rows never make a QP infeasible).
+    Infeasible = 3,
+    /// A non-positive pivot, insufficient progress, a non-finite value in the solution.
+    NumericalError = 4,
+    /// The data cannot be solved as given: a Jacobian entry outside the declared pattern, a
+    /// solver that cannot be built.
+    InvalidData = 5,
+    /// A failure forced by a test of the fallback.
+    Forced = 6,
+}
+
+impl QpStatus {
+    /// A solution the controller may apply.
+    pub fn ok(self) -> bool {
+        matches!(self, QpStatus::Solved | QpStatus::Inaccurate)
+    }
+}
+
+/// Which QP solver an OCP uses (the FMUs' `qp_solver`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum QpSolver {
+    /// The stage-structured interior-point method of [`super::riccati`] (the default).
+    #[default]
+    Riccati,
+    /// Clarabel on the sparse KKT system (the reference backend).
+    Clarabel,
+}
+
+/// The Riccati backend for the state dimensions of the models (fixed-size kernels).
+#[derive(Clone, Debug)]
+enum Structured {
+    N12(Box<Riccati<12>>),
+    N13(Box<Riccati<13>>),
+}
+
+/// Run `$body` with `$r` bound to the Riccati solver of `$s` (any state dimension).
+macro_rules! with_riccati {
+    ($s:expr, $r:ident => $body:expr) => {
+        match $s {
+            Structured::N12($r) => $body,
+            Structured::N13($r) => $body,
+        }
+    };
 }
 
 /// A soft row on one stage: its stage, row template, slack column and where its coefficients
@@ -150,6 +197,12 @@ pub struct Ocp {
     p: CscMatrix<f64>,
     cones: Vec<SupportedConeT<f64>>,
     pattern_violation: bool,
+    /// The Riccati backend's copy of the data (when it is the solver) and where each soft slot
+    /// sits in its stage's list.
+    structured: Option<Structured>,
+    slot_in_stage: Vec<usize>,
+    /// Clarabel's tolerances (the layout's `qp_tol`).
+    clarabel_tol: f64,
     /// The last solution.
     pub z: Vec<f64>,
     pub iterations: u32,
@@ -160,15 +213,15 @@ pub struct Ocp {
 /// equilibration computed at the first solve is kept for the later ones), iterative refinement
 /// off (about halves the solve time here), tolerances 1e-6. Without equilibration the PSMC
 /// problem (weights up to 71² on the sliding variables) stalls with "insufficient progress".
-fn settings(max_iter: u32) -> DefaultSettings<f64> {
+fn settings(max_iter: u32, tol: f64) -> DefaultSettings<f64> {
     DefaultSettings {
         verbose: false,
         presolve_enable: false,
         equilibrate_enable: true,
-        iterative_refinement_enable: false,
-        tol_gap_abs: 1e-6,
-        tol_gap_rel: 1e-6,
-        tol_feas: 1e-6,
+        iterative_refinement_enable: tol < 1e-6,
+        tol_gap_abs: tol,
+        tol_gap_rel: tol,
+        tol_feas: tol,
         max_iter,
         ..DefaultSettings::default()
     }
@@ -340,6 +393,15 @@ impl Ocp {
         let grad = -2.0 * layout.m.transpose() * &layout.w;
         let grad_terminal = -2.0 * layout.m.transpose() * &layout.w_terminal;
         let cones = vec![SupportedConeT::ZeroConeT(nx * (n + 1)), SupportedConeT::NonnegativeConeT(n_row - nx * (n + 1))];
+        let mut slot_in_stage = Vec::with_capacity(slots.len());
+        for (i, slot) in slots.iter().enumerate() {
+            slot_in_stage.push(slots[..i].iter().filter(|o| o.stage == slot.stage).count());
+        }
+        let clarabel_tol = layout.qp_tol;
+        let structured = match layout.solver {
+            QpSolver::Clarabel => None,
+            QpSolver::Riccati => Some(Self::structured(&layout, &slots, &mtwm, &mtwnm)?),
+        };
         Ok(Ocp {
             layout,
             nx,
@@ -366,10 +428,40 @@ impl Ocp {
             p,
             cones,
             pattern_violation: false,
+            structured,
+            slot_in_stage,
+            clarabel_tol,
             z: vec![0.0; n_var],
             iterations: 0,
             objective: 0.0,
         })
+    }
+
+    /// The Riccati backend for `layout` (its input rows, the soft rows per stage in the slots'
+    /// order, the state Hessians).
+    fn structured(layout: &Layout, slots: &[SoftSlot], mtwm: &DMatrix<f64>, mtwnm: &DMatrix<f64>) -> Result<Structured, String> {
+        fn build<const NX: usize>(layout: &Layout, slots: &[SoftSlot], mtwm: &DMatrix<f64>, mtwnm: &DMatrix<f64>) -> Result<Box<Riccati<NX>>, String> {
+            let n = layout.horizon;
+            let inputs = layout.inputs.iter().map(|g| riccati::InputRow { g: g.g, lo: g.lo, hi: g.hi }).collect();
+            let mut soft: Vec<Vec<riccati::SoftRow<NX>>> = vec![Vec::new(); n + 1];
+            for slot in slots {
+                let row = &layout.soft[slot.row];
+                let hi = if row.lower_only { f64::INFINITY } else { 0.0 };
+                soft[slot.stage].push(riccati::SoftRow { c: SVector::from_column_slice(&row.c), lo: 0.0, hi, l1: row.l1, l2: row.l2 });
+            }
+            let settings = riccati::Settings { max_iter: layout.max_qp_iter.max(1), tol: layout.qp_tol, tol_inaccurate: (100.0 * layout.qp_tol).max(1e-5) };
+            let mut r = Riccati::<NX>::new(n, inputs, soft, settings)?;
+            r.q = SMatrix::from_column_slice(mtwm.as_slice());
+            r.q_terminal = SMatrix::from_column_slice(mtwnm.as_slice());
+            r.r = layout.r * 2.0;
+            r.set_a_pattern(|row, col| layout.a_pattern[(row, col)]);
+            Ok(Box::new(r))
+        }
+        match layout.nx {
+            12 => Ok(Structured::N12(build::<12>(layout, slots, mtwm, mtwnm)?)),
+            13 => Ok(Structured::N13(build::<13>(layout, slots, mtwm, mtwnm)?)),
+            nx => Err(format!("the Riccati QP solver has kernels for 12 and 13 states, not {nx} (use qp_solver = Clarabel)")),
+        }
     }
 
     /// Write the linearisation of stage `j`: `x_(j+1) = f + A (x - xb) + B (u - ub)`, with `a`
@@ -397,10 +489,24 @@ impl Ocp {
             }
             self.b[self.row_dyn + j * nx + r] = c0;
         }
+        if let Some(st) = &mut self.structured {
+            let row_dyn = self.row_dyn;
+            let b = &self.b;
+            with_riccati!(st, q => {
+                q.a[j] = SMatrix::from_column_slice(a);
+                q.b[j] = SMatrix::from_column_slice(bm);
+                for r in 0..nx {
+                    q.c[j][r] = b[row_dyn + j * nx + r];
+                }
+            });
+        }
     }
 
     pub fn set_initial_state(&mut self, x0: &[f64]) {
         self.b[..self.nx].copy_from_slice(&x0[..self.nx]);
+        if let Some(st) = &mut self.structured {
+            with_riccati!(st, q => q.x0.copy_from_slice(&x0[..q.x0.len()]));
+        }
     }
 
     /// Stage cost target `y_j` (its first ny entries are used) for `j = 0..=N`.
@@ -412,6 +518,10 @@ impl Ocp {
                 v += g[(c, i)] * y[i];
             }
             self.q[self.x_col + j * self.nx + c] = v;
+        }
+        if let Some(st) = &mut self.structured {
+            let q_lin = &self.q[self.x_col + j * self.nx..self.x_col + (j + 1) * self.nx];
+            with_riccati!(st, q => q.qx[j].copy_from_slice(q_lin));
         }
     }
 
@@ -458,6 +568,25 @@ impl Ocp {
             }
         }
         self.p_changed = true;
+        if let Some(st) = &mut self.structured {
+            let (m, w, wn) = (&self.layout.m, &self.layout.w, &self.layout.w_terminal);
+            with_riccati!(st, q => {
+                let nx = q.x0.len();
+                for (target, wm) in [(&mut q.q, w), (&mut q.q_terminal, wn)] {
+                    for r in 0..nx {
+                        for c in 0..nx {
+                            let mut v = 0.0;
+                            for i in 0..m.nrows() {
+                                for k in 0..m.nrows() {
+                                    v += m[(i, r)] * wm[(i, k)] * m[(k, c)];
+                                }
+                            }
+                            target[(r, c)] = 2.0 * v;
+                        }
+                    }
+                }
+            });
+        }
         Ok(())
     }
 
@@ -466,13 +595,27 @@ impl Ocp {
         for c in 0..NU {
             self.q[self.u_col + j * NU + c] = -2.0 * self.layout.r[c] * u_ref[c];
         }
+        if let Some(st) = &mut self.structured {
+            let r = self.layout.r;
+            with_riccati!(st, q => q.qu[j] = -2.0 * r.component_mul(u_ref));
+        }
     }
 
     /// Bounds of the soft rows: `bounds(stage, soft index) -> (lo, hi)`.
     pub fn set_soft_bounds(&mut self, mut bounds: impl FnMut(usize, usize) -> (f64, f64)) {
-        for slot in &self.slots {
+        for (i, slot) in self.slots.iter().enumerate() {
             let (lo, hi) = bounds(slot.stage, slot.row);
             Self::write_bounds(&mut self.b, slot, lo, hi);
+            if let Some(st) = &mut self.structured {
+                let k = self.slot_in_stage[i];
+                with_riccati!(st, q => {
+                    let row = &mut q.soft[slot.stage][k];
+                    row.lo = lo;
+                    if slot.two_sided {
+                        row.hi = hi;
+                    }
+                });
+            }
         }
     }
 
@@ -501,12 +644,29 @@ impl Ocp {
             self.a.nzval[low] = -v;
         }
         Self::write_bounds(&mut self.b, &slot, lo, hi);
+        if let Some(st) = &mut self.structured {
+            let kk = self.slot_in_stage[i];
+            let nz = &self.slot_nz[slot.nz_start..slot.nz_start + slot.nz_count];
+            with_riccati!(st, q => {
+                let row = &mut q.soft[stage][kk];
+                for &(s, _, _) in nz {
+                    row.c[s] = c(s);
+                }
+                row.lo = lo;
+                if slot.two_sided {
+                    row.hi = hi;
+                }
+            });
+        }
     }
 
     /// Solve the QP with the current data.
     pub fn solve(&mut self) -> QpStatus {
         if std::mem::take(&mut self.pattern_violation) {
-            return QpStatus::Failed;
+            return QpStatus::InvalidData;
+        }
+        if self.structured.is_some() {
+            return self.solve_riccati();
         }
         let ok = match &mut self.solver {
             Some(s) => {
@@ -518,13 +678,13 @@ impl Ocp {
             None => false,
         };
         if !ok {
-            match DefaultSolver::new(&self.p, &self.q, &self.a, &self.b, &self.cones, settings(self.layout.max_qp_iter)) {
+            match DefaultSolver::new(&self.p, &self.q, &self.a, &self.b, &self.cones, settings(self.layout.max_qp_iter, self.clarabel_tol)) {
                 Ok(s) => self.solver = Some(s),
-                Err(_) => return QpStatus::Failed,
+                Err(_) => return QpStatus::InvalidData,
             }
         }
         self.p_changed = false;
-        let Some(s) = self.solver.as_mut() else { return QpStatus::Failed };
+        let Some(s) = self.solver.as_mut() else { return QpStatus::InvalidData };
         s.solve();
         let sol = &s.solution;
         self.iterations = sol.iterations;
@@ -532,15 +692,116 @@ impl Ocp {
         let status = match sol.status {
             SolverStatus::Solved => QpStatus::Solved,
             SolverStatus::AlmostSolved => QpStatus::Inaccurate,
-            _ => QpStatus::Failed,
+            SolverStatus::MaxIterations | SolverStatus::MaxTime => QpStatus::MaxIterations,
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible | SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
+                QpStatus::Infeasible
+            }
+            _ => QpStatus::NumericalError,
         };
-        if status != QpStatus::Failed {
+        if status.ok() {
             if sol.x.iter().any(|v| !v.is_finite()) {
-                return QpStatus::Failed;
+                return QpStatus::NumericalError;
             }
             self.z.copy_from_slice(&sol.x);
         }
         status
+    }
+
+    /// The Riccati backend's solve: its solution copied into `z` (the layout Clarabel uses).
+    fn solve_riccati(&mut self) -> QpStatus {
+        let Some(st) = &mut self.structured else { return QpStatus::InvalidData };
+        let (n, nx) = (self.layout.horizon, self.nx);
+        let (x_col, u_col, e_col) = (self.x_col, self.u_col, self.e_col);
+        let (z, slots, in_stage) = (&mut self.z, &self.slots, &self.slot_in_stage);
+        let info = with_riccati!(st, q => {
+            let info = q.solve();
+            if matches!(info.status, riccati::Status::Solved | riccati::Status::AlmostSolved) {
+                for j in 0..=n {
+                    z[x_col + j * nx..x_col + (j + 1) * nx].copy_from_slice(q.x(j).as_slice());
+                }
+                for j in 0..n {
+                    z[u_col + j * NU..u_col + (j + 1) * NU].copy_from_slice(q.u(j).as_slice());
+                }
+                for (i, slot) in slots.iter().enumerate() {
+                    z[e_col + i] = q.e(slot.stage, in_stage[i]);
+                }
+            }
+            info
+        });
+        self.iterations = info.iterations;
+        self.objective = info.objective;
+        let status = match info.status {
+            riccati::Status::Solved => QpStatus::Solved,
+            riccati::Status::AlmostSolved => QpStatus::Inaccurate,
+            riccati::Status::MaxIterations => QpStatus::MaxIterations,
+            riccati::Status::Infeasible => QpStatus::Infeasible,
+            riccati::Status::NumericalError => QpStatus::NumericalError,
+        };
+        if status.ok() && self.z.iter().any(|v| !v.is_finite()) {
+            return QpStatus::NumericalError;
+        }
+        status
+    }
+
+    /// The tolerance of either backend (the Riccati solver's `tol`, Clarabel's gap and
+    /// feasibility tolerances).
+    pub fn set_tolerance(&mut self, tol: f64) {
+        self.clarabel_tol = tol;
+        self.solver = None;
+        if let Some(st) = &mut self.structured {
+            with_riccati!(st, q => q.settings.tol = tol);
+        }
+    }
+
+    /// The current data solved by Clarabel at tolerance `tol`, whatever the backend: its
+    /// status and solution (the cross-check of the tests).
+    pub fn clarabel_reference(&self, tol: f64) -> (QpStatus, Vec<f64>) {
+        let mut s = match DefaultSolver::new(&self.p, &self.q, &self.a, &self.b, &self.cones, settings(self.layout.max_qp_iter.max(200), tol)) {
+            Ok(s) => s,
+            Err(_) => return (QpStatus::InvalidData, vec![]),
+        };
+        s.solve();
+        let status = match s.solution.status {
+            SolverStatus::Solved => QpStatus::Solved,
+            SolverStatus::AlmostSolved => QpStatus::Inaccurate,
+            SolverStatus::MaxIterations | SolverStatus::MaxTime => QpStatus::MaxIterations,
+            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible | SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
+                QpStatus::Infeasible
+            }
+            _ => QpStatus::NumericalError,
+        };
+        (status, s.solution.x.clone())
+    }
+
+    /// The objective `1/2 z'Pz + q'z` and the largest constraint violation of a point `z`
+    /// (the tests' judge between two solutions).
+    pub fn evaluate_point(&self, z: &[f64]) -> (f64, f64) {
+        let p = &self.p;
+        let mut pz = vec![0.0; z.len()];
+        for c in 0..p.n {
+            for k in p.colptr[c]..p.colptr[c + 1] {
+                let r = p.rowval[k];
+                pz[r] += p.nzval[k] * z[c];
+                if r != c {
+                    pz[c] += p.nzval[k] * z[r];
+                }
+            }
+        }
+        let f = 0.5 * z.iter().zip(&pz).map(|(a, b)| a * b).sum::<f64>() + z.iter().zip(&self.q).map(|(a, b)| a * b).sum::<f64>();
+        let mut az = vec![0.0; self.b.len()];
+        for c in 0..self.a.n {
+            for k in self.a.colptr[c]..self.a.colptr[c + 1] {
+                az[self.a.rowval[k]] += self.a.nzval[k] * z[c];
+            }
+        }
+        let n_eq = self.nx * (self.layout.horizon + 1);
+        let mut worst: f64 = 0.0;
+        for (i, (a, b)) in az.iter().zip(&self.b).enumerate() {
+            // A z + s = b: equality rows s = 0, the rest s >= 0
+            let s = b - a;
+            worst = worst.max(if i < n_eq { s.abs() } else { (-s).max(0.0) });
+        }
+        (f, worst)
     }
 
     /// The planned state of stage `j` (nx values).
@@ -593,6 +854,9 @@ impl Clone for Ocp {
             p: self.p.clone(),
             cones: self.cones.clone(),
             pattern_violation: self.pattern_violation,
+            structured: self.structured.clone(),
+            slot_in_stage: self.slot_in_stage.clone(),
+            clarabel_tol: self.clarabel_tol,
             z: self.z.clone(),
             iterations: self.iterations,
             objective: self.objective,

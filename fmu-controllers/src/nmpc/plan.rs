@@ -26,6 +26,8 @@ pub struct SolveStats {
     pub sqp_iterations: u32,
     /// [`Status`] as a number.
     pub status: u8,
+    /// How the last QP ended ([`QpStatus`] as a number).
+    pub qp_status: u8,
     pub cost: f64,
     /// Failed solves so far.
     pub failures: u32,
@@ -41,19 +43,21 @@ impl SolveStats {
             qp_iterations: it.qp_iterations,
             sqp_iterations: it.sqp_iterations,
             status: status as u8,
+            qp_status: it.status as u8,
             cost,
             failures,
         }
     }
 
     /// A step that fell back to `status` (shifted plan or hover): one failure more than `self`.
-    pub fn failed(&self, started: std::time::Instant, qp_iterations: u32, sqp_iterations: u32, status: Status) -> SolveStats {
+    pub fn failed(&self, started: std::time::Instant, qp_iterations: u32, sqp_iterations: u32, status: Status, qp_status: QpStatus) -> SolveStats {
         SolveStats {
             solve_seconds: started.elapsed().as_secs_f64(),
             qp_seconds: 0.0,
             qp_iterations,
             sqp_iterations,
             status: status as u8,
+            qp_status: qp_status as u8,
             cost: 0.0,
             failures: self.failures + 1,
         }
@@ -126,7 +130,7 @@ impl<const N: usize> Plan<N> {
     ) -> Iterated {
         let n = self.horizon();
         let x0 = self.xs[0];
-        let mut out = Iterated { status: QpStatus::Failed, qp_iterations: 0, sqp_iterations: 0, converged: false, qp_seconds: 0.0 };
+        let mut out = Iterated { status: QpStatus::Forced, qp_iterations: 0, sqp_iterations: 0, converged: false, qp_seconds: 0.0 };
         for _ in 0..max_iter.max(1) {
             for j in 0..n {
                 let (f, a, b) = step(&self.xs[j], &self.us[j]);
@@ -134,16 +138,16 @@ impl<const N: usize> Plan<N> {
             }
             prepare(ocp, self);
             let qp_started = std::time::Instant::now();
-            out.status = if fail { QpStatus::Failed } else { ocp.solve() };
+            out.status = if fail { QpStatus::Forced } else { ocp.solve() };
             out.qp_seconds += qp_started.elapsed().as_secs_f64();
             out.sqp_iterations += 1;
             out.qp_iterations += ocp.iterations;
-            if out.status == QpStatus::Failed {
+            if !out.status.ok() {
                 break;
             }
             // a plan with non-finite values (an ill-conditioned QP "solved") is a failure too
             if (0..n).any(|j| !ocp.u(j).iter().all(|v| v.is_finite())) || (0..=n).any(|j| !ocp.x(j).iter().all(|v| v.is_finite())) {
-                out.status = QpStatus::Failed;
+                out.status = QpStatus::NumericalError;
                 break;
             }
             let mut change: f64 = 0.0;
@@ -161,7 +165,7 @@ impl<const N: usize> Plan<N> {
                 break;
             }
         }
-        if out.status != QpStatus::Failed {
+        if out.status.ok() {
             self.valid = true;
         }
         out

@@ -39,7 +39,7 @@ use nalgebra::{DMatrix, UnitQuaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
 use super::engine::{Attempt, Engine};
-use super::ocp::{Layout, QpStatus, SoftRow, NU, U};
+use super::ocp::{Layout, QpSolver, SoftRow, NU, U};
 use super::plan::SolveStats;
 use super::quat_model::{ix, QuatModel, Xq, NQ};
 use super::Mode;
@@ -69,6 +69,9 @@ pub struct QnmpcSettings {
     /// Largest input change that ends the SQP (N, N·m).
     pub sqp_tol: f64,
     pub max_qp_iter: u32,
+    /// Which QP solver (the FMUs' `qp_solver`) and its tolerance (`qp_tol`).
+    pub qp_solver: QpSolver,
+    pub qp_tol: f64,
     /// Outer PD gains (1/s², 1/s) per axis.
     pub kp: Vector3<f64>,
     pub kd: Vector3<f64>,
@@ -181,6 +184,8 @@ impl QnmpcSettings {
             inputs,
             soft,
             max_qp_iter: self.max_qp_iter,
+            qp_tol: self.qp_tol,
+            solver: self.qp_solver,
         }
     }
 
@@ -306,7 +311,7 @@ impl Qnmpc {
         );
         let (max_slack, cost) = (ocp.max_slack(), ocp.objective);
         self.engine.put_ocp(ocp);
-        if it.status == QpStatus::Failed {
+        if !it.status.ok() {
             return self.fallback(t, traj, state, desired, attempt.after(&it));
         }
         let s = &self.settings;
@@ -342,7 +347,7 @@ impl Qnmpc {
         let (u, status) = self.engine.fallback_input(self.settings.model.hover());
         let (u, speeds) = self.feasible(&u);
         self.stats = QnmpcStats {
-            solve: self.stats.solve.failed(a.started, a.qp_iterations, a.sqp_iterations, status),
+            solve: self.stats.solve.failed(a.started, a.qp_iterations, a.sqp_iterations, status, a.qp_status),
             clearance: self.settings.clearance(&state.pos),
             rotor_speeds: speeds,
             ..self.stats
@@ -381,4 +386,4 @@ impl SolveOnce for Qnmpc {
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

@@ -4,7 +4,7 @@
 use nalgebra::{DMatrix, Vector3};
 
 use super::euler_model::{EulerModel, NU, NX, U, X};
-use super::ocp::{InputRow, Layout, Ocp, QpStatus};
+use super::ocp::{InputRow, Layout, Ocp, QpSolver, QpStatus};
 use super::*;
 use crate::controller::Controller;
 use crate::trajectory::{Shape, Trajectory};
@@ -32,6 +32,8 @@ pub fn settings(mode: Mode) -> NmpcSettings {
         slack_l2: 1e4,
         band_l1: 1e3,
         max_qp_iter: 50,
+        qp_solver: QpSolver::default(),
+        qp_tol: 1e-6,
         limit: crate::attitude::TiltLimit { tilt_max: 0.785, v3_min: 0.98, a_max: 0.0 },
     }
 }
@@ -46,30 +48,36 @@ fn the_qp_equals_the_unconstrained_lq_solution_on_a_linear_model() {
     let qn = &q * 10.0;
     let r = U::from_element(1e-2);
     let (a_pattern, b_pattern) = EulerModel::jacobian_pattern();
-    let layout = Layout {
-        nx: NX,
-        a_pattern,
-        b_pattern,
-        horizon: n,
-        m: DMatrix::identity(NX, NX),
-        w: q.clone(),
-        w_terminal: qn.clone(),
-        r,
-        inputs: (0..NU).map(|k| InputRow { g: U::from_fn(|i, _| if i == k { 1.0 } else { 0.0 }), lo: -1e6, hi: 1e6 }).collect(),
-        soft: vec![],
-        max_qp_iter: 100,
-    };
-    let mut ocp = Ocp::new(layout).unwrap();
     let x0 = X::from_column_slice(&[0.1, -0.2, 0.05, 0.0, 0.1, 0.0, 0.02, -0.01, 0.05, 0.0, 0.0, 0.1]);
-    // deviation coordinates: the model is linear about 0 with zero offset
-    for j in 0..n {
-        ocp.set_dynamics(j, X::zeros().as_slice(), a.as_slice(), b.as_slice(), X::zeros().as_slice(), U::zeros().as_slice());
+    let mut u_qp = Vec::new();
+    for solver in [QpSolver::Riccati, QpSolver::Clarabel] {
+        let layout = Layout {
+            nx: NX,
+            a_pattern: a_pattern.clone(),
+            b_pattern: b_pattern.clone(),
+            horizon: n,
+            m: DMatrix::identity(NX, NX),
+            w: q.clone(),
+            w_terminal: qn.clone(),
+            r,
+            inputs: (0..NU).map(|k| InputRow { g: U::from_fn(|i, _| if i == k { 1.0 } else { 0.0 }), lo: -1e6, hi: 1e6 }).collect(),
+            soft: vec![],
+            max_qp_iter: 100,
+            qp_tol: 1e-8,
+            solver,
+        };
+        let mut ocp = Ocp::new(layout).unwrap();
+        // deviation coordinates: the model is linear about 0 with zero offset
+        for j in 0..n {
+            ocp.set_dynamics(j, X::zeros().as_slice(), a.as_slice(), b.as_slice(), X::zeros().as_slice(), U::zeros().as_slice());
+        }
+        ocp.set_initial_state(x0.as_slice());
+        for j in 0..=n {
+            ocp.set_target(j, X::zeros().as_slice());
+        }
+        assert_eq!(ocp.solve(), QpStatus::Solved, "{solver:?}");
+        u_qp.push((solver, ocp.u(0)));
     }
-    ocp.set_initial_state(x0.as_slice());
-    for j in 0..=n {
-        ocp.set_target(j, X::zeros().as_slice());
-    }
-    assert_eq!(ocp.solve(), QpStatus::Solved);
     // backward Riccati recursion of the same finite-horizon problem
     let a = DMatrix::from_column_slice(NX, NX, a.as_slice());
     let b = DMatrix::from_column_slice(NX, NU, b.as_slice());
@@ -83,9 +91,10 @@ fn the_qp_equals_the_unconstrained_lq_solution_on_a_linear_model() {
         k0 = k;
     }
     let u_lq = -(k0 * DMatrix::from_column_slice(NX, 1, x0.as_slice()));
-    let u_qp = ocp.u(0);
-    let err = (0..NU).map(|i| (u_lq[i] - u_qp[i]).abs() / (1e-3 + u_lq[i].abs())).fold(0.0, f64::max);
-    assert!(err < 1e-5, "QP u0 {u_qp:?} vs LQ {u_lq:?} (relative {err})");
+    for (solver, u_qp) in u_qp {
+        let err = (0..NU).map(|i| (u_lq[i] - u_qp[i]).abs() / (1e-3 + u_lq[i].abs())).fold(0.0, f64::max);
+        assert!(err < 1e-5, "{solver:?}: QP u0 {u_qp:?} vs LQ {u_lq:?} (relative {err})");
+    }
 }
 
 fn state_at(pos: Vector3<f64>, euler: Vector3<f64>) -> State {
@@ -257,32 +266,37 @@ pub(crate) mod counting_allocator {
 /// `Timers::start_as_current`), so a step may allocate once per QP it solves, and no more.
 #[test]
 fn the_per_step_path_does_not_allocate_after_the_first_step() {
-    for settings in [settings(Mode::Rti), settings(Mode::Sqp), psmc_settings(Mode::Rti)] {
-        let label = format!("{:?} {:?}", settings.mode, std::mem::discriminant(&settings.cost));
-        let mut c = Nmpc::new(settings).unwrap();
-        let tr = Trajectory::new(Shape::Helix);
-        let mut x = state_at(Vector3::new(0.5, 0.0, 0.0), Vector3::zeros());
-        let (mut counted, mut qps) = (0, 0);
-        for k in 0..60 {
-            let t = k as f64 * 0.01;
-            let before = counting_allocator::allocations();
-            let cmd = c.command(t, &x, &tr);
-            c.advance(t, 0.01, &x, &tr);
-            let made = counting_allocator::allocations() - before;
-            assert!(cmd.wrench.iter().all(|v| v.is_finite()));
-            // move the state along the plan's prediction
-            let p = c.stats.predicted;
-            x.pos = Vector3::new(p[0], p[1], p[2]);
-            x.vel = Vector3::new(p[3], p[4], p[5]);
-            x.euler = Vector3::new(p[6], p[7], p[8]);
-            x.euler_rates = Vector3::new(p[9], p[10], p[11]);
-            if k >= 2 {
-                counted += made;
-                qps += c.stats.solve.sqp_iterations as u64;
+    // the Riccati backend allocates nothing per step; Clarabel (the reference) one small
+    // allocation per QP inside its timers
+    for solver in [QpSolver::Riccati, QpSolver::Clarabel] {
+        for settings in [settings(Mode::Rti), settings(Mode::Sqp), psmc_settings(Mode::Rti)] {
+            let label = format!("{solver:?} {:?} {:?}", settings.mode, std::mem::discriminant(&settings.cost));
+            let mut c = Nmpc::new(NmpcSettings { qp_solver: solver, ..settings }).unwrap();
+            let tr = Trajectory::new(Shape::Helix);
+            let mut x = state_at(Vector3::new(0.5, 0.0, 0.0), Vector3::zeros());
+            let (mut counted, mut qps) = (0, 0);
+            for k in 0..60 {
+                let t = k as f64 * 0.01;
+                let before = counting_allocator::allocations();
+                let cmd = c.command(t, &x, &tr);
+                c.advance(t, 0.01, &x, &tr);
+                let made = counting_allocator::allocations() - before;
+                assert!(cmd.wrench.iter().all(|v| v.is_finite()));
+                // move the state along the plan's prediction
+                let p = c.stats.predicted;
+                x.pos = Vector3::new(p[0], p[1], p[2]);
+                x.vel = Vector3::new(p[3], p[4], p[5]);
+                x.euler = Vector3::new(p[6], p[7], p[8]);
+                x.euler_rates = Vector3::new(p[9], p[10], p[11]);
+                if k >= 2 {
+                    counted += made;
+                    qps += c.stats.solve.sqp_iterations as u64;
+                }
             }
+            assert_eq!(c.stats.solve.failures, 0, "{label}");
+            let allowed = if solver == QpSolver::Riccati { 0 } else { qps };
+            assert!(counted <= allowed, "{label}: {counted} allocations in steps 2..60 for {qps} QPs");
+            println!("{label}: {counted} allocations in steps 2..60, {qps} QPs");
         }
-        assert_eq!(c.stats.solve.failures, 0, "{label}");
-        assert!(counted <= qps, "{label}: {counted} allocations in steps 2..60 for {qps} QPs");
-        println!("{label}: {counted} allocations in steps 2..60, {qps} QPs");
     }
 }

@@ -191,9 +191,10 @@ fn bad_settings_are_refused_at_construction() {
 }
 
 #[test]
-fn the_per_step_path_allocates_only_inside_clarabel() {
+fn the_per_step_path_allocates_nothing_with_the_riccati_solver() {
     use crate::nmpc::tests::counting_allocator::allocations;
     let mut c = Qnmpc::new(default_settings()).unwrap();
+    assert_eq!(c.settings.qp_solver, crate::nmpc::ocp::QpSolver::Riccati);
     let tr = Trajectory::new(Shape::Eight);
     let mut x = State { pos: Vector3::new(0.0, 0.8, -0.5), quat: nalgebra::Vector4::new(1.0, 0.0, 0.0, 0.0), ..Default::default() };
     let (mut counted, mut qps) = (0, 0);
@@ -215,5 +216,5 @@ fn the_per_step_path_allocates_only_inside_clarabel() {
         }
     }
     assert_eq!(c.stats.solve.failures, 0);
-    assert!(counted <= qps, "{counted} allocations in steps 2..60 for {qps} QPs");
+    assert!(qps >= 58 && counted == 0, "{counted} allocations in steps 2..60 for {qps} QPs");
 }

@@ -1,0 +1,211 @@
+//! The Riccati interior-point solver against Clarabel: random OCP QPs of our sizes with active
+//! input rows and active soft rows, the QPs of closed loops of every predictive controller, an
+//! infeasible hard row, slack on an infeasible soft row.
+
+use nalgebra::{DMatrix, Vector3};
+
+use super::euler_model::{EulerModel, NX, U, X};
+use super::ocp::{InputRow, Layout, Ocp, QpSolver, QpStatus, SoftRow};
+use super::tests::{psmc_settings, settings, thesis_model};
+use super::*;
+use crate::closed_loop_tests::{at_rest, fly};
+use crate::controller::{Controller, InputLimits, InputSet};
+use crate::trajectory::{Shape, Trajectory};
+
+/// A small deterministic generator (xorshift) for the random problems.
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}
+
+/// Largest difference of two solutions relative to the larger's size.
+fn relative(a: &[f64], b: &[f64]) -> f64 {
+    let scale = b.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max) / scale
+}
+
+/// One random problem: the Euler model linearised along a random plan, the rotor set's rows,
+/// soft bounds on roll and pitch that the start violates, a PSMC-like terminal band on a
+/// dense row, and a one-sided (obstacle-like) row.
+fn random_problem(rng: &mut Rng, solver: QpSolver) -> Ocp {
+    let m = thesis_model();
+    let n = 20;
+    let (a_pattern, b_pattern) = EulerModel::jacobian_pattern();
+    let limits = InputLimits { set: InputSet::RotorSet, vehicle: vehicle::Vehicle::default() };
+    let q = DMatrix::from_diagonal(&nalgebra::DVector::from_row_slice(&[150.0, 150.0, 100.0, 19.0, 19.0, 10.0, 1.0, 2.0, 2.0, 2.0, 0.2, 0.2]));
+    let band: Vec<f64> = (0..NX)
+        .map(|i| {
+            if i == 0 {
+                20.0
+            } else if i == 3 {
+                1.0
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let obstacle: Vec<f64> = (0..NX).map(|i| if i < 3 { [0.6, 0.0, 0.8][i] } else { 0.0 }).collect();
+    let layout = Layout {
+        nx: NX,
+        a_pattern,
+        b_pattern,
+        horizon: n,
+        m: DMatrix::identity(NX, NX),
+        w: q.clone(),
+        w_terminal: &q * 10.0,
+        r: U::from_element(1e-4),
+        inputs: input_rows(&limits),
+        soft: vec![
+            SoftRow::state(NX, 6, 1e3, 1e4),
+            SoftRow::state(NX, 7, 1e3, 1e4),
+            SoftRow { c: band, terminal_only: true, lower_only: false, l1: 1e3, l2: 0.0 },
+            SoftRow { c: obstacle, terminal_only: false, lower_only: true, l1: 1e4, l2: 5e3 },
+        ],
+        max_qp_iter: 100,
+        qp_tol: 1e-9,
+        solver,
+    };
+    let mut ocp = Ocp::new(layout).unwrap();
+    let mut x = X::from_fn(|i, _| match i {
+        0..=2 => rng.uniform(-1.0, 1.0),
+        3..=5 => rng.uniform(-0.5, 0.5),
+        6 | 7 => rng.uniform(-0.4, 0.4),
+        8 => rng.uniform(-3.0, 3.0),
+        _ => rng.uniform(-0.5, 0.5),
+    });
+    ocp.set_initial_state(x.as_slice());
+    for j in 0..n {
+        let u = m.hover() + U::new(rng.uniform(-1.0, 1.0), rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), rng.uniform(-0.005, 0.005));
+        let (f, a, b) = m.rk4(&x, &u, 0.01);
+        ocp.set_dynamics(j, f.as_slice(), a.as_slice(), b.as_slice(), x.as_slice(), u.as_slice());
+        ocp.set_input_reference(j, &m.hover());
+        x = f;
+    }
+    // targets far enough away that the rotor rows bind
+    for j in 0..=n {
+        let y = X::from_fn(|i, _| if i < 3 { rng.uniform(-2.0, 2.0) } else { 0.0 });
+        ocp.set_target(j, y.as_slice());
+    }
+    let (lo, hi) = (rng.uniform(0.0, 0.1), rng.uniform(0.1, 0.3));
+    ocp.set_soft_bounds(|stage, k| match k {
+        0 | 1 => (-lo, lo),
+        2 => (-hi, hi),
+        _ => (0.2 + 0.01 * stage as f64, f64::INFINITY),
+    });
+    ocp
+}
+
+#[test]
+fn random_ocp_qps_equal_clarabel_with_active_rows() {
+    let mut rng = Rng(0x5eed_2026_1215);
+    let (mut worst, mut iterations, mut active_inputs, mut slack) = (0.0f64, Vec::new(), 0, 0.0f64);
+    for case in 0..40 {
+        let mut ocp = random_problem(&mut rng, QpSolver::Riccati);
+        let status = ocp.solve();
+        let (ref_status, reference) = ocp.clarabel_reference(1e-12);
+        assert_eq!(ref_status, QpStatus::Solved, "case {case}: Clarabel");
+        assert_eq!(status, QpStatus::Solved, "case {case}: Riccati after {} iterations", ocp.iterations);
+        let e = relative(&ocp.z, &reference);
+        worst = worst.max(e);
+        iterations.push(ocp.iterations);
+        slack = slack.max(ocp.max_slack());
+        // count binding rotor rows on the first stage: the problems must exercise them
+        let w2 = vehicle::Rotors::default().allocate(&ocp.u(0));
+        active_inputs += w2.iter().filter(|w| **w < 1.0 || **w > vehicle::ROTOR_MAX * vehicle::ROTOR_MAX - 1.0).count();
+        assert!(e < 1e-6, "case {case}: relative difference {e:.2e}");
+    }
+    iterations.sort();
+    println!(
+        "40 random QPs: largest relative difference {worst:.2e}, iterations {:?}, binding rotor rows on stage 0: {active_inputs}, largest slack {slack:.3}",
+        (iterations[0], iterations[20], iterations[39])
+    );
+    assert!(active_inputs > 10, "the random problems hardly bind the rotor rows ({active_inputs})");
+    assert!(slack > 1e-3, "no soft row was active");
+}
+
+#[test]
+fn an_infeasible_hard_row_is_infeasible_and_soft_rows_give_slack() {
+    let mut rng = Rng(7);
+    for solver in [QpSolver::Riccati, QpSolver::Clarabel] {
+        let mut ocp = random_problem(&mut rng, solver);
+        // every soft row violated at the start: slack, not failure
+        ocp.set_soft_bounds(|_, k| if k == 3 { (50.0, f64::INFINITY) } else { (10.0, 10.5) });
+        assert_eq!(ocp.solve(), QpStatus::Solved, "{solver:?}");
+        assert!(ocp.max_slack() > 1.0, "{solver:?}: slack {}", ocp.max_slack());
+        // a hard row with lo > hi
+        let mut layout = ocp.layout.clone();
+        layout.inputs[0] = InputRow { g: layout.inputs[0].g, lo: 1.0, hi: 0.5 };
+        let mut bad = Ocp::new(layout).unwrap();
+        let x0 = X::zeros();
+        bad.set_initial_state(x0.as_slice());
+        let m = thesis_model();
+        for j in 0..20 {
+            let (f, a, b) = m.rk4(&x0, &m.hover(), 0.01);
+            bad.set_dynamics(j, f.as_slice(), a.as_slice(), b.as_slice(), x0.as_slice(), m.hover().as_slice());
+        }
+        assert_eq!(bad.solve(), QpStatus::Infeasible, "{solver:?}");
+    }
+}
+
+/// Fly `c` and compare every step's QP with Clarabel's solution of the same data (Clarabel at
+/// 1e-12, ours at `qp_tol` = 1e-8; every one of our solves must succeed): the objective to
+/// 1e-8 relative and the input the controller applies (`u_0`) to 1e-3 relative. Not to 1e-6,
+/// as on the random problems: these QPs are flat in some inputs (the thrust of the last
+/// stages moves the objective by 1e-12 relative for 2e-4 N), and our stopping rule measures
+/// the stationarity against the gradient's size (about 1e5 here), which leaves `u_0` within
+/// a few 1e-4 relative of the exact solution when the objective is within 1e-9. The whole
+/// plan is printed, not asserted.
+fn cross_check<C: Controller, const N: usize>(
+    label: &str,
+    c: &mut C,
+    engine: impl Fn(&C) -> (&Engine<N>, u8),
+    tr: &Trajectory,
+    init: &fmu_plant::plant::Initial,
+    seconds: f64,
+) {
+    use std::cell::RefCell;
+    // (worst u0, worst objective, worst whole plan, QPs)
+    let worst = RefCell::new((0.0f64, 0.0f64, 0.0f64, 0usize));
+    fly(c, tr, init, seconds, true, &|c: &C, _, _| {
+        let (e, qp_status) = engine(c);
+        assert!(qp_status <= QpStatus::Inaccurate as u8, "{label}: a QP ended with status {qp_status}");
+        if let Some(ocp) = e.last_ocp() {
+            let (status, reference) = ocp.clarabel_reference(1e-12);
+            assert_eq!(status, QpStatus::Solved, "{label}: Clarabel on the step's QP");
+            let n = ocp.layout.horizon;
+            let u_col = (n + 1) * ocp.layout.nx;
+            let e_u = relative(&ocp.z[u_col..u_col + 4], &reference[u_col..u_col + 4]);
+            let (f1, _) = ocp.evaluate_point(&ocp.z);
+            let (f2, _) = ocp.evaluate_point(&reference);
+            let e_f = (f1 - f2).abs() / f2.abs().max(1.0);
+
+            let mut w = worst.borrow_mut();
+            *w = (w.0.max(e_u), w.1.max(e_f), w.2.max(relative(&ocp.z, &reference)), w.3 + 1);
+        }
+        [0.0; 6]
+    });
+    let (e_u, e_f, e_all, count) = *worst.borrow();
+    println!("{label}: {count} QPs, largest relative difference to Clarabel: u0 {e_u:.2e}, objective {e_f:.2e}, whole plan {e_all:.2e}");
+    assert!(count > 10 && e_u < 1e-3 && e_f < 1e-8, "{label}: {count} QPs, u0 {e_u:.2e}, objective {e_f:.2e}");
+}
+
+#[test]
+fn the_qps_of_every_predictive_controller_equal_clarabel() {
+    let helix = Trajectory::new(Shape::Helix);
+    let start = at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0);
+    let mut nmpc = Nmpc::new(NmpcSettings { qp_tol: 1e-8, ..settings(Mode::Rti) }).unwrap();
+    cross_check("nmpc helix", &mut nmpc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0);
+    let mut psmc = Nmpc::new(NmpcSettings { qp_tol: 1e-8, ..psmc_settings(Mode::Rti) }).unwrap();
+    cross_check("psmc helix", &mut psmc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0);
+    let mut q = qnmpc::Qnmpc::new(qnmpc::QnmpcSettings { qp_tol: 1e-8, ..qnmpc::tests::default_settings() }).unwrap();
+    let eight = Trajectory::new(Shape::Eight);
+    let init =
+        fmu_plant::plant::Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() };
+    cross_check("qnmpc obstacles", &mut q, |c: &qnmpc::Qnmpc| (&c.engine, c.stats.solve.qp_status), &eight, &init, 2.0);
+}
