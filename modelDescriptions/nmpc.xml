@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{261f84fa-0b3f-55f4-91b0-717760b48704}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{5e1327c7-bc87-54a3-a093-a45751860d5e}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="nmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{42c7c879-ea3a-5f5e-991d-57b5adc139c4}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by Clarabel" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{8e1ea833-1198-5c6b-96b7-dacf31396fb8}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="qnmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>

@@ -275,3 +275,25 @@ pub fn faulty_fmu_with(dir: &std::path::Path, file: &str, defines: &[&str]) -> P
     rewrite_fmu(&empty, &fmu, |_, _| None, &[("modelDescription.xml", &xml), ("binaries/linux64/faulty.so", &bin)]);
     fmu
 }
+
+/// The open-loop bench of the master tests as scenario TOML: `head` (name, stop, ...), then the
+/// plant (from z0 = 1 m) and the motors, their rotor speeds connected, then `tail` (inputs,
+/// more instances).
+pub fn open_loop_toml(head: &str, tail: &str) -> String {
+    format!(
+        r#"{head}
+[[fmu]]
+name = "plant"
+path = "quadrotor.fmu"
+parameters = {{ z0 = 1.0 }}
+[[fmu]]
+name = "motors"
+path = "motors.fmu"
+[[connection]]
+from = "motors"
+to = "plant"
+variables = ["omega[1]", "omega[2]", "omega[3]", "omega[4]"]
+{tail}
+"#
+    )
+}

@@ -37,26 +37,9 @@ fn column(r: &Run, name: &str) -> Vec<f64> {
 /// TOML (more inputs, connections, FMUs): the open-loop test bench of the master.
 fn hover_plus(extra: &str) -> Scenario {
     let hover = vehicle::MASS * vehicle::GRAVITY;
-    scenario(&format!(
-        r#"
-name = "open-loop hover"
-stop = 10.0
-[[fmu]]
-name = "plant"
-path = "quadrotor.fmu"
-parameters = {{ z0 = 1.0 }}
-[[fmu]]
-name = "motors"
-path = "motors.fmu"
-[[connection]]
-from = "motors"
-to = "plant"
-variables = ["omega[1]", "omega[2]", "omega[3]", "omega[4]"]
-[[input]]
-to = "motors.T"
-signal = {{ kind = "constant", value = {hover:?} }}
-{extra}
-"#
+    scenario(&integration_tests::open_loop_toml(
+        "name = \"open-loop hover\"\nstop = 10.0",
+        &format!("[[input]]\nto = \"motors.T\"\nsignal = {{ kind = \"constant\", value = {hover:?} }}\n{extra}"),
     ))
 }
 
@@ -425,9 +408,10 @@ fn sweep_runs_seeds_and_controllers_in_parallel_threads() {
     scn.stop = 3.0;
     let seeds = quadsim::sweep::parse_seeds("0..3").unwrap();
     let ctrls = vec!["pid".to_string(), "ibc".to_string()];
-    let runs = quadsim::sweep::sweep(&scn, &opts(None), &seeds, &ctrls, "ctrl", 2).unwrap();
+    let cases = quadsim::sweep::cases(&ctrls, &[], &seeds).unwrap();
+    let runs = quadsim::sweep::sweep(&scn, &opts(None), &cases, "ctrl", 2).unwrap();
     assert_eq!(runs.len(), 6);
-    let p = |c: &str, s: u64| runs.iter().find(|r| r.controller.as_deref() == Some(c) && r.seed == s).unwrap().result.as_ref().unwrap().prmse_cm.unwrap();
+    let p = |c: &str, s: u64| runs.iter().find(|r| r.controller() == Some(c) && r.seed() == s).unwrap().result.as_ref().unwrap().prmse_cm.unwrap();
     // the seed reaches the wind FMU's `seed` parameter: different gusts, different errors
     assert_ne!(p("pid", 0), p("pid", 1));
     assert_ne!(p("pid", 0), p("ibc", 0));
@@ -442,6 +426,20 @@ fn sweep_runs_seeds_and_controllers_in_parallel_threads() {
     let table = quadsim::sweep::table("default", &runs);
     assert_eq!(table.lines().count(), 7);
     assert!(table.lines().skip(1).all(|l| l.split(',').nth(3) == Some("ok")), "{table}");
+    // a grid adds a column per parameter and multiplies the runs; the value reaches the FMU
+    let grid = vec![quadsim::sweep::parse_grid("wind.W20=0,10").unwrap()];
+    let cases = quadsim::sweep::cases(&[], &grid, &[1]).unwrap();
+    let runs = quadsim::sweep::sweep(&scn, &opts(None), &cases, "ctrl", 2).unwrap();
+    let table = quadsim::sweep::table("default", &runs);
+    assert!(table.starts_with("scenario,controller,seed,wind.W20,status,"), "{table}");
+    let prmse = |i: usize| runs[i].result.as_ref().unwrap().prmse_cm.unwrap();
+    assert_ne!(prmse(1), prmse(0), "the grid's W20 reached the wind");
+    // a grid point is the run with that --set
+    let mut o = opts(None);
+    o.seed = Some(1);
+    o.set.push(("wind.W20".into(), quadsim::scenario::Value::Int(10)));
+    assert_eq!(fly(&scn, &o, &[]).metrics.prmse_cm.unwrap(), prmse(1));
+    assert!(table.lines().nth(2).unwrap().starts_with("default,,1,10,ok,"), "{table}");
 }
 
 #[test]

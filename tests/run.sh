@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The project's test command: builds and packs the FMUs, runs every Rust test, then the
-# interop tests with real FMI masters (fmpy, libcosimpy) from a pinned virtualenv.
+# interop tests with real FMI masters (fmpy, libcosimpy), the SSP consumers and the Python
+# package (with Dask and the notebook) from a pinned virtualenv.
 # Installs its own Python needs; the system needs cargo (with rustfmt and clippy), a C compiler
 # and python3 (with venv). Formatting and clippy are checked first.
 set -euo pipefail
@@ -16,5 +17,7 @@ cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
 cargo build --release --workspace --locked
 target/release/quadsim pack --out target/fmus
+# the Python package (maturin + PyO3; reuses target/ from the build above)
+"$venv/bin/python" -m pip install --quiet --disable-pip-version-check --force-reinstall --no-deps ./python
 cargo test --release --workspace --locked
 FMU_DIR=target/fmus "$venv/bin/python" -m pytest -q tests/python

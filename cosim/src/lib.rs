@@ -17,6 +17,7 @@ pub mod schedule;
 pub mod series;
 pub mod signals;
 pub mod sim;
+pub mod ssp;
 pub mod suggest;
 pub mod timing;
 

@@ -170,15 +170,16 @@ impl Slots {
 }
 
 /// One set driven by signals: (bus slot, parts to add).
-struct Driven {
+pub(crate) struct Driven {
+    pub(crate) var: VarId,
     slot: usize,
-    parts: Vec<Source>,
+    pub(crate) parts: Vec<Source>,
 }
 
 /// A parameter to set before initialisation.
-struct ParameterSet {
-    var: VarId,
-    value: f64,
+pub(crate) struct ParameterSet {
+    pub(crate) var: VarId,
+    pub(crate) value: f64,
 }
 
 fn value_of(full: &str, v: &Value, ty: VarType) -> Result<f64, String> {
@@ -331,21 +332,24 @@ impl Progress {
 }
 
 /// An instance of the plan: its name and which file it runs.
-struct InstanceOf {
-    name: String,
-    file: usize,
+pub(crate) struct InstanceOf {
+    pub(crate) name: String,
+    pub(crate) file: usize,
 }
 
 /// A compiled scenario, ready to run (any number of times).
 pub struct Plan {
     pub scenario: String,
-    files: Vec<FmuFile>,
-    instances: Vec<InstanceOf>,
-    parameters: Vec<ParameterSet>,
+    pub(crate) files: Vec<FmuFile>,
+    pub(crate) instances: Vec<InstanceOf>,
+    /// The parameters and inputs set before initialisation, in the order they are set.
+    pub(crate) parameters: Vec<ParameterSet>,
+    /// The connections (output, input).
+    pub(crate) links: Vec<(VarId, VarId)>,
     /// Every parameter of every instance with the value it will run with (`instance.name`).
     parameter_values: BTreeMap<String, f64>,
     ops: Vec<Op>,
-    driven: Vec<Driven>,
+    pub(crate) driven: Vec<Driven>,
     bus_len: usize,
     pub columns: Vec<Column>,
     /// Bus slot of each watched variable (None: optional and not in the FMUs).
@@ -354,9 +358,9 @@ pub struct Plan {
     pub skipped_strings: Vec<String>,
     /// `parameters_if_present` the instance's FMU does not have (not set).
     pub skipped_parameters: Vec<String>,
-    start: f64,
-    stop: f64,
-    step: f64,
+    pub(crate) start: f64,
+    pub(crate) stop: f64,
+    pub(crate) step: f64,
     steps: u64,
 }
 
@@ -509,9 +513,11 @@ impl Plan {
         // --- connections and signals
         let mut slots = Slots::default();
         let mut sets: Vec<Set> = Vec::new();
+        let mut links = Vec::new();
         for (from_name, to_name) in scn.connections()? {
             let from = resolve(&from_name)?;
             let to = resolve(&to_name)?;
+            links.push((from, to));
             let (fi, ti) = (info(from), info(to));
             if fi.causality != Causality::Output {
                 return Err(format!("connection {from_name} -> {to_name}: '{from_name}' is a {}, not an output", fi.causality.name()).into());
@@ -552,7 +558,7 @@ impl Plan {
                 .collect::<Result<_, _>>()
                 .map_err(|e| format!("[[input]] '{}': {e}", i.to))?;
             let slot = slots.fresh();
-            driven.push(Driven { slot, parts });
+            driven.push(Driven { var: to, slot, parts });
             sets.push(Set { var: to, slot, ty: ti.ty, from: None });
         }
 
@@ -637,6 +643,7 @@ impl Plan {
             files,
             instances,
             parameters,
+            links,
             parameter_values,
             ops,
             driven,

@@ -104,7 +104,8 @@ pub fn check_declaration(vars: &[Variable]) -> Vec<String> {
         if v.description.trim().is_empty() {
             problems.push(format!("'{}' has no description", v.name));
         }
-        if v.kind == Kind::Real && base_unit(v.unit).is_none() {
+        // a Real without a unit ("") is one whose unit is its connection's (a generic source)
+        if v.kind == Kind::Real && !v.unit.is_empty() && base_unit(v.unit).is_none() {
             problems.push(format!("'{}' has unit '{}' without a UnitDefinition", v.name, v.unit));
         }
         if v.kind == Kind::Real && v.causality == Causality::Output {
@@ -166,7 +167,7 @@ fn write_document<M: Model>(guid: &str) -> String {
     );
     // Units, in order of first use.
     let mut units: Vec<&str> = Vec::new();
-    for v in vars.iter().filter(|v| v.kind == Kind::Real) {
+    for v in vars.iter().filter(|v| v.kind == Kind::Real && !v.unit.is_empty()) {
         if !units.contains(&v.unit) {
             units.push(v.unit);
         }
@@ -210,7 +211,7 @@ fn write_document<M: Model>(guid: &str) -> String {
         let has_start = v.causality != Causality::Output;
         let elem = match v.kind {
             Kind::Real => {
-                let mut s = format!(r#"<Real unit="{}""#, escape(v.unit));
+                let mut s = if v.unit.is_empty() { "<Real".to_string() } else { format!(r#"<Real unit="{}""#, escape(v.unit)) };
                 if let Some(lo) = v.min {
                     let _ = write!(s, r#" min="{}""#, format_real(lo));
                 }

@@ -65,6 +65,19 @@ enum Command {
         #[arg(long)]
         allow_loss: bool,
     },
+    /// Write a scenario's closed loop as an SSP 1.0 archive (SSD, the FMUs, SSV parameter values;
+    /// time-varying inputs become signal-FMU instances) for other FMI/SSP tools; `quadsim run X.ssp` runs it back.
+    ExportSsp {
+        scenario: String,
+        /// The archive to write.
+        #[arg(long)]
+        out: PathBuf,
+        #[command(flatten)]
+        run: RunArgs,
+        /// Put this controller (`<name>.fmu`) in the instance `ctrl` first.
+        #[arg(long)]
+        controller: Option<String>,
+    },
     /// List the built-in scenarios, or print one's TOML (merged with its bases) with --show NAME.
     Scenarios {
         #[arg(long, value_name = "NAME")]
@@ -84,6 +97,9 @@ enum Command {
         /// The instance whose FMU the controllers replace.
         #[arg(long, default_value = "ctrl")]
         controller_instance: String,
+        /// A parameter grid axis `name=v1,v2,...` (`instance.variable` or a scenario-wide name; repeatable, the runs are every combination).
+        #[arg(long = "grid", value_name = "NAME=V1,V2,...")]
+        grid: Vec<String>,
         /// Parallel runs (default: the number of cores).
         #[arg(long)]
         jobs: Option<usize>,
@@ -359,7 +375,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 }
             })
         }
-        Command::Sweep { scenario, run, seeds, controllers, controller_instance, jobs, out } => {
+        Command::Sweep { scenario, run, seeds, controllers, controller_instance, grid, jobs, out } => {
             logging::init(true);
             let scn = Scenario::load(&scenario)?;
             let seeds = quadsim::sweep::parse_seeds(&seeds)?;
@@ -371,7 +387,9 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 None => scn.clone(),
             };
             opts.fmu_dir = runner::locate_fmus(&probe, run.fmu_dir.as_deref())?;
-            let runs = quadsim::sweep::sweep(&scn, &opts, &seeds, &controllers, &controller_instance, jobs)?;
+            let grid = grid.iter().map(|g| quadsim::sweep::parse_grid(g)).collect::<Result<Vec<_>, _>>()?;
+            let cases = quadsim::sweep::cases(&controllers, &grid, &seeds)?;
+            let runs = quadsim::sweep::sweep(&scn, &opts, &cases, &controller_instance, jobs)?;
             quadsim::sweep::write_table(&out, &scn.name, &runs)?;
             let count = |st: Status| runs.iter().filter(|r| r.status() == st).count();
             let (lost, failed) = (count(Status::Lost), count(Status::Failed));
@@ -385,7 +403,15 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 );
             }
             for r in runs.iter().filter(|r| r.status() != Status::Ok) {
-                eprintln!("  seed {} {}: {}: {}", r.seed, r.controller.clone().unwrap_or_default(), r.status().name(), r.reason().unwrap_or_default());
+                let set: Vec<String> = r.case.set.iter().map(|(k, v)| format!(" {k}={v}")).collect();
+                eprintln!(
+                    "  seed {} {}{}: {}: {}",
+                    r.seed(),
+                    r.controller().unwrap_or_default(),
+                    set.concat(),
+                    r.status().name(),
+                    r.reason().unwrap_or_default()
+                );
             }
             if lost + failed > 0 {
                 return Err(format!("{} of {} runs did not end ok ({lost} lost, {failed} failed); the table has every row", lost + failed, runs.len()));
@@ -399,6 +425,40 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
             let path = quadsim::report::report(fmu_dir.as_deref(), &out, &seeds, jobs)?;
             say!("wrote {} in {:.1} s", path.display(), t0.elapsed().as_secs_f64());
+            Ok(ExitCode::SUCCESS)
+        }
+        Command::ExportSsp { scenario, out, run, controller } => {
+            logging::init(run.quiet);
+            let scn = load(&scenario, controller.as_deref())?;
+            let mut opts = run.options()?;
+            opts.fmu_dir = runner::locate_fmus(&scn, run.fmu_dir.as_deref())?;
+            let plan = sim::Plan::compile(&scn, &opts, &[])?;
+            // the signal FMU sits next to the scenario's FMUs
+            let signal = scn.fmu.first().and_then(|f| scn.fmu_path(f, opts.fmu_dir.as_deref()).parent().map(|d| d.join("signal.fmu"))).filter(|p| p.is_file());
+            let application: toml::Table = toml::from_str(&scn.source).unwrap_or_default();
+            let e = cosim::ssp::export(
+                &plan,
+                &cosim::ssp::ExportOptions {
+                    scenario: &scn.system,
+                    order: opts.order.unwrap_or(scn.order),
+                    seed: opts.seed.unwrap_or(scn.seed),
+                    signal_fmu: signal.as_deref(),
+                    application,
+                    tool: concat!("quadsim ", env!("CARGO_PKG_VERSION")),
+                },
+                &out,
+            )?;
+            if !run.quiet {
+                say!(
+                    "wrote {}: {} components, {} connections, {} parameter values{}{}",
+                    out.display(),
+                    e.components,
+                    e.connections,
+                    e.parameters,
+                    if e.constant_inputs.is_empty() { String::new() } else { format!("; constant inputs as start values: {}", e.constant_inputs.join(", ")) },
+                    if e.signal_inputs.is_empty() { String::new() } else { format!("; inputs driven by signal FMUs: {}", e.signal_inputs.join(", ")) }
+                );
+            }
             Ok(ExitCode::SUCCESS)
         }
         Command::BenchMpc { fmu_dir, python, seconds, json } => {

@@ -118,6 +118,8 @@ pub struct Scenario {
     pub controllers: Vec<String>,
     /// Parameters of one controller when it is swapped in: `[controller_parameters.nmpc]`.
     pub controller_parameters: BTreeMap<String, BTreeMap<String, Value>>,
+    /// The folder an SSP archive was unpacked to (its FMUs live there as long as the scenario).
+    pub unpacked: Option<std::sync::Arc<tempfile::TempDir>>,
 }
 
 impl Deref for Scenario {
@@ -154,22 +156,36 @@ impl Scenario {
             loss: study.loss,
             controllers: study.controllers,
             controller_parameters: study.controller_parameters,
+            unpacked: None,
         };
         s.check().map_err(|e| format!("{origin}: {e}"))?;
         Ok(s)
     }
 
-    /// A built-in scenario by name, or a scenario file.
+    /// A built-in scenario by name, a scenario file, or an SSP archive (`.ssp`, [`cosim::ssp`]).
     pub fn load(name_or_path: &str) -> Result<Scenario, String> {
         if let Some((_, text)) = BUILTIN.iter().find(|(n, _)| *n == name_or_path) {
             return Scenario::parse(text, &format!("built-in scenario '{name_or_path}'"), Path::new("fmus"));
         }
         let path = Path::new(name_or_path);
+        if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("ssp")) {
+            return Scenario::from_ssp(path);
+        }
         let text = std::fs::read_to_string(path).map_err(|e| {
             format!("{}: {e} (and it is not a built-in scenario{})", path.display(), cosim::suggest::hint(name_or_path, BUILTIN.iter().map(|(n, _)| *n)))
         })?;
         let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
         Scenario::parse(&text, &path.display().to_string(), &base)
+    }
+
+    /// An SSP archive as a scenario: the structure from its SSD, the study's keys (metrics, loss)
+    /// from our annotation when it has one.
+    pub fn from_ssp(path: &Path) -> Result<Scenario, String> {
+        let imported = cosim::ssp::import(path)?;
+        let text = toml::to_string(&imported.table).map_err(|e| format!("{}: {e}", path.display()))?;
+        let mut s = Scenario::parse(&text, &path.display().to_string(), imported.dir.path())?;
+        s.unpacked = Some(std::sync::Arc::new(imported.dir));
+        Ok(s)
     }
 
     /// Is this a built-in (its FMUs are looked for in the FMU folders, not next to a file)?

@@ -6,7 +6,9 @@ import pytest
 
 EXPECTED_FMUS = ["quadrotor", "motors", "dryden_wind"]
 CONTROLLER_FMUS = ["ibc", "smc", "dsmc", "pid", "nmpc", "psmc", "qnmpc"]
-ALL_FMUS = EXPECTED_FMUS + CONTROLLER_FMUS
+# the SSP export's stand-in for master-driven inputs
+SOURCE_FMUS = ["signal"]
+ALL_FMUS = EXPECTED_FMUS + CONTROLLER_FMUS + SOURCE_FMUS
 
 
 def fmu_dir() -> pathlib.Path:

@@ -21,7 +21,9 @@ def test_every_variable_has_unit_and_description(fmus, name):
     units = {u.name for u in md.unitDefinitions}
     for v in md.modelVariables:
         assert v.description, v.name
-        if v.type == "Real":
+        if v.type == "Real" and name == "signal" and v.name.split("[")[0] in ("y", "offset", "amplitude", "outside"):
+            assert v.unit is None, v.name  # the unit of the input the signal drives
+        elif v.type == "Real":
             assert v.unit in units, (v.name, v.unit)
     outputs = {v.name for v in md.modelVariables if v.causality == "output"}
     assert {u.variable.name for u in md.outputs} == outputs
@@ -88,3 +90,12 @@ def test_fmpy_serialized_state_round_trip(fmus):
     assert run(50, 50) == first
     s.terminate()
     s.freeInstance()
+
+
+def test_the_signal_fmu_is_its_sum_of_windowed_terms_in_fmpy(fmus):
+    # 1 + 0.2 sin(0.5 t), plus 0.3 in [1, 2)
+    start = {"offset[1]": 1.0, "amplitude[2]": 0.2, "omega[2]": 0.5, "offset[3]": 0.3, "start[3]": 1.0, "end[3]": 2.0}
+    r = fmpy.simulate_fmu(str(fmus / "signal.fmu"), stop_time=3.0, step_size=0.01, output_interval=0.01, start_values=start, output=["y"])
+    t = r["time"]
+    want = 1.0 + 0.2 * np.sin(0.5 * t) + np.where((t >= 1.0 - 1e-9) & (t < 2.0 - 1e-9), 0.3, 0.0)
+    assert len(r) == 301 and np.max(np.abs(r["y"] - want)) < 1e-12

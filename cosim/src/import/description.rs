@@ -55,6 +55,8 @@ pub struct ModelInfo {
     pub can_get_set_state: bool,
     pub variables: Vec<VarInfo>,
     pub units: Vec<String>,
+    /// The `BaseUnit` exponents and factor of each unit (`("m", "1"), ("s", "-2")`), as declared.
+    pub base_units: HashMap<String, Vec<(String, String)>>,
     by_name: HashMap<String, usize>,
     /// For each output (index into `variables`): the inputs it depends on directly (indices into
     /// `variables`), from ModelStructure. `None` = not declared, which the standard reads as
@@ -148,6 +150,7 @@ pub fn parse_model_description(xml: &str) -> Result<ModelInfo, String> {
     let mut cs: Option<HashMap<String, String>> = None;
     let mut default_step = None;
     let mut units = Vec::new();
+    let mut base_units = HashMap::new();
     let mut variables: Vec<VarInfo> = Vec::new();
     let mut current: Option<HashMap<String, String>> = None;
     let mut in_outputs = false;
@@ -180,6 +183,11 @@ pub fn parse_model_description(xml: &str) -> Result<ModelInfo, String> {
                 if let Some(n) = attrs(e)?.get("name") {
                     units.push(n.clone());
                 }
+            }
+            "BaseUnit" if !units.is_empty() => {
+                let mut a: Vec<(String, String)> = attrs(e)?.into_iter().collect();
+                a.sort();
+                base_units.insert(units[units.len() - 1].clone(), a);
             }
             "Outputs" if !empty => in_outputs = true,
             "ScalarVariable" => current = Some(attrs(e)?),
@@ -273,6 +281,7 @@ pub fn parse_model_description(xml: &str) -> Result<ModelInfo, String> {
         can_get_set_state: cs.get("canGetAndSetFMUstate").map(|v| v == "true").unwrap_or(false),
         variables,
         units,
+        base_units,
         by_name,
         output_dependencies,
         structure_outputs,

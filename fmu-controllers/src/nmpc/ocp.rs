@@ -209,6 +209,20 @@ pub struct Ocp {
     pub objective: f64,
 }
 
+/// How a Clarabel solve ended, as our status (its reason kept: infeasible, iteration or time
+/// budget, numerical trouble).
+fn clarabel_status(s: SolverStatus) -> QpStatus {
+    match s {
+        SolverStatus::Solved => QpStatus::Solved,
+        SolverStatus::AlmostSolved => QpStatus::Inaccurate,
+        SolverStatus::MaxIterations | SolverStatus::MaxTime => QpStatus::MaxIterations,
+        SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible | SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
+            QpStatus::Infeasible
+        }
+        _ => QpStatus::NumericalError,
+    }
+}
+
 /// Clarabel's settings: presolve off (so that the data can be updated in place; the
 /// equilibration computed at the first solve is kept for the later ones), iterative refinement
 /// off (about halves the solve time here), tolerances 1e-6. Without equilibration the PSMC
@@ -689,15 +703,7 @@ impl Ocp {
         let sol = &s.solution;
         self.iterations = sol.iterations;
         self.objective = sol.obj_val;
-        let status = match sol.status {
-            SolverStatus::Solved => QpStatus::Solved,
-            SolverStatus::AlmostSolved => QpStatus::Inaccurate,
-            SolverStatus::MaxIterations | SolverStatus::MaxTime => QpStatus::MaxIterations,
-            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible | SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
-                QpStatus::Infeasible
-            }
-            _ => QpStatus::NumericalError,
-        };
+        let status = clarabel_status(sol.status);
         if status.ok() {
             if sol.x.iter().any(|v| !v.is_finite()) {
                 return QpStatus::NumericalError;
@@ -761,15 +767,7 @@ impl Ocp {
             Err(_) => return (QpStatus::InvalidData, vec![]),
         };
         s.solve();
-        let status = match s.solution.status {
-            SolverStatus::Solved => QpStatus::Solved,
-            SolverStatus::AlmostSolved => QpStatus::Inaccurate,
-            SolverStatus::MaxIterations | SolverStatus::MaxTime => QpStatus::MaxIterations,
-            SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible | SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
-                QpStatus::Infeasible
-            }
-            _ => QpStatus::NumericalError,
-        };
+        let status = clarabel_status(s.solution.status);
         (status, s.solution.x.clone())
     }
 

@@ -197,11 +197,12 @@ fn monte_carlo(campaign: &Campaign, fmu_dir: Option<&Path>, out: &Path, seeds: &
             set: mc.set.iter().map(|(k, v)| (k.clone(), v.clone())).collect(),
             ..Default::default()
         };
-        let runs = crate::sweep::sweep(&scn, &base, seeds, &scn.controllers, "ctrl", jobs)?;
+        let cases = crate::sweep::cases(&scn.controllers, &[], seeds)?;
+        let runs = crate::sweep::sweep(&scn, &base, &cases, "ctrl", jobs)?;
         crate::sweep::write_table(&dir.join(format!("{name}.csv")), &mc.scenario, &runs)?;
         let mut boxes = Vec::new();
         for c in &scn.controllers {
-            let mine: Vec<&crate::sweep::SweepRun> = runs.iter().filter(|r| r.controller.as_deref() == Some(c.as_str())).collect();
+            let mine: Vec<&crate::sweep::SweepRun> = runs.iter().filter(|r| r.controller() == Some(c.as_str())).collect();
             let ms: Vec<&Metrics> = mine.iter().filter_map(|r| r.result.as_ref().ok()).collect();
             let get = |f: &dyn Fn(&Metrics) -> Option<f64>| ms.iter().map(|m| f(m).unwrap_or(f64::NAN)).collect::<Vec<f64>>();
             let p = get(&|m| m.prmse_cm);

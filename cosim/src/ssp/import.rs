@@ -1,0 +1,242 @@
+//! Reading an SSP archive into a scenario table (module docs of [`super`]).
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use super::xml::Node;
+use super::{ANNOTATION, OSP_ANNOTATION, SSD, STRUCTURAL_KEYS};
+use crate::import::archive::{safe_entry_name, Archive};
+use crate::Error;
+
+/// An imported archive: the scenario as a TOML table (FMU paths absolute, into `dir`) and the
+/// folder it was unpacked to, which must outlive every run of it.
+pub struct Imported {
+    pub table: toml::Table,
+    pub dir: tempfile::TempDir,
+    /// Where the step came from (`annotation`, `libcosim annotation`, `default 0.01 s`).
+    pub step_from: &'static str,
+}
+
+/// A parameter set: name -> value, in file order.
+type Values = Vec<(String, toml::Value)>;
+
+fn parameter_set(set: &Node, origin: &str) -> Result<Values, String> {
+    let mut out = Vec::new();
+    let Some(params) = set.child("Parameters") else { return Ok(out) };
+    for p in params.all("Parameter") {
+        let name = p.attr("name").ok_or_else(|| format!("{origin}: a Parameter without a name"))?.to_string();
+        let Some(v) = p.children.iter().find(|c| c.name != "Annotations") else {
+            return Err(format!("{origin}: parameter '{name}' has no value"));
+        };
+        let text = v.attr("value").ok_or_else(|| format!("{origin}: parameter '{name}': <{}> without a value", v.name))?;
+        let bad = || format!("{origin}: parameter '{name}': '{text}' is not a valid {}", v.name);
+        let value = match v.name.as_str() {
+            "Real" => toml::Value::Float(text.trim().parse::<f64>().map_err(|_| bad())?),
+            "Integer" | "Enumeration" => toml::Value::Integer(text.trim().parse::<i64>().map_err(|_| bad())?),
+            "Boolean" => match text.trim() {
+                "true" | "1" => toml::Value::Boolean(true),
+                "false" | "0" => toml::Value::Boolean(false),
+                _ => return Err(bad()),
+            },
+            other => return Err(format!("{origin}: parameter '{name}' is of type {other}; this master sets Real, Integer and Boolean values only")),
+        };
+        out.push((name, value));
+    }
+    Ok(out)
+}
+
+/// The values of `ParameterBindings` (`node` holds it): each binding's set, names with the
+/// binding's prefix removed (a name without the prefix is not the binding's).
+fn bindings(node: &Node, archive: &mut Archive, origin: &str) -> Result<Values, Error> {
+    let file = archive.path.clone();
+    let err = |m: String| Error::Import { file: file.clone(), message: m };
+    let mut out = Vec::new();
+    let Some(b) = node.child("ParameterBindings") else { return Ok(out) };
+    for binding in b.all("ParameterBinding") {
+        if binding.child("ParameterMapping").is_some() {
+            return Err(err(format!("{origin}: parameter mappings (ssd:ParameterMapping) are not supported")));
+        }
+        let set = if let Some(src) = binding.attr("source") {
+            let src = src.strip_prefix("./").unwrap_or(src);
+            if src.contains(':') || !safe_entry_name(src) {
+                return Err(err(format!("{origin}: parameter source '{src}' is not a relative path inside the archive")));
+            }
+            let text = archive.read_text(src)?;
+            Node::parse(&text).map_err(|e| err(format!("{src}: {e}")))?
+        } else if let Some(v) = binding.child("ParameterValues") {
+            v.child("ParameterSet").cloned().ok_or_else(|| err(format!("{origin}: ParameterValues without a ParameterSet")))?
+        } else {
+            continue;
+        };
+        if set.name != "ParameterSet" {
+            return Err(err(format!("{origin}: a parameter binding's source is a <{}>, not an SSV ParameterSet", set.name)));
+        }
+        let prefix = binding.attr("prefix").unwrap_or("");
+        for (name, v) in parameter_set(&set, origin).map_err(err)? {
+            if let Some(n) = name.strip_prefix(prefix) {
+                out.push((n.to_string(), v));
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn number(node: &Node, attr: &str, what: &str) -> Result<Option<f64>, String> {
+    match node.attr(attr) {
+        None => Ok(None),
+        Some(t) => match t.trim().parse::<f64>() {
+            Ok(x) if x.is_finite() => Ok(Some(x)),
+            _ => Err(format!("{what}: {attr} = '{t}' is not a finite number")),
+        },
+    }
+}
+
+/// Read the SSP archive at `path` (module docs of [`super`]).
+pub fn import(path: &Path) -> Result<Imported, Error> {
+    let mut archive = Archive::open(path, "SSP archive")?;
+    let err = |m: String| Error::Import { file: path.to_path_buf(), message: m };
+    if !archive.has(SSD) {
+        return Err(err(format!("no {SSD} at the top of the archive (is it an SSP archive?)")));
+    }
+    let text = archive.read_text(SSD)?;
+    let root = Node::parse(&text).map_err(|e| err(format!("{SSD}: {e}")))?;
+    if root.name != "SystemStructureDescription" {
+        return Err(err(format!("{SSD}: the root element is <{}>, not <ssd:SystemStructureDescription>", root.name)));
+    }
+    let version = root.attr("version").unwrap_or("");
+    if !version.starts_with("1.") {
+        return Err(err(format!("{SSD}: SSP version '{version}'; this master reads SSP 1.x")));
+    }
+    let system = root.child("System").ok_or_else(|| err(format!("{SSD}: no <ssd:System>")))?;
+    let sys_name = system.attr("name").unwrap_or("system").to_string();
+
+    // --- components
+    let elements = system.child("Elements");
+    let mut fmus: Vec<(String, String, Values)> = Vec::new();
+    for e in elements.map(|e| e.children.as_slice()).unwrap_or_default() {
+        match e.name.as_str() {
+            "Component" => {}
+            "System" => return Err(err(format!("{SSD}: nested system '{}' is not supported (one flat system of FMUs)", e.attr("name").unwrap_or("?")))),
+            "SignalDictionaryReference" => return Err(err(format!("{SSD}: signal dictionaries are not supported"))),
+            _ => continue,
+        }
+        let name = e.attr("name").ok_or_else(|| err(format!("{SSD}: a Component without a name")))?.to_string();
+        let ty = e.attr("type").unwrap_or("application/x-fmu-sharedlibrary");
+        if ty != "application/x-fmu-sharedlibrary" {
+            return Err(err(format!("{SSD}: component '{name}' is of type '{ty}'; only FMUs (application/x-fmu-sharedlibrary) are supported")));
+        }
+        let source = e.attr("source").ok_or_else(|| err(format!("{SSD}: component '{name}' has no source")))?;
+        let source = source.strip_prefix("./").unwrap_or(source);
+        if source.contains(':') || !safe_entry_name(source) {
+            return Err(err(format!("{SSD}: component '{name}': source '{source}' is not a relative path inside the archive")));
+        }
+        if !archive.has(source) {
+            return Err(err(format!("{SSD}: component '{name}': '{source}' is not in the archive")));
+        }
+        let values = bindings(e, &mut archive, &format!("component '{name}'"))?;
+        fmus.push((name, source.to_string(), values));
+    }
+    if fmus.is_empty() {
+        return Err(err(format!("{SSD}: the system has no FMU components")));
+    }
+    // system-level bindings name `component.variable`
+    for (full, v) in bindings(system, &mut archive, "system")? {
+        let hit = fmus.iter_mut().find(|(n, _, _)| full.strip_prefix(n.as_str()).is_some_and(|r| r.starts_with('.')));
+        match hit {
+            Some((n, _, values)) => {
+                let var = full[n.len() + 1..].to_string();
+                values.push((var, v));
+            }
+            None => return Err(err(format!("{SSD}: system parameter '{full}' names no component's variable (system-level connectors are not supported)"))),
+        }
+    }
+
+    // --- connections
+    let mut connections = Vec::new();
+    if let Some(cs) = system.child("Connections") {
+        for c in cs.all("Connection") {
+            let end = |el: &str, co: &str| -> Result<String, Error> {
+                let connector = c.attr(co).ok_or_else(|| err(format!("{SSD}: a Connection without {co}")))?;
+                match c.attr(el) {
+                    Some(e) => Ok(format!("{e}.{connector}")),
+                    None => Err(err(format!("{SSD}: connection of the system's connector '{connector}': system-level connectors are not supported"))),
+                }
+            };
+            let (from, to) = (end("startElement", "startConnector")?, end("endElement", "endConnector")?);
+            if c.children.iter().any(|k| k.name.ends_with("Transformation")) {
+                return Err(err(format!("{SSD}: connection {from} -> {to}: transformations are not supported")));
+            }
+            connections.push((from, to));
+        }
+    }
+
+    // --- experiment and our annotation
+    let mut app = toml::Table::new();
+    let annotations = root.child("Annotations").map(|a| a.children.as_slice()).unwrap_or_default();
+    if let Some(a) = annotations.iter().find(|a| a.attr("type") == Some(ANNOTATION)) {
+        let text = a.children.first().map(|s| s.text.as_str()).unwrap_or("");
+        app = toml::from_str(text).map_err(|e| err(format!("{SSD}: annotation {ANNOTATION}: {}", e.message())))?;
+        for k in STRUCTURAL_KEYS {
+            app.remove(*k);
+        }
+    }
+    let ex = root.child("DefaultExperiment");
+    let start = ex.map(|x| number(x, "startTime", "DefaultExperiment")).transpose().map_err(err)?.flatten().unwrap_or(0.0);
+    let stop = ex
+        .map(|x| number(x, "stopTime", "DefaultExperiment"))
+        .transpose()
+        .map_err(err)?
+        .flatten()
+        .ok_or_else(|| err(format!("{SSD}: no DefaultExperiment stopTime (this master needs the stop time)")))?;
+    let osp_step = ex
+        .and_then(|x| x.child("Annotations"))
+        .and_then(|a| a.all("Annotation").find(|a| a.attr("type") == Some(OSP_ANNOTATION)))
+        .and_then(|a| a.child("Algorithm"))
+        .and_then(|a| a.child("FixedStepAlgorithm"))
+        .map(|f| number(f, "baseStepSize", "FixedStepAlgorithm"))
+        .transpose()
+        .map_err(err)?
+        .flatten();
+    let step_from = if app.contains_key("step") {
+        "annotation"
+    } else if let Some(h) = osp_step {
+        app.insert("step".into(), toml::Value::Float(h));
+        "libcosim annotation"
+    } else {
+        app.insert("step".into(), toml::Value::Float(0.01));
+        "default 0.01 s"
+    };
+    app.entry("name").or_insert_with(|| toml::Value::String(root.attr("name").unwrap_or(&sys_name).to_string()));
+    if let Some(d) = system.attr("description") {
+        app.entry("description").or_insert_with(|| toml::Value::String(d.to_string()));
+    }
+    app.insert("start".into(), toml::Value::Float(start));
+    app.insert("stop".into(), toml::Value::Float(stop));
+
+    // --- unpack and point the instances at their files
+    let dir = archive.unpack("ssp-")?;
+    let mut fmu_list = Vec::new();
+    for (name, source, values) in fmus {
+        let mut t = toml::Table::new();
+        t.insert("name".into(), toml::Value::String(name));
+        t.insert("path".into(), toml::Value::String(dir.path().join(&source).display().to_string()));
+        // last binding wins, as in a run
+        let params: BTreeMap<String, toml::Value> = values.into_iter().collect();
+        if !params.is_empty() {
+            t.insert("parameters".into(), toml::Value::Table(params.into_iter().collect()));
+        }
+        fmu_list.push(toml::Value::Table(t));
+    }
+    app.insert("fmu".into(), toml::Value::Array(fmu_list));
+    let conns = connections
+        .into_iter()
+        .map(|(f, t)| {
+            let mut c = toml::Table::new();
+            c.insert("from".into(), toml::Value::String(f));
+            c.insert("to".into(), toml::Value::String(t));
+            toml::Value::Table(c)
+        })
+        .collect();
+    app.insert("connection".into(), toml::Value::Array(conns));
+    Ok(Imported { table: app, dir, step_from })
+}

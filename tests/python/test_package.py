@@ -1,0 +1,210 @@
+"""The Python package `quadsim` (python/, PyO3): the same runs and sweeps as the CLI, errors as
+exceptions, threads that run in parallel, sweeps on a process pool and on a Dask LocalCluster,
+the notebook headless."""
+import csv
+import json
+import os
+import pathlib
+import subprocess
+import threading
+
+import pandas as pd
+import pytest
+
+import quadsim
+
+ROOT = pathlib.Path(__file__).parents[2]
+QUADSIM = os.environ.get("QUADSIM", str(ROOT / "target" / "release" / "quadsim"))
+TOL = 1e-12
+# wall-clock columns: different in any two runs
+TIMING = {"loop_seconds", "real_time_factor"}
+
+
+def cli(*args):
+    r = subprocess.run([QUADSIM, *args], capture_output=True, text=True)
+    return r
+
+
+def test_run_default_equals_the_cli(fmus, tmp_path):
+    r = quadsim.run("default", fmu_dir=fmus)
+    assert r.ok and r.status == "ok"
+    c = cli("run", "default", "--quiet", "--no-plots", "--fmu-dir", str(fmus), "--out", str(tmp_path / "cli"))
+    assert c.returncode == 0, c.stderr
+    with open(tmp_path / "cli" / "results.csv") as f:
+        rows = list(csv.reader(f))
+    ours = r.frame()
+    assert list(ours.columns) == rows[0][1:]
+    assert len(ours) == len(rows) - 1 == 3001
+    assert [float(x[0]) for x in rows[1:]] == list(ours.index)
+    for j, name in enumerate(rows[0][1:], start=1):
+        col = ours[name].to_numpy()
+        for i, row in enumerate(rows[1:]):
+            ref = float(row[j])
+            assert abs(col[i] - ref) <= TOL * max(1.0, abs(ref)), f"{name} row {i}"
+    # metrics.json: every key the same; the numbers to 1e-12 (wall-clock figures and how the
+    # run was launched aside)
+    theirs = json.load(open(tmp_path / "cli" / "metrics.json"))
+    assert set(r.metrics) == set(theirs)
+
+    def compare(a, b, path):
+        if path.split(".")[-1] in {"wall_seconds", "loop_seconds", "real_time_factor", "step_time_us", "provenance"} or "step_time" in path:
+            return
+        if isinstance(a, dict):
+            assert set(a) == set(b), path
+            for k in a:
+                compare(a[k], b[k], f"{path}.{k}")
+        elif isinstance(a, list):
+            assert len(a) == len(b), path
+            for i, (x, y) in enumerate(zip(a, b)):
+                compare(x, y, f"{path}[{i}]")
+        elif isinstance(a, float) and isinstance(b, (int, float)):
+            assert abs(a - b) <= TOL * max(1.0, abs(b)), path
+        else:
+            assert a == b, path
+
+    compare(r.metrics, theirs, "metrics")
+    assert r.metrics["provenance"]["scenario"] == "default"
+    # to_csv copies the CSV byte for byte
+    r.to_csv(tmp_path / "copy.csv")
+    assert (tmp_path / "copy.csv").read_bytes() == (tmp_path / "cli" / "results.csv").read_bytes()
+
+
+def test_errors_are_exceptions_with_the_masters_messages(fmus, tmp_path):
+    with pytest.raises(quadsim.ScenarioError, match="did you mean 'default'"):
+        quadsim.load("defualt")
+    with pytest.raises(quadsim.QuadsimError, match="has no variable 'W21'; did you mean 'W20'"):
+        quadsim.run("default", set={"wind.W21": 1.0}, fmu_dir=fmus, stop=0.1)
+    with pytest.raises(quadsim.ScenarioError, match="is not a number or boolean"):
+        quadsim.run("default", set={"wind.W20": "strong"}, fmu_dir=fmus)
+    s = quadsim.load("default")
+    with pytest.raises(quadsim.ScenarioError, match="no instance named 'plnt'"):
+        s.set_parameter("plnt.z0", 1.0)
+    assert len(s._edits) == 0  # a refused edit is not kept
+    # an FMU that fails part-way: the plant refuses a negative mass scale at t = 0.5 s; the
+    # error names file, instance and time, and the rows before it are in the result
+    s.set_input("plant.mass_scale", [{"kind": "constant", "value": 1.0}, {"kind": "step", "value": -2.0, "start": 0.5}])
+    with pytest.raises(quadsim.RunError, match=r"quadrotor.fmu: instance 'plant'.*t = 0.5") as e:
+        quadsim.run(s, fmu_dir=fmus, stop=1.0)
+    assert e.value.result.status == "failed"
+    assert len(e.value.result.frame()) == 50 and "(50 rows kept in" in str(e.value)
+
+
+def test_scenarios_are_inspected_and_edited(fmus):
+    assert "default" in quadsim.scenarios() and "ch4-qnmpc" in quadsim.scenarios()
+    s = quadsim.load("default")
+    assert s.instances == ["plant", "motors", "ctrl", "wind"] and s.controller == "pid"
+    assert s.parameters["wind.W20"] == 5.0 and s.parameters["K_x"] == 0.2
+    s.stop = 2.0
+    s.controller = "ibc"
+    s.set_parameter("wind.W20", 0.0)
+    s.set_input("plant.F_dist_x", {"kind": "step", "value": 0.5, "start": 1.0})
+    assert (s.stop, s.controller, s.parameters["wind.W20"]) == (2.0, "ibc", 0.0)
+    assert s.inputs["plant.F_dist_x"]["value"] == 0.5
+    r = quadsim.run(s, fmu_dir=fmus)
+    f = r.frame()
+    assert f.index[-1] == 2.0 and r.metrics["provenance"]["title"].endswith("ibc") or "ibc" in r.metrics["provenance"]["title"]
+    # a pickled scenario is the same scenario
+    import pickle
+
+    t = pickle.loads(pickle.dumps(s))
+    assert (t.stop, t.controller, t.inputs, t.parameters) == (s.stop, s.controller, s.inputs, s.parameters)
+
+
+def test_the_gil_is_released_while_a_run_steps(fmus):
+    # while a run steps in another thread, this thread keeps executing Python: with the GIL held
+    # by the run it could not (the counter would stand still for the run's whole length)
+    s = quadsim.load("default")
+    s.controller = "nmpc"
+    s.stop = 6.0
+    results = []
+    worker = threading.Thread(target=lambda: results.append(quadsim.run(s, fmu_dir=fmus)))
+    count = 0
+    worker.start()
+    while worker.is_alive():
+        count += 1
+    worker.join()
+    assert len(results) == 1 and results[0].ok
+    print(f"Python loop iterations while the run stepped: {count}")
+    assert count > 100_000, count
+    # two runs in two threads give the same numbers as one
+    pair = []
+    threads = [threading.Thread(target=lambda: pair.append(quadsim.run(s, fmu_dir=fmus))) for _ in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert [r.metrics["prmse_cm"] for r in pair] == [results[0].metrics["prmse_cm"]] * 2
+
+
+def sweep_args(fmus):
+    s = quadsim.load("default")
+    s.stop = 3.0
+    return s, dict(seeds=range(2), controllers=["pid", "ibc"], grid={"wind.W20": [2.0, 8.0]}, fmu_dir=fmus, progress=False)
+
+
+def assert_same_rows(a: pd.DataFrame, b: pd.DataFrame):
+    assert list(a.columns) == list(b.columns)
+    assert len(a) == len(b)
+    for col in a.columns:
+        if col in TIMING:
+            continue
+        for i, (x, y) in enumerate(zip(a[col], b[col])):
+            if isinstance(x, str) or isinstance(y, str) or pd.isna(x) or pd.isna(y):
+                assert (pd.isna(x) and pd.isna(y)) or str(x) == str(y), f"{col} row {i}: {x!r} vs {y!r}"
+            else:
+                assert abs(float(x) - float(y)) <= TOL * max(1.0, abs(float(y))), f"{col} row {i}"
+
+
+def test_a_dask_sweep_equals_the_local_sweep_and_the_cli(fmus, tmp_path):
+    from dask.distributed import Client, LocalCluster
+
+    s, args = sweep_args(fmus)
+    local = quadsim.sweep(s, jobs=2, **args)
+    assert len(local) == 8 and (local.status == "ok").all(), local
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, Client(cluster) as client:
+        on_dask = quadsim.sweep(s, client=client, **args)
+        shipped = quadsim.sweep(s, client=client, ship_fmus=True, **args)
+    assert_same_rows(on_dask, local)
+    assert_same_rows(shipped, local)
+    out = tmp_path / "sweep.csv"
+    c = cli("sweep", "default", "--stop", "3", "--seeds", "0..2", "--controllers", "pid,ibc", "--grid", "wind.W20=2,8", "--fmu-dir", str(fmus),
+            "--jobs", "2", "--out", str(out), "--quiet")
+    assert c.returncode == 0, c.stderr
+    theirs = pd.read_csv(out, keep_default_na=True)
+    theirs["controller"] = theirs["controller"].fillna("")
+    theirs["reason"] = theirs["reason"].where(theirs["reason"].notna(), None)
+    assert_same_rows(local, theirs)
+    # the grid reached the wind: another gust, another error, for every controller and seed
+    for (c_, seed), g in local.groupby(["controller", "seed"]):
+        assert g[g["wind.W20"] == 8.0].prmse_cm.iloc[0] != g[g["wind.W20"] == 2.0].prmse_cm.iloc[0]
+
+
+def test_a_failing_case_is_a_failed_row_not_a_lost_sweep(fmus):
+    from dask.distributed import Client, LocalCluster
+
+    s = quadsim.load("default")
+    s.stop = 1.0
+    # W20 = -1 is outside the wind FMU's range: that case cannot start; the others run
+    args = dict(seeds=[0], grid={"wind.W20": [5.0, -1.0]}, fmu_dir=fmus, progress=False)
+    local = quadsim.sweep(s, jobs=2, **args)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, Client(cluster) as client:
+        on_dask = quadsim.sweep(s, client=client, **args)
+    for t in (local, on_dask):
+        assert list(t.status) == ["ok", "failed"], t
+        assert "outside its declared range" in t.reason.iloc[1]
+    assert_same_rows(on_dask, local)
+
+
+def test_the_notebook_runs_headless(fmus, tmp_path):
+    import nbformat
+    from nbclient import NotebookClient
+
+    nb = nbformat.read(str(ROOT / "examples" / "notebook.ipynb"), as_version=4)
+    os.environ["QUADSIM_FMU_DIR"] = str(pathlib.Path(fmus).resolve())
+    try:
+        NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
+    finally:
+        os.environ.pop("QUADSIM_FMU_DIR", None)
+    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []) if o.get("output_type") == "error"]
+    assert not errors, errors
+    assert any("PRMSE" in "".join(o.get("text", "")) for c in nb.cells for o in c.get("outputs", []))
