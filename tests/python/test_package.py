@@ -102,7 +102,8 @@ def test_scenarios_are_inspected_and_edited(fmus):
     assert s.inputs["plant.F_dist_x"]["value"] == 0.5
     r = quadsim.run(s, fmu_dir=fmus)
     f = r.frame()
-    assert f.index[-1] == 2.0 and r.metrics["provenance"]["title"].endswith("ibc") or "ibc" in r.metrics["provenance"]["title"]
+    assert f.index[-1] == 2.0 and "ibc" in r.metrics["provenance"]["title"]
+    assert r.metrics["provenance"]["fmus"][2]["model_identifier"] == "ibc"
     # a pickled scenario is the same scenario
     import pickle
 
