@@ -27,8 +27,6 @@ pub struct Row {
     pub mode: &'static str,
     pub qp_solver: &'static str,
     /// Median, p95, p99 and maximum solve time per control step (ms).
-    #[serde(skip)]
-    pub solve_ms: [f64; 4],
     pub median_ms: f64,
     pub p95_ms: f64,
     pub p99_ms: f64,
@@ -73,7 +71,6 @@ fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, 
         controller: controller.to_uppercase(),
         mode: if mode == 0 { "RTI" } else { "SQP" },
         qp_solver: solver.1,
-        solve_ms,
         qp_iterations: mean(col("ctrl.qp_iterations")),
         sqp_iterations: mean(col("ctrl.sqp_iterations")),
         prmse_cm: m.prmse_cm.unwrap_or(f64::NAN),
@@ -90,7 +87,7 @@ pub fn table(rows: &[Row]) -> String {
         let ratio = rows
             .iter()
             .find(|o| o.qp_solver == "clarabel" && r.qp_solver == "riccati" && o.scenario == r.scenario && o.controller == r.controller && o.mode == r.mode)
-            .map(|o| format!("{:.2}x", o.solve_ms[0] / r.solve_ms[0]))
+            .map(|o| format!("{:.2}x", o.median_ms / r.median_ms))
             .unwrap_or_default();
         s.push_str(&format!(
             "| {} | {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.2} | {:.0}% | {:.3} | {:.3} | {} | {ratio} |\n",
@@ -98,10 +95,10 @@ pub fn table(rows: &[Row]) -> String {
             r.controller,
             r.mode,
             r.qp_solver,
-            r.solve_ms[0],
-            r.solve_ms[1],
-            r.solve_ms[2],
-            r.solve_ms[3],
+            r.median_ms,
+            r.p95_ms,
+            r.p99_ms,
+            r.max_ms,
             r.qp_iterations,
             r.sqp_iterations,
             100.0 * r.qp_share,
@@ -171,7 +168,7 @@ pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds:
                 r.qp_solver,
                 100.0 * (r.prmse_cm - p) / p,
                 100.0 * (r.armse_deg - a) / a,
-                med / r.solve_ms[0]
+                med / r.median_ms
             ));
         }
     }

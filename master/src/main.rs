@@ -131,7 +131,7 @@ enum Command {
         /// Length of the IPOPT comparison run (s).
         #[arg(long, default_value_t = 10.0)]
         seconds: f64,
-        /// Also write the rows as JSON (scenario, controller, mode, qp_solver, solve_ms, qp_iterations, prmse_cm, armse_deg, failures, ...).
+        /// Also write the rows as JSON (scenario, controller, mode, qp_solver, median_ms, p95_ms, p99_ms, max_ms, qp_iterations, prmse_cm, armse_deg, failed_solves, ...).
         #[arg(long)]
         json: Option<PathBuf>,
     },
@@ -327,8 +327,6 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             let mut opts = run.options()?;
             opts.fmu_dir = runner::locate_fmus(&scn, run.fmu_dir.as_deref())?;
             opts.out = Some(out.clone());
-            let r = runner::execute(&scn, &opts, &[])?;
-            let mut m = r.metrics.clone();
             let prov = runner::Provenance {
                 scenario: &scenario,
                 controller: controller.as_deref(),
@@ -339,9 +337,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 fmu_dir: opts.fmu_dir.as_deref(),
                 started,
             };
-            m.provenance = Some(prov.json(&r, &scn));
-            let json = serde_json::to_string_pretty(&m).map_err(|e| e.to_string())?;
-            std::fs::write(out.join("metrics.json"), json + "\n").map_err(|e| format!("{}: {e}", out.display()))?;
+            let (r, m) = runner::run_and_record(&scn, &opts, &prov)?;
             if !run.quiet {
                 emit(&m.summary());
                 for w in &r.outcome.warnings {

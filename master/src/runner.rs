@@ -54,6 +54,19 @@ pub fn execute(scn: &Scenario, opts: &RunOptions, keep: &[String]) -> Result<Run
     Ok(Run { outcome, metrics, series, parameters: plan.parameters().clone(), fmus: plan.fmus() })
 }
 
+/// Run `scn` as `quadsim run` does: [`execute`] into `opts.out` (which must be set), then
+/// `metrics.json` there with `prov`'s provenance. The run and its metrics (provenance included);
+/// a failure part-way is in the outcome and the metrics, as with [`execute`].
+pub fn run_and_record(scn: &Scenario, opts: &RunOptions, prov: &Provenance<'_>) -> Result<(Run, Metrics), String> {
+    let out = opts.out.clone().ok_or("a recorded run needs an output folder")?;
+    let r = execute(scn, opts, &[])?;
+    let mut m = r.metrics.clone();
+    m.provenance = Some(prov.json(&r, scn));
+    let json = serde_json::to_string_pretty(&m).map_err(|e| e.to_string())?;
+    std::fs::write(out.join("metrics.json"), json + "\n").map_err(|e| format!("{}: {e}", out.display()))?;
+    Ok((r, m))
+}
+
 /// Exit code of `quadsim run` for a lost vehicle (documented in the README).
 pub const EXIT_LOST: u8 = 3;
 /// Exit code of `quadsim run` when the run completed but a controller's solver failed.

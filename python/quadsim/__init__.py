@@ -26,7 +26,7 @@ import json
 import os
 import shutil
 import tempfile
-from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 
 from . import _quadsim
 from ._quadsim import QuadsimError, RunError, ScenarioError
@@ -39,14 +39,14 @@ Number = Union[int, float, bool]
 
 def scenarios() -> List[str]:
     """The names of the built-in scenarios (``quadsim scenarios``)."""
-    return [name for name, _, _ in _quadsim.scenarios()]
+    return _quadsim.scenarios()
 
 
 def _source(name_or_path: Union[str, os.PathLike]) -> str:
     s = os.fspath(name_or_path)
     if s in scenarios():
         return s
-    return _quadsim.absolute(s) if os.path.exists(s) else s
+    return os.path.abspath(s) if os.path.exists(s) else s
 
 
 class Scenario:
@@ -77,42 +77,23 @@ class Scenario:
     def __repr__(self) -> str:
         return f"Scenario({self.name!r}, {self.stop - self.start:g} s, instances {self.instances}, {len(self._edits)} edits)"
 
-    # --- what it is
-    @property
-    def name(self) -> str:
-        return self._info["name"]
+    # --- what it is (read from the Rust description; stop and seed can be assigned)
+    def _field(key: str, doc: str, op: Optional[str] = None, cast=None):
+        def get(self):
+            return self._info[key]
 
-    @property
-    def description(self) -> str:
-        return self._info["description"]
+        def put(self, value):
+            self._edit({"op": op, "value": cast(value)})
 
-    @property
-    def start(self) -> float:
-        """Start time (s)."""
-        return self._info["start"]
+        return property(get, put if op else None, doc=doc)
 
-    @property
-    def stop(self) -> float:
-        """Stop time (s); assign to change it."""
-        return self._info["stop"]
-
-    @stop.setter
-    def stop(self, value: float) -> None:
-        self._edit({"op": "stop", "value": float(value)})
-
-    @property
-    def step(self) -> float:
-        """Communication step (s)."""
-        return self._info["step"]
-
-    @property
-    def seed(self) -> int:
-        """Seed of the random signals and of every FMU parameter named ``seed``; assign to change."""
-        return self._info["seed"]
-
-    @seed.setter
-    def seed(self, value: int) -> None:
-        self._edit({"op": "seed", "value": int(value)})
+    name: str = _field("name", "The scenario's name.")
+    description: str = _field("description", "What the scenario is.")
+    start: float = _field("start", "Start time (s).")
+    stop: float = _field("stop", "Stop time (s); assign to change it.", "stop", float)
+    step: float = _field("step", "Communication step (s).")
+    seed: int = _field("seed", "Seed of the random signals and of every FMU parameter named ``seed``; assign to change.", "seed", int)
+    del _field
 
     @property
     def instances(self) -> List[str]:

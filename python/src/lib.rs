@@ -5,7 +5,7 @@
 //! release the GIL while they step. Errors are the master's one-line messages, raised as
 //! `ScenarioError` (the scenario, an edit, a setting) or `RunError` (the run: an FMU, the files).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use pyo3::create_exception;
 use pyo3::exceptions::PyRuntimeError;
@@ -117,13 +117,10 @@ fn signal_json(i: &InputSpec) -> Json {
     serde_json::to_value(&i.signal).unwrap_or(Json::Null)
 }
 
-/// The built-in scenarios: (name, description, duration in s).
+/// The names of the built-in scenarios.
 #[pyfunction]
-fn scenarios() -> PyResult<Vec<(String, String, f64)>> {
-    quadsim::scenario::BUILTIN
-        .iter()
-        .map(|(name, _)| Scenario::load(name).map(|s| (name.to_string(), s.description.clone(), s.stop - s.start)).map_err(scenario_error))
-        .collect()
+fn scenarios() -> Vec<String> {
+    quadsim::scenario::BUILTIN.iter().map(|(name, _)| name.to_string()).collect()
 }
 
 /// What the scenario is (JSON): name, times, seed, instances with their files and parameters,
@@ -196,9 +193,7 @@ fn run(
     let mut opts = options(set, seed, stop, jacobi).map_err(scenario_error)?;
     let set_text: Vec<String> = opts.set.iter().map(|(k, v)| format!("{k}={v}")).collect();
     opts.fmu_dir = runner::locate_fmus(&scn, fmu_dir.as_deref()).map_err(RunError::new_err)?;
-    opts.out = Some(out.clone());
-    let r = py.detach(|| runner::execute(&scn, &opts, &[])).map_err(RunError::new_err)?;
-    let mut m = r.metrics.clone();
+    opts.out = Some(out);
     let prov = runner::Provenance {
         scenario: source,
         controller: controller.as_deref(),
@@ -209,9 +204,8 @@ fn run(
         fmu_dir: opts.fmu_dir.as_deref(),
         started,
     };
-    m.provenance = Some(prov.json(&r, &scn));
-    let text = serde_json::to_string_pretty(&m).map_err(|e| RunError::new_err(e.to_string()))?;
-    std::fs::write(out.join("metrics.json"), text.clone() + "\n").map_err(|e| RunError::new_err(format!("{}: {e}", out.display())))?;
+    let (r, m) = py.detach(|| runner::run_and_record(&scn, &opts, &prov)).map_err(RunError::new_err)?;
+    let text = serde_json::to_string(&m).map_err(|e| RunError::new_err(e.to_string()))?;
     Ok((text, r.outcome.error.as_ref().map(|e| e.to_string())))
 }
 
@@ -295,13 +289,6 @@ fn run_case(
     Ok(Json::Array(cells).to_string())
 }
 
-/// Absolute form of a path (for scenario files the workers of a sweep open).
-#[pyfunction]
-fn absolute(path: &str) -> String {
-    let p = Path::new(path);
-    std::path::absolute(p).map(|a| a.display().to_string()).unwrap_or_else(|_| path.to_string())
-}
-
 #[pymodule]
 fn _quadsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("QuadsimError", m.py().get_type::<QuadsimError>())?;
@@ -317,7 +304,6 @@ fn _quadsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(sweep_cases, m)?,
         wrap_pyfunction!(sweep_columns, m)?,
         wrap_pyfunction!(run_case, m)?,
-        wrap_pyfunction!(absolute, m)?,
     ] {
         m.add_function(f)?;
     }

@@ -1,5 +1,5 @@
 //! A small element tree over quick-xml (names without namespace prefixes), the writer's
-//! escaping (quick-xml's) and its number format.
+//! escaping (quick-xml's) and its number format (the results').
 
 use quick_xml::events::Event;
 
@@ -106,15 +106,12 @@ pub fn esc(s: &str) -> String {
     quick_xml::escape::escape(s).into_owned()
 }
 
-/// A real as `xs:double` text that reads back to the same bits (Rust's shortest round-trip
-/// form; exponent form for very large or small magnitudes).
+/// A real as `xs:double` text that reads back to the same bits: the results' shortest
+/// round-trip form ([`crate::results::number`]).
 pub fn real(x: f64) -> String {
-    let a = x.abs();
-    if a != 0.0 && !(1e-5..1e16).contains(&a) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
+    let mut s = String::new();
+    crate::results::number(x, &mut s);
+    s
 }
 
 #[cfg(test)]

@@ -572,6 +572,14 @@ impl Ocp {
                     self.p.nzval[k] = self.scratch_p[(r, c)];
                 }
             }
+            // the Riccati backend takes the same blocks, whole
+            if let Some(st) = &mut self.structured {
+                let p = &self.scratch_p;
+                with_riccati!(st, q => {
+                    let target = if terminal { &mut q.q_terminal } else { &mut q.q };
+                    target.copy_from_slice(p.as_slice());
+                });
+            }
         }
         // an entry outside the pattern would be lost: check that every dropped one is zero
         for c in 0..self.nx {
@@ -582,25 +590,6 @@ impl Ocp {
             }
         }
         self.p_changed = true;
-        if let Some(st) = &mut self.structured {
-            let (m, w, wn) = (&self.layout.m, &self.layout.w, &self.layout.w_terminal);
-            with_riccati!(st, q => {
-                let nx = q.x0.len();
-                for (target, wm) in [(&mut q.q, w), (&mut q.q_terminal, wn)] {
-                    for r in 0..nx {
-                        for c in 0..nx {
-                            let mut v = 0.0;
-                            for i in 0..m.nrows() {
-                                for k in 0..m.nrows() {
-                                    v += m[(i, r)] * wm[(i, k)] * m[(k, c)];
-                                }
-                            }
-                            target[(r, c)] = 2.0 * v;
-                        }
-                    }
-                }
-            });
-        }
         Ok(())
     }
 
