@@ -8,6 +8,7 @@
 
 use nalgebra::{SMatrix, SVector};
 
+use super::kernels::SparseCols;
 use super::ocp::NU;
 
 /// A continuous model `x' = f(x, u)` with its Jacobians.
@@ -20,27 +21,32 @@ pub trait Dynamics<const N: usize> {
 pub type Step<const N: usize> = (SVector<f64, N>, SMatrix<f64, N, N>, SMatrix<f64, N, NU>);
 
 pub fn rk4<const N: usize, M: Dynamics<N>>(m: &M, x: &SVector<f64, N>, u: &SVector<f64, NU>, h: f64) -> Step<N> {
-    let id = SMatrix::<f64, N, N>::identity();
     let k1 = m.f(x, u);
     let (a1, b1) = m.jacobians(x, u);
     let x2 = x + k1 * (h / 2.0);
     let (a2, b2) = m.jacobians(&x2, u);
     let k2 = m.f(&x2, u);
-    let k2x = a2 * (id + a1 * (h / 2.0));
-    let k2u = a2 * b1 * (h / 2.0) + b2;
+    // dk2/dx = A2 (I + h/2 dk1/dx) = A2 + h/2 A2 dk1/dx, dk2/du = B2 + h/2 A2 dk1/du; the
+    // continuous Jacobians are sparse (the Euler model's: 24 non-zeros of 144), so the
+    // products skip their zeros
+    let s2 = SparseCols::of(&a2);
+    let k2x = s2.mul_add(&a1, h / 2.0, &a2);
+    let k2u = s2.mul_add(&b1, h / 2.0, &b2);
     let x3 = x + k2 * (h / 2.0);
     let (a3, b3) = m.jacobians(&x3, u);
     let k3 = m.f(&x3, u);
-    let k3x = a3 * (id + k2x * (h / 2.0));
-    let k3u = a3 * k2u * (h / 2.0) + b3;
+    let s3 = SparseCols::of(&a3);
+    let k3x = s3.mul_add(&k2x, h / 2.0, &a3);
+    let k3u = s3.mul_add(&k2u, h / 2.0, &b3);
     let x4 = x + k3 * h;
     let (a4, b4) = m.jacobians(&x4, u);
     let k4 = m.f(&x4, u);
-    let k4x = a4 * (id + k3x * h);
-    let k4u = a4 * k3u * h + b4;
+    let s4 = SparseCols::of(&a4);
+    let k4x = s4.mul_add(&k3x, h, &a4);
+    let k4u = s4.mul_add(&k3u, h, &b4);
     let next = x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
-    let ax = id + (a1 + k2x * 2.0 + k3x * 2.0 + k4x) * (h / 6.0);
-    let bu = (b1 + k2u * 2.0 + k3u * 2.0 + k4u) * (h / 6.0);
+    let ax = SMatrix::<f64, N, N>::identity() + (a1 + (k2x + k3x) * 2.0 + k4x) * (h / 6.0);
+    let bu = (b1 + (k2u + k3u) * 2.0 + k4u) * (h / 6.0);
     (next, ax, bu)
 }
 

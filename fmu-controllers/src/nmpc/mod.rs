@@ -23,6 +23,7 @@
 pub mod engine;
 pub mod euler_model;
 pub mod integrate;
+pub mod kernels;
 pub mod ocp;
 pub mod plan;
 pub mod qnmpc;

@@ -27,6 +27,7 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use nalgebra::{DMatrix, SMatrix, SVector, Vector4};
 
+use super::kernels::mul;
 use super::riccati::{self, Riccati};
 
 pub const NU: usize = 4;
@@ -181,6 +182,8 @@ pub struct Ocp {
     /// [(j * nx + r) * NU + c]; `usize::MAX` outside the pattern.
     pos_a: Vec<usize>,
     pos_b: Vec<usize>,
+    /// The entries of `A_j` and `B_j` (column-major) outside the declared patterns.
+    off_pattern: (Vec<usize>, Vec<usize>),
     b: Vec<f64>,
     q: Vec<f64>,
     /// `-2 M' W` and `-2 M' W_N` (nx x ny), for the linear cost term.
@@ -412,6 +415,8 @@ impl Ocp {
             slot_in_stage.push(slots[..i].iter().filter(|o| o.stage == slot.stage).count());
         }
         let clarabel_tol = layout.qp_tol;
+        let off_pattern =
+            ((0..nx * nx).filter(|k| !layout.a_pattern[(k % nx, k / nx)]).collect(), (0..nx * NU).filter(|k| !layout.b_pattern[(k % nx, k / nx)]).collect());
         let structured = match layout.solver {
             QpSolver::Clarabel => None,
             QpSolver::Riccati => Some(Self::structured(&layout, &slots, &mtwm, &mtwnm)?),
@@ -429,6 +434,7 @@ impl Ocp {
             a,
             pos_a,
             pos_b,
+            off_pattern,
             b,
             q,
             grad,
@@ -463,7 +469,12 @@ impl Ocp {
                 let hi = if row.lower_only { f64::INFINITY } else { 0.0 };
                 soft[slot.stage].push(riccati::SoftRow { c: SVector::from_column_slice(&row.c), lo: 0.0, hi, l1: row.l1, l2: row.l2 });
             }
-            let settings = riccati::Settings { max_iter: layout.max_qp_iter.max(1), tol: layout.qp_tol, tol_inaccurate: (100.0 * layout.qp_tol).max(1e-5) };
+            let settings = riccati::Settings {
+                max_iter: layout.max_qp_iter.max(1),
+                tol: layout.qp_tol,
+                tol_inaccurate: (100.0 * layout.qp_tol).max(1e-5),
+                ..Default::default()
+            };
             let mut r = Riccati::<NX>::new(n, inputs, soft, settings)?;
             r.q = SMatrix::from_column_slice(mtwm.as_slice());
             r.q_terminal = SMatrix::from_column_slice(mtwnm.as_slice());
@@ -483,36 +494,40 @@ impl Ocp {
     /// the next solve fail (it would be dropped otherwise).
     pub fn set_dynamics(&mut self, j: usize, f: &[f64], a: &[f64], bm: &[f64], xb: &[f64], ub: &[f64]) {
         let nx = self.nx;
+        // the entries outside the declared pattern must be zero
+        self.pattern_violation |= self.off_pattern.0.iter().any(|&k| a[k] != 0.0) || self.off_pattern.1.iter().any(|&k| bm[k] != 0.0);
+        let rows = self.row_dyn + j * nx..self.row_dyn + (j + 1) * nx;
+        if let Some(st) = &mut self.structured {
+            // the Riccati backend's stage; Clarabel's copy of the Jacobians is written only
+            // when a cross-check asks for it ([`Ocp::clarabel_a`])
+            let b = &mut self.b[rows];
+            with_riccati!(st, q => {
+                q.a[j] = SMatrix::from_column_slice(a);
+                q.b[j] = SMatrix::from_column_slice(bm);
+                q.u_start[j] = Vector4::from_column_slice(ub);
+                let c = SVector::from_column_slice(f) - mul(&q.a[j], &SVector::from_column_slice(xb)) - mul(&q.b[j], &Vector4::from_column_slice(ub));
+                q.c[j] = c;
+                b.copy_from_slice(c.as_slice());
+            });
+            return;
+        }
         for r in 0..nx {
             let mut c0 = f[r];
             for c in 0..nx {
                 let v = a[c * nx + r];
                 c0 -= v * xb[c];
-                match self.pos_a[(j * nx + r) * nx + c] {
-                    usize::MAX => self.pattern_violation |= v != 0.0,
-                    p => self.a.nzval[p] = -v,
+                if let p @ 0..usize::MAX = self.pos_a[(j * nx + r) * nx + c] {
+                    self.a.nzval[p] = -v;
                 }
             }
             for c in 0..NU {
                 let v = bm[c * nx + r];
                 c0 -= v * ub[c];
-                match self.pos_b[(j * nx + r) * NU + c] {
-                    usize::MAX => self.pattern_violation |= v != 0.0,
-                    p => self.a.nzval[p] = -v,
+                if let p @ 0..usize::MAX = self.pos_b[(j * nx + r) * NU + c] {
+                    self.a.nzval[p] = -v;
                 }
             }
             self.b[self.row_dyn + j * nx + r] = c0;
-        }
-        if let Some(st) = &mut self.structured {
-            let row_dyn = self.row_dyn;
-            let b = &self.b;
-            with_riccati!(st, q => {
-                q.a[j] = SMatrix::from_column_slice(a);
-                q.b[j] = SMatrix::from_column_slice(bm);
-                for r in 0..nx {
-                    q.c[j][r] = b[row_dyn + j * nx + r];
-                }
-            });
         }
     }
 
@@ -526,12 +541,15 @@ impl Ocp {
     /// Stage cost target `y_j` (its first ny entries are used) for `j = 0..=N`.
     pub fn set_target(&mut self, j: usize, y: &[f64]) {
         let g = if j == self.layout.horizon { &self.grad_terminal } else { &self.grad };
-        for c in 0..self.nx {
-            let mut v = 0.0;
-            for i in 0..self.ny {
-                v += g[(c, i)] * y[i];
+        // q_j = g y by columns of g (contiguous), each entry summed in the order of i
+        let (nx, start) = (self.nx, self.x_col + j * self.nx);
+        let q = &mut self.q[start..start + nx];
+        q.fill(0.0);
+        for (i, col) in g.as_slice().chunks_exact(nx).take(self.ny).enumerate() {
+            let yi = y[i];
+            for (qc, gc) in q.iter_mut().zip(col) {
+                *qc += gc * yi;
             }
-            self.q[self.x_col + j * self.nx + c] = v;
         }
         if let Some(st) = &mut self.structured {
             let q_lin = &self.q[self.x_col + j * self.nx..self.x_col + (j + 1) * self.nx];
@@ -748,10 +766,36 @@ impl Ocp {
         }
     }
 
+    /// Clarabel's constraint matrix with the current Jacobians (with the Riccati backend a copy
+    /// filled from its stages).
+    fn clarabel_a(&self) -> std::borrow::Cow<'_, CscMatrix<f64>> {
+        let Some(st) = &self.structured else { return std::borrow::Cow::Borrowed(&self.a) };
+        let mut a = self.a.clone();
+        let nx = self.nx;
+        with_riccati!(st, q => {
+            for j in 0..self.layout.horizon {
+                for r in 0..nx {
+                    for c in 0..nx {
+                        if let Some(&p) = self.pos_a.get((j * nx + r) * nx + c).filter(|p| **p != usize::MAX) {
+                            a.nzval[p] = -q.a[j][(r, c)];
+                        }
+                    }
+                    for c in 0..NU {
+                        if let Some(&p) = self.pos_b.get((j * nx + r) * NU + c).filter(|p| **p != usize::MAX) {
+                            a.nzval[p] = -q.b[j][(r, c)];
+                        }
+                    }
+                }
+            }
+        });
+        std::borrow::Cow::Owned(a)
+    }
+
     /// The current data solved by Clarabel at tolerance `tol`, whatever the backend: its
     /// status and solution (the cross-check of the tests).
     pub fn clarabel_reference(&self, tol: f64) -> (QpStatus, Vec<f64>) {
-        let mut s = match DefaultSolver::new(&self.p, &self.q, &self.a, &self.b, &self.cones, settings(self.layout.max_qp_iter.max(200), tol)) {
+        let a = self.clarabel_a();
+        let mut s = match DefaultSolver::new(&self.p, &self.q, &a, &self.b, &self.cones, settings(self.layout.max_qp_iter.max(200), tol)) {
             Ok(s) => s,
             Err(_) => return (QpStatus::InvalidData, vec![]),
         };
@@ -775,10 +819,11 @@ impl Ocp {
             }
         }
         let f = 0.5 * z.iter().zip(&pz).map(|(a, b)| a * b).sum::<f64>() + z.iter().zip(&self.q).map(|(a, b)| a * b).sum::<f64>();
+        let a = self.clarabel_a();
         let mut az = vec![0.0; self.b.len()];
-        for c in 0..self.a.n {
-            for k in self.a.colptr[c]..self.a.colptr[c + 1] {
-                az[self.a.rowval[k]] += self.a.nzval[k] * z[c];
+        for c in 0..a.n {
+            for k in a.colptr[c]..a.colptr[c + 1] {
+                az[a.rowval[k]] += a.nzval[k] * z[c];
             }
         }
         let n_eq = self.nx * (self.layout.horizon + 1);
@@ -827,6 +872,7 @@ impl Clone for Ocp {
             a: self.a.clone(),
             pos_a: self.pos_a.clone(),
             pos_b: self.pos_b.clone(),
+            off_pattern: self.off_pattern.clone(),
             b: self.b.clone(),
             q: self.q.clone(),
             grad: self.grad.clone(),

@@ -39,9 +39,18 @@
 //! and the forward pass `du_j = K_j dx_j + k_j`. The factorisation (`Rb`'s Cholesky factor and
 //! `K`) serves both the predictor and the corrector: only `p, k` are recomputed.
 //!
-//! **Ending.** Solved when the complementarity `mu = s'lambda / m`, the primal residual
-//! `max |v(w) - s|` and the dual residual (the inputs' stationarity with the costates of the
-//! dynamics) are below `tol` (relative to the bounds' and the linear cost's size); almost solved below `tol_inaccurate`
+//! **Start.** From the linearisation point's inputs (in real-time iteration the previous
+//! solution shifted, which the FMU state holds), centred on a small complementarity `mu0`:
+//! on a steady flight three to four iterations reach the tolerance, where a cold start (slacks and
+//! multipliers of order one) needed eight. When the first predictor step is shorter than
+//! `restart_step` the start was too far from the central path (a transient, a new reference)
+//! and the iteration starts again from the cold start; the iteration it cost is counted.
+//! Nothing of an earlier solve is kept in the solver, so a restored FMU state solves alike.
+//!
+//! **Ending.** Solved when the primal residual `max |v(w) - s|` and the dual residual (the
+//! inputs' stationarity with the costates of the dynamics) are below `tol` (relative to the
+//! bounds' and the linear cost's size) and the complementarity `mu = s'lambda / m` below
+//! `mu_ratio tol` (see [`Settings::mu_ratio`]); almost solved below `tol_inaccurate`
 //! when the iterations run out; otherwise the iteration limit, an infeasible problem (hard rows
 //! with `lo > hi`, or the primal residual stuck while the rest converged), or a numerical error
 //! (a non-positive pivot, a non-finite value). The hard rows' consistency `lo <= hi` is exact
@@ -50,7 +59,13 @@
 
 use nalgebra::{Matrix4, SMatrix, SVector, Vector4};
 
+use super::kernels::{mul, mul_sparse, Pattern};
+
 pub const NU: usize = 4;
+
+/// The smallest complementarity tolerance `mu_ratio` makes (unless `tol` itself is smaller): the
+/// PSMC QPs (weights up to 71²) end at the iteration limit when asked for 1e-9.
+const MU_FLOOR: f64 = 1e-8;
 
 /// How a solve ended (Clarabel's statuses, the reason kept).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -70,22 +85,41 @@ pub enum Status {
 pub struct Settings {
     /// Iterations at most (default 50).
     pub max_iter: u32,
-    /// Tolerance of the complementarity, primal and dual residuals (default 1e-8, relative).
+    /// Tolerance of the primal and dual residuals (default 1e-7, relative) and, times
+    /// `mu_ratio`, of the complementarity.
     pub tol: f64,
     /// Tolerance of "almost solved" (default 1e-5).
     pub tol_inaccurate: f64,
+    /// The complementarity of the warm start (default 1e-2; slacks at least `sqrt(mu0)`).
+    pub mu0: f64,
+    /// The warm start is dropped for the cold one when the first predictor step is shorter
+    /// than this (default 0.05): the start was too far from the central path.
+    pub restart_step: f64,
+    /// Solved needs the complementarity below `mu_ratio tol` (default 0.03; not below 1e-8
+    /// unless `tol` is, see `MU_FLOOR`): the barrier's
+    /// pull on weakly penalised inputs (the late stages' thrust) is about `mu / (s H_uu)`, and
+    /// ending at `mu = tol` moved the 85° recovery's closed loop by 5% in PRMSE (at 0.1 by
+    /// 1.7%, at 0.05 and 0.03 by less than 1e-6 relative; 3.1 against 2.7 iterations there).
+    pub mu_ratio: f64,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { max_iter: 50, tol: 1e-7, tol_inaccurate: 1e-5 }
+        Settings { max_iter: 50, tol: 1e-7, tol_inaccurate: 1e-5, mu0: 1e-2, restart_step: 0.05, mu_ratio: 0.03 }
     }
 }
 
 impl Settings {
     pub fn validated(self) -> Result<Settings, String> {
-        if self.max_iter == 0 || !(self.tol > 0.0 && self.tol_inaccurate >= self.tol && self.tol_inaccurate.is_finite()) {
-            return Err(format!("QP settings: need max_iter >= 1 and 0 < tol <= tol_inaccurate, got {self:?}"));
+        if self.max_iter == 0
+            || !(self.tol > 0.0 && self.tol_inaccurate >= self.tol && self.tol_inaccurate.is_finite())
+            || !(self.mu0 > 0.0 && self.mu0.is_finite())
+            || !(0.0..=1.0).contains(&self.restart_step)
+            || !(self.mu_ratio > 0.0 && self.mu_ratio <= 1.0)
+        {
+            return Err(format!(
+                "QP settings: need max_iter >= 1, 0 < tol <= tol_inaccurate, mu0 > 0, restart_step in [0, 1] and mu_ratio in (0, 1], got {self:?}"
+            ));
         }
         Ok(self)
     }
@@ -165,12 +199,14 @@ pub struct Riccati<const NX: usize> {
     /// Diagonal of the input Hessian `R`.
     pub r: Vector4<f64>,
     pub qu: Vec<Vector4<f64>>,
+    /// The inputs the iteration starts from (the linearisation point).
+    pub u_start: Vec<Vector4<f64>>,
     pub inputs: Vec<InputRow>,
     /// Soft rows of each stage (`soft[0]` is empty: `x_0` is fixed).
     pub soft: Vec<Vec<SoftRow<NX>>>,
-    /// The structural non-zeros of every `A_j`, by column (row indices): the products with
-    /// `A` skip the zeros (about half of the entries for our models).
-    a_cols: Vec<Vec<usize>>,
+    /// The structural non-zeros of every `A_j`: the products with `A` skip the zeros (about
+    /// half of the entries for our models).
+    a_pattern: Pattern<NX>,
     // --- solution
     w: Point<NX>,
     d: Duals,
@@ -195,20 +231,6 @@ pub struct Riccati<const NX: usize> {
     fu: Vec<Vector4<f64>>,
     r_in: Vec<[f64; 2]>,
     r_soft: Vec<Vec<[f64; 3]>>,
-}
-
-/// `M A` for an `NX x NX` matrix `M`, over `A`'s non-zeros (`cols[c]`: the rows of column
-/// `c` that may be non-zero).
-fn times_sparse<const NX: usize>(m: &SMatrix<f64, NX, NX>, a: &SMatrix<f64, NX, NX>, cols: &[Vec<usize>]) -> SMatrix<f64, NX, NX> {
-    let mut out = SMatrix::<f64, NX, NX>::zeros();
-    for (c, rows) in cols.iter().enumerate() {
-        let mut col = SVector::<f64, NX>::zeros();
-        for &r in rows {
-            col += m.column(r) * a[(r, c)];
-        }
-        out.set_column(c, &col);
-    }
-    out
 }
 
 /// Cholesky factor (lower) of a 4x4 symmetric positive definite matrix, or `None`.
@@ -283,6 +305,7 @@ impl<const NX: usize> Riccati<NX> {
             qx: vec![SVector::zeros(); n + 1],
             r: Vector4::zeros(),
             qu: vec![Vector4::zeros(); n],
+            u_start: vec![Vector4::zeros(); n],
             w: Point::new(n, &soft_rows),
             dw: Point::new(n, &soft_rows),
             dd: d.clone(),
@@ -303,7 +326,7 @@ impl<const NX: usize> Riccati<NX> {
             fu: vec![Vector4::zeros(); n],
             r_in: vec![[0.0; 2]; n * inputs.len()],
             r_soft: soft_rows.iter().map(|s| vec![[0.0; 3]; s.len()]).collect(),
-            a_cols: (0..NX).map(|_| (0..NX).collect()).collect(),
+            a_pattern: Pattern::dense(),
             inputs,
             soft: soft_rows,
         })
@@ -312,7 +335,7 @@ impl<const NX: usize> Riccati<NX> {
     /// Declare the structural non-zeros of `A_j` (`pattern(r, c)`): entries outside it must
     /// be zero in every `A_j` written.
     pub fn set_a_pattern(&mut self, pattern: impl Fn(usize, usize) -> bool) {
-        self.a_cols = (0..NX).map(|c| (0..NX).filter(|&r| pattern(r, c)).collect()).collect();
+        self.a_pattern = Pattern::new(pattern);
     }
 
     /// The solution's state of stage `j`.
@@ -368,10 +391,56 @@ impl<const NX: usize> Riccati<NX> {
         f
     }
 
-    /// The start: inputs at the middle of their rows (the reference where the rows allow),
+    /// The start, centred on the complementarity `mu0` ([`Settings::mu0`]): the inputs
+    /// `u_start` (the linearisation point: in real-time iteration the previous solution
+    /// shifted), the states simulated from them (dynamically feasible), every inequality's
+    /// slack at its value (at least `delta = sqrt(mu0)`) and its multiplier `mu0 / s`. A soft
+    /// row's slack `e` starts at its violation plus `mu0 / (l1 + 2 l2 violation)`, and the bound
+    /// `e >= 0` takes the multiplier that makes the slack's stationarity
+    /// `l1 + 2 l2 e = sum lambda` hold (an exact penalty wants about `l1` there), so that the
+    /// complementarity of an inactive soft row is about `mu0` too.
+    fn initialise_warm(&mut self) {
+        let n = self.n;
+        let mu0 = self.settings.mu0;
+        let delta = mu0.sqrt().min(1.0);
+        self.w.x[0] = self.x0;
+        for j in 0..n {
+            self.w.u[j] = self.u_start[j];
+            self.w.x[j + 1] = mul(&self.a[j], &self.w.x[j]) + mul(&self.b[j], &self.w.u[j]) + self.c[j];
+        }
+        let ni = self.inputs.len();
+        for j in 0..n {
+            for i in 0..ni {
+                let (vl, vu) = self.v_in(&self.w, j, i);
+                let row = &self.inputs[i];
+                let idx = j * ni + i;
+                let (sl, su) = (vl.max(delta), vu.max(delta));
+                self.d.s_in[idx] = [if row.lo.is_finite() { sl } else { 0.0 }, if row.hi.is_finite() { su } else { 0.0 }];
+                self.d.l_in[idx] = [if row.lo.is_finite() { mu0 / sl } else { 0.0 }, if row.hi.is_finite() { mu0 / su } else { 0.0 }];
+            }
+        }
+        for j in 0..=n {
+            for k in 0..self.soft[j].len() {
+                let r = self.soft[j][k];
+                let cx = r.c.dot(&self.w.x[j]);
+                let upper = r.hi.is_finite();
+                let viol = (r.lo - cx).max(if upper { cx - r.hi } else { 0.0 }).max(0.0);
+                let e = viol + mu0 / (r.l1 + 2.0 * r.l2 * viol).max(1.0);
+                self.w.e[j][k] = e;
+                let v = self.v_soft(&self.w, j, k);
+                let s = [v[0].max(delta), if upper { v[1].max(delta) } else { 0.0 }, v[2]];
+                let (ll, lu) = (mu0 / s[0], if upper { mu0 / s[1] } else { 0.0 });
+                let le = (r.l1 + 2.0 * r.l2 * e - ll - lu).max(mu0 / s[2]);
+                self.d.s_soft[j][k] = s;
+                self.d.l_soft[j][k] = [ll, lu, le];
+            }
+        }
+    }
+
+    /// The cold start (when the warm one is too far from the central path): inputs at the middle of their rows (the reference where the rows allow),
     /// states simulated (dynamically feasible), slacks at the soft rows' violation, every
     /// inequality slack at least 1, multipliers 1.
-    fn initialise(&mut self) {
+    fn initialise_cold(&mut self) {
         let n = self.n;
         for j in 0..n {
             // the unconstrained minimiser of the input cost, pulled inside the rows
@@ -395,7 +464,7 @@ impl<const NX: usize> Riccati<NX> {
         }
         self.w.x[0] = self.x0;
         for j in 0..n {
-            self.w.x[j + 1] = self.a[j] * self.w.x[j] + self.b[j] * self.w.u[j] + self.c[j];
+            self.w.x[j + 1] = mul(&self.a[j], &self.w.x[j]) + mul(&self.b[j], &self.w.u[j]) + self.c[j];
         }
         for j in 0..=n {
             for k in 0..self.soft[j].len() {
@@ -488,23 +557,7 @@ impl<const NX: usize> Riccati<NX> {
 
     /// `A_j' v` over `A_j`'s non-zeros.
     fn a_transpose_times(&self, j: usize, v: &SVector<f64, NX>) -> SVector<f64, NX> {
-        let a = &self.a[j];
-        SVector::from_fn(|c, _| self.a_cols[c].iter().map(|&r| a[(r, c)] * v[r]).sum())
-    }
-
-    /// `A_j v` over `A_j`'s non-zeros.
-    fn a_times(&self, j: usize, v: &SVector<f64, NX>) -> SVector<f64, NX> {
-        let a = &self.a[j];
-        let mut out = SVector::<f64, NX>::zeros();
-        for (c, rows) in self.a_cols.iter().enumerate() {
-            let vc = v[c];
-            if vc != 0.0 {
-                for &r in rows {
-                    out[r] += a[(r, c)] * vc;
-                }
-            }
-        }
-        out
+        mul_sparse(&v.transpose(), &self.a[j], &self.a_pattern).transpose()
     }
 
     /// The dual residual: with the costates chosen so that the states' stationarity holds, the
@@ -533,7 +586,7 @@ impl<const NX: usize> Riccati<NX> {
                 let l = self.d.l_in[j * self.inputs.len() + i];
                 g -= row.g * (l[0] - l[1]);
             }
-            g -= self.b[j].transpose() * self.pi[j + 1];
+            g -= mul(&self.pi[j + 1].transpose(), &self.b[j]).transpose();
             worst = worst.max(g.amax());
         }
         worst / scale
@@ -584,8 +637,8 @@ impl<const NX: usize> Riccati<NX> {
             let (head, tail) = self.p.split_at_mut(j + 1);
             let p1 = &tail[0];
             let a = &self.a[j];
-            let pb = p1 * self.b[j];
-            let rb = self.r_mod[j] + self.b[j].transpose() * pb;
+            let pb = mul(p1, &self.b[j]);
+            let rb = self.r_mod[j] + mul(&pb.transpose(), &self.b[j]);
             // near the solution some Sigma entries reach 1e12 and round-off can cost the last
             // pivot: a relative 1e-12 on the diagonal restores it (the step changes by as much)
             let Some(l) = chol4(&rb).or_else(|| chol4(&(rb + Matrix4::identity() * (1e-12 * rb.diagonal().amax())))) else { return false };
@@ -593,7 +646,7 @@ impl<const NX: usize> Riccati<NX> {
             let mut y = SMatrix::<f64, NU, NX>::zeros();
             for c in 0..NX {
                 let mut col = Vector4::zeros();
-                for &r in &self.a_cols[c] {
+                for &r in &self.a_pattern.rows[c][..self.a_pattern.count[c]] {
                     let arc = a[(r, c)];
                     for i in 0..NU {
                         col[i] += pb[(r, i)] * arc;
@@ -618,12 +671,12 @@ impl<const NX: usize> Riccati<NX> {
                 self.k_gain[j].set_column(c, &(-kc));
             }
             if j > 0 {
-                let pa = times_sparse(p1, a, &self.a_cols);
+                let pa = mul_sparse(p1, a, &self.a_pattern);
                 let pj = &mut head[j];
                 for c1 in 0..NX {
                     for c2 in c1..NX {
                         let mut v = self.q_mod[j][(c1, c2)];
-                        for &r in &self.a_cols[c1] {
+                        for &r in &self.a_pattern.rows[c1][..self.a_pattern.count[c1]] {
                             v += a[(r, c1)] * pa[(r, c2)];
                         }
                         for i in 0..NU {
@@ -689,20 +742,20 @@ impl<const NX: usize> Riccati<NX> {
         // backward: p_N = g_N; k_j = -Rb^-1 (g_u + B' p_(j+1)); p_j = g_x + A' (p + P B k)
         self.pv[n] = self.gx[n];
         for j in (0..n).rev() {
-            let rhs = self.gu[j] + self.b[j].transpose() * self.pv[j + 1];
+            let rhs = self.gu[j] + mul(&self.pv[j + 1].transpose(), &self.b[j]).transpose();
             let kf = -chol4_solve(&self.rb_chol[j], &rhs);
             self.k_ff[j] = kf;
             if j > 0 {
-                let pbk = self.p[j + 1] * (self.b[j] * kf);
+                let pbk = mul(&self.p[j + 1], &mul(&self.b[j], &kf));
                 self.pv[j] = self.gx[j] + self.a_transpose_times(j, &(self.pv[j + 1] + pbk));
             }
         }
         // forward
         self.dw.x[0] = SVector::zeros();
         for j in 0..n {
-            let du = self.k_gain[j] * self.dw.x[j] + self.k_ff[j];
+            let du = mul(&self.k_gain[j], &self.dw.x[j]) + self.k_ff[j];
             self.dw.u[j] = du;
-            self.dw.x[j + 1] = self.a_times(j, &self.dw.x[j]) + self.b[j] * du;
+            self.dw.x[j + 1] = mul(&self.a[j], &self.dw.x[j]) + mul(&self.b[j], &du);
         }
         // the slacks' steps, then every inequality's ds and dlambda
         for j in 0..=n {
@@ -751,16 +804,16 @@ impl<const NX: usize> Riccati<NX> {
     /// of their values.
     fn step_length(&self, tau: f64) -> f64 {
         let mut a: f64 = 1.0;
-        let mut limit = |v: f64, dv: f64| {
+        let limit = |a: &mut f64, v: f64, dv: f64| {
             if v > 0.0 && dv < 0.0 {
-                a = a.min(-tau * v / dv);
+                *a = a.min(-tau * v / dv);
             }
         };
         for (idx, (s, l)) in self.d.s_in.iter().zip(&self.d.l_in).enumerate() {
             for side in 0..2 {
                 if s[side] > 0.0 {
-                    limit(s[side], self.dd.s_in[idx][side]);
-                    limit(l[side], self.dd.l_in[idx][side]);
+                    limit(&mut a, s[side], self.dd.s_in[idx][side]);
+                    limit(&mut a, l[side], self.dd.l_in[idx][side]);
                 }
             }
         }
@@ -769,8 +822,8 @@ impl<const NX: usize> Riccati<NX> {
                 for side in 0..3 {
                     let (s, l) = (self.d.s_soft[j][k][side], self.d.l_soft[j][k][side]);
                     if s > 0.0 {
-                        limit(s, self.dd.s_soft[j][k][side]);
-                        limit(l, self.dd.l_soft[j][k][side]);
+                        limit(&mut a, s, self.dd.s_soft[j][k][side]);
+                        limit(&mut a, l, self.dd.l_soft[j][k][side]);
                     }
                 }
             }
@@ -847,26 +900,36 @@ impl<const NX: usize> Riccati<NX> {
             info.status = Status::Infeasible;
             return info;
         }
-        self.initialise();
+        self.initialise_warm();
+        let mut warm = true;
         let data_scale = 1.0 + self.inputs.iter().flat_map(|r| [r.lo, r.hi]).filter(|v| v.is_finite()).fold(0.0, |a: f64, v| a.max(v.abs()));
         let tol = self.settings.tol;
+        // the complementarity's tolerance, not below what round-off lets the iteration reach
+        let mu_tol = (self.settings.mu_ratio * tol).max(MU_FLOOR.min(tol));
         for it in 0..self.settings.max_iter {
             let (mu, _) = self.mu(&self.d);
             let primal = self.evaluate();
-            let dual = self.dual_residual();
-            info = Info { iterations: it, mu, primal, dual, ..info };
-            if !(mu.is_finite() && primal.is_finite() && dual.is_finite()) {
+            if !(mu.is_finite() && primal.is_finite()) {
+                info = Info { iterations: it, mu, primal, ..info };
                 info.status = Status::NumericalError;
                 return info;
             }
-            if mu <= tol && primal <= tol * data_scale && dual <= tol {
+            // the dual residual only matters once the other two are small (it costs a pass
+            // over the stages)
+            let loose = self.settings.tol_inaccurate;
+            let dual = if mu <= loose && primal <= loose * data_scale { self.dual_residual() } else { f64::INFINITY };
+            info = Info { iterations: it, mu, primal, dual, ..info };
+            if dual.is_nan() {
+                info.status = Status::NumericalError;
+                return info;
+            }
+            if mu <= mu_tol && primal <= tol * data_scale && dual <= tol {
                 info.status = Status::Solved;
                 info.objective = self.objective();
                 return info;
             }
             if !self.factor() {
                 // a pivot lost to round-off near the solution: accept it when it is close
-                let loose = self.settings.tol_inaccurate;
                 info.status = if mu <= loose && primal <= loose * data_scale && dual <= loose { Status::AlmostSolved } else { Status::NumericalError };
                 info.objective = self.objective();
                 return info;
@@ -874,6 +937,14 @@ impl<const NX: usize> Riccati<NX> {
             // predictor
             self.direction(0.0, false);
             let alpha_aff = self.step_length(1.0);
+            if warm && alpha_aff < self.settings.restart_step {
+                // the warm start is far from the central path: start again from the cold one
+                warm = false;
+                self.initialise_cold();
+                info.iterations = it + 1;
+                continue;
+            }
+            warm = false;
             let mu_aff = self.mu_after(alpha_aff);
             let sigma = if mu > 0.0 { (mu_aff / mu).clamp(0.0, 1.0).powi(3) } else { 0.0 };
             // Mehrotra's correction uses the full affine step's products

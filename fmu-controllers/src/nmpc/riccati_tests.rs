@@ -209,3 +209,52 @@ fn the_qps_of_every_predictive_controller_equal_clarabel() {
         fmu_plant::plant::Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() };
     cross_check("qnmpc obstacles", &mut q, |c: &qnmpc::Qnmpc| (&c.engine, c.stats.solve.qp_status), &eight, &init, 2.0);
 }
+
+/// The warm start (the linearisation point's inputs, centred on a small complementarity):
+/// on the steady part of a closed loop most QPs end in 3 iterations, where the cold start
+/// needed about 8 (measured before the warm start: mean 7.8 on this flight), and a QP whose
+/// warm start is poor (the transient from the offset start) restarts cold and still solves.
+#[test]
+fn the_warm_start_solves_steady_qps_in_few_iterations() {
+    use std::cell::RefCell;
+    let helix = Trajectory::new(Shape::Helix);
+    let start = at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0);
+    for (label, s) in [("nmpc", settings(Mode::Rti)), ("psmc", psmc_settings(Mode::Rti))] {
+        let mut c = Nmpc::new(s).unwrap();
+        let iterations = RefCell::new(Vec::new());
+        fly(&mut c, &helix, &start, 4.0, true, &|c: &Nmpc, _, _| {
+            assert!(c.stats.solve.qp_status <= QpStatus::Inaccurate as u8, "{label}: a QP failed");
+            iterations.borrow_mut().push(c.stats.solve.qp_iterations);
+            [0.0; 6]
+        });
+        let mut it = iterations.into_inner();
+        let transient: u32 = it[..50].iter().copied().max().unwrap();
+        let mut steady = it.split_off(100);
+        steady.sort();
+        let median = steady[steady.len() / 2];
+        let p90 = steady[steady.len() * 9 / 10];
+        println!("{label}: QP iterations, steady median {median}, p90 {p90}, transient at most {transient}");
+        assert!(median <= 4 && p90 <= 6, "{label}: steady median {median}, p90 {p90}");
+    }
+}
+
+/// A Jacobian entry outside the declared pattern would be dropped by either backend: the
+/// solve refuses the data instead (`InvalidData`), and the next data within the pattern solve.
+#[test]
+fn a_jacobian_outside_its_pattern_is_invalid_data() {
+    let mut rng = Rng(11);
+    let m = thesis_model();
+    let (a_pattern, _) = EulerModel::jacobian_pattern();
+    let (r, c) = (0..NX).flat_map(|r| (0..NX).map(move |c| (r, c))).find(|&(r, c)| !a_pattern[(r, c)]).unwrap();
+    for solver in [QpSolver::Riccati, QpSolver::Clarabel] {
+        let mut ocp = random_problem(&mut rng, solver);
+        let x = X::zeros();
+        let (f, mut a, b) = m.rk4(&x, &m.hover(), 0.01);
+        a[(r, c)] = 0.5;
+        ocp.set_dynamics(3, f.as_slice(), a.as_slice(), b.as_slice(), x.as_slice(), m.hover().as_slice());
+        assert_eq!(ocp.solve(), QpStatus::InvalidData, "{solver:?}: A[{r},{c}] outside the pattern");
+        a[(r, c)] = 0.0;
+        ocp.set_dynamics(3, f.as_slice(), a.as_slice(), b.as_slice(), x.as_slice(), m.hover().as_slice());
+        assert_eq!(ocp.solve(), QpStatus::Solved, "{solver:?}");
+    }
+}

@@ -1,0 +1,139 @@
+//! Fixed-size kernels of the Riccati recursion ([`super::riccati`]) and of the RK4 Jacobians
+//! ([`super::integrate`]), written as column updates
+//! (`out[:, c] += a[:, k] b[k, c]`): the inner loop runs down a contiguous column, and the
+//! compiler unrolls and vectorises it for our sizes (12 or 13 states, 4 inputs). nalgebra's
+//! generic products of fixed-size matrices and index lists of `Vec`s measured 1.2–1.5x and
+//! 5x slower here. Every output entry is summed in the order of `k`, so a result does not
+//! depend on the vector width the compiler chose.
+
+use nalgebra::{ArrayStorage, SMatrix};
+
+/// `a b`.
+#[inline(always)]
+pub fn mul<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>, b: &SMatrix<f64, K, C>) -> SMatrix<f64, R, C> {
+    let (a, b) = (&a.data.0, &b.data.0);
+    let mut out = [[0.0; R]; C];
+    for c in 0..C {
+        let o = &mut out[c];
+        for k in 0..K {
+            let bkc = b[c][k];
+            let ak = &a[k];
+            for r in 0..R {
+                o[r] += ak[r] * bkc;
+            }
+        }
+    }
+    SMatrix::from_data(ArrayStorage(out))
+}
+
+/// The structural non-zeros of a square matrix by column: `rows[c][..count[c]]` are the rows
+/// of column `c` that may be non-zero.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pattern<const N: usize> {
+    pub rows: [[usize; N]; N],
+    pub count: [usize; N],
+}
+
+impl<const N: usize> Pattern<N> {
+    pub fn dense() -> Pattern<N> {
+        Pattern::new(|_, _| true)
+    }
+
+    pub fn new(nonzero: impl Fn(usize, usize) -> bool) -> Pattern<N> {
+        let mut p = Pattern { rows: [[0; N]; N], count: [0; N] };
+        for c in 0..N {
+            for r in 0..N {
+                if nonzero(r, c) {
+                    p.rows[c][p.count[c]] = r;
+                    p.count[c] += 1;
+                }
+            }
+        }
+        p
+    }
+}
+
+/// `m a` for an `a` with the pattern `pattern` (its other entries are taken as zero).
+#[inline(always)]
+pub fn mul_sparse<const R: usize, const N: usize>(m: &SMatrix<f64, R, N>, a: &SMatrix<f64, N, N>, pattern: &Pattern<N>) -> SMatrix<f64, R, N> {
+    let (md, ad) = (&m.data.0, &a.data.0);
+    let mut out = [[0.0; R]; N];
+    for c in 0..N {
+        let o = &mut out[c];
+        for &k in &pattern.rows[c][..pattern.count[c]] {
+            let akc = ad[c][k];
+            let mk = &md[k];
+            for r in 0..R {
+                o[r] += mk[r] * akc;
+            }
+        }
+    }
+    SMatrix::from_data(ArrayStorage(out))
+}
+
+/// A matrix's non-zeros by column, found by a scan (any model's continuous Jacobian serves:
+/// the Euler model's has 24 non-zeros of 144), for products that skip the zeros.
+pub struct SparseCols<'a, const R: usize, const K: usize> {
+    m: &'a SMatrix<f64, R, K>,
+    rows: [[usize; R]; K],
+    count: [usize; K],
+}
+
+impl<'a, const R: usize, const K: usize> SparseCols<'a, R, K> {
+    #[inline(always)]
+    pub fn of(m: &'a SMatrix<f64, R, K>) -> Self {
+        let mut rows = [[0usize; R]; K];
+        let mut count = [0usize; K];
+        for k in 0..K {
+            for r in 0..R {
+                if m.data.0[k][r] != 0.0 {
+                    rows[k][count[k]] = r;
+                    count[k] += 1;
+                }
+            }
+        }
+        SparseCols { m, rows, count }
+    }
+
+    /// `add + s (J b)` (`J` the scanned matrix), each entry summed in the order of `k`.
+    #[inline(always)]
+    pub fn mul_add<const C: usize>(&self, b: &SMatrix<f64, K, C>, s: f64, add: &SMatrix<f64, R, C>) -> SMatrix<f64, R, C> {
+        let (jd, bd) = (&self.m.data.0, &b.data.0);
+        let mut out = add.data.0;
+        for c in 0..C {
+            let o = &mut out[c];
+            for k in 0..K {
+                let sb = s * bd[c][k];
+                for &r in &self.rows[k][..self.count[k]] {
+                    o[r] += jd[k][r] * sb;
+                }
+            }
+        }
+        SMatrix::from_data(ArrayStorage(out))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kernels_equal_nalgebra() {
+        let a = SMatrix::<f64, 12, 12>::from_fn(|i, j| ((i * 7 + j * 3) % 11) as f64 - 5.0);
+        let p = SMatrix::<f64, 12, 12>::from_fn(|i, j| ((i + 2 * j) % 5) as f64 * 0.5);
+        let b = SMatrix::<f64, 12, 4>::from_fn(|i, j| (i as f64 - j as f64) * 0.25);
+        assert!((mul(&p, &a) - p * a).amax() < 1e-12);
+        assert!((mul(&p, &b) - p * b).amax() < 1e-12);
+        let pattern = Pattern::<12>::new(|r, c| (r + c) % 3 != 0);
+        let sparse = SMatrix::<f64, 12, 12>::from_fn(|r, c| if (r + c) % 3 != 0 { a[(r, c)] } else { 0.0 });
+        assert!((mul_sparse(&p, &sparse, &pattern) - p * sparse).amax() < 1e-12);
+        let b4 = b.transpose();
+        assert!((mul_sparse(&b4, &sparse, &pattern) - b4 * sparse).amax() < 1e-12);
+        assert!((mul_sparse(&p, &a, &Pattern::dense()) - p * a).amax() < 1e-12);
+        // the scanned sparse product: add + s J M
+        let pm = SMatrix::<f64, 12, 12>::from_fn(|i, j| ((i * 5 + j * 7) % 13) as f64 * 0.37 - 2.1);
+        let sc = SparseCols::of(&sparse);
+        assert!((sc.mul_add(&pm, 0.5, &p) - (p + sparse * pm * 0.5)).amax() < 1e-12);
+        assert!((sc.mul_add(&b, 2.0, &b) - (b + sparse * b * 2.0)).amax() < 1e-12);
+    }
+}
