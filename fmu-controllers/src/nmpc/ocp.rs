@@ -511,24 +511,37 @@ impl Ocp {
             });
             return;
         }
+        self.write_jacobians(j, a, bm);
         for r in 0..nx {
             let mut c0 = f[r];
             for c in 0..nx {
-                let v = a[c * nx + r];
-                c0 -= v * xb[c];
-                if let p @ 0..usize::MAX = self.pos_a[(j * nx + r) * nx + c] {
-                    self.a.nzval[p] = -v;
-                }
+                c0 -= a[c * nx + r] * xb[c];
             }
             for c in 0..NU {
-                let v = bm[c * nx + r];
-                c0 -= v * ub[c];
-                if let p @ 0..usize::MAX = self.pos_b[(j * nx + r) * NU + c] {
-                    self.a.nzval[p] = -v;
-                }
+                c0 -= bm[c * nx + r] * ub[c];
             }
             self.b[self.row_dyn + j * nx + r] = c0;
         }
+    }
+
+    /// Write `-A_j`, `-B_j` (column-major, within the pattern) into Clarabel's matrix `a`.
+    fn write_jacobians_into(a: &mut CscMatrix<f64>, (pos_a, pos_b): (&[usize], &[usize]), nx: usize, j: usize, aj: &[f64], bj: &[f64]) {
+        for r in 0..nx {
+            for c in 0..nx {
+                if let p @ 0..usize::MAX = pos_a[(j * nx + r) * nx + c] {
+                    a.nzval[p] = -aj[c * nx + r];
+                }
+            }
+            for c in 0..NU {
+                if let p @ 0..usize::MAX = pos_b[(j * nx + r) * NU + c] {
+                    a.nzval[p] = -bj[c * nx + r];
+                }
+            }
+        }
+    }
+
+    fn write_jacobians(&mut self, j: usize, aj: &[f64], bj: &[f64]) {
+        Self::write_jacobians_into(&mut self.a, (&self.pos_a, &self.pos_b), self.nx, j, aj, bj);
     }
 
     pub fn set_initial_state(&mut self, x0: &[f64]) {
@@ -771,21 +784,9 @@ impl Ocp {
     fn clarabel_a(&self) -> std::borrow::Cow<'_, CscMatrix<f64>> {
         let Some(st) = &self.structured else { return std::borrow::Cow::Borrowed(&self.a) };
         let mut a = self.a.clone();
-        let nx = self.nx;
         with_riccati!(st, q => {
             for j in 0..self.layout.horizon {
-                for r in 0..nx {
-                    for c in 0..nx {
-                        if let Some(&p) = self.pos_a.get((j * nx + r) * nx + c).filter(|p| **p != usize::MAX) {
-                            a.nzval[p] = -q.a[j][(r, c)];
-                        }
-                    }
-                    for c in 0..NU {
-                        if let Some(&p) = self.pos_b.get((j * nx + r) * NU + c).filter(|p| **p != usize::MAX) {
-                            a.nzval[p] = -q.b[j][(r, c)];
-                        }
-                    }
-                }
+                Self::write_jacobians_into(&mut a, (&self.pos_a, &self.pos_b), self.nx, j, q.a[j].as_slice(), q.b[j].as_slice());
             }
         });
         std::borrow::Cow::Owned(a)

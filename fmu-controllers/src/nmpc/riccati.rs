@@ -391,6 +391,15 @@ impl<const NX: usize> Riccati<NX> {
         f
     }
 
+    /// The states of the current inputs through the linear dynamics from `x0` (a start
+    /// that satisfies them: every iterate then does).
+    fn simulate(&mut self) {
+        self.w.x[0] = self.x0;
+        for j in 0..self.n {
+            self.w.x[j + 1] = mul(&self.a[j], &self.w.x[j]) + mul(&self.b[j], &self.w.u[j]) + self.c[j];
+        }
+    }
+
     /// The start, centred on the complementarity `mu0` ([`Settings::mu0`]): the inputs
     /// `u_start` (the linearisation point: in real-time iteration the previous solution
     /// shifted), the states simulated from them (dynamically feasible), every inequality's
@@ -403,11 +412,8 @@ impl<const NX: usize> Riccati<NX> {
         let n = self.n;
         let mu0 = self.settings.mu0;
         let delta = mu0.sqrt().min(1.0);
-        self.w.x[0] = self.x0;
-        for j in 0..n {
-            self.w.u[j] = self.u_start[j];
-            self.w.x[j + 1] = mul(&self.a[j], &self.w.x[j]) + mul(&self.b[j], &self.w.u[j]) + self.c[j];
-        }
+        self.w.u.copy_from_slice(&self.u_start);
+        self.simulate();
         let ni = self.inputs.len();
         for j in 0..n {
             for i in 0..ni {
@@ -462,10 +468,7 @@ impl<const NX: usize> Riccati<NX> {
             }
             self.w.u[j] = u;
         }
-        self.w.x[0] = self.x0;
-        for j in 0..n {
-            self.w.x[j + 1] = mul(&self.a[j], &self.w.x[j]) + mul(&self.b[j], &self.w.u[j]) + self.c[j];
-        }
+        self.simulate();
         for j in 0..=n {
             for k in 0..self.soft[j].len() {
                 let r = self.soft[j][k];
