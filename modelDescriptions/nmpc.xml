@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{5e1327c7-bc87-54a3-a093-a45751860d5e}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{6460add0-000f-5e71-96b3-ff715b83c5ee}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="nmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -279,7 +279,7 @@
       <Integer min="1" max="1000" start="50"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="qp_tol" valueReference="62" description="QP solver tolerance: complementarity, primal and dual residuals (relative), for either solver" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qp_tol" valueReference="62" description="QP solver tolerance (relative): primal and dual residuals; the complementarity to a 30th of it with the Riccati solver (not below 1e-8), with Clarabel the duality gap to it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-12" max="0.01" start="1e-6"/>
     </ScalarVariable>
     <!-- index 64 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{8e1ea833-1198-5c6b-96b7-dacf31396fb8}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{60d76d37-7b40-52dd-92ce-86c7bd2e3fbc}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="qnmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -281,7 +281,7 @@
       <Integer min="1" max="1000" start="50"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="qp_tol" valueReference="62" description="QP solver tolerance: complementarity, primal and dual residuals (relative), for either solver" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="qp_tol" valueReference="62" description="QP solver tolerance (relative): primal and dual residuals; the complementarity to a 30th of it with the Riccati solver (not below 1e-8), with Clarabel the duality gap to it" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1e-12" max="0.01" start="1e-6"/>
     </ScalarVariable>
     <!-- index 64 -->

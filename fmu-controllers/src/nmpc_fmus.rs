@@ -24,7 +24,7 @@ macro_rules! engine_variables {
             SQP_MAX_ITER = V::parameter("sqp_max_iter", 10.0, "", "SQP iterations at most (mode 1)").integer().range(1.0, 100.0),
             SQP_TOL = V::parameter("sqp_tol", 1e-6, "1", "SQP stops when no input changes by more than this (N or N.m)").min(0.0),
             QP_MAX_ITER = V::parameter("qp_max_iter", 50.0, "", "QP solver iterations at most per QP").integer().range(1.0, 1000.0),
-            QP_TOL = V::parameter("qp_tol", 1e-6, "1", "QP solver tolerance: complementarity, primal and dual residuals (relative), for either solver").range(1e-12, 1e-2),
+            QP_TOL = V::parameter("qp_tol", 1e-6, "1", "QP solver tolerance (relative): primal and dual residuals; the complementarity to a 30th of it with the Riccati solver (not below 1e-8), with Clarabel the duality gap to it").range(1e-12, 1e-2),
             QP_SOLVER = V::parameter("qp_solver", 0.0, "", "QP solver: 0 = the stage-structured interior-point method with a Riccati recursion (ours), 1 = Clarabel (the reference)").integer().range(0.0, 1.0),
             SOLVE_TIME = V::output("solve_time", "s", "Wall time of the last solve (references, linearisation and all its QPs)").feedthrough(),
             QP_TIME = V::output("qp_time", "s", "Of solve_time, the time inside the QP solver").feedthrough(),

@@ -14,7 +14,8 @@ pub fn mul<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K
     let (a, b) = (&a.data.0, &b.data.0);
     let mut out = [[0.0; R]; C];
     for c in 0..C {
-        let o = &mut out[c];
+        // a local column stays in registers across the `k` loop
+        let mut o = [0.0; R];
         for k in 0..K {
             let bkc = b[c][k];
             let ak = &a[k];
@@ -22,6 +23,7 @@ pub fn mul<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K
                 o[r] += ak[r] * bkc;
             }
         }
+        out[c] = o;
     }
     SMatrix::from_data(ArrayStorage(out))
 }
@@ -59,7 +61,7 @@ pub fn mul_sparse<const R: usize, const N: usize>(m: &SMatrix<f64, R, N>, a: &SM
     let (md, ad) = (&m.data.0, &a.data.0);
     let mut out = [[0.0; R]; N];
     for c in 0..N {
-        let o = &mut out[c];
+        let mut o = [0.0; R];
         for &k in &pattern.rows[c][..pattern.count[c]] {
             let akc = ad[c][k];
             let mk = &md[k];
@@ -67,6 +69,7 @@ pub fn mul_sparse<const R: usize, const N: usize>(m: &SMatrix<f64, R, N>, a: &SM
                 o[r] += mk[r] * akc;
             }
         }
+        out[c] = o;
     }
     SMatrix::from_data(ArrayStorage(out))
 }

@@ -779,6 +779,14 @@ impl Ocp {
         }
     }
 
+    /// Whether the Riccati solver tries its longer final step ([`riccati::Settings::trial_step`];
+    /// on by default): the tests compare both.
+    pub fn set_trial_step(&mut self, on: bool) {
+        if let Some(st) = &mut self.structured {
+            with_riccati!(st, q => q.settings.trial_step = on);
+        }
+    }
+
     /// Clarabel's constraint matrix with the current Jacobians (with the Riccati backend a copy
     /// filled from its stages).
     fn clarabel_a(&self) -> std::borrow::Cow<'_, CscMatrix<f64>> {

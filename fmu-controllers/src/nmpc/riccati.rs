@@ -40,12 +40,24 @@
 //! `K`) serves both the predictor and the corrector: only `p, k` are recomputed.
 //!
 //! **Start.** From the linearisation point's inputs (in real-time iteration the previous
-//! solution shifted, which the FMU state holds), centred on a small complementarity `mu0`:
-//! on a steady flight three to four iterations reach the tolerance, where a cold start (slacks and
-//! multipliers of order one) needed eight. When the first predictor step is shorter than
-//! `restart_step` the start was too far from the central path (a transient, a new reference)
-//! and the iteration starts again from the cold start; the iteration it cost is counted.
+//! solution shifted, which the FMU state holds), centred on a small complementarity `mu0`
+//! (1e-4). When the first predictor step is shorter than `restart_step` the start was too far
+//! from the central path (a transient, a new reference): the iteration starts again from the
+//! same inputs centred on `mu0_retry` (1e-2), and after a second short step from the cold
+//! start (slacks and multipliers of order one); each start it dropped counts as an iteration.
 //! Nothing of an earlier solve is kept in the solver, so a restored FMU state solves alike.
+//!
+//! **Step.** The corrector's step keeps every slack and multiplier at least 1% of its value
+//! (fraction to the boundary 0.99), and its target complementarity `sigma mu` is at least a
+//! tenth of the tolerance (further down the barrier terms dwarf the rest and the dual residual
+//! stalls). A longer trial step, to the fraction `1 - mu`, is kept when it ends the solve,
+//! else the iteration goes on from the 0.99 step (the point before the trial is restored
+//! exactly): near the solution the inactive multipliers then reach zero in one step instead
+//! of a hundredth per step. From the warm start a steady NMPC QP ends after one iteration and
+//! a PSMC one after two (three and three with `mu0` = 1e-2 and no trial step, measured on the
+//! bench-mpc scenarios; eight from the cold start). Applied to every step instead (the
+//! fraction `max(0.99, 1 - mu)` throughout), it let poorly centred iterates creep to the
+//! boundary and stall: a PSMC transient reached the iteration limit.
 //!
 //! **Ending.** Solved when the primal residual `max |v(w) - s|` and the dual residual (the
 //! inputs' stationarity with the costates of the dynamics) are below `tol` (relative to the
@@ -62,6 +74,10 @@ use nalgebra::{Matrix4, SMatrix, SVector, Vector4};
 use super::kernels::{mul, mul_sparse, Pattern};
 
 pub const NU: usize = 4;
+
+/// The corrector's target complementarity is at least this fraction of the complementarity's
+/// tolerance.
+const TARGET_FLOOR: f64 = 0.1;
 
 /// The smallest complementarity tolerance `mu_ratio` makes (unless `tol` itself is smaller): the
 /// PSMC QPs (weights up to 71²) end at the iteration limit when asked for 1e-9.
@@ -90,10 +106,17 @@ pub struct Settings {
     pub tol: f64,
     /// Tolerance of "almost solved" (default 1e-5).
     pub tol_inaccurate: f64,
-    /// The complementarity of the warm start (default 1e-2; slacks at least `sqrt(mu0)`).
+    /// The complementarity of the warm start (default 1e-4; slacks at least `sqrt(mu0)`):
+    /// on a steady flight one or two iterations reach the tolerance from it (three from 1e-2,
+    /// measured on the bench-mpc scenarios).
     pub mu0: f64,
-    /// The warm start is dropped for the cold one when the first predictor step is shorter
-    /// than this (default 0.05): the start was too far from the central path.
+    /// The complementarity of the second warm start, tried when the first one's predictor
+    /// step is short (default 1e-2; not tried unless above `mu0`): in a transient the plan's
+    /// inputs are still a good start, only further from the central path.
+    pub mu0_retry: f64,
+    /// A warm start is dropped when its first predictor step is shorter than this (default
+    /// 0.05): the start was too far from the central path. After the warm ones the iteration
+    /// starts again from the cold start.
     pub restart_step: f64,
     /// Solved needs the complementarity below `mu_ratio tol` (default 0.03; not below 1e-8
     /// unless `tol` is, see `MU_FLOOR`): the barrier's
@@ -101,11 +124,15 @@ pub struct Settings {
     /// ending at `mu = tol` moved the 85° recovery's closed loop by 5% in PRMSE (at 0.1 by
     /// 1.7%, at 0.05 and 0.03 by less than 1e-6 relative; 3.1 against 2.7 iterations there).
     pub mu_ratio: f64,
+    /// Try the longer step to the fraction `1 - mu` of the boundary, kept when it ends the
+    /// solve (default true; see the module's docs). Without it the iteration is the same
+    /// up to where the trial would have ended it.
+    pub trial_step: bool,
 }
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { max_iter: 50, tol: 1e-7, tol_inaccurate: 1e-5, mu0: 1e-2, restart_step: 0.05, mu_ratio: 0.03 }
+        Settings { max_iter: 50, tol: 1e-7, tol_inaccurate: 1e-5, mu0: 1e-4, mu0_retry: 1e-2, restart_step: 0.05, mu_ratio: 0.03, trial_step: true }
     }
 }
 
@@ -114,11 +141,12 @@ impl Settings {
         if self.max_iter == 0
             || !(self.tol > 0.0 && self.tol_inaccurate >= self.tol && self.tol_inaccurate.is_finite())
             || !(self.mu0 > 0.0 && self.mu0.is_finite())
+            || !(self.mu0_retry > 0.0 && self.mu0_retry.is_finite())
             || !(0.0..=1.0).contains(&self.restart_step)
             || !(self.mu_ratio > 0.0 && self.mu_ratio <= 1.0)
         {
             return Err(format!(
-                "QP settings: need max_iter >= 1, 0 < tol <= tol_inaccurate, mu0 > 0, restart_step in [0, 1] and mu_ratio in (0, 1], got {self:?}"
+                "QP settings: need max_iter >= 1, 0 < tol <= tol_inaccurate, mu0 > 0, mu0_retry > 0, restart_step in [0, 1] and mu_ratio in (0, 1], got {self:?}"
             ));
         }
         Ok(self)
@@ -156,31 +184,53 @@ pub struct Info {
     pub dual: f64,
 }
 
-/// One stage's unknowns: state, input, soft slacks.
+/// The unknowns: states, inputs and the soft rows' slacks (flat: row `k` of stage `j` at
+/// `soft_at[j] + k`).
 #[derive(Clone, Debug)]
 struct Point<const NX: usize> {
     x: Vec<SVector<f64, NX>>,
     u: Vec<Vector4<f64>>,
-    /// Per stage, per soft row.
-    e: Vec<Vec<f64>>,
+    e: Vec<f64>,
 }
 
 impl<const NX: usize> Point<NX> {
-    fn new(n: usize, soft: &[Vec<SoftRow<NX>>]) -> Point<NX> {
-        Point { x: vec![SVector::zeros(); n + 1], u: vec![Vector4::zeros(); n], e: soft.iter().map(|s| vec![0.0; s.len()]).collect() }
+    fn new(n: usize, n_soft: usize) -> Point<NX> {
+        Point { x: vec![SVector::zeros(); n + 1], u: vec![Vector4::zeros(); n], e: vec![0.0; n_soft] }
+    }
+
+    /// A copy of a point of the same sizes, in place (no allocation).
+    fn copy_from(&mut self, o: &Point<NX>) {
+        self.x.copy_from_slice(&o.x);
+        self.u.copy_from_slice(&o.u);
+        self.e.copy_from_slice(&o.e);
     }
 }
 
-/// Slacks and multipliers of the inequalities, by kind. Input rows: `[lower, upper]` per row
-/// and stage; soft rows: `[lower, upper, e >= 0]` per row of each stage. An absent side has
-/// `s = lambda = 0` and is skipped.
+/// Slacks and multipliers of every side of every inequality, in one flat array each (the
+/// per-iteration passes run over them without indirection): the input rows' `[lower, upper]`
+/// sides first (row `i` of stage `j` at `2 (j ni + i)`), then the soft rows'
+/// `[lower, upper, e >= 0]` (row `k` of stage `j` at `2 N ni + 3 (soft_at[j] + k)`). An
+/// absent side has `s = lambda = 0`, and its steps are zero.
 #[derive(Clone, Debug)]
 struct Duals {
-    s_in: Vec<[f64; 2]>,
-    l_in: Vec<[f64; 2]>,
-    s_soft: Vec<Vec<[f64; 3]>>,
-    l_soft: Vec<Vec<[f64; 3]>>,
+    s: Vec<f64>,
+    l: Vec<f64>,
 }
+
+impl Duals {
+    fn new(sides: usize) -> Duals {
+        Duals { s: vec![0.0; sides], l: vec![0.0; sides] }
+    }
+
+    fn copy_from(&mut self, o: &Duals) {
+        self.s.copy_from_slice(&o.s);
+        self.l.copy_from_slice(&o.l);
+    }
+}
+
+/// Sides of an input row and of a soft row.
+const IN_SIDES: usize = 2;
+const SOFT_SIDES: usize = 3;
 
 /// The solver: the problem data (written in place by the caller), the workspace, the solution.
 #[derive(Clone, Debug)]
@@ -202,8 +252,11 @@ pub struct Riccati<const NX: usize> {
     /// The inputs the iteration starts from (the linearisation point).
     pub u_start: Vec<Vector4<f64>>,
     pub inputs: Vec<InputRow>,
-    /// Soft rows of each stage (`soft[0]` is empty: `x_0` is fixed).
+    /// Soft rows of each stage (`soft[0]` is empty: `x_0` is fixed); their number per stage is
+    /// fixed at [`Riccati::new`].
     pub soft: Vec<Vec<SoftRow<NX>>>,
+    /// Where stage `j`'s soft rows start in the flat slack arrays (`n + 2` prefix sums).
+    soft_at: Vec<usize>,
     /// The structural non-zeros of every `A_j`: the products with `A` skip the zeros (about
     /// half of the entries for our models).
     a_pattern: Pattern<NX>,
@@ -211,9 +264,14 @@ pub struct Riccati<const NX: usize> {
     w: Point<NX>,
     d: Duals,
     // --- workspace
+    /// The point before a trial step.
+    w_saved: Point<NX>,
+    d_saved: Duals,
     dw: Point<NX>,
     dd: Duals,
     aff: Duals,
+    /// `A_j'`, once per solve (the products `A' v` then run down contiguous columns).
+    a_t: Vec<SMatrix<f64, NX, NX>>,
     p: Vec<SMatrix<f64, NX, NX>>,
     pv: Vec<SVector<f64, NX>>,
     k_gain: Vec<SMatrix<f64, NU, NX>>,
@@ -223,14 +281,16 @@ pub struct Riccati<const NX: usize> {
     r_mod: Vec<Matrix4<f64>>,
     gx: Vec<SVector<f64, NX>>,
     gu: Vec<Vector4<f64>>,
-    /// Per stage and soft row: the eliminated slack's pivot and gradient.
-    de_piv: Vec<Vec<(f64, f64)>>,
+    /// Per soft row (flat): the eliminated slack's pivot and gradient.
+    de_piv: Vec<(f64, f64)>,
     pi: Vec<SVector<f64, NX>>,
-    /// Per iteration: the cost's gradient at `w` and every inequality's residual `v(w) - s`.
+    /// Per iteration: the cost's gradient at `w` and every inequality side's residual
+    /// `v(w) - s` (laid out as [`Duals`]).
     fx: Vec<SVector<f64, NX>>,
     fu: Vec<Vector4<f64>>,
-    r_in: Vec<[f64; 2]>,
-    r_soft: Vec<Vec<[f64; 3]>>,
+    res: Vec<f64>,
+    /// Per direction: every side's `b_i` (see the module's docs).
+    b_side: Vec<f64>,
 }
 
 /// Cholesky factor (lower) of a 4x4 symmetric positive definite matrix, or `None`.
@@ -286,13 +346,13 @@ impl<const NX: usize> Riccati<NX> {
         if soft_rows.len() != n + 1 || !soft_rows[0].is_empty() {
             return Err(format!("soft rows: need {} stages with none on stage 0", n + 1));
         }
-        let duals = |soft: &[Vec<SoftRow<NX>>]| Duals {
-            s_in: vec![[0.0; 2]; n * inputs.len()],
-            l_in: vec![[0.0; 2]; n * inputs.len()],
-            s_soft: soft.iter().map(|s| vec![[0.0; 3]; s.len()]).collect(),
-            l_soft: soft.iter().map(|s| vec![[0.0; 3]; s.len()]).collect(),
-        };
-        let d = duals(&soft_rows);
+        let mut soft_at = vec![0];
+        for rows in &soft_rows {
+            soft_at.push(soft_at.last().copied().unwrap_or(0) + rows.len());
+        }
+        let n_soft = soft_at[n + 1];
+        let sides = IN_SIDES * n * inputs.len() + SOFT_SIDES * n_soft;
+        let d = Duals::new(sides);
         Ok(Riccati {
             settings,
             n,
@@ -306,11 +366,14 @@ impl<const NX: usize> Riccati<NX> {
             r: Vector4::zeros(),
             qu: vec![Vector4::zeros(); n],
             u_start: vec![Vector4::zeros(); n],
-            w: Point::new(n, &soft_rows),
-            dw: Point::new(n, &soft_rows),
+            w: Point::new(n, n_soft),
+            w_saved: Point::new(n, n_soft),
+            d_saved: d.clone(),
+            dw: Point::new(n, n_soft),
             dd: d.clone(),
             aff: d.clone(),
             d,
+            a_t: vec![SMatrix::zeros(); n],
             p: vec![SMatrix::zeros(); n + 1],
             pv: vec![SVector::zeros(); n + 1],
             k_gain: vec![SMatrix::zeros(); n],
@@ -320,12 +383,13 @@ impl<const NX: usize> Riccati<NX> {
             r_mod: vec![Matrix4::zeros(); n],
             gx: vec![SVector::zeros(); n + 1],
             gu: vec![Vector4::zeros(); n],
-            de_piv: soft_rows.iter().map(|s| vec![(0.0, 0.0); s.len()]).collect(),
+            de_piv: vec![(0.0, 0.0); n_soft],
             pi: vec![SVector::zeros(); n + 1],
             fx: vec![SVector::zeros(); n + 1],
             fu: vec![Vector4::zeros(); n],
-            r_in: vec![[0.0; 2]; n * inputs.len()],
-            r_soft: soft_rows.iter().map(|s| vec![[0.0; 3]; s.len()]).collect(),
+            res: vec![0.0; sides],
+            b_side: vec![0.0; sides],
+            soft_at,
             a_pattern: Pattern::dense(),
             inputs,
             soft: soft_rows,
@@ -349,7 +413,17 @@ impl<const NX: usize> Riccati<NX> {
 
     /// The slack of soft row `k` on stage `j`.
     pub fn e(&self, j: usize, k: usize) -> f64 {
-        self.w.e[j][k]
+        self.w.e[self.soft_at[j] + k]
+    }
+
+    /// The first side of input row `i` of stage `j` in the flat arrays.
+    fn in_at(&self, j: usize, i: usize) -> usize {
+        IN_SIDES * (j * self.inputs.len() + i)
+    }
+
+    /// The first side of soft row `k` of stage `j` in the flat arrays.
+    fn soft_side_at(&self, j: usize, k: usize) -> usize {
+        IN_SIDES * self.n * self.inputs.len() + SOFT_SIDES * (self.soft_at[j] + k)
     }
 
     fn q_of(&self, j: usize) -> &SMatrix<f64, NX, NX> {
@@ -371,7 +445,7 @@ impl<const NX: usize> Riccati<NX> {
     fn v_soft(&self, w: &Point<NX>, j: usize, k: usize) -> [f64; 3] {
         let r = &self.soft[j][k];
         let cx = r.c.dot(&w.x[j]);
-        let e = w.e[j][k];
+        let e = w.e[self.soft_at[j] + k];
         [cx + e - r.lo, r.hi + e - cx, e]
     }
 
@@ -384,7 +458,7 @@ impl<const NX: usize> Riccati<NX> {
                 f += 0.5 * w.u[j].component_mul(&self.r).dot(&w.u[j]) + self.qu[j].dot(&w.u[j]);
             }
             for (k, r) in self.soft[j].iter().enumerate() {
-                let e = w.e[j][k];
+                let e = w.e[self.soft_at[j] + k];
                 f += r.l1 * e + r.l2 * e * e;
             }
         }
@@ -408,9 +482,8 @@ impl<const NX: usize> Riccati<NX> {
     /// `e >= 0` takes the multiplier that makes the slack's stationarity
     /// `l1 + 2 l2 e = sum lambda` hold (an exact penalty wants about `l1` there), so that the
     /// complementarity of an inactive soft row is about `mu0` too.
-    fn initialise_warm(&mut self) {
+    fn initialise_warm(&mut self, mu0: f64) {
         let n = self.n;
-        let mu0 = self.settings.mu0;
         let delta = mu0.sqrt().min(1.0);
         self.w.u.copy_from_slice(&self.u_start);
         self.simulate();
@@ -419,26 +492,38 @@ impl<const NX: usize> Riccati<NX> {
             for i in 0..ni {
                 let (vl, vu) = self.v_in(&self.w, j, i);
                 let row = &self.inputs[i];
-                let idx = j * ni + i;
+                let at = self.in_at(j, i);
                 let (sl, su) = (vl.max(delta), vu.max(delta));
-                self.d.s_in[idx] = [if row.lo.is_finite() { sl } else { 0.0 }, if row.hi.is_finite() { su } else { 0.0 }];
-                self.d.l_in[idx] = [if row.lo.is_finite() { mu0 / sl } else { 0.0 }, if row.hi.is_finite() { mu0 / su } else { 0.0 }];
+                self.d.s[at..at + IN_SIDES].copy_from_slice(&[if row.lo.is_finite() { sl } else { 0.0 }, if row.hi.is_finite() { su } else { 0.0 }]);
+                self.d.l[at..at + IN_SIDES]
+                    .copy_from_slice(&[if row.lo.is_finite() { mu0 / sl } else { 0.0 }, if row.hi.is_finite() { mu0 / su } else { 0.0 }]);
             }
         }
-        for j in 0..=n {
+        self.start_soft_rows(mu0);
+    }
+
+    /// The soft rows' part of the warm start centred on `mu` (the states given; see
+    /// [`Riccati::initialise_warm`]). Tried and dropped: flooring the sides at the margin
+    /// instead of `sqrt(mu)` (a violated side then takes the multiplier its penalty wants)
+    /// lengthened the PSMC and QNMPC transients.
+    fn start_soft_rows(&mut self, mu: f64) {
+        let delta = mu.sqrt().min(1.0);
+        for j in 0..=self.n {
             for k in 0..self.soft[j].len() {
                 let r = self.soft[j][k];
                 let cx = r.c.dot(&self.w.x[j]);
                 let upper = r.hi.is_finite();
                 let viol = (r.lo - cx).max(if upper { cx - r.hi } else { 0.0 }).max(0.0);
-                let e = viol + mu0 / (r.l1 + 2.0 * r.l2 * viol).max(1.0);
-                self.w.e[j][k] = e;
+                let margin = mu / (r.l1 + 2.0 * r.l2 * viol).max(1.0);
+                let e = viol + margin;
+                self.w.e[self.soft_at[j] + k] = e;
                 let v = self.v_soft(&self.w, j, k);
                 let s = [v[0].max(delta), if upper { v[1].max(delta) } else { 0.0 }, v[2]];
-                let (ll, lu) = (mu0 / s[0], if upper { mu0 / s[1] } else { 0.0 });
-                let le = (r.l1 + 2.0 * r.l2 * e - ll - lu).max(mu0 / s[2]);
-                self.d.s_soft[j][k] = s;
-                self.d.l_soft[j][k] = [ll, lu, le];
+                let (ll, lu) = (mu / s[0], if upper { mu / s[1] } else { 0.0 });
+                let le = (r.l1 + 2.0 * r.l2 * e - ll - lu).max(mu / s[2]);
+                let at = self.soft_side_at(j, k);
+                self.d.s[at..at + SOFT_SIDES].copy_from_slice(&s);
+                self.d.l[at..at + SOFT_SIDES].copy_from_slice(&[ll, lu, le]);
             }
         }
     }
@@ -473,55 +558,59 @@ impl<const NX: usize> Riccati<NX> {
             for k in 0..self.soft[j].len() {
                 let r = self.soft[j][k];
                 let cx = r.c.dot(&self.w.x[j]);
-                self.w.e[j][k] = (r.lo - cx).max(cx - r.hi).max(0.0) + 1.0;
+                self.w.e[self.soft_at[j] + k] = (r.lo - cx).max(cx - r.hi).max(0.0) + 1.0;
             }
         }
         for j in 0..n {
             for i in 0..self.inputs.len() {
                 let (vl, vu) = self.v_in(&self.w, j, i);
                 let row = &self.inputs[i];
-                let idx = j * self.inputs.len() + i;
-                self.d.s_in[idx] = [if row.lo.is_finite() { vl.max(1.0) } else { 0.0 }, if row.hi.is_finite() { vu.max(1.0) } else { 0.0 }];
-                self.d.l_in[idx] = [if row.lo.is_finite() { 1.0 } else { 0.0 }, if row.hi.is_finite() { 1.0 } else { 0.0 }];
+                let at = self.in_at(j, i);
+                self.d.s[at..at + IN_SIDES]
+                    .copy_from_slice(&[if row.lo.is_finite() { vl.max(1.0) } else { 0.0 }, if row.hi.is_finite() { vu.max(1.0) } else { 0.0 }]);
+                self.d.l[at..at + IN_SIDES].copy_from_slice(&[if row.lo.is_finite() { 1.0 } else { 0.0 }, if row.hi.is_finite() { 1.0 } else { 0.0 }]);
             }
         }
         for j in 0..=n {
             for k in 0..self.soft[j].len() {
                 let v = self.v_soft(&self.w, j, k);
                 let upper = self.soft[j][k].hi.is_finite();
-                self.d.s_soft[j][k] = [v[0].max(1.0), if upper { v[1].max(1.0) } else { 0.0 }, v[2].max(1.0)];
+                let at = self.soft_side_at(j, k);
+                self.d.s[at..at + SOFT_SIDES].copy_from_slice(&[v[0].max(1.0), if upper { v[1].max(1.0) } else { 0.0 }, v[2].max(1.0)]);
                 // multipliers that make the slack's stationarity `2 l2 e + l1 = sum lambda` hold
                 // at the start: an exact (L1) penalty wants them near l1, not at 1
                 let sides = if upper { 3.0 } else { 2.0 };
-                let l = ((2.0 * self.soft[j][k].l2 * self.w.e[j][k] + self.soft[j][k].l1) / sides).max(1.0);
-                self.d.l_soft[j][k] = [l, if upper { l } else { 0.0 }, l];
+                let l = ((2.0 * self.soft[j][k].l2 * self.w.e[self.soft_at[j] + k] + self.soft[j][k].l1) / sides).max(1.0);
+                self.d.l[at..at + SOFT_SIDES].copy_from_slice(&[l, if upper { l } else { 0.0 }, l]);
             }
         }
     }
 
-    /// The complementarity `mu` and the number of inequalities.
-    fn mu(&self, d: &Duals) -> (f64, usize) {
+    /// The complementarity `mu`: the mean of `s lambda` over the present sides.
+    fn mu(&self) -> f64 {
         let mut sum = 0.0;
         let mut m = 0;
-        for (s, l) in d.s_in.iter().zip(&d.l_in) {
-            for side in 0..2 {
-                if s[side] > 0.0 {
-                    sum += s[side] * l[side];
-                    m += 1;
-                }
+        for (s, l) in self.d.s.iter().zip(&self.d.l) {
+            if *s > 0.0 {
+                sum += s * l;
+                m += 1;
             }
         }
-        for (ss, ls) in d.s_soft.iter().zip(&d.l_soft) {
-            for (s, l) in ss.iter().zip(ls) {
-                for side in 0..3 {
-                    if s[side] > 0.0 {
-                        sum += s[side] * l[side];
-                        m += 1;
-                    }
-                }
-            }
+        if m > 0 {
+            sum / m as f64
+        } else {
+            0.0
         }
-        (if m > 0 { sum / m as f64 } else { 0.0 }, m)
+    }
+
+    /// The complementarity, the primal residual and (once both are within `tol_inaccurate`;
+    /// else infinite: it costs a pass over the stages) the dual residual at the current point.
+    fn residuals(&mut self, data_scale: f64) -> (f64, f64, f64) {
+        let mu = self.mu();
+        let primal = self.evaluate();
+        let loose = self.settings.tol_inaccurate;
+        let dual = if mu <= loose && primal <= loose * data_scale { self.dual_residual() } else { f64::INFINITY };
+        (mu, primal, dual)
     }
 
     /// At the current point: the cost's gradient, every inequality's residual `v(w) - s`;
@@ -536,31 +625,37 @@ impl<const NX: usize> Riccati<NX> {
             self.fu[j] = self.w.u[j].component_mul(&self.r) + self.qu[j];
         }
         let mut worst: f64 = 0.0;
+        let mut at = 0;
         for j in 0..n {
             for i in 0..ni {
                 let (vl, vu) = self.v_in(&self.w, j, i);
-                let idx = j * ni + i;
-                let s = self.d.s_in[idx];
-                let r = [if s[0] > 0.0 { vl - s[0] } else { 0.0 }, if s[1] > 0.0 { vu - s[1] } else { 0.0 }];
-                worst = worst.max(r[0].abs()).max(r[1].abs());
-                self.r_in[idx] = r;
+                for (side, v) in [vl, vu].into_iter().enumerate() {
+                    let s = self.d.s[at + side];
+                    let r = if s > 0.0 { v - s } else { 0.0 };
+                    worst = worst.max(r.abs());
+                    self.res[at + side] = r;
+                }
+                at += IN_SIDES;
             }
         }
         for j in 0..=n {
             for k in 0..self.soft[j].len() {
                 let v = self.v_soft(&self.w, j, k);
-                let s = self.d.s_soft[j][k];
-                let r: [f64; 3] = std::array::from_fn(|side| if s[side] > 0.0 { v[side] - s[side] } else { 0.0 });
-                worst = worst.max(r[0].abs()).max(r[1].abs()).max(r[2].abs());
-                self.r_soft[j][k] = r;
+                for (side, v) in v.into_iter().enumerate() {
+                    let s = self.d.s[at + side];
+                    let r = if s > 0.0 { v - s } else { 0.0 };
+                    worst = worst.max(r.abs());
+                    self.res[at + side] = r;
+                }
+                at += SOFT_SIDES;
             }
         }
         worst
     }
 
-    /// `A_j' v` over `A_j`'s non-zeros.
+    /// `A_j' v` (from the transposes [`Riccati::solve`] made).
     fn a_transpose_times(&self, j: usize, v: &SVector<f64, NX>) -> SVector<f64, NX> {
-        mul_sparse(&v.transpose(), &self.a[j], &self.a_pattern).transpose()
+        mul(&self.a_t[j], v)
     }
 
     /// The dual residual: with the costates chosen so that the states' stationarity holds, the
@@ -575,9 +670,10 @@ impl<const NX: usize> Riccati<NX> {
             let mut g = self.fx[j];
             scale = scale.max(g.amax());
             for (k, r) in self.soft[j].iter().enumerate() {
-                let l = self.d.l_soft[j][k];
+                let at = self.soft_side_at(j, k);
+                let l = &self.d.l[at..at + SOFT_SIDES];
                 g -= r.c * (l[0] - l[1]);
-                let ge = 2.0 * r.l2 * self.w.e[j][k] + r.l1 - (l[0] + l[1] + l[2]);
+                let ge = 2.0 * r.l2 * self.w.e[self.soft_at[j] + k] + r.l1 - (l[0] + l[1] + l[2]);
                 worst = worst.max(ge.abs());
             }
             self.pi[j] = if j == n { -g } else { self.a_transpose_times(j, &self.pi[j + 1]) - g };
@@ -586,8 +682,8 @@ impl<const NX: usize> Riccati<NX> {
             let mut g = self.fu[j];
             scale = scale.max(g.amax());
             for (i, row) in self.inputs.iter().enumerate() {
-                let l = self.d.l_in[j * self.inputs.len() + i];
-                g -= row.g * (l[0] - l[1]);
+                let at = self.in_at(j, i);
+                g -= row.g * (self.d.l[at] - self.d.l[at + 1]);
             }
             g -= mul(&self.pi[j + 1].transpose(), &self.b[j]).transpose();
             worst = worst.max(g.amax());
@@ -603,7 +699,8 @@ impl<const NX: usize> Riccati<NX> {
             let qm = &mut self.q_mod[j];
             qm.copy_from(if j == n { &self.q_terminal } else { &self.q });
             for (k, r) in self.soft[j].iter().enumerate() {
-                let (s, l) = (self.d.s_soft[j][k], self.d.l_soft[j][k]);
+                let at = IN_SIDES * n * self.inputs.len() + SOFT_SIDES * (self.soft_at[j] + k);
+                let (s, l) = (&self.d.s[at..at + SOFT_SIDES], &self.d.l[at..at + SOFT_SIDES]);
                 let sig = [l[0] / s[0], if s[1] > 0.0 { l[1] / s[1] } else { 0.0 }, l[2] / s[2]];
                 let de = 2.0 * r.l2 + sig[0] + sig[1] + sig[2];
                 let cross = sig[0] - sig[1];
@@ -622,14 +719,14 @@ impl<const NX: usize> Riccati<NX> {
                         qm[(a, b)] += r.c[a] * r.c[b] * wk;
                     }
                 }
-                self.de_piv[j][k] = (de, cross);
+                self.de_piv[self.soft_at[j] + k] = (de, cross);
             }
         }
         for j in 0..n {
             let mut rm = Matrix4::from_diagonal(&self.r);
             for (i, row) in self.inputs.iter().enumerate() {
-                let idx = j * self.inputs.len() + i;
-                let (s, l) = (self.d.s_in[idx], self.d.l_in[idx]);
+                let at = IN_SIDES * (j * self.inputs.len() + i);
+                let (s, l) = (&self.d.s[at..at + IN_SIDES], &self.d.l[at..at + IN_SIDES]);
                 let sig = (if s[0] > 0.0 { l[0] / s[0] } else { 0.0 }) + (if s[1] > 0.0 { l[1] / s[1] } else { 0.0 });
                 rm += row.g * row.g.transpose() * sig;
             }
@@ -646,51 +743,50 @@ impl<const NX: usize> Riccati<NX> {
             // pivot: a relative 1e-12 on the diagonal restores it (the step changes by as much)
             let Some(l) = chol4(&rb).or_else(|| chol4(&(rb + Matrix4::identity() * (1e-12 * rb.diagonal().amax())))) else { return false };
             // Sb = (P B)' A over A's non-zeros; Y = L^-1 Sb, so Sb' Rb^-1 Sb = Y'Y and K = -L^-T Y
-            let mut y = SMatrix::<f64, NU, NX>::zeros();
-            for c in 0..NX {
-                let mut col = Vector4::zeros();
-                for &r in &self.a_pattern.rows[c][..self.a_pattern.count[c]] {
-                    let arc = a[(r, c)];
-                    for i in 0..NU {
-                        col[i] += pb[(r, i)] * arc;
-                    }
-                }
-                // forward substitution
+            let mut y = mul_sparse(&pb.transpose(), a, &self.a_pattern);
+            let ld = &l.data.0;
+            for (col, kc) in y.data.0.iter_mut().zip(self.k_gain[j].data.0.iter_mut()) {
+                // forward substitution (column-major: `ld[k][i]` is `L[i, k]`)
                 for i in 0..NU {
                     for k in 0..i {
-                        col[i] -= l[(i, k)] * col[k];
+                        col[i] -= ld[k][i] * col[k];
                     }
-                    col[i] /= l[(i, i)];
+                    col[i] /= ld[i][i];
                 }
-                y.set_column(c, &col);
                 // back substitution gives Rb^-1 Sb's column
-                let mut kc = col;
+                let mut x = *col;
                 for i in (0..NU).rev() {
                     for k in i + 1..NU {
-                        kc[i] -= l[(k, i)] * kc[k];
+                        x[i] -= ld[i][k] * x[k];
                     }
-                    kc[i] /= l[(i, i)];
+                    x[i] /= ld[i][i];
                 }
-                self.k_gain[j].set_column(c, &(-kc));
+                *kc = x.map(|v| -v);
             }
             if j > 0 {
+                // P_j = Q~ + A'PA - Y'Y over A's non-zeros, the upper triangle mirrored (P_j is
+                // exactly symmetric)
                 let pa = mul_sparse(p1, a, &self.a_pattern);
-                let pj = &mut head[j];
+                let (qd, ad, pad, yd) = (&self.q_mod[j].data.0, &a.data.0, &pa.data.0, &y.data.0);
+                let pd = &mut head[j].data.0;
+                let mut finite = true;
                 for c1 in 0..NX {
+                    let rows = &self.a_pattern.rows[c1][..self.a_pattern.count[c1]];
                     for c2 in c1..NX {
-                        let mut v = self.q_mod[j][(c1, c2)];
-                        for &r in &self.a_pattern.rows[c1][..self.a_pattern.count[c1]] {
-                            v += a[(r, c1)] * pa[(r, c2)];
+                        let mut v = qd[c2][c1];
+                        for &r in rows {
+                            v += ad[c1][r] * pad[c2][r];
                         }
                         for i in 0..NU {
-                            v -= y[(i, c1)] * y[(i, c2)];
+                            v -= yd[c1][i] * yd[c2][i];
                         }
-                        if !v.is_finite() {
-                            return false;
-                        }
-                        pj[(c1, c2)] = v;
-                        pj[(c2, c1)] = v;
+                        finite &= v.is_finite();
+                        pd[c2][c1] = v;
+                        pd[c1][c2] = v;
                     }
+                }
+                if !finite {
+                    return false;
                 }
             }
             self.rb_chol[j] = l;
@@ -703,42 +799,37 @@ impl<const NX: usize> Riccati<NX> {
     fn direction(&mut self, sigma_mu: f64, corrector: bool) {
         let n = self.n;
         let ni = self.inputs.len();
-        // gradients: grad f(w) - G' b, b_i = t_i / s_i - Sigma_i r_i (r_i = v_i(w) - s_i, cached)
+        let in_sides = IN_SIDES * n * ni;
+        // b_i = t_i / s_i - Sigma_i r_i = (t_i - lambda_i r_i) / s_i (r_i = v_i(w) - s_i, cached)
+        for (i, b) in self.b_side.iter_mut().enumerate() {
+            let s = self.d.s[i];
+            *b = if s > 0.0 {
+                let corr = if corrector { self.aff.s[i] * self.aff.l[i] } else { 0.0 };
+                (sigma_mu - corr - self.d.l[i] * self.res[i]) / s
+            } else {
+                0.0
+            };
+        }
+        // gradients: grad f(w) - G' b
         for j in 0..=n {
             let mut g = self.fx[j];
             for k in 0..self.soft[j].len() {
                 let r = &self.soft[j][k];
-                let res = self.r_soft[j][k];
-                let (s, l) = (self.d.s_soft[j][k], self.d.l_soft[j][k]);
-                let mut b = [0.0; 3];
-                for side in 0..3 {
-                    if s[side] > 0.0 {
-                        let corr = if corrector { self.aff.s_soft[j][k][side] * self.aff.l_soft[j][k][side] } else { 0.0 };
-                        b[side] = (sigma_mu - corr - l[side] * res[side]) / s[side];
-                    }
-                }
-                let ge = 2.0 * r.l2 * self.w.e[j][k] + r.l1 - (b[0] + b[1] + b[2]);
-                let (de, cross) = self.de_piv[j][k];
+                let e_at = self.soft_at[j] + k;
+                let b = &self.b_side[in_sides + SOFT_SIDES * e_at..][..SOFT_SIDES];
+                let ge = 2.0 * r.l2 * self.w.e[e_at] + r.l1 - (b[0] + b[1] + b[2]);
+                let (de, cross) = self.de_piv[e_at];
                 g += r.c * (-(b[0] - b[1]) - cross * ge / de);
                 // keep what the slack's own step needs
-                self.dw.e[j][k] = ge;
+                self.dw.e[e_at] = ge;
             }
             self.gx[j] = g;
         }
         for j in 0..n {
             let mut g = self.fu[j];
             for (i, row) in self.inputs.iter().enumerate() {
-                let idx = j * ni + i;
-                let res = self.r_in[idx];
-                let (s, l) = (self.d.s_in[idx], self.d.l_in[idx]);
-                let mut b = [0.0; 2];
-                for side in 0..2 {
-                    if s[side] > 0.0 {
-                        let corr = if corrector { self.aff.s_in[idx][side] * self.aff.l_in[idx][side] } else { 0.0 };
-                        b[side] = (sigma_mu - corr - l[side] * res[side]) / s[side];
-                    }
-                }
-                g -= row.g * (b[0] - b[1]);
+                let at = IN_SIDES * (j * ni + i);
+                g -= row.g * (self.b_side[at] - self.b_side[at + 1]);
             }
             self.gu[j] = g;
         }
@@ -760,45 +851,42 @@ impl<const NX: usize> Riccati<NX> {
             self.dw.u[j] = du;
             self.dw.x[j + 1] = mul(&self.a[j], &self.dw.x[j]) + mul(&self.b[j], &du);
         }
-        // the slacks' steps, then every inequality's ds and dlambda
+        // the slacks' steps, then every inequality side's dv = G dw (into ds), then ds and dlambda
         for j in 0..=n {
             for k in 0..self.soft[j].len() {
-                let (de, cross) = self.de_piv[j][k];
-                let ge = self.dw.e[j][k];
-                self.dw.e[j][k] = -(ge + cross * self.soft[j][k].c.dot(&self.dw.x[j])) / de;
+                let e_at = self.soft_at[j] + k;
+                let (de, cross) = self.de_piv[e_at];
+                let ge = self.dw.e[e_at];
+                self.dw.e[e_at] = -(ge + cross * self.soft[j][k].c.dot(&self.dw.x[j])) / de;
+            }
+        }
+        for j in 0..n {
+            for (i, row) in self.inputs.iter().enumerate() {
+                let at = IN_SIDES * (j * ni + i);
+                let gdu = row.g.dot(&self.dw.u[j]);
+                self.dd.s[at] = gdu;
+                self.dd.s[at + 1] = -gdu;
+            }
+        }
+        for j in 0..=n {
+            for k in 0..self.soft[j].len() {
+                let e_at = self.soft_at[j] + k;
+                let cdx = self.soft[j][k].c.dot(&self.dw.x[j]);
+                let de = self.dw.e[e_at];
+                self.dd.s[in_sides + SOFT_SIDES * e_at..][..SOFT_SIDES].copy_from_slice(&[cdx + de, de - cdx, de]);
             }
         }
         let dd = &mut self.dd;
-        for j in 0..n {
-            for (i, row) in self.inputs.iter().enumerate() {
-                let idx = j * ni + i;
-                let gdu = row.g.dot(&self.dw.u[j]);
-                let dv = [gdu, -gdu];
-                for side in 0..2 {
-                    let (s, l) = (self.d.s_in[idx][side], self.d.l_in[idx][side]);
-                    if s > 0.0 {
-                        let ds = dv[side] + self.r_in[idx][side];
-                        let corr = if corrector { self.aff.s_in[idx][side] * self.aff.l_in[idx][side] } else { 0.0 };
-                        dd.s_in[idx][side] = ds;
-                        dd.l_in[idx][side] = (sigma_mu - corr - l * ds) / s - l;
-                    }
-                }
-            }
-        }
-        for j in 0..=n {
-            for k in 0..self.soft[j].len() {
-                let cdx = self.soft[j][k].c.dot(&self.dw.x[j]);
-                let de = self.dw.e[j][k];
-                let dv = [cdx + de, de - cdx, de];
-                for side in 0..3 {
-                    let (s, l) = (self.d.s_soft[j][k][side], self.d.l_soft[j][k][side]);
-                    if s > 0.0 {
-                        let ds = dv[side] + self.r_soft[j][k][side];
-                        let corr = if corrector { self.aff.s_soft[j][k][side] * self.aff.l_soft[j][k][side] } else { 0.0 };
-                        dd.s_soft[j][k][side] = ds;
-                        dd.l_soft[j][k][side] = (sigma_mu - corr - l * ds) / s - l;
-                    }
-                }
+        for (i, (ds, dl)) in dd.s.iter_mut().zip(dd.l.iter_mut()).enumerate() {
+            let (s, l) = (self.d.s[i], self.d.l[i]);
+            if s > 0.0 {
+                let step = *ds + self.res[i];
+                let corr = if corrector { self.aff.s[i] * self.aff.l[i] } else { 0.0 };
+                *ds = step;
+                *dl = (sigma_mu - corr - l * step) / s - l;
+            } else {
+                *ds = 0.0;
+                *dl = 0.0;
             }
         }
     }
@@ -812,23 +900,10 @@ impl<const NX: usize> Riccati<NX> {
                 *a = a.min(-tau * v / dv);
             }
         };
-        for (idx, (s, l)) in self.d.s_in.iter().zip(&self.d.l_in).enumerate() {
-            for side in 0..2 {
-                if s[side] > 0.0 {
-                    limit(&mut a, s[side], self.dd.s_in[idx][side]);
-                    limit(&mut a, l[side], self.dd.l_in[idx][side]);
-                }
-            }
-        }
-        for j in 0..self.d.s_soft.len() {
-            for k in 0..self.d.s_soft[j].len() {
-                for side in 0..3 {
-                    let (s, l) = (self.d.s_soft[j][k][side], self.d.l_soft[j][k][side]);
-                    if s > 0.0 {
-                        limit(&mut a, s, self.dd.s_soft[j][k][side]);
-                        limit(&mut a, l, self.dd.l_soft[j][k][side]);
-                    }
-                }
+        for (((s, l), ds), dl) in self.d.s.iter().zip(&self.d.l).zip(&self.dd.s).zip(&self.dd.l) {
+            if *s > 0.0 {
+                limit(&mut a, *s, *ds);
+                limit(&mut a, *l, *dl);
             }
         }
         a
@@ -838,23 +913,10 @@ impl<const NX: usize> Riccati<NX> {
     fn mu_after(&self, alpha: f64) -> f64 {
         let mut sum = 0.0;
         let mut m = 0usize;
-        for (idx, (s, l)) in self.d.s_in.iter().zip(&self.d.l_in).enumerate() {
-            for side in 0..2 {
-                if s[side] > 0.0 {
-                    sum += (s[side] + alpha * self.dd.s_in[idx][side]) * (l[side] + alpha * self.dd.l_in[idx][side]);
-                    m += 1;
-                }
-            }
-        }
-        for j in 0..self.d.s_soft.len() {
-            for k in 0..self.d.s_soft[j].len() {
-                for side in 0..3 {
-                    let (s, l) = (self.d.s_soft[j][k][side], self.d.l_soft[j][k][side]);
-                    if s > 0.0 {
-                        sum += (s + alpha * self.dd.s_soft[j][k][side]) * (l + alpha * self.dd.l_soft[j][k][side]);
-                        m += 1;
-                    }
-                }
+        for (((s, l), ds), dl) in self.d.s.iter().zip(&self.d.l).zip(&self.dd.s).zip(&self.dd.l) {
+            if *s > 0.0 {
+                sum += (s + alpha * ds) * (l + alpha * dl);
+                m += 1;
             }
         }
         if m > 0 {
@@ -867,29 +929,17 @@ impl<const NX: usize> Riccati<NX> {
     fn take_step(&mut self, alpha: f64) {
         for j in 0..=self.n {
             self.w.x[j] += self.dw.x[j] * alpha;
-            for k in 0..self.w.e[j].len() {
-                self.w.e[j][k] += self.dw.e[j][k] * alpha;
-            }
+        }
+        for (e, de) in self.w.e.iter_mut().zip(&self.dw.e) {
+            *e += de * alpha;
         }
         for j in 0..self.n {
             self.w.u[j] += self.dw.u[j] * alpha;
         }
-        for (idx, s) in self.d.s_in.iter_mut().enumerate() {
-            for side in 0..2 {
-                if s[side] > 0.0 {
-                    s[side] += alpha * self.dd.s_in[idx][side];
-                    self.d.l_in[idx][side] += alpha * self.dd.l_in[idx][side];
-                }
-            }
-        }
-        for j in 0..self.d.s_soft.len() {
-            for k in 0..self.d.s_soft[j].len() {
-                for side in 0..3 {
-                    if self.d.s_soft[j][k][side] > 0.0 {
-                        self.d.s_soft[j][k][side] += alpha * self.dd.s_soft[j][k][side];
-                        self.d.l_soft[j][k][side] += alpha * self.dd.l_soft[j][k][side];
-                    }
-                }
+        for (((s, l), ds), dl) in self.d.s.iter_mut().zip(self.d.l.iter_mut()).zip(&self.dd.s).zip(&self.dd.l) {
+            if *s > 0.0 {
+                *s += alpha * ds;
+                *l += alpha * dl;
             }
         }
     }
@@ -903,26 +953,26 @@ impl<const NX: usize> Riccati<NX> {
             info.status = Status::Infeasible;
             return info;
         }
-        self.initialise_warm();
+        // the data are written in place; the soft rows' number per stage is fixed at `new`
+        if self.soft.len() != self.n + 1 || self.soft.iter().zip(self.soft_at.windows(2)).any(|(rows, at)| rows.len() != at[1] - at[0]) {
+            info.status = Status::NumericalError;
+            return info;
+        }
+        for (at, a) in self.a_t.iter_mut().zip(&self.a) {
+            a.transpose_to(at);
+        }
+        self.initialise_warm(self.settings.mu0);
         let mut warm = true;
+        // the warm starts still to try after the first (the retry only above mu0)
+        let mut retry = self.settings.mu0_retry > self.settings.mu0;
         let data_scale = 1.0 + self.inputs.iter().flat_map(|r| [r.lo, r.hi]).filter(|v| v.is_finite()).fold(0.0, |a: f64, v| a.max(v.abs()));
         let tol = self.settings.tol;
         // the complementarity's tolerance, not below what round-off lets the iteration reach
         let mu_tol = (self.settings.mu_ratio * tol).max(MU_FLOOR.min(tol));
         for it in 0..self.settings.max_iter {
-            let (mu, _) = self.mu(&self.d);
-            let primal = self.evaluate();
-            if !(mu.is_finite() && primal.is_finite()) {
-                info = Info { iterations: it, mu, primal, ..info };
-                info.status = Status::NumericalError;
-                return info;
-            }
-            // the dual residual only matters once the other two are small (it costs a pass
-            // over the stages)
-            let loose = self.settings.tol_inaccurate;
-            let dual = if mu <= loose && primal <= loose * data_scale { self.dual_residual() } else { f64::INFINITY };
+            let (mu, primal, dual) = self.residuals(data_scale);
             info = Info { iterations: it, mu, primal, dual, ..info };
-            if dual.is_nan() {
+            if !(mu.is_finite() && primal.is_finite()) || dual.is_nan() {
                 info.status = Status::NumericalError;
                 return info;
             }
@@ -931,6 +981,7 @@ impl<const NX: usize> Riccati<NX> {
                 info.objective = self.objective();
                 return info;
             }
+            let loose = self.settings.tol_inaccurate;
             if !self.factor() {
                 // a pivot lost to round-off near the solution: accept it when it is close
                 info.status = if mu <= loose && primal <= loose * data_scale && dual <= loose { Status::AlmostSolved } else { Status::NumericalError };
@@ -941,9 +992,15 @@ impl<const NX: usize> Riccati<NX> {
             self.direction(0.0, false);
             let alpha_aff = self.step_length(1.0);
             if warm && alpha_aff < self.settings.restart_step {
-                // the warm start is far from the central path: start again from the cold one
-                warm = false;
-                self.initialise_cold();
+                // the warm start is far from the central path: the second warm start, then
+                // the cold one
+                if retry {
+                    retry = false;
+                    self.initialise_warm(self.settings.mu0_retry);
+                } else {
+                    warm = false;
+                    self.initialise_cold();
+                }
                 info.iterations = it + 1;
                 continue;
             }
@@ -952,12 +1009,33 @@ impl<const NX: usize> Riccati<NX> {
             let sigma = if mu > 0.0 { (mu_aff / mu).clamp(0.0, 1.0).powi(3) } else { 0.0 };
             // Mehrotra's correction uses the full affine step's products
             std::mem::swap(&mut self.aff, &mut self.dd);
-            self.direction(sigma * mu, true);
+            // the target, not below a tenth of the tolerance: further down the barrier terms
+            // dwarf the rest and the dual residual stalls (a PSMC transient at qp_tol 1e-8
+            // reached the iteration limit with mu at 1e-28)
+            self.direction((sigma * mu).max(TARGET_FLOOR * mu_tol), true);
             let alpha = self.step_length(0.99);
+            // a longer trial step, to the fraction 1 - mu of the boundary: kept when it ends
+            // the solve (near the solution the inactive multipliers then reach zero in one
+            // step instead of a hundredth per step), else taken back to `alpha`
+            let reach = if self.settings.trial_step { self.step_length((1.0 - mu).max(0.99)) } else { alpha };
+            if reach > alpha {
+                // the point is kept to return to exactly (a step back differs by round-off,
+                // which a hard QP's later iterations amplify)
+                self.w_saved.copy_from(&self.w);
+                self.d_saved.copy_from(&self.d);
+                self.take_step(reach);
+                let (mu, primal, dual) = self.residuals(data_scale);
+                if mu <= mu_tol && primal <= tol * data_scale && dual <= tol {
+                    info = Info { iterations: it + 1, mu, primal, dual, status: Status::Solved, objective: self.objective() };
+                    return info;
+                }
+                std::mem::swap(&mut self.w, &mut self.w_saved);
+                std::mem::swap(&mut self.d, &mut self.d_saved);
+            }
             self.take_step(alpha);
             info.iterations = it + 1;
         }
-        let (mu, _) = self.mu(&self.d);
+        let mu = self.mu();
         let primal = self.evaluate();
         let dual = self.dual_residual();
         info = Info { mu, primal, dual, ..info };

@@ -68,7 +68,10 @@ fn random_problem(rng: &mut Rng, solver: QpSolver) -> Ocp {
             SoftRow { c: obstacle, terminal_only: false, lower_only: true, l1: 1e4, l2: 5e3 },
         ],
         max_qp_iter: 100,
-        qp_tol: 1e-9,
+        // at 1e-9 one case ended 9e-6 (relative) from Clarabel's solution: its trial step
+        // met the tolerance where the 0.99 steps had stopped a hundred times past it; at 1e-10
+        // and 1e-11 the largest difference is 9.8e-7 both (Clarabel's own, at 1e-12)
+        qp_tol: 1e-10,
         solver,
     };
     let mut ocp = Ocp::new(layout).unwrap();
@@ -210,31 +213,73 @@ fn the_qps_of_every_predictive_controller_equal_clarabel() {
     cross_check("qnmpc obstacles", &mut q, |c: &qnmpc::Qnmpc| (&c.engine, c.stats.solve.qp_status), &eight, &init, 2.0);
 }
 
-/// The warm start (the linearisation point's inputs, centred on a small complementarity):
-/// on the steady part of a closed loop most QPs end in 3 iterations, where the cold start
-/// needed about 8 (measured before the warm start: mean 7.8 on this flight), and a QP whose
-/// warm start is poor (the transient from the offset start) restarts cold and still solves.
-#[test]
-fn the_warm_start_solves_steady_qps_in_few_iterations() {
-    use std::cell::RefCell;
+/// NMPC and PSMC (the RTI test settings) flying the helix from 0.5 m off, at rest, for
+/// `seconds`: what `each` takes of every step.
+fn on_the_helix<T>(seconds: f64, each: impl Fn(&str, &Nmpc) -> Option<T>) -> [(&'static str, Vec<T>); 2] {
     let helix = Trajectory::new(Shape::Helix);
     let start = at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0);
-    for (label, s) in [("nmpc", settings(Mode::Rti)), ("psmc", psmc_settings(Mode::Rti))] {
+    [("nmpc", settings(Mode::Rti)), ("psmc", psmc_settings(Mode::Rti))].map(|(label, s)| {
         let mut c = Nmpc::new(s).unwrap();
-        let iterations = RefCell::new(Vec::new());
-        fly(&mut c, &helix, &start, 4.0, true, &|c: &Nmpc, _, _| {
-            assert!(c.stats.solve.qp_status <= QpStatus::Inaccurate as u8, "{label}: a QP failed");
-            iterations.borrow_mut().push(c.stats.solve.qp_iterations);
+        let out = std::cell::RefCell::new(Vec::new());
+        fly(&mut c, &helix, &start, seconds, true, &|c: &Nmpc, _, _| {
+            out.borrow_mut().extend(each(label, c));
             [0.0; 6]
         });
-        let mut it = iterations.into_inner();
+        (label, out.into_inner())
+    })
+}
+
+/// The warm start (the linearisation point's inputs, centred on a small complementarity) with
+/// the trial step: on the steady part of a closed loop most QPs end in 2 iterations (measured:
+/// median 2 for both, p90 4 for NMPC and 7 for PSMC), where the cold start needed about 8
+/// (mean 7.8 on this flight), and a QP whose warm start is poor (the transient from the offset
+/// start) restarts and still solves.
+#[test]
+fn the_warm_start_solves_steady_qps_in_few_iterations() {
+    let flights = on_the_helix(4.0, |label, c| {
+        assert!(c.stats.solve.qp_status <= QpStatus::Inaccurate as u8, "{label}: a QP failed");
+        Some(c.stats.solve.qp_iterations)
+    });
+    for (label, mut it) in flights {
         let transient: u32 = it[..50].iter().copied().max().unwrap();
         let mut steady = it.split_off(100);
         steady.sort();
         let median = steady[steady.len() / 2];
         let p90 = steady[steady.len() * 9 / 10];
         println!("{label}: QP iterations, steady median {median}, p90 {p90}, transient at most {transient}");
-        assert!(median <= 4 && p90 <= 6, "{label}: steady median {median}, p90 {p90}");
+        assert!(median <= 2 && p90 <= 8, "{label}: steady median {median}, p90 {p90}");
+    }
+}
+
+/// The trial step (to the fraction `1 - mu` of the boundary, kept when it ends the solve)
+/// changes nothing but where the iteration stops: on the QPs of a closed loop every solve with
+/// it takes at most as many iterations as without, and on the steady part (after 3 s) fewer
+/// (measured: NMPC 324 against 402 iterations for 201 QPs, PSMC 402 against 603); both
+/// solutions meet the tolerance and agree to 1e-3 relative (measured 5.1e-4 and 2.8e-5: the
+/// QPs are flat, see `cross_check`).
+#[test]
+fn the_trial_step_only_ends_the_iteration_earlier() {
+    for (label, qps) in on_the_helix(5.0, |_, c| c.engine.last_ocp().cloned()) {
+        // (all QPs, the steady part after 3 s): iterations with the trial step and without
+        let (mut with, mut without, mut worst) = ([0u32; 2], [0u32; 2], 0.0f64);
+        for (k, q) in qps.into_iter().enumerate() {
+            let mut a = q.clone();
+            let mut b = q;
+            b.set_trial_step(false);
+            assert_eq!((a.solve(), b.solve()), (QpStatus::Solved, QpStatus::Solved), "{label} QP {k}");
+            assert!(a.iterations <= b.iterations, "{label} QP {k}: {} iterations with the trial step, {} without", a.iterations, b.iterations);
+            for part in [0, 1].into_iter().filter(|&p| p == 0 || k >= 300) {
+                with[part] += a.iterations;
+                without[part] += b.iterations;
+            }
+            worst = worst.max(relative(&a.z, &b.z));
+        }
+        println!(
+            "{label}: iterations with the trial step / without: {} / {} in all, {} / {} after 3 s; solutions within {worst:.1e}",
+            with[0], without[0], with[1], without[1]
+        );
+        assert!(f64::from(with[1]) < 0.9 * f64::from(without[1]), "{label}: after 3 s {} iterations with the trial step, {} without", with[1], without[1]);
+        assert!(worst < 1e-3, "{label}: the solutions differ by {worst:.1e}");
     }
 }
 
