@@ -50,12 +50,12 @@
 //! **Step.** The corrector's step keeps every slack and multiplier at least 1% of its value
 //! (fraction to the boundary 0.99), and its target complementarity `sigma mu` is at least a
 //! tenth of the tolerance (further down the barrier terms dwarf the rest and the dual residual
-//! stalls). A longer trial step, to the fraction `1 - mu`, is kept when it ends the solve,
+//! stalls). A longer trial step, to the fraction `1 - 1e-8`, is kept when it ends the solve,
 //! else the iteration goes on from the 0.99 step (the point before the trial is restored
 //! exactly): near the solution the inactive multipliers then reach zero in one step instead
-//! of a hundredth per step. From the warm start a steady NMPC QP ends after one iteration and
-//! a PSMC one after two (three and three with `mu0` = 1e-2 and no trial step, measured on the
-//! bench-mpc scenarios; eight from the cold start). Applied to every step instead (the
+//! of a hundredth per step. From the warm start a steady NMPC or PSMC QP ends after one
+//! iteration (three with `mu0` = 1e-2 and no trial step, measured on the bench-mpc scenarios;
+//! eight from the cold start). A longer step on every iteration instead (the
 //! fraction `max(0.99, 1 - mu)` throughout), it let poorly centred iterates creep to the
 //! boundary and stall: a PSMC transient reached the iteration limit.
 //!
@@ -78,6 +78,12 @@ pub const NU: usize = 4;
 /// The corrector's target complementarity is at least this fraction of the complementarity's
 /// tolerance.
 const TARGET_FLOOR: f64 = 0.1;
+
+/// The trial step's fraction to the boundary: every slack and multiplier stays positive, and
+/// the primal and dual residuals, linear in the step, shrink by nearly the full step (at the
+/// fraction `1 - mu` a steady PSMC QP still needed two iterations, 2.0 against 1.2 per step on
+/// the helix).
+const TRIAL_FRACTION: f64 = 1.0 - 1e-8;
 
 /// The smallest complementarity tolerance `mu_ratio` makes (unless `tol` itself is smaller): the
 /// PSMC QPs (weights up to 71²) end at the iteration limit when asked for 1e-9.
@@ -107,8 +113,8 @@ pub struct Settings {
     /// Tolerance of "almost solved" (default 1e-5).
     pub tol_inaccurate: f64,
     /// The complementarity of the warm start (default 1e-4; slacks at least `sqrt(mu0)`):
-    /// on a steady flight one or two iterations reach the tolerance from it (three from 1e-2,
-    /// measured on the bench-mpc scenarios).
+    /// on a steady flight one iteration with the trial step reaches the tolerance from it
+    /// (from 1e-2, three with the 0.99 steps alone; measured on the bench-mpc scenarios).
     pub mu0: f64,
     /// The complementarity of the second warm start, tried when the first one's predictor
     /// step is short (default 1e-2; not tried unless above `mu0`): in a transient the plan's
@@ -124,7 +130,7 @@ pub struct Settings {
     /// ending at `mu = tol` moved the 85° recovery's closed loop by 5% in PRMSE (at 0.1 by
     /// 1.7%, at 0.05 and 0.03 by less than 1e-6 relative; 3.1 against 2.7 iterations there).
     pub mu_ratio: f64,
-    /// Try the longer step to the fraction `1 - mu` of the boundary, kept when it ends the
+    /// Try the longer step to the fraction `1 - 1e-8` of the boundary, kept when it ends the
     /// solve (default true; see the module's docs). Without it the iteration is the same
     /// up to where the trial would have ended it.
     pub trial_step: bool,
@@ -1014,10 +1020,10 @@ impl<const NX: usize> Riccati<NX> {
             // reached the iteration limit with mu at 1e-28)
             self.direction((sigma * mu).max(TARGET_FLOOR * mu_tol), true);
             let alpha = self.step_length(0.99);
-            // a longer trial step, to the fraction 1 - mu of the boundary: kept when it ends
-            // the solve (near the solution the inactive multipliers then reach zero in one
+            // a longer trial step, to the fraction TRIAL_FRACTION of the boundary: kept when it
+            // ends the solve (near the solution the inactive multipliers then reach zero in one
             // step instead of a hundredth per step), else taken back to `alpha`
-            let reach = if self.settings.trial_step { self.step_length((1.0 - mu).max(0.99)) } else { alpha };
+            let reach = if self.settings.trial_step { self.step_length(TRIAL_FRACTION) } else { alpha };
             if reach > alpha {
                 // the point is kept to return to exactly (a step back differs by round-off,
                 // which a hard QP's later iterations amplify)

@@ -230,8 +230,8 @@ fn on_the_helix<T>(seconds: f64, each: impl Fn(&str, &Nmpc) -> Option<T>) -> [(&
 }
 
 /// The warm start (the linearisation point's inputs, centred on a small complementarity) with
-/// the trial step: on the steady part of a closed loop most QPs end in 2 iterations (measured:
-/// median 2 for both, p90 4 for NMPC and 7 for PSMC), where the cold start needed about 8
+/// the trial step: on the steady part of a closed loop most QPs end in 1 or 2 iterations
+/// (measured: median 2 for NMPC and 1 for PSMC, p90 4 and 7), where the cold start needed about 8
 /// (mean 7.8 on this flight), and a QP whose warm start is poor (the transient from the offset
 /// start) restarts and still solves.
 #[test]
@@ -251,10 +251,10 @@ fn the_warm_start_solves_steady_qps_in_few_iterations() {
     }
 }
 
-/// The trial step (to the fraction `1 - mu` of the boundary, kept when it ends the solve)
+/// The trial step (to the fraction `1 - 1e-8` of the boundary, kept when it ends the solve)
 /// changes nothing but where the iteration stops: on the QPs of a closed loop every solve with
 /// it takes at most as many iterations as without, and on the steady part (after 3 s) fewer
-/// (measured: NMPC 324 against 402 iterations for 201 QPs, PSMC 402 against 603); both
+/// (measured: NMPC 305 against 402 iterations for 201 QPs, PSMC 273 against 603); both
 /// solutions meet the tolerance and agree to 1e-3 relative (measured 5.1e-4 and 2.8e-5: the
 /// QPs are flat, see `cross_check`).
 #[test]
