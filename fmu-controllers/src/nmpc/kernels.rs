@@ -8,24 +8,33 @@
 
 use nalgebra::{ArrayStorage, SMatrix};
 
-/// `a b`.
+/// `out[:, c] = sum_k a[:, k] b[k, c]` over the `k` of `ks(c)`, in their order: a local column
+/// stays in registers across the `k` loop.
 #[inline(always)]
-pub fn mul<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>, b: &SMatrix<f64, K, C>) -> SMatrix<f64, R, C> {
-    let (a, b) = (&a.data.0, &b.data.0);
+fn column_updates<const R: usize, const K: usize, const C: usize, I: IntoIterator<Item = usize>>(
+    a: &[[f64; R]; K],
+    b: &[[f64; K]; C],
+    ks: impl Fn(usize) -> I,
+) -> SMatrix<f64, R, C> {
     let mut out = [[0.0; R]; C];
-    for c in 0..C {
-        // a local column stays in registers across the `k` loop
+    for (c, col) in out.iter_mut().enumerate() {
         let mut o = [0.0; R];
-        for k in 0..K {
+        for k in ks(c) {
             let bkc = b[c][k];
             let ak = &a[k];
             for r in 0..R {
                 o[r] += ak[r] * bkc;
             }
         }
-        out[c] = o;
+        *col = o;
     }
     SMatrix::from_data(ArrayStorage(out))
+}
+
+/// `a b`.
+#[inline(always)]
+pub fn mul<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>, b: &SMatrix<f64, K, C>) -> SMatrix<f64, R, C> {
+    column_updates(&a.data.0, &b.data.0, |_| 0..K)
 }
 
 /// The structural non-zeros of a square matrix by column: `rows[c][..count[c]]` are the rows
@@ -58,20 +67,7 @@ impl<const N: usize> Pattern<N> {
 /// `m a` for an `a` with the pattern `pattern` (its other entries are taken as zero).
 #[inline(always)]
 pub fn mul_sparse<const R: usize, const N: usize>(m: &SMatrix<f64, R, N>, a: &SMatrix<f64, N, N>, pattern: &Pattern<N>) -> SMatrix<f64, R, N> {
-    let (md, ad) = (&m.data.0, &a.data.0);
-    let mut out = [[0.0; R]; N];
-    for c in 0..N {
-        let mut o = [0.0; R];
-        for &k in &pattern.rows[c][..pattern.count[c]] {
-            let akc = ad[c][k];
-            let mk = &md[k];
-            for r in 0..R {
-                o[r] += mk[r] * akc;
-            }
-        }
-        out[c] = o;
-    }
-    SMatrix::from_data(ArrayStorage(out))
+    column_updates(&m.data.0, &a.data.0, |c| pattern.rows[c][..pattern.count[c]].iter().copied())
 }
 
 /// A matrix's non-zeros by column, found by a scan (any model's continuous Jacobian serves:

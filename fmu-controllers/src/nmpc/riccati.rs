@@ -238,6 +238,28 @@ impl Duals {
 const IN_SIDES: usize = 2;
 const SOFT_SIDES: usize = 3;
 
+/// Where an inequality's first side sits in the flat arrays of [`Duals`] (a copy, so that it
+/// serves while the solver's fields are borrowed).
+#[derive(Clone, Copy, Debug)]
+struct Sides {
+    /// Input rows per stage.
+    inputs: usize,
+    /// The input rows' sides over all stages (the soft rows' start after them).
+    input_sides: usize,
+}
+
+impl Sides {
+    /// Input row `i` of stage `j`.
+    fn input(self, j: usize, i: usize) -> usize {
+        IN_SIDES * (j * self.inputs + i)
+    }
+
+    /// The soft row at `e_at` of the flat slack list (row `k` of stage `j`: `soft_at[j] + k`).
+    fn soft(self, e_at: usize) -> usize {
+        self.input_sides + SOFT_SIDES * e_at
+    }
+}
+
 /// The solver: the problem data (written in place by the caller), the workspace, the solution.
 #[derive(Clone, Debug)]
 pub struct Riccati<const NX: usize> {
@@ -263,6 +285,7 @@ pub struct Riccati<const NX: usize> {
     pub soft: Vec<Vec<SoftRow<NX>>>,
     /// Where stage `j`'s soft rows start in the flat slack arrays (`n + 2` prefix sums).
     soft_at: Vec<usize>,
+    side_at: Sides,
     /// The structural non-zeros of every `A_j`: the products with `A` skip the zeros (about
     /// half of the entries for our models).
     a_pattern: Pattern<NX>,
@@ -357,7 +380,8 @@ impl<const NX: usize> Riccati<NX> {
             soft_at.push(soft_at.last().copied().unwrap_or(0) + rows.len());
         }
         let n_soft = soft_at[n + 1];
-        let sides = IN_SIDES * n * inputs.len() + SOFT_SIDES * n_soft;
+        let side_at = Sides { inputs: inputs.len(), input_sides: IN_SIDES * n * inputs.len() };
+        let sides = side_at.soft(n_soft);
         let d = Duals::new(sides);
         Ok(Riccati {
             settings,
@@ -394,6 +418,7 @@ impl<const NX: usize> Riccati<NX> {
             fx: vec![SVector::zeros(); n + 1],
             fu: vec![Vector4::zeros(); n],
             res: vec![0.0; sides],
+            side_at,
             b_side: vec![0.0; sides],
             soft_at,
             a_pattern: Pattern::dense(),
@@ -420,16 +445,6 @@ impl<const NX: usize> Riccati<NX> {
     /// The slack of soft row `k` on stage `j`.
     pub fn e(&self, j: usize, k: usize) -> f64 {
         self.w.e[self.soft_at[j] + k]
-    }
-
-    /// The first side of input row `i` of stage `j` in the flat arrays.
-    fn in_at(&self, j: usize, i: usize) -> usize {
-        IN_SIDES * (j * self.inputs.len() + i)
-    }
-
-    /// The first side of soft row `k` of stage `j` in the flat arrays.
-    fn soft_side_at(&self, j: usize, k: usize) -> usize {
-        IN_SIDES * self.n * self.inputs.len() + SOFT_SIDES * (self.soft_at[j] + k)
     }
 
     fn q_of(&self, j: usize) -> &SMatrix<f64, NX, NX> {
@@ -498,7 +513,7 @@ impl<const NX: usize> Riccati<NX> {
             for i in 0..ni {
                 let (vl, vu) = self.v_in(&self.w, j, i);
                 let row = &self.inputs[i];
-                let at = self.in_at(j, i);
+                let at = self.side_at.input(j, i);
                 let (sl, su) = (vl.max(delta), vu.max(delta));
                 self.d.s[at..at + IN_SIDES].copy_from_slice(&[if row.lo.is_finite() { sl } else { 0.0 }, if row.hi.is_finite() { su } else { 0.0 }]);
                 self.d.l[at..at + IN_SIDES]
@@ -527,7 +542,7 @@ impl<const NX: usize> Riccati<NX> {
                 let s = [v[0].max(delta), if upper { v[1].max(delta) } else { 0.0 }, v[2]];
                 let (ll, lu) = (mu / s[0], if upper { mu / s[1] } else { 0.0 });
                 let le = (r.l1 + 2.0 * r.l2 * e - ll - lu).max(mu / s[2]);
-                let at = self.soft_side_at(j, k);
+                let at = self.side_at.soft(self.soft_at[j] + k);
                 self.d.s[at..at + SOFT_SIDES].copy_from_slice(&s);
                 self.d.l[at..at + SOFT_SIDES].copy_from_slice(&[ll, lu, le]);
             }
@@ -571,7 +586,7 @@ impl<const NX: usize> Riccati<NX> {
             for i in 0..self.inputs.len() {
                 let (vl, vu) = self.v_in(&self.w, j, i);
                 let row = &self.inputs[i];
-                let at = self.in_at(j, i);
+                let at = self.side_at.input(j, i);
                 self.d.s[at..at + IN_SIDES]
                     .copy_from_slice(&[if row.lo.is_finite() { vl.max(1.0) } else { 0.0 }, if row.hi.is_finite() { vu.max(1.0) } else { 0.0 }]);
                 self.d.l[at..at + IN_SIDES].copy_from_slice(&[if row.lo.is_finite() { 1.0 } else { 0.0 }, if row.hi.is_finite() { 1.0 } else { 0.0 }]);
@@ -581,7 +596,7 @@ impl<const NX: usize> Riccati<NX> {
             for k in 0..self.soft[j].len() {
                 let v = self.v_soft(&self.w, j, k);
                 let upper = self.soft[j][k].hi.is_finite();
-                let at = self.soft_side_at(j, k);
+                let at = self.side_at.soft(self.soft_at[j] + k);
                 self.d.s[at..at + SOFT_SIDES].copy_from_slice(&[v[0].max(1.0), if upper { v[1].max(1.0) } else { 0.0 }, v[2].max(1.0)]);
                 // multipliers that make the slack's stationarity `2 l2 e + l1 = sum lambda` hold
                 // at the start: an exact (L1) penalty wants them near l1, not at 1
@@ -676,7 +691,7 @@ impl<const NX: usize> Riccati<NX> {
             let mut g = self.fx[j];
             scale = scale.max(g.amax());
             for (k, r) in self.soft[j].iter().enumerate() {
-                let at = self.soft_side_at(j, k);
+                let at = self.side_at.soft(self.soft_at[j] + k);
                 let l = &self.d.l[at..at + SOFT_SIDES];
                 g -= r.c * (l[0] - l[1]);
                 let ge = 2.0 * r.l2 * self.w.e[self.soft_at[j] + k] + r.l1 - (l[0] + l[1] + l[2]);
@@ -688,7 +703,7 @@ impl<const NX: usize> Riccati<NX> {
             let mut g = self.fu[j];
             scale = scale.max(g.amax());
             for (i, row) in self.inputs.iter().enumerate() {
-                let at = self.in_at(j, i);
+                let at = self.side_at.input(j, i);
                 g -= row.g * (self.d.l[at] - self.d.l[at + 1]);
             }
             g -= mul(&self.pi[j + 1].transpose(), &self.b[j]).transpose();
@@ -705,7 +720,7 @@ impl<const NX: usize> Riccati<NX> {
             let qm = &mut self.q_mod[j];
             qm.copy_from(if j == n { &self.q_terminal } else { &self.q });
             for (k, r) in self.soft[j].iter().enumerate() {
-                let at = IN_SIDES * n * self.inputs.len() + SOFT_SIDES * (self.soft_at[j] + k);
+                let at = self.side_at.soft(self.soft_at[j] + k);
                 let (s, l) = (&self.d.s[at..at + SOFT_SIDES], &self.d.l[at..at + SOFT_SIDES]);
                 let sig = [l[0] / s[0], if s[1] > 0.0 { l[1] / s[1] } else { 0.0 }, l[2] / s[2]];
                 let de = 2.0 * r.l2 + sig[0] + sig[1] + sig[2];
@@ -731,7 +746,7 @@ impl<const NX: usize> Riccati<NX> {
         for j in 0..n {
             let mut rm = Matrix4::from_diagonal(&self.r);
             for (i, row) in self.inputs.iter().enumerate() {
-                let at = IN_SIDES * (j * self.inputs.len() + i);
+                let at = self.side_at.input(j, i);
                 let (s, l) = (&self.d.s[at..at + IN_SIDES], &self.d.l[at..at + IN_SIDES]);
                 let sig = (if s[0] > 0.0 { l[0] / s[0] } else { 0.0 }) + (if s[1] > 0.0 { l[1] / s[1] } else { 0.0 });
                 rm += row.g * row.g.transpose() * sig;
@@ -804,8 +819,7 @@ impl<const NX: usize> Riccati<NX> {
     /// inequality: `t_i = sigma mu - dS dLambda`), then the direction `dw`, `dd`.
     fn direction(&mut self, sigma_mu: f64, corrector: bool) {
         let n = self.n;
-        let ni = self.inputs.len();
-        let in_sides = IN_SIDES * n * ni;
+        let side_at = self.side_at;
         // b_i = t_i / s_i - Sigma_i r_i = (t_i - lambda_i r_i) / s_i (r_i = v_i(w) - s_i, cached)
         for (i, b) in self.b_side.iter_mut().enumerate() {
             let s = self.d.s[i];
@@ -822,7 +836,7 @@ impl<const NX: usize> Riccati<NX> {
             for k in 0..self.soft[j].len() {
                 let r = &self.soft[j][k];
                 let e_at = self.soft_at[j] + k;
-                let b = &self.b_side[in_sides + SOFT_SIDES * e_at..][..SOFT_SIDES];
+                let b = &self.b_side[side_at.soft(e_at)..][..SOFT_SIDES];
                 let ge = 2.0 * r.l2 * self.w.e[e_at] + r.l1 - (b[0] + b[1] + b[2]);
                 let (de, cross) = self.de_piv[e_at];
                 g += r.c * (-(b[0] - b[1]) - cross * ge / de);
@@ -834,7 +848,7 @@ impl<const NX: usize> Riccati<NX> {
         for j in 0..n {
             let mut g = self.fu[j];
             for (i, row) in self.inputs.iter().enumerate() {
-                let at = IN_SIDES * (j * ni + i);
+                let at = side_at.input(j, i);
                 g -= row.g * (self.b_side[at] - self.b_side[at + 1]);
             }
             self.gu[j] = g;
@@ -868,7 +882,7 @@ impl<const NX: usize> Riccati<NX> {
         }
         for j in 0..n {
             for (i, row) in self.inputs.iter().enumerate() {
-                let at = IN_SIDES * (j * ni + i);
+                let at = side_at.input(j, i);
                 let gdu = row.g.dot(&self.dw.u[j]);
                 self.dd.s[at] = gdu;
                 self.dd.s[at + 1] = -gdu;
@@ -879,7 +893,7 @@ impl<const NX: usize> Riccati<NX> {
                 let e_at = self.soft_at[j] + k;
                 let cdx = self.soft[j][k].c.dot(&self.dw.x[j]);
                 let de = self.dw.e[e_at];
-                self.dd.s[in_sides + SOFT_SIDES * e_at..][..SOFT_SIDES].copy_from_slice(&[cdx + de, de - cdx, de]);
+                self.dd.s[side_at.soft(e_at)..][..SOFT_SIDES].copy_from_slice(&[cdx + de, de - cdx, de]);
             }
         }
         let dd = &mut self.dd;
