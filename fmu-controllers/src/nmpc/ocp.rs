@@ -80,6 +80,9 @@ pub struct Layout {
     pub max_qp_iter: u32,
     /// The QP solver's tolerance (both backends: complementarity, primal and dual residuals).
     pub qp_tol: f64,
+    /// The Riccati solver's warm-start complementarity ([`riccati::Settings::mu0`]): the
+    /// controllers choose it (see their `WARM_MU0`).
+    pub warm_mu0: f64,
     pub solver: QpSolver,
 }
 
@@ -473,6 +476,7 @@ impl Ocp {
                 max_iter: layout.max_qp_iter.max(1),
                 tol: layout.qp_tol,
                 tol_inaccurate: (100.0 * layout.qp_tol).max(1e-5),
+                mu0: layout.warm_mu0,
                 ..Default::default()
             };
             let mut r = Riccati::<NX>::new(n, inputs, soft, settings)?;

@@ -47,6 +47,11 @@ use crate::attitude::{limited_thrust_and_attitude, TiltLimit};
 use crate::controller::{Command, CommandCache, InputLimits, Resume, SolveOnce, State};
 use crate::trajectory::Trajectory;
 
+/// The Riccati solver's warm-start complementarity ([`super::riccati::Settings::mu0`]): 1e-6.
+/// Measured in ch4-qnmpc against the solver's default 1e-4: 4.67 against 5.20 QP iterations
+/// per step, the median step 2 against 3 (1e-5: 5.21 and 2).
+pub const WARM_MU0: f64 = 1e-6;
+
 /// A spherical obstacle.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Obstacle {
@@ -185,6 +190,7 @@ impl QnmpcSettings {
             soft,
             max_qp_iter: self.max_qp_iter,
             qp_tol: self.qp_tol,
+            warm_mu0: WARM_MU0,
             solver: self.qp_solver,
         }
     }

@@ -41,7 +41,8 @@
 //!
 //! **Start.** From the linearisation point's inputs (in real-time iteration the previous
 //! solution shifted, which the FMU state holds), centred on a small complementarity `mu0`
-//! (1e-4). When the first predictor step is shorter than `restart_step` the start was too far
+//! (1e-4 by default; the controllers set their own: 1e-6 for the tracking NMPC and the
+//! quaternion NMPC, 1e-5 for PSMC, measured in their scenarios). When the first predictor step is shorter than `restart_step` the start was too far
 //! from the central path (a transient, a new reference): the iteration starts again from the
 //! same inputs centred on `mu0_retry` (1e-2), and after a second short step from the cold
 //! start (slacks and multipliers of order one); each start it dropped counts as an iteration.
@@ -114,7 +115,8 @@ pub struct Settings {
     pub tol_inaccurate: f64,
     /// The complementarity of the warm start (default 1e-4; slacks at least `sqrt(mu0)`):
     /// on a steady flight one iteration with the trial step reaches the tolerance from it
-    /// (from 1e-2, three with the 0.99 steps alone; measured on the bench-mpc scenarios).
+    /// (from 1e-2, three with the 0.99 steps alone; measured on the bench-mpc scenarios). The
+    /// controllers choose theirs through [`super::ocp::Layout::warm_mu0`].
     pub mu0: f64,
     /// The complementarity of the second warm start, tried when the first one's predictor
     /// step is short (default 1e-2; not tried unless above `mu0`): in a transient the plan's

@@ -72,6 +72,7 @@ fn random_problem(rng: &mut Rng, solver: QpSolver) -> Ocp {
         // met the tolerance where the 0.99 steps had stopped a hundred times past it; at 1e-10
         // and 1e-11 the largest difference is 9.8e-7 both (Clarabel's own, at 1e-12)
         qp_tol: 1e-10,
+        warm_mu0: super::riccati::Settings::default().mu0,
         solver,
     };
     let mut ocp = Ocp::new(layout).unwrap();
@@ -156,14 +157,17 @@ fn an_infeasible_hard_row_is_infeasible_and_soft_rows_give_slack() {
     }
 }
 
-/// Fly `c` and compare every step's QP with Clarabel's solution of the same data (Clarabel at
-/// 1e-12, ours at `qp_tol` = 1e-8; every one of our solves must succeed): the objective to
-/// 1e-8 relative and the input the controller applies (`u_0`) to 1e-3 relative. Not to 1e-6,
-/// as on the random problems: these QPs are flat in some inputs (the thrust of the last
-/// stages moves the objective by 1e-12 relative for 2e-4 N), and our stopping rule measures
-/// the stationarity against the gradient's size (about 1e5 here), which leaves `u_0` within
-/// a few 1e-4 relative of the exact solution when the objective is within 1e-9. The whole
-/// plan is printed, not asserted.
+/// Fly `c` and compare every step's QP with Clarabel's solution of the same data.
+///
+/// - As flown (ours at `qp_tol` = 1e-8, Clarabel at 1e-12; every one of our solves must
+///   succeed): the objective to 1e-8 relative and the input the controller applies (`u_0`) to
+///   1e-3 relative. Not the whole plan to 1e-6: these QPs are flat in some inputs (the thrust
+///   of the last stages moves the objective by 1e-12 relative for 2e-4 N), and our stopping
+///   rule measures the stationarity against the gradient's size (about 1e5 here).
+/// - The same QP solved again, ours at `tight` and Clarabel at 1e-14: both end solved (ours at
+///   most 1% of them almost solved), and the whole plan agrees to 1e-6 relative on the median
+///   QP to 1e-8 and on at least 95% of them, and on every QP to 5e-5. The rest sit on the flat
+///   inputs: there Clarabel's own solutions at 1e-12 and 1e-14 differ by up to 3.1e-5.
 fn cross_check<C: Controller, const N: usize>(
     label: &str,
     c: &mut C,
@@ -171,10 +175,13 @@ fn cross_check<C: Controller, const N: usize>(
     tr: &Trajectory,
     init: &fmu_plant::plant::Initial,
     seconds: f64,
+    tight: f64,
 ) {
     use std::cell::RefCell;
     // (worst u0, worst objective, worst whole plan, QPs)
     let worst = RefCell::new((0.0f64, 0.0f64, 0.0f64, 0usize));
+    // per QP at the tight tolerances: the whole plan's difference; ours almost solved
+    let plans = RefCell::new((Vec::new(), 0usize));
     fly(c, tr, init, seconds, true, &|c: &C, _, _| {
         let (e, qp_status) = engine(c);
         assert!(qp_status <= QpStatus::Inaccurate as u8, "{label}: a QP ended with status {qp_status}");
@@ -187,30 +194,54 @@ fn cross_check<C: Controller, const N: usize>(
             let (f1, _) = ocp.evaluate_point(&ocp.z);
             let (f2, _) = ocp.evaluate_point(&reference);
             let e_f = (f1 - f2).abs() / f2.abs().max(1.0);
-
             let mut w = worst.borrow_mut();
             *w = (w.0.max(e_u), w.1.max(e_f), w.2.max(relative(&ocp.z, &reference)), w.3 + 1);
+
+            let (status, reference) = ocp.clarabel_reference(1e-14);
+            assert_eq!(status, QpStatus::Solved, "{label}: Clarabel at 1e-14");
+            let mut again = ocp.clone();
+            again.set_tolerance(tight);
+            let status = again.solve();
+            assert!(status.ok(), "{label}: ours at {tight:e} ended {status:?}");
+            let mut p = plans.borrow_mut();
+            p.0.push(relative(&again.z, &reference));
+            p.1 += usize::from(status != QpStatus::Solved);
         }
         [0.0; 6]
     });
     let (e_u, e_f, e_all, count) = *worst.borrow();
     println!("{label}: {count} QPs, largest relative difference to Clarabel: u0 {e_u:.2e}, objective {e_f:.2e}, whole plan {e_all:.2e}");
     assert!(count > 10 && e_u < 1e-3 && e_f < 1e-8, "{label}: {count} QPs, u0 {e_u:.2e}, objective {e_f:.2e}");
+    let (mut d, almost) = plans.into_inner();
+    d.sort_by(f64::total_cmp);
+    let within = d.iter().filter(|v| **v <= 1e-6).count();
+    let (median, largest) = (d[d.len() / 2], d[d.len() - 1]);
+    println!(
+        "{label} at {tight:e} (Clarabel at 1e-14): whole plan median {median:.1e}, largest {largest:.1e}, within 1e-6 on {within} of {}, almost solved {almost}",
+        d.len()
+    );
+    assert!(
+        median <= 1e-8 && 100 * within >= 95 * d.len() && largest <= 5e-5 && 100 * almost <= d.len(),
+        "{label} at {tight:e}: median {median:.1e}, within 1e-6 on {within} of {}, largest {largest:.1e}, almost solved {almost}",
+        d.len()
+    );
 }
 
 #[test]
 fn the_qps_of_every_predictive_controller_equal_clarabel() {
     let helix = Trajectory::new(Shape::Helix);
     let start = at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0);
+    // the tight tolerances: the smallest each solves (PSMC's dual residual has a round-off floor
+    // near 1e-11 relative with its weights up to 71²: at 1e-11, 20 of 201 QPs do not end solved)
     let mut nmpc = Nmpc::new(NmpcSettings { qp_tol: 1e-8, ..settings(Mode::Rti) }).unwrap();
-    cross_check("nmpc helix", &mut nmpc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0);
+    cross_check("nmpc helix", &mut nmpc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0, 1e-12);
     let mut psmc = Nmpc::new(NmpcSettings { qp_tol: 1e-8, ..psmc_settings(Mode::Rti) }).unwrap();
-    cross_check("psmc helix", &mut psmc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0);
+    cross_check("psmc helix", &mut psmc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0, 1e-10);
     let mut q = qnmpc::Qnmpc::new(qnmpc::QnmpcSettings { qp_tol: 1e-8, ..qnmpc::tests::default_settings() }).unwrap();
     let eight = Trajectory::new(Shape::Eight);
     let init =
         fmu_plant::plant::Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() };
-    cross_check("qnmpc obstacles", &mut q, |c: &qnmpc::Qnmpc| (&c.engine, c.stats.solve.qp_status), &eight, &init, 2.0);
+    cross_check("qnmpc obstacles", &mut q, |c: &qnmpc::Qnmpc| (&c.engine, c.stats.solve.qp_status), &eight, &init, 2.0, 1e-12);
 }
 
 /// NMPC and PSMC (the RTI test settings) flying the helix from 0.5 m off, at rest, for

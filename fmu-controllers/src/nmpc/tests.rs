@@ -64,6 +64,7 @@ fn the_qp_equals_the_unconstrained_lq_solution_on_a_linear_model() {
             soft: vec![],
             max_qp_iter: 100,
             qp_tol: 1e-8,
+            warm_mu0: super::riccati::Settings::default().mu0,
             solver,
         };
         let mut ocp = Ocp::new(layout).unwrap();
