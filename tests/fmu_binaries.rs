@@ -245,9 +245,11 @@ fn wind_guard_warning_at_initialization_reaches_the_master() {
 
 #[test]
 fn predictive_controller_state_survives_serialization() {
-    // nmpc, psmc and qnmpc keep their plan (and qnmpc its error-quaternion sign) in the FMU
-    // state; the QP solver itself is rebuilt after a restore, so the continuation agrees to the
-    // QP tolerance rather than bit for bit
+    // nmpc, psmc and qnmpc keep their plan (with the multipliers of its QP, the next warm
+    // start's) and qnmpc its error-quaternion sign in the FMU state; the QP solver itself is
+    // rebuilt after a restore. With the default Riccati backend nothing else of an earlier solve
+    // counts, so the continuation is the same bit for bit (without the stored multipliers the
+    // warm starts differ and it would agree only to the QP tolerance)
     use fmu_controllers::nmpc_fmus::{nmpc_vars as nv, NmpcFmu, PsmcFmu};
     use fmu_controllers::qnmpc_fmu::QnmpcFmu;
     for (id, guid) in [("nmpc", xml::guid::<NmpcFmu>()), ("psmc", xml::guid::<PsmcFmu>()), ("qnmpc", xml::guid::<QnmpcFmu>())] {
@@ -276,10 +278,7 @@ fn predictive_controller_state_survives_serialization() {
         let restored = steps(&j, 20, 40);
         let worst = continued.iter().zip(&restored).map(|(a, b)| (a - b).abs() / (1.0 + a.abs())).fold(0.0, f64::max);
         assert!(restored.iter().all(|v| v.is_finite()), "{id}: {restored:?}");
-        // Clarabel keeps the equilibration of its first solve; the rebuilt solver equilibrates
-        // the restored data afresh, so the two agree to the solver's tolerance (the active
-        // rotor rows of qnmpc make that 3e-4 relative)
-        assert!(worst < 1e-3, "{id}: the restored controller differs by {worst}");
+        assert!(continued == restored, "{id}: the restored controller differs by {worst:e} (relative)");
         j.free_state(d);
         i.free_state(s);
     }

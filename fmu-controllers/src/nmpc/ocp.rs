@@ -783,6 +783,24 @@ impl Ocp {
         }
     }
 
+    /// The multipliers of the last solve with the Riccati backend (empty with Clarabel): the
+    /// plan keeps them for the next step's warm start ([`riccati::Riccati::multipliers`]).
+    pub fn multipliers(&self) -> &[f64] {
+        match &self.structured {
+            Some(st) => with_riccati!(st, q => q.multipliers()),
+            None => &[],
+        }
+    }
+
+    /// Warm-start the Riccati backend from an earlier solve's multipliers, one stage behind
+    /// when `shifted` ([`riccati::Riccati::set_prior`]; ignored by Clarabel and when `l` does
+    /// not fit the layout).
+    pub fn set_prior_multipliers(&mut self, l: &[f64], shifted: bool) {
+        if let Some(st) = &mut self.structured {
+            with_riccati!(st, q => q.set_prior(l, shifted));
+        }
+    }
+
     /// Whether the Riccati solver tries its longer final step ([`riccati::Settings::trial_step`];
     /// on by default): the tests compare both.
     pub fn set_trial_step(&mut self, on: bool) {

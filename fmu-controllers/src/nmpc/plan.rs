@@ -70,6 +70,11 @@ pub struct Plan<const N: usize> {
     pub us: Vec<U>,
     /// Whether `xs`, `us` hold a solution (else they are re-initialised from the measurement).
     pub valid: bool,
+    /// The multipliers of the QP that gave `us` (the Riccati backend's; empty otherwise), and
+    /// whether the plan was shifted since: the warm start of the next QP. Part of the FMU
+    /// state, so that a restored state solves alike.
+    pub multipliers: Vec<f64>,
+    pub multipliers_shifted: bool,
 }
 
 /// How the iteration of one control step ended.
@@ -92,14 +97,19 @@ impl<const N: usize> Plan<N> {
         if !stored.xs.iter().flat_map(|x| x.iter()).chain(stored.us.iter().flat_map(|u| u.iter())).all(|v| v.is_finite()) {
             return Err("stored state: the plan is not finite".into());
         }
+        if !stored.multipliers.iter().all(|v| v.is_finite() && *v >= 0.0) {
+            return Err("stored state: the plan's multipliers are not finite and non-negative".into());
+        }
         self.xs.clone_from(&stored.xs);
         self.us.clone_from(&stored.us);
         self.valid = stored.valid;
+        self.multipliers.clone_from(&stored.multipliers);
+        self.multipliers_shifted = stored.multipliers_shifted;
         Ok(())
     }
 
     pub fn new(horizon: usize) -> Plan<N> {
-        Plan { xs: vec![SVector::zeros(); horizon + 1], us: vec![U::zeros(); horizon], valid: false }
+        Plan { xs: vec![SVector::zeros(); horizon + 1], us: vec![U::zeros(); horizon], valid: false, multipliers: Vec::new(), multipliers_shifted: false }
     }
 
     pub fn horizon(&self) -> usize {
@@ -113,6 +123,7 @@ impl<const N: usize> Plan<N> {
             self.xs.iter_mut().for_each(|x| *x = *x0);
             let n = self.us.len();
             self.us.copy_from_slice(&urefs[..n]);
+            self.multipliers.clear();
         }
         self.xs[0] = *x0;
     }
@@ -137,6 +148,7 @@ impl<const N: usize> Plan<N> {
                 ocp.set_dynamics(j, f.as_slice(), a.as_slice(), b.as_slice(), self.xs[j].as_slice(), self.us[j].as_slice());
             }
             prepare(ocp, self);
+            ocp.set_prior_multipliers(&self.multipliers, self.multipliers_shifted);
             let qp_started = std::time::Instant::now();
             out.status = if fail { QpStatus::Forced } else { ocp.solve() };
             out.qp_seconds += qp_started.elapsed().as_secs_f64();
@@ -160,6 +172,9 @@ impl<const N: usize> Plan<N> {
                 self.xs[j] = SVector::from_column_slice(ocp.x(j));
             }
             self.xs[0] = x0;
+            self.multipliers.clear();
+            self.multipliers.extend_from_slice(ocp.multipliers());
+            self.multipliers_shifted = false;
             if change < tol {
                 out.converged = true;
                 break;
@@ -167,6 +182,9 @@ impl<const N: usize> Plan<N> {
         }
         if out.status.ok() {
             self.valid = true;
+        } else {
+            // the plan is shifted again after a failed step: its multipliers would lag by two
+            self.multipliers.clear();
         }
         out
     }
@@ -179,6 +197,11 @@ impl<const N: usize> Plan<N> {
         let n = self.horizon();
         self.xs.rotate_left(1);
         self.us.rotate_left(1);
+        // multipliers already one stage behind would lag by two
+        if self.multipliers_shifted {
+            self.multipliers.clear();
+        }
+        self.multipliers_shifted = true;
         if n >= 2 {
             self.us[n - 1] = self.us[n - 2];
         }

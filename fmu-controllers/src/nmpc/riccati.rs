@@ -46,7 +46,15 @@
 //! from the central path (a transient, a new reference): the iteration starts again from the
 //! same inputs centred on `mu0_retry` (1e-2), and after a second short step from the cold
 //! start (slacks and multipliers of order one); each start it dropped counts as an iteration.
-//! Nothing of an earlier solve is kept in the solver, so a restored FMU state solves alike.
+//! The warm start also takes the multipliers of the plan's QP ([`Riccati::set_prior`]; the
+//! plan keeps them and shifts them with itself): a side that was active starts at
+//! `max(v, mu0 / lambda_prior)` with the multiplier `mu0 / s`, i.e. near its old multiplier, and
+//! a soft row's violated side likewise. Without them an active rotor row started with the
+//! multiplier `sqrt(mu0)` where it needs hundreds, and its first steps were short (measured on
+//! closed-loop QPs: 1093 against 1180 iterations for NMPC, 1691 against 2163 for PSMC, 1521
+//! against 1969 for the quaternion NMPC; the default loop's PSMC 4.5 against 6.3 per step).
+//! Nothing else of an earlier solve is kept in the solver, and the plan with its multipliers
+//! is the FMU state, so a restored FMU state solves alike, bit for bit.
 //!
 //! **Step.** The corrector's step keeps every slack and multiplier at least 1% of its value
 //! (fraction to the boundary 0.99), and its target complementarity `sigma mu` is at least a
@@ -294,6 +302,10 @@ pub struct Riccati<const NX: usize> {
     // --- solution
     w: Point<NX>,
     d: Duals,
+    /// The multipliers of an earlier solve (laid out as [`Duals`]) for the warm start, and
+    /// whether they are one stage behind (the plan shifted since): see [`Riccati::set_prior`].
+    prior: Vec<f64>,
+    prior_shift: Option<usize>,
     // --- workspace
     /// The point before a trial step.
     w_saved: Point<NX>,
@@ -399,6 +411,8 @@ impl<const NX: usize> Riccati<NX> {
             qu: vec![Vector4::zeros(); n],
             u_start: vec![Vector4::zeros(); n],
             w: Point::new(n, n_soft),
+            prior: vec![0.0; sides],
+            prior_shift: None,
             w_saved: Point::new(n, n_soft),
             d_saved: d.clone(),
             dw: Point::new(n, n_soft),
@@ -427,6 +441,44 @@ impl<const NX: usize> Riccati<NX> {
             inputs,
             soft: soft_rows,
         })
+    }
+
+    /// The multipliers of the last solve (every side, laid out as the solver's flat arrays:
+    /// the input rows' sides stage by stage, then the soft rows'), for a later warm start.
+    pub fn multipliers(&self) -> &[f64] {
+        &self.d.l
+    }
+
+    /// Warm-start the next solves from the multipliers `l` of an earlier one ([`multipliers`]
+    /// of a solver of the same layout), one stage behind when `shifted` (the real-time
+    /// iteration's plan moved on since). Ignored (no prior) unless `l` has this layout's
+    /// length with finite, non-negative entries.
+    ///
+    /// [`multipliers`]: Riccati::multipliers
+    pub fn set_prior(&mut self, l: &[f64], shifted: bool) {
+        if l.len() == self.prior.len() && l.iter().all(|v| v.is_finite() && *v >= 0.0) {
+            self.prior.copy_from_slice(l);
+            self.prior_shift = Some(usize::from(shifted));
+        } else {
+            self.prior_shift = None;
+        }
+    }
+
+    /// The prior multipliers of input row `i`'s sides on stage `j` (stage `j + 1` of a
+    /// shifted prior; the last stage repeats), or `None`.
+    fn prior_input(&self, j: usize, i: usize) -> Option<[f64; IN_SIDES]> {
+        let shift = self.prior_shift?;
+        let at = self.side_at.input((j + shift).min(self.n - 1), i);
+        Some([self.prior[at], self.prior[at + 1]])
+    }
+
+    /// The prior multipliers of soft row `k`'s row sides on stage `j` (from stage `j + 1` of a
+    /// shifted prior when that stage has as many soft rows, else from stage `j`), or `None`.
+    fn prior_soft(&self, j: usize, k: usize) -> Option<[f64; 2]> {
+        let shift = self.prior_shift?;
+        let from = if j + shift <= self.n && self.soft[j + shift].len() == self.soft[j].len() { j + shift } else { j };
+        let at = self.side_at.soft(self.soft_at[from] + k);
+        Some([self.prior[at], self.prior[at + 1]])
     }
 
     /// Declare the structural non-zeros of `A_j` (`pattern(r, c)`): entries outside it must
@@ -516,7 +568,14 @@ impl<const NX: usize> Riccati<NX> {
                 let (vl, vu) = self.v_in(&self.w, j, i);
                 let row = &self.inputs[i];
                 let at = self.side_at.input(j, i);
-                let (sl, su) = (vl.max(delta), vu.max(delta));
+                // a side the prior found active (multiplier above delta) starts at its value or at
+                // mu0 / lambda_prior, whichever is larger, with the multiplier mu0 / s: near
+                // the prior's multiplier when the side is still active
+                let floor = |lp: f64| mu0 / lp.max(delta);
+                let (sl, su) = match self.prior_input(j, i) {
+                    Some([pl, pu]) => (vl.max(floor(pl)), vu.max(floor(pu))),
+                    None => (vl.max(delta), vu.max(delta)),
+                };
                 self.d.s[at..at + IN_SIDES].copy_from_slice(&[if row.lo.is_finite() { sl } else { 0.0 }, if row.hi.is_finite() { su } else { 0.0 }]);
                 self.d.l[at..at + IN_SIDES]
                     .copy_from_slice(&[if row.lo.is_finite() { mu0 / sl } else { 0.0 }, if row.hi.is_finite() { mu0 / su } else { 0.0 }]);
@@ -541,7 +600,11 @@ impl<const NX: usize> Riccati<NX> {
                 let e = viol + margin;
                 self.w.e[self.soft_at[j] + k] = e;
                 let v = self.v_soft(&self.w, j, k);
-                let s = [v[0].max(delta), if upper { v[1].max(delta) } else { 0.0 }, v[2]];
+                let floor = match self.prior_soft(j, k) {
+                    Some(lp) => lp.map(|l| mu / l.max(delta)),
+                    None => [delta; 2],
+                };
+                let s = [v[0].max(floor[0]), if upper { v[1].max(floor[1]) } else { 0.0 }, v[2]];
                 let (ll, lu) = (mu / s[0], if upper { mu / s[1] } else { 0.0 });
                 let le = (r.l1 + 2.0 * r.l2 * e - ll - lu).max(mu / s[2]);
                 let at = self.side_at.soft(self.soft_at[j] + k);

@@ -261,8 +261,8 @@ fn on_the_helix<T>(seconds: f64, each: impl Fn(&str, &Nmpc) -> Option<T>) -> [(&
 }
 
 /// The warm start (the linearisation point's inputs, centred on a small complementarity) with
-/// the trial step: on the steady part of a closed loop most QPs end in 1 or 2 iterations
-/// (measured: median 2 for NMPC and 1 for PSMC, p90 4 and 7), where the cold start needed about 8
+/// the trial step and the previous multipliers: on the steady part of a closed loop most QPs end
+/// in 1 iteration (measured: median 1 and p90 4 for NMPC and PSMC), where the cold start needed about 8
 /// (mean 7.8 on this flight), and a QP whose warm start is poor (the transient from the offset
 /// start) restarts and still solves.
 #[test]
@@ -278,7 +278,7 @@ fn the_warm_start_solves_steady_qps_in_few_iterations() {
         let median = steady[steady.len() / 2];
         let p90 = steady[steady.len() * 9 / 10];
         println!("{label}: QP iterations, steady median {median}, p90 {p90}, transient at most {transient}");
-        assert!(median <= 2 && p90 <= 8, "{label}: steady median {median}, p90 {p90}");
+        assert!(median <= 1 && p90 <= 6, "{label}: steady median {median}, p90 {p90}");
     }
 }
 
@@ -311,6 +311,56 @@ fn the_trial_step_only_ends_the_iteration_earlier() {
         );
         assert!(f64::from(with[1]) < 0.9 * f64::from(without[1]), "{label}: after 3 s {} iterations with the trial step, {} without", with[1], without[1]);
         assert!(worst < 1e-3, "{label}: the solutions differ by {worst:.1e}");
+    }
+}
+
+/// The previous solve's multipliers (the plan keeps them, shifted with it) as the warm start's:
+/// on the QPs of a closed loop from an offset start and of the quaternion NMPC passing its
+/// obstacles, the solves with them take fewer iterations than the same QPs without (measured:
+/// NMPC 1093 against 1180 over 401 QPs, PSMC 1691 against 2163, quaternion NMPC 1521 against
+/// 1969), and both solutions meet the tolerance and agree to 1e-3 relative (the QPs are flat,
+/// see `cross_check`). Priors that do not fit the layout are ignored.
+#[test]
+fn the_previous_multipliers_shorten_the_transients() {
+    let mut flights: Vec<(&str, Vec<Ocp>)> = on_the_helix(4.0, |_, c| c.engine.last_ocp().cloned()).into_iter().collect();
+    let mut q = qnmpc::Qnmpc::new(qnmpc::QnmpcSettings { ..qnmpc::tests::default_settings() }).unwrap();
+    let eight = Trajectory::new(Shape::Eight);
+    let init =
+        fmu_plant::plant::Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() };
+    let qps = std::cell::RefCell::new(Vec::new());
+    fly(&mut q, &eight, &init, 4.0, true, &|c: &qnmpc::Qnmpc, _, _| {
+        qps.borrow_mut().extend(c.engine.last_ocp().cloned());
+        [0.0; 6]
+    });
+    flights.push(("qnmpc", qps.into_inner()));
+    for (label, qps) in flights {
+        // priors that do not fit (the wrong length, a negative or NaN entry) are no prior
+        let mut none = qps[10].clone();
+        none.set_prior_multipliers(&[], false);
+        none.solve();
+        let sides = none.multipliers().len();
+        for bad in [vec![1.0; 3], vec![-1.0; sides], vec![f64::NAN; sides]] {
+            let mut q = qps[10].clone();
+            q.set_prior_multipliers(&bad, true);
+            q.solve();
+            assert!(q.z == none.z && q.iterations == none.iterations, "{label}: a prior of {} entries was used", bad.len());
+        }
+        let (mut with, mut without, mut worst) = (0u32, 0u32, 0.0f64);
+        for (k, q) in qps.into_iter().enumerate() {
+            // each QP as flown carries the prior its plan gave it; the same without a prior
+            let mut a = q.clone();
+            let mut b = q;
+            b.set_prior_multipliers(&[], false);
+            assert_eq!((a.solve(), b.solve()), (QpStatus::Solved, QpStatus::Solved), "{label} QP {k}");
+            with += a.iterations;
+            without += b.iterations;
+            let n = a.layout.horizon;
+            let u_col = (n + 1) * a.layout.nx;
+            worst = worst.max(relative(&a.z[u_col..u_col + 4], &b.z[u_col..u_col + 4]));
+        }
+        println!("{label}: QP iterations with the previous multipliers / without: {with} / {without}; u0 within {worst:.1e}");
+        assert!(f64::from(with) < 0.95 * f64::from(without), "{label}: {with} iterations with the previous multipliers, {without} without");
+        assert!(worst < 1e-3, "{label}: u0 differs by {worst:.1e}");
     }
 }
 

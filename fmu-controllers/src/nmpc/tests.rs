@@ -181,6 +181,24 @@ fn nmpc_tracks_the_helix_within_the_rotor_limits() {
     }
 }
 
+/// A stored plan whose QP multipliers are not finite and non-negative (a forged FMU state) is
+/// refused; the flown one is taken, multipliers and all.
+#[test]
+fn a_stored_plan_with_bad_multipliers_is_refused() {
+    use crate::controller::Resume;
+    let (_, _, flown) = closed_loop(Mode::Rti, 0.2);
+    assert!(!flown.engine.plan.multipliers.is_empty(), "the plan keeps its QP's multipliers");
+    let mut fresh = Nmpc::new(settings(Mode::Rti)).unwrap();
+    fresh.resume(&flown).unwrap();
+    assert_eq!(fresh.engine.plan.multipliers, flown.engine.plan.multipliers);
+    for bad in [f64::NAN, f64::INFINITY, -1.0] {
+        let mut forged = flown.clone();
+        forged.engine.plan.multipliers[3] = bad;
+        let e = Nmpc::new(settings(Mode::Rti)).unwrap().resume(&forged).unwrap_err();
+        assert!(e.contains("multipliers"), "{bad}: {e}");
+    }
+}
+
 #[test]
 fn nmpc_runs_are_deterministic() {
     let (a, _, _) = closed_loop(Mode::Rti, 2.0);
