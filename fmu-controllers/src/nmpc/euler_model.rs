@@ -139,6 +139,25 @@ impl Dynamics<NX> for EulerModel {
         b[(ix::PSI_DOT, 3)] = 1.0 / j.z;
         (a, b)
     }
+
+    /// `a m` from the blocks of `df/dx` ([`Dynamics::jacobians`]): `p' = v`, `v'` from `v`
+    /// (drag, diagonal) and the angles, the angles' from their rates, the rates' from the other
+    /// rates (no diagonal): 21 products per column instead of 144.
+    fn a_times<const C: usize>(&self, a: &Ax, m: &SMatrix<f64, NX, C>) -> SMatrix<f64, NX, C> {
+        let mut out = SMatrix::<f64, NX, C>::zeros();
+        for c in 0..C {
+            let col = m.column(c);
+            for i in 0..3 {
+                let (p, v, g, w) = (ix::POSITION + i, ix::VELOCITY + i, ix::ANGLES + i, ix::ANGLE_RATES + i);
+                out[(p, c)] = a[(p, v)] * col[v];
+                out[(v, c)] = a[(v, v)] * col[v] + a[(v, ix::PHI)] * col[ix::PHI] + a[(v, ix::THETA)] * col[ix::THETA] + a[(v, ix::PSI)] * col[ix::PSI];
+                out[(g, c)] = a[(g, w)] * col[w];
+                let (o1, o2) = (ix::ANGLE_RATES + (i + 1) % 3, ix::ANGLE_RATES + (i + 2) % 3);
+                out[(w, c)] = a[(w, o1)] * col[o1] + a[(w, o2)] * col[o2];
+            }
+        }
+        out
+    }
 }
 
 impl EulerModel {
@@ -220,6 +239,23 @@ mod tests {
         let mut bad = integrate::outside_pattern(|x, u| m.rk4(x, u, 0.01), &pattern, &points);
         bad.extend(integrate::outside_pattern(|x, u| m.euler(x, u, 0.01), &pattern, &points));
         assert!(bad.is_empty(), "{bad:?}");
+    }
+
+    #[test]
+    fn the_block_product_equals_the_dense_one() {
+        // a_times reads only df/dx's structural blocks: at random points every other entry of
+        // jacobians' `a` is zero, and the product equals nalgebra's dense one
+        let m = model();
+        let mut seed = 3u64;
+        for _ in 0..50 {
+            let x = X::from_fn(|_, _| 4.0 * integrate::test_random(&mut seed));
+            let u = U::from_fn(|i, _| if i == 0 { 5.0 } else { 0.0 } + integrate::test_random(&mut seed));
+            let (a, _) = m.jacobians(&x, &u);
+            let mm = SMatrix::<f64, NX, NX>::from_fn(|_, _| integrate::test_random(&mut seed));
+            let mb = SMatrix::<f64, NX, 4>::from_fn(|_, _| integrate::test_random(&mut seed));
+            let (e1, e2) = ((m.a_times(&a, &mm) - a * mm).amax(), (m.a_times(&a, &mb) - a * mb).amax());
+            assert!(e1 < 1e-14 && e2 < 1e-14, "{e1:e} {e2:e}");
+        }
     }
 
     #[test]

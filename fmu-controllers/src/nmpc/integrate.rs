@@ -16,6 +16,13 @@ pub trait Dynamics<const N: usize> {
     fn f(&self, x: &SVector<f64, N>, u: &SVector<f64, NU>) -> SVector<f64, N>;
     /// `(df/dx, df/du)`.
     fn jacobians(&self, x: &SVector<f64, N>, u: &SVector<f64, NU>) -> (SMatrix<f64, N, N>, SMatrix<f64, N, NU>);
+
+    /// `a m` for an `a` that [`Dynamics::jacobians`] returned: the RK4 chain's products. By
+    /// default over `a`'s non-zeros; a model whose `df/dx` has a fixed block structure computes
+    /// it from the blocks (its tests check it against the dense product).
+    fn a_times<const C: usize>(&self, a: &SMatrix<f64, N, N>, m: &SMatrix<f64, N, C>) -> SMatrix<f64, N, C> {
+        SparseCols::of(a).mul_add(m, 1.0, &SMatrix::zeros())
+    }
 }
 
 pub type Step<const N: usize> = (SVector<f64, N>, SMatrix<f64, N, N>, SMatrix<f64, N, NU>);
@@ -28,22 +35,19 @@ pub fn rk4<const N: usize, M: Dynamics<N>>(m: &M, x: &SVector<f64, N>, u: &SVect
     let k2 = m.f(&x2, u);
     // dk2/dx = A2 (I + h/2 dk1/dx) = A2 + h/2 A2 dk1/dx, dk2/du = B2 + h/2 A2 dk1/du; the
     // continuous Jacobians are sparse (the Euler model's: 24 non-zeros of 144), so the
-    // products skip their zeros
-    let s2 = SparseCols::of(&a2);
-    let k2x = s2.mul_add(&a1, h / 2.0, &a2);
-    let k2u = s2.mul_add(&b1, h / 2.0, &b2);
+    // products skip their zeros ([`Dynamics::a_times`])
+    let k2x = a2 + m.a_times(&a2, &a1) * (h / 2.0);
+    let k2u = b2 + m.a_times(&a2, &b1) * (h / 2.0);
     let x3 = x + k2 * (h / 2.0);
     let (a3, b3) = m.jacobians(&x3, u);
     let k3 = m.f(&x3, u);
-    let s3 = SparseCols::of(&a3);
-    let k3x = s3.mul_add(&k2x, h / 2.0, &a3);
-    let k3u = s3.mul_add(&k2u, h / 2.0, &b3);
+    let k3x = a3 + m.a_times(&a3, &k2x) * (h / 2.0);
+    let k3u = b3 + m.a_times(&a3, &k2u) * (h / 2.0);
     let x4 = x + k3 * h;
     let (a4, b4) = m.jacobians(&x4, u);
     let k4 = m.f(&x4, u);
-    let s4 = SparseCols::of(&a4);
-    let k4x = s4.mul_add(&k3x, h, &a4);
-    let k4u = s4.mul_add(&k3u, h, &b4);
+    let k4x = a4 + m.a_times(&a4, &k3x) * h;
+    let k4u = b4 + m.a_times(&a4, &k3u) * h;
     let next = x + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
     let ax = SMatrix::<f64, N, N>::identity() + (a1 + (k2x + k3x) * 2.0 + k4x) * (h / 6.0);
     let bu = (b1 + (k2u + k3u) * 2.0 + k4u) * (h / 6.0);
