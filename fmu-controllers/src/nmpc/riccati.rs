@@ -42,10 +42,11 @@
 //! **Start.** From the linearisation point's inputs (in real-time iteration the previous
 //! solution shifted, which the FMU state holds), centred on a small complementarity `mu0`
 //! (1e-4 by default; the controllers set their own: 1e-6 for the tracking NMPC and the
-//! quaternion NMPC, 1e-5 for PSMC, measured in their scenarios). When the first predictor step is shorter than `restart_step` the start was too far
-//! from the central path (a transient, a new reference): the iteration starts again from the
-//! same inputs centred on `mu0_retry` (1e-2), and after a second short step from the cold
-//! start (slacks and multipliers of order one); each start it dropped counts as an iteration.
+//! quaternion NMPC, 1e-5 for PSMC, measured in their scenarios). When the first predictor
+//! step is shorter than `restart_step` the start was too far from the central path (a
+//! transient, a new reference): the iteration starts again from the same inputs centred on
+//! `mu0_retry` (1e-2), and after a second short step from the cold start (slacks and
+//! multipliers of order one); each start it dropped counts as an iteration.
 //! The warm start also takes the multipliers of the plan's QP ([`Riccati::set_prior`]; the
 //! plan keeps them and shifts them with itself): a side that was active starts at
 //! `max(v, mu0 / lambda_prior)` with the multiplier `mu0 / s`, i.e. near its old multiplier, and

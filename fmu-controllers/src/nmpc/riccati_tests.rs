@@ -181,7 +181,8 @@ fn cross_check<C: Controller, const N: usize>(
     use std::cell::RefCell;
     // (worst u0, worst objective, worst whole plan, QPs)
     let worst = RefCell::new((0.0f64, 0.0f64, 0.0f64, 0usize));
-    // per QP at the tight tolerances: the whole plan's difference; ours almost solved
+    // per QP at the tight tolerances: the whole plan's difference; QPs where either solver
+    // needed a looser tolerance
     let plans = RefCell::new((Vec::new(), 0usize));
     fly(c, tr, init, seconds, true, &|c: &C, _, _| {
         let (e, qp_status) = engine(c);
