@@ -21,7 +21,7 @@ pub trait Dynamics<const N: usize> {
     /// default over `a`'s non-zeros; a model whose `df/dx` has a fixed block structure computes
     /// it from the blocks (its tests check it against the dense product).
     fn a_times<const C: usize>(&self, a: &SMatrix<f64, N, N>, m: &SMatrix<f64, N, C>) -> SMatrix<f64, N, C> {
-        SparseCols::of(a).mul_add(m, 1.0, &SMatrix::zeros())
+        SparseCols::of(a).mul(m)
     }
 }
 

@@ -94,17 +94,17 @@ impl<'a, const R: usize, const K: usize> SparseCols<'a, R, K> {
         SparseCols { m, rows, count }
     }
 
-    /// `add + s (J b)` (`J` the scanned matrix), each entry summed in the order of `k`.
+    /// `J b` (`J` the scanned matrix), each entry summed in the order of `k`.
     #[inline(always)]
-    pub fn mul_add<const C: usize>(&self, b: &SMatrix<f64, K, C>, s: f64, add: &SMatrix<f64, R, C>) -> SMatrix<f64, R, C> {
+    pub fn mul<const C: usize>(&self, b: &SMatrix<f64, K, C>) -> SMatrix<f64, R, C> {
         let (jd, bd) = (&self.m.data.0, &b.data.0);
-        let mut out = add.data.0;
+        let mut out = [[0.0; R]; C];
         for c in 0..C {
             let o = &mut out[c];
             for k in 0..K {
-                let sb = s * bd[c][k];
+                let bkc = bd[c][k];
                 for &r in &self.rows[k][..self.count[k]] {
-                    o[r] += jd[k][r] * sb;
+                    o[r] += jd[k][r] * bkc;
                 }
             }
         }
@@ -129,10 +129,10 @@ mod tests {
         let b4 = b.transpose();
         assert!((mul_sparse(&b4, &sparse, &pattern) - b4 * sparse).amax() < 1e-12);
         assert!((mul_sparse(&p, &a, &Pattern::dense()) - p * a).amax() < 1e-12);
-        // the scanned sparse product: add + s J M
+        // the scanned sparse product: J M
         let pm = SMatrix::<f64, 12, 12>::from_fn(|i, j| ((i * 5 + j * 7) % 13) as f64 * 0.37 - 2.1);
         let sc = SparseCols::of(&sparse);
-        assert!((sc.mul_add(&pm, 0.5, &p) - (p + sparse * pm * 0.5)).amax() < 1e-12);
-        assert!((sc.mul_add(&b, 2.0, &b) - (b + sparse * b * 2.0)).amax() < 1e-12);
+        assert!((sc.mul(&pm) - sparse * pm).amax() < 1e-12);
+        assert!((sc.mul(&b) - sparse * b).amax() < 1e-12);
     }
 }

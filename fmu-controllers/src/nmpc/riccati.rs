@@ -586,9 +586,9 @@ impl<const NX: usize> Riccati<NX> {
     }
 
     /// The soft rows' part of the warm start centred on `mu` (the states given; see
-    /// [`Riccati::initialise_warm`]). Tried and dropped: flooring the sides at the margin
-    /// instead of `sqrt(mu)` (a violated side then takes the multiplier its penalty wants)
-    /// lengthened the PSMC and QNMPC transients.
+    /// [`Riccati::initialise_warm`]). Tried and dropped: without a prior, flooring the sides at
+    /// the margin instead of `sqrt(mu)` (a violated side then takes the multiplier its penalty
+    /// wants) lengthened the PSMC and QNMPC transients; with one, the prior decides.
     fn start_soft_rows(&mut self, mu: f64) {
         let delta = mu.sqrt().min(1.0);
         for j in 0..=self.n {
@@ -1055,6 +1055,9 @@ impl<const NX: usize> Riccati<NX> {
         let tol = self.settings.tol;
         // the complementarity's tolerance, not below what round-off lets the iteration reach
         let mu_tol = (self.settings.mu_ratio * tol).max(MU_FLOOR.min(tol));
+        let loose = self.settings.tol_inaccurate;
+        // residuals (mu, primal, dual) within the complementarity's and the residuals' tolerances
+        let within = |(mu, primal, dual): (f64, f64, f64), t_mu: f64, t: f64| mu <= t_mu && primal <= t * data_scale && dual <= t;
         for it in 0..self.settings.max_iter {
             let (mu, primal, dual) = self.residuals(data_scale);
             info = Info { iterations: it, mu, primal, dual, ..info };
@@ -1062,15 +1065,14 @@ impl<const NX: usize> Riccati<NX> {
                 info.status = Status::NumericalError;
                 return info;
             }
-            if mu <= mu_tol && primal <= tol * data_scale && dual <= tol {
+            if within((mu, primal, dual), mu_tol, tol) {
                 info.status = Status::Solved;
                 info.objective = self.objective();
                 return info;
             }
-            let loose = self.settings.tol_inaccurate;
             if !self.factor() {
                 // a pivot lost to round-off near the solution: accept it when it is close
-                info.status = if mu <= loose && primal <= loose * data_scale && dual <= loose { Status::AlmostSolved } else { Status::NumericalError };
+                info.status = if within((mu, primal, dual), loose, loose) { Status::AlmostSolved } else { Status::NumericalError };
                 info.objective = self.objective();
                 return info;
             }
@@ -1111,7 +1113,7 @@ impl<const NX: usize> Riccati<NX> {
                 self.d_saved.copy_from(&self.d);
                 self.take_step(reach);
                 let (mu, primal, dual) = self.residuals(data_scale);
-                if mu <= mu_tol && primal <= tol * data_scale && dual <= tol {
+                if within((mu, primal, dual), mu_tol, tol) {
                     info = Info { iterations: it + 1, mu, primal, dual, status: Status::Solved, objective: self.objective() };
                     return info;
                 }
@@ -1125,8 +1127,7 @@ impl<const NX: usize> Riccati<NX> {
         let primal = self.evaluate();
         let dual = self.dual_residual();
         info = Info { mu, primal, dual, ..info };
-        let loose = self.settings.tol_inaccurate;
-        info.status = if mu <= loose && primal <= loose * data_scale && dual <= loose {
+        info.status = if within((mu, primal, dual), loose, loose) {
             Status::AlmostSolved
         } else if mu <= loose && dual <= loose && primal > loose * data_scale {
             Status::Infeasible
