@@ -77,6 +77,7 @@ pub struct EulerModel {
 }
 
 impl Dynamics<NX> for EulerModel {
+    #[inline(always)]
     fn f(&self, x: &X, u: &U) -> X {
         let (m, j, k) = (self.mass, self.inertia, self.drag);
         let (sf, cf) = x[ix::PHI].sin_cos();
@@ -101,6 +102,7 @@ impl Dynamics<NX> for EulerModel {
     }
 
     /// `(df/dx, df/du)` at `(x, u)`.
+    #[inline(always)]
     fn jacobians(&self, x: &X, u: &U) -> (Ax, Bu) {
         let (m, j, k) = (self.mass, self.inertia, self.drag);
         let (sf, cf) = x[ix::PHI].sin_cos();
@@ -143,6 +145,7 @@ impl Dynamics<NX> for EulerModel {
     /// `a m` from the blocks of `df/dx` ([`Dynamics::jacobians`]): `p' = v`, `v'` from `v`
     /// (drag, diagonal) and the angles, the angles' from their rates, the rates' from the other
     /// rates (no diagonal): 21 products per column instead of 144.
+    #[inline(always)]
     fn a_times<const C: usize>(&self, a: &Ax, m: &SMatrix<f64, NX, C>) -> SMatrix<f64, NX, C> {
         let mut out = SMatrix::<f64, NX, C>::zeros();
         for c in 0..C {

@@ -20,6 +20,7 @@ pub trait Dynamics<const N: usize> {
     /// `a m` for an `a` that [`Dynamics::jacobians`] returned: the RK4 chain's products. By
     /// default over `a`'s non-zeros; a model whose `df/dx` has a fixed block structure computes
     /// it from the blocks (its tests check it against the dense product).
+    #[inline(always)]
     fn a_times<const C: usize>(&self, a: &SMatrix<f64, N, N>, m: &SMatrix<f64, N, C>) -> SMatrix<f64, N, C> {
         SparseCols::of(a).mul(m)
     }
@@ -27,7 +28,26 @@ pub trait Dynamics<const N: usize> {
 
 pub type Step<const N: usize> = (SVector<f64, N>, SMatrix<f64, N, N>, SMatrix<f64, N, NU>);
 
+/// The RK4 step and its Jacobians: on a CPU with AVX2 compiled for it ([`super::kernels`] says
+/// why and why the result is the same bit for bit), else for the x86-64 baseline.
 pub fn rk4<const N: usize, M: Dynamics<N>>(m: &M, x: &SVector<f64, N>, u: &SVector<f64, NU>, h: f64) -> Step<N> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: `rk4_avx2` needs AVX2, which this CPU has (checked just above)
+        return unsafe { rk4_avx2(m, x, u, h) };
+    }
+    rk4_baseline(m, x, u, h)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+pub(crate) fn rk4_avx2<const N: usize, M: Dynamics<N>>(m: &M, x: &SVector<f64, N>, u: &SVector<f64, NU>, h: f64) -> Step<N> {
+    rk4_baseline(m, x, u, h)
+}
+
+/// The step, inlined with the model's functions into both versions of [`rk4`].
+#[inline(always)]
+pub(crate) fn rk4_baseline<const N: usize, M: Dynamics<N>>(m: &M, x: &SVector<f64, N>, u: &SVector<f64, NU>, h: f64) -> Step<N> {
     let k1 = m.f(x, u);
     let (a1, b1) = m.jacobians(x, u);
     let x2 = x + k1 * (h / 2.0);

@@ -5,6 +5,20 @@
 //! generic products of fixed-size matrices and index lists of `Vec`s measured 1.2–1.5x and
 //! 5x slower here. Every output entry is summed in the order of `k`, so a result does not
 //! depend on the vector width the compiler chose.
+//!
+//! **AVX2.** The QP solve ([`super::riccati::Riccati::solve`]) and the RK4 step
+//! ([`super::integrate::rk4`]) are compiled twice, for the x86-64 baseline (SSE2, two-wide)
+//! and with AVX2 (four-wide), everything they call per iteration inlined into both
+//! (`#[inline(always)]`), and run as the latter on a CPU that has it (`std`'s run-time
+//! detection). Measured on closed-loop QPs of all three controllers, in the same process: the
+//! QPs 16-19% faster, the RK4 step 35% (0.84 against 0.54 us for the Euler model, 1.13 against
+//! 0.76 us for the quaternion one); AVX-512 on top measured slower than AVX2 alone (0.91
+//! against 0.82 of the baseline's QP time). FMA is not enabled: a fused multiply-add rounds
+//! once where the baseline rounds twice, so with it the same run would differ between machines.
+//! Without it every operation and its rounding is the baseline's, the compiler does not
+//! reassociate floating-point sums, and both versions give the same result bit for bit (the
+//! test `the_avx2_versions_are_the_baseline_bit_for_bit`; whole scenario runs compared cell by
+//! cell too).
 
 use nalgebra::{ArrayStorage, SMatrix};
 

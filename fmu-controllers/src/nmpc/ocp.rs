@@ -801,6 +801,13 @@ impl Ocp {
         }
     }
 
+    /// Both versions of the Riccati solve (the x86-64 baseline's and AVX2's) on copies of this
+    /// QP ([`Riccati::both_versions`]); `None` with Clarabel.
+    #[cfg(all(test, target_arch = "x86_64"))]
+    pub fn riccati_versions(&self) -> Option<[(riccati::Status, u32, Vec<u64>); 2]> {
+        self.structured.as_ref().map(|st| with_riccati!(st, q => q.both_versions()))
+    }
+
     /// Whether the Riccati solver tries its longer final step ([`riccati::Settings::trial_step`];
     /// on by default): the tests compare both.
     pub fn set_trial_step(&mut self, on: bool) {

@@ -59,6 +59,7 @@ fn skew(w: &Vector3<f64>) -> Matrix3<f64> {
 }
 
 impl Dynamics<NQ> for QuatModel {
+    #[inline(always)]
     fn f(&self, x: &Xq, u: &U) -> Xq {
         let (m, j) = (self.mass, self.inertia);
         let q = x.fixed_rows::<4>(ix::QUATERNION).into_owned();
@@ -83,6 +84,7 @@ impl Dynamics<NQ> for QuatModel {
         d
     }
 
+    #[inline(always)]
     fn jacobians(&self, x: &Xq, u: &U) -> (SMatrix<f64, NQ, NQ>, SMatrix<f64, NQ, NU>) {
         let (m, j) = (self.mass, self.inertia);
         let q = [x[ix::QUATERNION], x[ix::QUATERNION + 1], x[ix::QUATERNION + 2], x[ix::QUATERNION + 3]];
@@ -108,6 +110,33 @@ impl Dynamics<NQ> for QuatModel {
         a.fixed_view_mut::<3, 3>(10, 10).copy_from(&dwdw);
         b.fixed_view_mut::<3, 3>(10, 1).copy_from(&jinv);
         (a, b)
+    }
+
+    /// `a m` from the blocks of `df/dx` ([`Dynamics::jacobians`]): `xi' = v`; `v'` from `v`
+    /// (drag, diagonal) and `q`; `q'` from `q` and `Omega`; `Omega'` from `Omega`: 55 products
+    /// per column instead of 169, each entry summed in the order of the columns of `a` as the
+    /// default product does.
+    #[inline(always)]
+    fn a_times<const C: usize>(&self, a: &SMatrix<f64, NQ, NQ>, m: &SMatrix<f64, NQ, C>) -> SMatrix<f64, NQ, C> {
+        let mut out = SMatrix::<f64, NQ, C>::zeros();
+        // sum_k a[r, k] col[k] over `ks`, after `first`
+        let row = |r: usize, first: f64, ks: std::ops::Range<usize>, col: &[f64]| ks.fold(first, |acc, k| acc + a[(r, k)] * col[k]);
+        for c in 0..C {
+            let col = m.column(c);
+            let col = col.as_slice();
+            for i in 0..3 {
+                let (p, v) = (ix::POSITION + i, ix::VELOCITY + i);
+                out[(p, c)] = a[(p, v)] * col[v];
+                out[(v, c)] = row(v, a[(v, v)] * col[v], ix::QUATERNION..ix::RATES, col);
+            }
+            for r in ix::QUATERNION..ix::RATES {
+                out[(r, c)] = row(r, 0.0, ix::QUATERNION..NQ, col);
+            }
+            for r in ix::RATES..NQ {
+                out[(r, c)] = row(r, 0.0, ix::RATES..NQ, col);
+            }
+        }
+        out
     }
 }
 
@@ -181,6 +210,26 @@ mod tests {
             assert!(worst < 1e-6, "worst relative Jacobian error {worst}");
             let worst = worst_jacobian_error(|x, u| integrate::rk4(&m, x, u, 0.01), &x, &u);
             assert!(worst < 1e-6, "RK4 without normalisation: {worst}");
+        }
+    }
+
+    #[test]
+    fn the_block_product_is_the_default_one_bit_for_bit() {
+        // a_times reads only df/dx's structural blocks and sums in the default's order: at
+        // random points it equals the product over the non-zeros (`SparseCols`) exactly, and
+        // nalgebra's dense one to round-off
+        let m = model();
+        let mut seed = 5u64;
+        for _ in 0..50 {
+            let (x, u) = random_point(&mut seed);
+            let (a, _) = m.jacobians(&x, &u);
+            let mm = SMatrix::<f64, NQ, NQ>::from_fn(|_, _| test_random(&mut seed));
+            let mb = SMatrix::<f64, NQ, NU>::from_fn(|_, _| test_random(&mut seed));
+            let sparse = crate::nmpc::kernels::SparseCols::of(&a);
+            assert_eq!(m.a_times(&a, &mm), sparse.mul(&mm));
+            assert_eq!(m.a_times(&a, &mb), sparse.mul(&mb));
+            let e = (m.a_times(&a, &mm) - a * mm).amax();
+            assert!(e < 1e-14, "{e:e}");
         }
     }
 

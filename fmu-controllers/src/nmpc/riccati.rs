@@ -338,6 +338,7 @@ pub struct Riccati<const NX: usize> {
 }
 
 /// Cholesky factor (lower) of a 4x4 symmetric positive definite matrix, or `None`.
+#[inline(always)]
 fn chol4(m: &Matrix4<f64>) -> Option<Matrix4<f64>> {
     let mut l = Matrix4::zeros();
     for j in 0..NU {
@@ -362,6 +363,7 @@ fn chol4(m: &Matrix4<f64>) -> Option<Matrix4<f64>> {
 }
 
 /// Solve `L L' y = v` with the factor `l`.
+#[inline(always)]
 fn chol4_solve(l: &Matrix4<f64>, v: &Vector4<f64>) -> Vector4<f64> {
     let mut y = *v;
     for i in 0..NU {
@@ -525,6 +527,7 @@ impl<const NX: usize> Riccati<NX> {
         [cx + e - r.lo, r.hi + e - cx, e]
     }
 
+    #[inline(always)]
     fn objective(&self) -> f64 {
         let w = &self.w;
         let mut f = 0.0;
@@ -543,6 +546,7 @@ impl<const NX: usize> Riccati<NX> {
 
     /// The states of the current inputs through the linear dynamics from `x0` (a start
     /// that satisfies them: every iterate then does).
+    #[inline(always)]
     fn simulate(&mut self) {
         self.w.x[0] = self.x0;
         for j in 0..self.n {
@@ -558,6 +562,7 @@ impl<const NX: usize> Riccati<NX> {
     /// `e >= 0` takes the multiplier that makes the slack's stationarity
     /// `l1 + 2 l2 e = sum lambda` hold (an exact penalty wants about `l1` there), so that the
     /// complementarity of an inactive soft row is about `mu0` too.
+    #[inline(always)]
     fn initialise_warm(&mut self, mu0: f64) {
         let n = self.n;
         let delta = mu0.sqrt().min(1.0);
@@ -589,6 +594,7 @@ impl<const NX: usize> Riccati<NX> {
     /// [`Riccati::initialise_warm`]). Tried and dropped: without a prior, flooring the sides at
     /// the margin instead of `sqrt(mu)` (a violated side then takes the multiplier its penalty
     /// wants) lengthened the PSMC and QNMPC transients; with one, the prior decides.
+    #[inline(always)]
     fn start_soft_rows(&mut self, mu: f64) {
         let delta = mu.sqrt().min(1.0);
         for j in 0..=self.n {
@@ -618,6 +624,7 @@ impl<const NX: usize> Riccati<NX> {
     /// The cold start (when the warm one is too far from the central path): inputs at the middle of their rows (the reference where the rows allow),
     /// states simulated (dynamically feasible), slacks at the soft rows' violation, every
     /// inequality slack at least 1, multipliers 1.
+    #[inline(always)]
     fn initialise_cold(&mut self) {
         let n = self.n;
         for j in 0..n {
@@ -674,6 +681,7 @@ impl<const NX: usize> Riccati<NX> {
     }
 
     /// The complementarity `mu`: the mean of `s lambda` over the present sides.
+    #[inline(always)]
     fn mu(&self) -> f64 {
         let mut sum = 0.0;
         let mut m = 0;
@@ -692,6 +700,7 @@ impl<const NX: usize> Riccati<NX> {
 
     /// The complementarity, the primal residual and (once both are within `tol_inaccurate`;
     /// else infinite: it costs a pass over the stages) the dual residual at the current point.
+    #[inline(always)]
     fn residuals(&mut self, data_scale: f64) -> (f64, f64, f64) {
         let mu = self.mu();
         let primal = self.evaluate();
@@ -702,6 +711,7 @@ impl<const NX: usize> Riccati<NX> {
 
     /// At the current point: the cost's gradient, every inequality's residual `v(w) - s`;
     /// returns the largest residual (the primal one).
+    #[inline(always)]
     fn evaluate(&mut self) -> f64 {
         let n = self.n;
         let ni = self.inputs.len();
@@ -741,6 +751,7 @@ impl<const NX: usize> Riccati<NX> {
     }
 
     /// `A_j' v` (from the transposes [`Riccati::solve`] made).
+    #[inline(always)]
     fn a_transpose_times(&self, j: usize, v: &SVector<f64, NX>) -> SVector<f64, NX> {
         mul(&self.a_t[j], v)
     }
@@ -748,6 +759,7 @@ impl<const NX: usize> Riccati<NX> {
     /// The dual residual: with the costates chosen so that the states' stationarity holds, the
     /// largest violation of the inputs' and the slacks' stationarity, relative to the size of
     /// the gradient (at least 1).
+    #[inline(always)]
     fn dual_residual(&mut self) -> f64 {
         let n = self.n;
         let mut worst: f64 = 0.0;
@@ -780,6 +792,7 @@ impl<const NX: usize> Riccati<NX> {
 
     /// Stage Hessians and the factorisation for the current `Sigma` (the eliminated slacks'
     /// pivots kept for the solves). `false` on a non-positive pivot.
+    #[inline(always)]
     fn factor(&mut self) -> bool {
         let n = self.n;
         for j in 0..=n {
@@ -883,6 +896,7 @@ impl<const NX: usize> Riccati<NX> {
 
     /// Gradients of the LQ subproblem for the targets `t` of the complementarity (per
     /// inequality: `t_i = sigma mu - dS dLambda`), then the direction `dw`, `dd`.
+    #[inline(always)]
     fn direction(&mut self, sigma_mu: f64, corrector: bool) {
         let n = self.n;
         let side_at = self.side_at;
@@ -979,6 +993,7 @@ impl<const NX: usize> Riccati<NX> {
 
     /// Largest step in (0, 1] keeping `s + a ds` and `lambda + a dlambda` at least `(1 - tau)`
     /// of their values.
+    #[inline(always)]
     fn step_length(&self, tau: f64) -> f64 {
         let mut a: f64 = 1.0;
         let limit = |a: &mut f64, v: f64, dv: f64| {
@@ -996,6 +1011,7 @@ impl<const NX: usize> Riccati<NX> {
     }
 
     /// `mu` after a step of `alpha` along the current direction (the predictor's estimate).
+    #[inline(always)]
     fn mu_after(&self, alpha: f64) -> f64 {
         let mut sum = 0.0;
         let mut m = 0usize;
@@ -1012,6 +1028,7 @@ impl<const NX: usize> Riccati<NX> {
         }
     }
 
+    #[inline(always)]
     fn take_step(&mut self, alpha: f64) {
         for j in 0..=self.n {
             self.w.x[j] += self.dw.x[j] * alpha;
@@ -1030,8 +1047,46 @@ impl<const NX: usize> Riccati<NX> {
         }
     }
 
-    /// Solve the QP with the current data.
+    /// Solve the QP with the current data: on a CPU with AVX2 the iteration compiled for it
+    /// ([`super::kernels`] says why and why the result is the same bit for bit), else for the
+    /// x86-64 baseline.
     pub fn solve(&mut self) -> Info {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: `solve_avx2` needs AVX2, which this CPU has (checked just above)
+            return unsafe { self.solve_avx2() };
+        }
+        self.solve_baseline()
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    pub(crate) fn solve_avx2(&mut self) -> Info {
+        self.solve_baseline()
+    }
+
+    /// Both versions of [`Riccati::solve`] on copies of this solver: per version its status,
+    /// iterations and the bits of the end point's every entry (states, inputs, slacks, every
+    /// side's slack and multiplier) and of `mu`, the residuals and the objective.
+    #[cfg(all(test, target_arch = "x86_64"))]
+    pub(crate) fn both_versions(&self) -> [(Status, u32, Vec<u64>); 2] {
+        let bits = |r: &Riccati<NX>, i: Info| {
+            let w = &r.w;
+            let entries = w.x.iter().flat_map(|x| x.iter()).chain(w.u.iter().flat_map(|u| u.iter())).chain(&w.e).chain(&r.d.s).chain(&r.d.l);
+            (i.status, i.iterations, entries.chain(&[i.mu, i.primal, i.dual, i.objective]).map(|v| v.to_bits()).collect())
+        };
+        let (mut base, mut avx2) = (self.clone(), self.clone());
+        assert!(std::arch::is_x86_feature_detected!("avx2"), "the AVX2 version needs a CPU with AVX2");
+        let ib = base.solve_baseline();
+        // SAFETY: this CPU has AVX2 (asserted above)
+        let ia = unsafe { avx2.solve_avx2() };
+        [bits(&base, ib), bits(&avx2, ia)]
+    }
+
+    /// The iteration, inlined with everything it calls per iteration into both versions of
+    /// [`Riccati::solve`].
+    #[inline(always)]
+    pub(crate) fn solve_baseline(&mut self) -> Info {
         let mut info = Info { status: Status::MaxIterations, iterations: 0, objective: f64::NAN, mu: f64::NAN, primal: f64::NAN, dual: f64::NAN };
         if self.inputs.iter().any(|r| r.lo > r.hi || r.lo.is_nan() || r.hi.is_nan())
             || self.soft.iter().flatten().any(|r| r.lo.is_nan() || r.hi.is_nan() || r.lo == f64::INFINITY)

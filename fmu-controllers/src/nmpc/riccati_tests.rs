@@ -272,6 +272,63 @@ fn on_the_helix<T>(seconds: f64, each: impl Fn(&str, &Nmpc) -> Option<T>) -> [(&
     })
 }
 
+/// The QPs of `seconds` of three closed loops: NMPC and PSMC on the helix ([`on_the_helix`]),
+/// the quaternion NMPC flying the figure eight past its obstacles from 0.8 m off.
+fn closed_loop_qps(seconds: f64) -> Vec<(&'static str, Vec<Ocp>)> {
+    let mut flights: Vec<(&str, Vec<Ocp>)> = on_the_helix(seconds, |_, c| c.engine.last_ocp().cloned()).into_iter().collect();
+    let mut q = qnmpc::Qnmpc::new(qnmpc::tests::default_settings()).unwrap();
+    let eight = Trajectory::new(Shape::Eight);
+    let init =
+        fmu_plant::plant::Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() };
+    let qps = std::cell::RefCell::new(Vec::new());
+    fly(&mut q, &eight, &init, seconds, true, &|c: &qnmpc::Qnmpc, _, _| {
+        qps.borrow_mut().extend(c.engine.last_ocp().cloned());
+        [0.0; 6]
+    });
+    flights.push(("qnmpc", qps.into_inner()));
+    flights
+}
+
+/// The QP solve and the RK4 step compiled for AVX2 (what runs on a CPU that has it) give the
+/// x86-64 baseline's result bit for bit: every entry of the end point, the multipliers, the
+/// residuals and the iteration count on the closed-loop QPs of all three controllers, and the
+/// step and its Jacobians at random points of both prediction models. On a CPU without AVX2
+/// only the baseline runs and there is nothing to compare.
+#[test]
+#[cfg(target_arch = "x86_64")]
+fn the_avx2_versions_are_the_baseline_bit_for_bit() {
+    if !std::arch::is_x86_feature_detected!("avx2") {
+        eprintln!("this CPU has no AVX2: only the baseline versions run here");
+        return;
+    }
+    for (label, qps) in closed_loop_qps(2.0) {
+        let mut iterations = 0;
+        for (k, q) in qps.iter().enumerate() {
+            let [base, avx2] = q.riccati_versions().expect("the Riccati backend");
+            assert_eq!(base, avx2, "{label} QP {k}");
+            iterations += base.1;
+        }
+        println!("{label}: {} QPs, {iterations} iterations, bit for bit", qps.len());
+        assert!(qps.len() == 201 && iterations > 400, "{label}: {} QPs, {iterations} iterations", qps.len());
+    }
+    fn same_step<const N: usize, M: integrate::Dynamics<N>>(m: &M, x: &nalgebra::SVector<f64, N>, u: &U) {
+        // SAFETY: this CPU has AVX2 (checked above)
+        let (a, b) = (integrate::rk4_baseline(m, x, u, 0.01), unsafe { integrate::rk4_avx2(m, x, u, 0.01) });
+        let bits = |s: &integrate::Step<N>| s.0.iter().chain(s.1.iter()).chain(s.2.iter()).map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&a), bits(&b));
+    }
+    let (euler, quat) = (thesis_model(), qnmpc::tests::default_settings().model);
+    let mut seed = 11u64;
+    for _ in 0..100 {
+        let u = U::from_fn(|i, _| if i == 0 { 5.0 } else { 0.0 } + integrate::test_random(&mut seed));
+        same_step(&euler, &X::from_fn(|_, _| 2.0 * integrate::test_random(&mut seed)), &u);
+        let mut xq = quat_model::Xq::from_fn(|_, _| 2.0 * integrate::test_random(&mut seed));
+        let q = xq.fixed_rows::<4>(quat_model::ix::QUATERNION).normalize();
+        xq.fixed_rows_mut::<4>(quat_model::ix::QUATERNION).copy_from(&q);
+        same_step(&quat, &xq, &u);
+    }
+}
+
 /// The warm start (the linearisation point's inputs, centred on a small complementarity) with
 /// the trial step and the previous multipliers: on the steady part of a closed loop most QPs end
 /// in 1 iteration (measured: median 1 and p90 4 for NMPC and PSMC), where the cold start needed about 8
@@ -334,18 +391,7 @@ fn the_trial_step_only_ends_the_iteration_earlier() {
 /// see `cross_check`). Priors that do not fit the layout are ignored.
 #[test]
 fn the_previous_multipliers_shorten_the_transients() {
-    let mut flights: Vec<(&str, Vec<Ocp>)> = on_the_helix(4.0, |_, c| c.engine.last_ocp().cloned()).into_iter().collect();
-    let mut q = qnmpc::Qnmpc::new(qnmpc::QnmpcSettings { ..qnmpc::tests::default_settings() }).unwrap();
-    let eight = Trajectory::new(Shape::Eight);
-    let init =
-        fmu_plant::plant::Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() };
-    let qps = std::cell::RefCell::new(Vec::new());
-    fly(&mut q, &eight, &init, 4.0, true, &|c: &qnmpc::Qnmpc, _, _| {
-        qps.borrow_mut().extend(c.engine.last_ocp().cloned());
-        [0.0; 6]
-    });
-    flights.push(("qnmpc", qps.into_inner()));
-    for (label, qps) in flights {
+    for (label, qps) in closed_loop_qps(4.0) {
         // priors that do not fit (the wrong length, a negative or NaN entry) are no prior
         let mut none = qps[10].clone();
         none.set_prior_multipliers(&[], false);
