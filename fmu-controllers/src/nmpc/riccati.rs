@@ -42,18 +42,25 @@
 //! **Start.** From the linearisation point's inputs (in real-time iteration the previous
 //! solution shifted, which the FMU state holds), centred on a small complementarity `mu0`
 //! (1e-4 by default; the controllers set their own: 1e-6 for the tracking NMPC and the
-//! quaternion NMPC, 1e-5 for PSMC, measured in their scenarios). When the first predictor
-//! step is shorter than `restart_step` the start was too far from the central path (a
-//! transient, a new reference): the iteration starts again from the same inputs centred on
-//! `mu0_retry` (1e-2), and after a second short step from the cold start (slacks and
-//! multipliers of order one); each start it dropped counts as an iteration.
+//! quaternion NMPC, 1e-5 for PSMC, measured in their scenarios). When one of its first two
+//! predictor steps is shorter than `restart_step` the start was too far from the central path
+//! (a transient, a new reference, a row becoming active): the iteration starts again from the
+//! same inputs centred on `mu0_retry` (1e-1), and after a short first step from there from the
+//! cold start (slacks and multipliers of order one); each start it dropped counts as an
+//! iteration. The second step is checked too because a row that becomes active can let the
+//! first one through and stop the next: passing an obstacle, the quaternion NMPC's first
+//! predictor step went 0.06 of the way, its second 0.001, and the complementarity rose from
+//! 1e-6 to 2e-2 before 16 more iterations; restarted, it ends in about 6 (measured on whole
+//! scenario runs, QP iterations per step at p99 / max: ch4-qnmpc 13 / 19 against 17 / 20, the
+//! NMPC on the Euler plant 9 / 18 against 14 / 29, on the line 8 / 9 against 9 / 14; means
+//! 3.62 against 3.85, 1.95 and 1.25 unchanged; `mu0_retry` 1e-2 gave 15 / 19 on ch4-qnmpc).
 //! The warm start also takes the multipliers of the plan's QP ([`Riccati::set_prior`]; the
 //! plan keeps them and shifts them with itself): a side that was active starts at
 //! `max(v, mu0 / lambda_prior)` with the multiplier `mu0 / s`, i.e. near its old multiplier, and
 //! a soft row's violated side likewise. Without them an active rotor row started with the
 //! multiplier `sqrt(mu0)` where it needs hundreds, and its first steps were short (measured on
-//! closed-loop QPs: 1093 against 1180 iterations for NMPC, 1691 against 2163 for PSMC, 1521
-//! against 1969 for the quaternion NMPC; the default loop's PSMC 4.5 against 6.3 per step).
+//! closed-loop QPs: 1166 against 1245 iterations for NMPC, 1562 against 2225 for PSMC, 1576
+//! against 1959 for the quaternion NMPC; the default loop's PSMC 4.5 against 6.3 per step).
 //! Nothing else of an earlier solve is kept in the solver, and the plan with its multipliers
 //! is the FMU state, so a restored FMU state solves alike, bit for bit.
 //!
@@ -127,14 +134,17 @@ pub struct Settings {
     /// (from 1e-2, three with the 0.99 steps alone; measured on the bench-mpc scenarios). The
     /// controllers choose theirs through [`super::ocp::Layout::warm_mu0`].
     pub mu0: f64,
-    /// The complementarity of the second warm start, tried when the first one's predictor
-    /// step is short (default 1e-2; not tried unless above `mu0`): in a transient the plan's
-    /// inputs are still a good start, only further from the central path.
+    /// The complementarity of the second warm start, tried when one of the first one's
+    /// checked predictor steps is short (default 1e-1; not tried unless above `mu0`): in a
+    /// transient the plan's inputs are still a good start, only further from the central path.
     pub mu0_retry: f64,
-    /// A warm start is dropped when its first predictor step is shorter than this (default
+    /// A warm start is dropped when a checked predictor step is shorter than this (default
     /// 0.05): the start was too far from the central path. After the warm ones the iteration
     /// starts again from the cold start.
     pub restart_step: f64,
+    /// How many of the first warm start's predictor steps are checked against `restart_step`
+    /// (default 2; the second warm start's first one is; see the module's docs).
+    pub restart_checks: u32,
     /// Solved needs the complementarity below `mu_ratio tol` (default 0.03; not below 1e-8
     /// unless `tol` is, see `MU_FLOOR`): the barrier's
     /// pull on weakly penalised inputs (the late stages' thrust) is about `mu / (s H_uu)`, and
@@ -149,7 +159,17 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { max_iter: 50, tol: 1e-7, tol_inaccurate: 1e-5, mu0: 1e-4, mu0_retry: 1e-2, restart_step: 0.05, mu_ratio: 0.03, trial_step: true }
+        Settings {
+            max_iter: 50,
+            tol: 1e-7,
+            tol_inaccurate: 1e-5,
+            mu0: 1e-4,
+            mu0_retry: 1e-1,
+            restart_step: 0.05,
+            restart_checks: 2,
+            mu_ratio: 0.03,
+            trial_step: true,
+        }
     }
 }
 
@@ -1103,7 +1123,8 @@ impl<const NX: usize> Riccati<NX> {
             a.transpose_to(at);
         }
         self.initialise_warm(self.settings.mu0);
-        let mut warm = true;
+        // the current start's predictor steps still to check against `restart_step`
+        let mut checks = self.settings.restart_checks;
         // the warm starts still to try after the first (the retry only above mu0)
         let mut retry = self.settings.mu0_retry > self.settings.mu0;
         let data_scale = 1.0 + self.inputs.iter().flat_map(|r| [r.lo, r.hi]).filter(|v| v.is_finite()).fold(0.0, |a: f64, v| a.max(v.abs()));
@@ -1134,20 +1155,21 @@ impl<const NX: usize> Riccati<NX> {
             // predictor
             self.direction(0.0, false);
             let alpha_aff = self.step_length(1.0);
-            if warm && alpha_aff < self.settings.restart_step {
-                // the warm start is far from the central path: the second warm start, then
-                // the cold one
+            if checks > 0 && alpha_aff < self.settings.restart_step {
+                // the warm start is far from the central path: the second warm start (its
+                // first step checked), then the cold one
                 if retry {
                     retry = false;
+                    checks = 1;
                     self.initialise_warm(self.settings.mu0_retry);
                 } else {
-                    warm = false;
+                    checks = 0;
                     self.initialise_cold();
                 }
                 info.iterations = it + 1;
                 continue;
             }
-            warm = false;
+            checks = checks.saturating_sub(1);
             let mu_aff = self.mu_after(alpha_aff);
             let sigma = if mu > 0.0 { (mu_aff / mu).clamp(0.0, 1.0).powi(3) } else { 0.0 };
             // Mehrotra's correction uses the full affine step's products

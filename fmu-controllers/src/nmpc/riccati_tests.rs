@@ -354,8 +354,8 @@ fn the_warm_start_solves_steady_qps_in_few_iterations() {
 /// The trial step (to the fraction `1 - 1e-8` of the boundary, kept when it ends the solve)
 /// changes nothing but where the iteration stops: on the QPs of a closed loop every solve with
 /// it takes at most as many iterations as without, and on the steady part (after 3 s) fewer
-/// (measured: NMPC 305 against 402 iterations for 201 QPs, PSMC 273 against 603); both
-/// solutions meet the tolerance and agree to 1e-3 relative (measured 5.1e-4 and 2.8e-5: the
+/// (measured: NMPC 201 against 402 iterations for 201 QPs, PSMC 201 against 433); both
+/// solutions meet the tolerance and agree to 1e-3 relative (measured 3.2e-4 and 1.1e-5: the
 /// QPs are flat, see `cross_check`).
 #[test]
 fn the_trial_step_only_ends_the_iteration_earlier() {
@@ -386,8 +386,8 @@ fn the_trial_step_only_ends_the_iteration_earlier() {
 /// The previous solve's multipliers (the plan keeps them, shifted with it) as the warm start's:
 /// on the QPs of a closed loop from an offset start and of the quaternion NMPC passing its
 /// obstacles, the solves with them take fewer iterations than the same QPs without (measured:
-/// NMPC 1093 against 1180 over 401 QPs, PSMC 1691 against 2163, quaternion NMPC 1521 against
-/// 1969), and both solutions meet the tolerance and agree to 1e-3 relative (the QPs are flat,
+/// NMPC 1166 against 1245 over 401 QPs, PSMC 1562 against 2225, quaternion NMPC 1576 against
+/// 1959), and both solutions meet the tolerance and agree to 1e-3 relative (the QPs are flat,
 /// see `cross_check`). Priors that do not fit the layout are ignored.
 #[test]
 fn the_previous_multipliers_shorten_the_transients() {
