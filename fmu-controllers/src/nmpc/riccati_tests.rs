@@ -165,10 +165,12 @@ fn an_infeasible_hard_row_is_infeasible_and_soft_rows_give_slack() {
 ///   of the last stages moves the objective by 1e-12 relative for 2e-4 N), and our stopping
 ///   rule measures the stationarity against the gradient's size (about 1e5 here).
 /// - The same QP solved again, ours at `tight` and Clarabel at 1e-14, each at a looser
-///   tolerance (ten or a hundred times; Clarabel 1e-13, 1e-12) on at most 2% of the QPs where it
-///   does not end solved there: the whole plan agrees to 1e-6 relative on the median
-///   QP to 1e-8 and on at least 95% of them, and on every QP to 5e-5. The rest sit on the flat
-///   inputs: there Clarabel's own solutions at 1e-12 and 1e-14 differ by up to 3.1e-5.
+///   tolerance (ten or a hundred times; Clarabel 1e-13, 1e-12) where it does not end solved
+///   there (at most a tenth of the QPs): the whole plan agrees to 1e-6 relative on every QP,
+///   and on the median one to 1e-8. The flat inputs need the tight tolerance: at 1e-12 the
+///   barrier's remaining pull on them left 5 of the NMPC's 201 plans and 7 of the quaternion
+///   NMPC's up to 3.4e-6 away (and Clarabel's own solutions at 1e-12 and 1e-14 differ by up to
+///   3.1e-5), at 1e-13 none beyond 4.8e-7.
 fn cross_check<C: Controller, const N: usize>(
     label: &str,
     c: &mut C,
@@ -200,8 +202,8 @@ fn cross_check<C: Controller, const N: usize>(
             *w = (w.0.max(e_u), w.1.max(e_f), w.2.max(relative(&ocp.z, &reference)), w.3 + 1);
 
             // either solver at the tightest of three tolerances at which it ends solved: both
-            // work at double precision's edge here, where an occasional QP ends almost solved
-            // or at the iteration limit (counted: at most 2% may need the looser ones)
+            // work at double precision's edge here, where some QPs end almost solved or at the
+            // iteration limit (counted: at most a tenth may need the looser ones)
             let (clarabel_looser, (status, reference)) = [1e-14, 1e-13, 1e-12]
                 .into_iter()
                 .map(|t| ocp.clarabel_reference(t))
@@ -233,27 +235,40 @@ fn cross_check<C: Controller, const N: usize>(
         d.len()
     );
     assert!(
-        median <= 1e-8 && 100 * within >= 95 * d.len() && largest <= 5e-5 && 50 * looser <= d.len(),
+        median <= 1e-8 && largest <= 1e-6 && 10 * looser <= d.len(),
         "{label} at {tight:e}: median {median:.1e}, within 1e-6 on {within} of {}, largest {largest:.1e}, at a looser tolerance {looser}",
         d.len()
     );
 }
 
+/// [`cross_check`] on five closed loops of 201 QPs: NMPC and PSMC on the helix from 0.5 m off
+/// and on the line from rest, the quaternion NMPC flying the figure eight past its obstacles.
+/// Measured, the whole plans at the tight tolerances: largest differences 3.6e-7 (NMPC helix),
+/// 9.1e-8 (NMPC line), 4.7e-8 and 7.4e-8 (PSMC), 5.9e-7 (quaternion NMPC); PSMC needs the
+/// looser 1e-10 on 17 QPs of each flight.
 #[test]
 fn the_qps_of_every_predictive_controller_equal_clarabel() {
     let helix = Trajectory::new(Shape::Helix);
     let start = at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0);
-    // the tight tolerances: the smallest each solves (PSMC's dual residual has a round-off floor
-    // near 1e-11 relative with its weights up to 71²: at 1e-11, 20 of 201 QPs do not end solved)
+    // the tight tolerances: small enough for the flat inputs, not below what each solves (PSMC's
+    // dual residual has a round-off floor near 1e-11 relative with its weights up to 71²: at
+    // 1e-11, 16 of 201 QPs end solved only at 1e-10; at 1e-12, 37 do not end solved)
     let mut nmpc = Nmpc::new(NmpcSettings { qp_tol: 1e-8, ..settings(Mode::Rti) }).unwrap();
-    cross_check("nmpc helix", &mut nmpc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0, 1e-12);
+    cross_check("nmpc helix", &mut nmpc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0, 1e-13);
     let mut psmc = Nmpc::new(NmpcSettings { qp_tol: 1e-8, ..psmc_settings(Mode::Rti) }).unwrap();
-    cross_check("psmc helix", &mut psmc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0, 1e-10);
+    cross_check("psmc helix", &mut psmc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0, 1e-11);
     let mut q = qnmpc::Qnmpc::new(qnmpc::QnmpcSettings { qp_tol: 1e-8, ..qnmpc::tests::default_settings() }).unwrap();
     let eight = Trajectory::new(Shape::Eight);
     let init =
         fmu_plant::plant::Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() };
-    cross_check("qnmpc obstacles", &mut q, |c: &qnmpc::Qnmpc| (&c.engine, c.stats.solve.qp_status), &eight, &init, 2.0, 1e-12);
+    cross_check("qnmpc obstacles", &mut q, |c: &qnmpc::Qnmpc| (&c.engine, c.stats.solve.qp_status), &eight, &init, 2.0, 1e-13);
+    // the line from rest (ch3-compare-line, the chapter-4 lines)
+    let line = Trajectory::new(Shape::Line);
+    let rest = at_rest(Vector3::zeros(), 0.0);
+    let mut nmpc = Nmpc::new(NmpcSettings { qp_tol: 1e-8, ..settings(Mode::Rti) }).unwrap();
+    cross_check("nmpc line", &mut nmpc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &line, &rest, 2.0, 1e-13);
+    let mut psmc = Nmpc::new(NmpcSettings { qp_tol: 1e-8, ..psmc_settings(Mode::Rti) }).unwrap();
+    cross_check("psmc line", &mut psmc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &line, &rest, 2.0, 1e-11);
 }
 
 /// NMPC and PSMC (the RTI test settings) flying the helix from 0.5 m off, at rest, for
