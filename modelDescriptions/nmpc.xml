@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{6460add0-000f-5e71-96b3-ff715b83c5ee}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{20595578-d528-595e-beab-4ab4588f8db3}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="nmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -279,155 +279,159 @@
       <Integer min="1" max="1000" start="50"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="qp_tol" valueReference="62" description="QP solver tolerance (relative): primal and dual residuals; the complementarity to a 30th of it with the Riccati solver (not below 1e-8), with Clarabel the duality gap to it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="1e-12" max="0.01" start="1e-6"/>
+    <ScalarVariable name="qp_time_limit" valueReference="62" description="Wall-time budget per QP, both solvers; 0 = none (the default). A QP that runs out of it ends almost solved or with qp_status 7; with a budget the results depend on the machine&apos;s speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="10.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="qp_solver" valueReference="63" description="QP solver: 0 = the stage-structured interior-point method with a Riccati recursion (ours), 1 = Clarabel (the reference)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="qp_tol" valueReference="63" description="QP solver tolerance (relative): primal and dual residuals; the complementarity to a 30th of it with the Riccati solver (not below 1e-8), with Clarabel the duality gap to it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="1e-12" max="0.01" start="1e-6"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="solve_time" valueReference="64" description="Wall time of the last solve (references, linearisation and all its QPs)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="qp_solver" valueReference="64" description="QP solver: 0 = the stage-structured interior-point method with a Riccati recursion (ours), 1 = Clarabel (the reference)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="qp_time" valueReference="65" description="Of solve_time, the time inside the QP solver" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="solve_time" valueReference="65" description="Wall time of the last solve (references, linearisation and all its QPs)" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="qp_iterations" valueReference="66" description="QP solver iterations of the last solve" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="qp_time" valueReference="66" description="Of solve_time, the time inside the QP solver" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="sqp_iterations" valueReference="67" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="qp_iterations" valueReference="67" description="QP solver iterations of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="status" valueReference="68" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="sqp_iterations" valueReference="68" description="QPs of the last solve" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="qp_status" valueReference="69" description="How the last QP ended: 0 solved, 1 almost solved, 2 iteration limit, 3 infeasible, 4 numerical error, 5 invalid data, 6 forced (tests)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="status" valueReference="69" description="0 solved, 1 reduced accuracy or SQP limit, 2 QP failed: shifted previous plan, 3 QP failed: hover" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="cost" valueReference="70" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="failures" valueReference="71" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="qp_status" valueReference="70" description="How the last QP ended: 0 solved, 1 almost solved, 2 iteration limit, 3 infeasible, 4 numerical error, 5 invalid data, 6 forced (tests), 7 time budget" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="cost" valueReference="71" description="QP objective of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="integrator" valueReference="72" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="failures" valueReference="72" description="Failed solves so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="state_set" valueReference="73" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="integrator" valueReference="73" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="slack_l1" valueReference="74" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1000.0"/>
+    <ScalarVariable name="state_set" valueReference="74" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="slack_l2" valueReference="75" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10000.0"/>
+    <ScalarVariable name="slack_l1" valueReference="75" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="slack" valueReference="76" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="slack_l2" valueReference="76" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="pred_x" valueReference="77" description="Predicted state one step ahead, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="slack" valueReference="77" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="pred_y" valueReference="78" description="Predicted state one step ahead, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_x" valueReference="78" description="Predicted state one step ahead, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="pred_z" valueReference="79" description="Predicted state one step ahead, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_y" valueReference="79" description="Predicted state one step ahead, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="pred_phi" valueReference="80" description="Predicted state one step ahead, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="pred_z" valueReference="80" description="Predicted state one step ahead, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="pred_theta" valueReference="81" description="Predicted state one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_phi" valueReference="81" description="Predicted state one step ahead, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="pred_psi" valueReference="82" description="Predicted state one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pred_theta" valueReference="82" description="Predicted state one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="q_x" valueReference="83" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="150.0"/>
+    <ScalarVariable name="pred_psi" valueReference="83" description="Predicted state one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="q_y" valueReference="84" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_x" valueReference="84" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="q_z" valueReference="85" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="100.0"/>
+    <ScalarVariable name="q_y" valueReference="85" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="q_vx" valueReference="86" description="State weight Q, x&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="19.0"/>
+    <ScalarVariable name="q_z" valueReference="86" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="q_vy" valueReference="87" description="State weight Q, y&apos;" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_vx" valueReference="87" description="State weight Q, x&apos;" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="19.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="q_vz" valueReference="88" description="State weight Q, z&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="10.0"/>
+    <ScalarVariable name="q_vy" valueReference="88" description="State weight Q, y&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="19.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="q_phi" valueReference="89" description="State weight Q, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad2" min="0.0" start="1.0"/>
+    <ScalarVariable name="q_vz" valueReference="89" description="State weight Q, z&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="q_theta" valueReference="90" description="State weight Q, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad2" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_phi" valueReference="90" description="State weight Q, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad2" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="q_psi" valueReference="91" description="State weight Q, yaw" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_theta" valueReference="91" description="State weight Q, pitch" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="q_phi_dot" valueReference="92" description="State weight Q, phi&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_psi" valueReference="92" description="State weight Q, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="q_theta_dot" valueReference="93" description="State weight Q, theta&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.2"/>
+    <ScalarVariable name="q_phi_dot" valueReference="93" description="State weight Q, phi&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="q_psi_dot" valueReference="94" description="State weight Q, psi&apos;" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_theta_dot" valueReference="94" description="State weight Q, theta&apos;" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="terminal" valueReference="95" description="Terminal weight H = terminal Q" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10.0"/>
+    <ScalarVariable name="q_psi_dot" valueReference="95" description="State weight Q, psi&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="r_T" valueReference="96" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/N2" min="0.0" start="0.0001"/>
+    <ScalarVariable name="terminal" valueReference="96" description="Terminal weight H = terminal Q" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="r_tau_x" valueReference="97" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
+    <ScalarVariable name="r_T" valueReference="97" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="r_tau_y" valueReference="98" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_x" valueReference="98" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="r_tau_z" valueReference="99" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="r_tau_y" valueReference="99" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="r_tau_z" valueReference="100" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
     </ScalarVariable>
   </ModelVariables>
@@ -450,7 +454,6 @@
       <Unknown index="55" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="56" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="57" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="65" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="66" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="67" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="68" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
@@ -458,47 +461,48 @@
       <Unknown index="70" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="71" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="72" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="77" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="73" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="78" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="79" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="80" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="81" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="82" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="83" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="84" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 73 74 75 76 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -119,6 +119,7 @@ pub fn settings(v: &Values, s: &ShellSettings) -> Result<QnmpcSettings, ModelErr
         sqp_max_iter: v.int(SQP_MAX_ITER) as usize,
         sqp_tol: v.real(SQP_TOL),
         max_qp_iter: v.int(QP_MAX_ITER) as u32,
+        qp_time_limit: v.real(QP_TIME_LIMIT),
         qp_solver: crate::nmpc_fmus::qp_solver(v),
         qp_tol: v.real(QP_TOL),
         kp: Vector3::from(v.reals::<3>(KP_X)),

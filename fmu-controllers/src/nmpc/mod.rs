@@ -107,6 +107,8 @@ pub struct NmpcSettings {
     /// PSMC: linear penalty of the terminal band's slack (no quadratic term, MODEL.md §7.3).
     pub band_l1: f64,
     pub max_qp_iter: u32,
+    /// Wall-time budget per QP in seconds (the FMUs' `qp_time_limit`; 0: none).
+    pub qp_time_limit: f64,
     /// Which QP solver (the FMUs' `qp_solver`) and its tolerance (`qp_tol`).
     pub qp_solver: QpSolver,
     pub qp_tol: f64,
@@ -192,6 +194,7 @@ impl NmpcSettings {
             inputs,
             soft,
             max_qp_iter: self.max_qp_iter,
+            qp_time_limit: self.qp_time_limit,
             qp_tol: self.qp_tol,
             warm_mu0: match self.cost {
                 Cost::Tracking => WARM_MU0_TRACKING,

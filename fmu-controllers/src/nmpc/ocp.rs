@@ -78,6 +78,9 @@ pub struct Layout {
     pub inputs: Vec<InputRow>,
     pub soft: Vec<SoftRow>,
     pub max_qp_iter: u32,
+    /// Wall-time budget per QP in seconds, both backends (0: none, the default; a budget makes
+    /// the result depend on the machine's speed).
+    pub qp_time_limit: f64,
     /// The QP solver's tolerance (both backends: complementarity, primal and dual residuals).
     pub qp_tol: f64,
     /// The Riccati solver's warm-start complementarity ([`riccati::Settings::mu0`]): the
@@ -103,6 +106,8 @@ pub enum QpStatus {
     InvalidData = 5,
     /// A failure forced by a test of the fallback.
     Forced = 6,
+    /// The time budget (`qp_time_limit`) ran out first.
+    MaxTime = 7,
 }
 
 impl QpStatus {
@@ -221,7 +226,8 @@ fn clarabel_status(s: SolverStatus) -> QpStatus {
     match s {
         SolverStatus::Solved => QpStatus::Solved,
         SolverStatus::AlmostSolved => QpStatus::Inaccurate,
-        SolverStatus::MaxIterations | SolverStatus::MaxTime => QpStatus::MaxIterations,
+        SolverStatus::MaxIterations => QpStatus::MaxIterations,
+        SolverStatus::MaxTime => QpStatus::MaxTime,
         SolverStatus::PrimalInfeasible | SolverStatus::AlmostPrimalInfeasible | SolverStatus::DualInfeasible | SolverStatus::AlmostDualInfeasible => {
             QpStatus::Infeasible
         }
@@ -229,11 +235,22 @@ fn clarabel_status(s: SolverStatus) -> QpStatus {
     }
 }
 
+impl Layout {
+    /// The QP's time budget in seconds (infinite without one).
+    fn time_limit(&self) -> f64 {
+        if self.qp_time_limit > 0.0 {
+            self.qp_time_limit
+        } else {
+            f64::INFINITY
+        }
+    }
+}
+
 /// Clarabel's settings: presolve off (so that the data can be updated in place; the
 /// equilibration computed at the first solve is kept for the later ones), iterative refinement
 /// off (about halves the solve time here), tolerances 1e-6. Without equilibration the PSMC
 /// problem (weights up to 71² on the sliding variables) stalls with "insufficient progress".
-fn settings(max_iter: u32, tol: f64) -> DefaultSettings<f64> {
+fn settings(max_iter: u32, tol: f64, time_limit: f64) -> DefaultSettings<f64> {
     DefaultSettings {
         verbose: false,
         presolve_enable: false,
@@ -243,6 +260,7 @@ fn settings(max_iter: u32, tol: f64) -> DefaultSettings<f64> {
         tol_gap_rel: tol,
         tol_feas: tol,
         max_iter,
+        time_limit,
         ..DefaultSettings::default()
     }
 }
@@ -477,6 +495,7 @@ impl Ocp {
                 tol: layout.qp_tol,
                 tol_inaccurate: (100.0 * layout.qp_tol).max(1e-5),
                 mu0: layout.warm_mu0,
+                time_limit: layout.time_limit(),
                 ..Default::default()
             };
             let mut r = Riccati::<NX>::new(n, inputs, soft, settings)?;
@@ -716,7 +735,14 @@ impl Ocp {
             None => false,
         };
         if !ok {
-            match DefaultSolver::new(&self.p, &self.q, &self.a, &self.b, &self.cones, settings(self.layout.max_qp_iter, self.clarabel_tol)) {
+            match DefaultSolver::new(
+                &self.p,
+                &self.q,
+                &self.a,
+                &self.b,
+                &self.cones,
+                settings(self.layout.max_qp_iter, self.clarabel_tol, self.layout.time_limit()),
+            ) {
                 Ok(s) => self.solver = Some(s),
                 Err(_) => return QpStatus::InvalidData,
             }
@@ -764,6 +790,7 @@ impl Ocp {
             riccati::Status::Solved => QpStatus::Solved,
             riccati::Status::AlmostSolved => QpStatus::Inaccurate,
             riccati::Status::MaxIterations => QpStatus::MaxIterations,
+            riccati::Status::MaxTime => QpStatus::MaxTime,
             riccati::Status::Infeasible => QpStatus::Infeasible,
             riccati::Status::NumericalError => QpStatus::NumericalError,
         };
@@ -833,7 +860,7 @@ impl Ocp {
     /// status and solution (the cross-check of the tests).
     pub fn clarabel_reference(&self, tol: f64) -> (QpStatus, Vec<f64>) {
         let a = self.clarabel_a();
-        let mut s = match DefaultSolver::new(&self.p, &self.q, &a, &self.b, &self.cones, settings(self.layout.max_qp_iter.max(200), tol)) {
+        let mut s = match DefaultSolver::new(&self.p, &self.q, &a, &self.b, &self.cones, settings(self.layout.max_qp_iter.max(200), tol, f64::INFINITY)) {
             Ok(s) => s,
             Err(_) => return (QpStatus::InvalidData, vec![]),
         };

@@ -74,6 +74,8 @@ pub struct QnmpcSettings {
     /// Largest input change that ends the SQP (N, N·m).
     pub sqp_tol: f64,
     pub max_qp_iter: u32,
+    /// Wall-time budget per QP in seconds (the FMUs' `qp_time_limit`; 0: none).
+    pub qp_time_limit: f64,
     /// Which QP solver (the FMUs' `qp_solver`) and its tolerance (`qp_tol`).
     pub qp_solver: QpSolver,
     pub qp_tol: f64,
@@ -189,6 +191,7 @@ impl QnmpcSettings {
             inputs,
             soft,
             max_qp_iter: self.max_qp_iter,
+            qp_time_limit: self.qp_time_limit,
             qp_tol: self.qp_tol,
             warm_mu0: WARM_MU0,
             solver: self.qp_solver,

@@ -113,6 +113,8 @@ pub enum Status {
     /// To `tol_inaccurate`, when the iteration limit came first.
     AlmostSolved,
     MaxIterations,
+    /// The time budget ([`Settings::time_limit`]) ran out first.
+    MaxTime,
     /// Hard rows that cannot all hold.
     Infeasible,
     /// A non-positive pivot or a non-finite value.
@@ -155,6 +157,10 @@ pub struct Settings {
     /// solve (default true; see the module's docs). Without it the iteration is the same
     /// up to where the trial would have ended it.
     pub trial_step: bool,
+    /// Wall-time budget of a solve in seconds (default infinite: none), checked before each
+    /// iteration; when it runs out the solve ends like at the iteration limit, almost solved
+    /// or [`Status::MaxTime`]. A finite budget makes the result depend on the machine's speed.
+    pub time_limit: f64,
 }
 
 impl Default for Settings {
@@ -169,6 +175,7 @@ impl Default for Settings {
             restart_checks: 2,
             mu_ratio: 0.03,
             trial_step: true,
+            time_limit: f64::INFINITY,
         }
     }
 }
@@ -181,9 +188,10 @@ impl Settings {
             || !(self.mu0_retry > 0.0 && self.mu0_retry.is_finite())
             || !(0.0..=1.0).contains(&self.restart_step)
             || !(self.mu_ratio > 0.0 && self.mu_ratio <= 1.0)
+            || !(self.time_limit > 0.0)
         {
             return Err(format!(
-                "QP settings: need max_iter >= 1, 0 < tol <= tol_inaccurate, mu0 > 0, mu0_retry > 0, restart_step in [0, 1] and mu_ratio in (0, 1], got {self:?}"
+                "QP settings: need max_iter >= 1, 0 < tol <= tol_inaccurate, mu0 > 0, mu0_retry > 0, restart_step in [0, 1], mu_ratio in (0, 1] and time_limit > 0, got {self:?}"
             ));
         }
         Ok(self)
@@ -1134,6 +1142,9 @@ impl<const NX: usize> Riccati<NX> {
         let loose = self.settings.tol_inaccurate;
         // residuals (mu, primal, dual) within the complementarity's and the residuals' tolerances
         let within = |(mu, primal, dual): (f64, f64, f64), t_mu: f64, t: f64| mu <= t_mu && primal <= t * data_scale && dual <= t;
+        // the clock only with a budget (a solve without one reads no clock)
+        let started = self.settings.time_limit.is_finite().then(std::time::Instant::now);
+        let mut out_of_time = false;
         for it in 0..self.settings.max_iter {
             let (mu, primal, dual) = self.residuals(data_scale);
             info = Info { iterations: it, mu, primal, dual, ..info };
@@ -1145,6 +1156,10 @@ impl<const NX: usize> Riccati<NX> {
                 info.status = Status::Solved;
                 info.objective = self.objective();
                 return info;
+            }
+            if started.is_some_and(|t| t.elapsed().as_secs_f64() > self.settings.time_limit) {
+                out_of_time = true;
+                break;
             }
             if !self.factor() {
                 // a pivot lost to round-off near the solution: accept it when it is close
@@ -1206,6 +1221,8 @@ impl<const NX: usize> Riccati<NX> {
         info = Info { mu, primal, dual, ..info };
         info.status = if within((mu, primal, dual), loose, loose) {
             Status::AlmostSolved
+        } else if out_of_time {
+            Status::MaxTime
         } else if mu <= loose && dual <= loose && primal > loose * data_scale {
             Status::Infeasible
         } else {

@@ -34,6 +34,11 @@ fn relative(a: &[f64], b: &[f64]) -> f64 {
 /// soft bounds on roll and pitch that the start violates, a PSMC-like terminal band on a
 /// dense row, and a one-sided (obstacle-like) row.
 fn random_problem(rng: &mut Rng, solver: QpSolver) -> Ocp {
+    random_problem_with(rng, solver, 0.0)
+}
+
+/// [`random_problem`] with a time budget per QP (`qp_time_limit`, s).
+fn random_problem_with(rng: &mut Rng, solver: QpSolver, qp_time_limit: f64) -> Ocp {
     let m = thesis_model();
     let n = 20;
     let (a_pattern, b_pattern) = EulerModel::jacobian_pattern();
@@ -68,6 +73,7 @@ fn random_problem(rng: &mut Rng, solver: QpSolver) -> Ocp {
             SoftRow { c: obstacle, terminal_only: false, lower_only: true, l1: 1e4, l2: 5e3 },
         ],
         max_qp_iter: 100,
+        qp_time_limit,
         // at 1e-9 one case ended 9e-6 (relative) from Clarabel's solution: its trial step
         // met the tolerance where the 0.99 steps had stopped a hundred times past it; at 1e-10
         // and 1e-11 the largest difference is 9.8e-7 both (Clarabel's own, at 1e-12)
@@ -131,6 +137,24 @@ fn random_ocp_qps_equal_clarabel_with_active_rows() {
     );
     assert!(active_inputs > 10, "the random problems hardly bind the rotor rows ({active_inputs})");
     assert!(slack > 1e-3, "no soft row was active");
+}
+
+/// A time budget ends a solve with its own status, `MaxTime`, with either solver: 1 ns runs out
+/// before the first iteration of a random problem (15-24 iterations from its start), which
+/// without a budget solves; a controller whose QP ran out of time falls back and counts the
+/// failure.
+#[test]
+fn a_time_budget_ends_the_solve_with_its_own_status() {
+    for solver in [QpSolver::Riccati, QpSolver::Clarabel] {
+        let mut timed = random_problem_with(&mut Rng(11), solver, 1e-9);
+        assert_eq!(timed.solve(), QpStatus::MaxTime, "{solver:?}");
+        let mut free = random_problem_with(&mut Rng(11), solver, 0.0);
+        assert_eq!(free.solve(), QpStatus::Solved, "{solver:?}");
+    }
+    let mut c = Nmpc::new(NmpcSettings { qp_time_limit: 1e-9, ..settings(Mode::Rti) }).unwrap();
+    fly(&mut c, &Trajectory::new(Shape::Helix), &at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0), 0.1, true, &|_: &Nmpc, _, _| [0.0; 6]);
+    assert_eq!(c.stats.solve.qp_status, QpStatus::MaxTime as u8);
+    assert!(c.stats.solve.failures >= 10, "{} failed solves in 0.1 s", c.stats.solve.failures);
 }
 
 #[test]
