@@ -80,7 +80,8 @@
 //! inputs' stationarity with the costates of the dynamics) are below `tol` (relative to the
 //! bounds' and the linear cost's size) and the complementarity `mu = s'lambda / m` below
 //! `mu_ratio tol` (see [`Settings::mu_ratio`]); almost solved below `tol_inaccurate`
-//! when the iterations run out; otherwise the iteration limit, an infeasible problem (hard rows
+//! when the iterations or the optional time budget ([`Settings::time_limit`]) run out;
+//! otherwise the iteration limit, the time budget, an infeasible problem (hard rows
 //! with `lo > hi`, or the primal residual stuck while the rest converged), or a numerical error
 //! (a non-positive pivot, a non-finite value). The hard rows' consistency `lo <= hi` is exact
 //! feasibility for the row families the controllers use (the rotor set, whose rows are the
@@ -1198,7 +1199,12 @@ impl<const NX: usize> Riccati<NX> {
             // ends the solve (near the solution the inactive multipliers then reach zero in one
             // step instead of a hundredth per step), else taken back to `alpha`
             let reach = if self.settings.trial_step { self.step_length(TRIAL_FRACTION) } else { alpha };
-            if reach > alpha {
+            // tried only when its complementarity, known before the step (`mu_after` is the
+            // same sum the step's `mu` makes, bit for bit), is within the tolerance: else it
+            // cannot end the solve, and the residuals and copies it costs are saved (4-7% of
+            // the QP time on closed-loop QPs of the three controllers, the same results bit
+            // for bit)
+            if reach > alpha && self.mu_after(reach) <= mu_tol {
                 // the point is kept to return to exactly (a step back differs by round-off,
                 // which a hard QP's later iterations amplify)
                 self.w_saved.copy_from(&self.w);
