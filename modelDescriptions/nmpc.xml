@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{20595578-d528-595e-beab-4ab4588f8db3}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{3c9c0c4e-6c9e-5cec-9918-a65b69aba365}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="nmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -323,115 +323,139 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="integrator" valueReference="73" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="qp_check_every" valueReference="73" description="Cross-check of our QP solver (qp_solver = 0) against Clarabel on every k-th solved step&apos;s QP: the statuses, and the whole plans at tight tolerances to 1e-6 relative; 0 = off (the default). A verification mode: each check costs tens of QP solves" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="state_set" valueReference="74" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="qp_checks" valueReference="74" description="QPs cross-checked against Clarabel so far (qp_check_every)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="slack_l1" valueReference="75" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1000.0"/>
+    <ScalarVariable name="qp_check_disagreements" valueReference="75" description="Cross-checked QPs where the solvers disagree (one gives a solution and the other not, or the whole plans at tight tolerances differ by more than 1e-6 relative) and our plan is not within 1e-6 of the QP&apos;s verified solution" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="slack_l2" valueReference="76" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10000.0"/>
+    <ScalarVariable name="qp_check_overruled" valueReference="76" description="Cross-checked QPs where the solvers disagree but our plan is within 1e-6 of the QP&apos;s solution, verified as the KKT point of an active set (feasible, multipliers non-negative): Clarabel was off" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="slack" valueReference="77" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qp_check_difference" valueReference="77" description="Whole-plan difference of the last cross-checked QP solved by both, relative to the larger of 1 and the plan&apos;s largest entry (0 before any)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="pred_x" valueReference="78" description="Predicted state one step ahead, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="qp_check_largest" valueReference="78" description="Largest qp_check_difference so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="pred_y" valueReference="79" description="Predicted state one step ahead, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="integrator" valueReference="79" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="pred_z" valueReference="80" description="Predicted state one step ahead, z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="state_set" valueReference="80" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="pred_phi" valueReference="81" description="Predicted state one step ahead, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="slack_l1" valueReference="81" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="pred_theta" valueReference="82" description="Predicted state one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="slack_l2" valueReference="82" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="pred_psi" valueReference="83" description="Predicted state one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="slack" valueReference="83" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="q_x" valueReference="84" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="150.0"/>
+    <ScalarVariable name="pred_x" valueReference="84" description="Predicted state one step ahead, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="q_y" valueReference="85" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="150.0"/>
+    <ScalarVariable name="pred_y" valueReference="85" description="Predicted state one step ahead, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="q_z" valueReference="86" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="100.0"/>
+    <ScalarVariable name="pred_z" valueReference="86" description="Predicted state one step ahead, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="q_vx" valueReference="87" description="State weight Q, x&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="19.0"/>
+    <ScalarVariable name="pred_phi" valueReference="87" description="Predicted state one step ahead, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="q_vy" valueReference="88" description="State weight Q, y&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="19.0"/>
+    <ScalarVariable name="pred_theta" valueReference="88" description="Predicted state one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="q_vz" valueReference="89" description="State weight Q, z&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="10.0"/>
+    <ScalarVariable name="pred_psi" valueReference="89" description="Predicted state one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="q_phi" valueReference="90" description="State weight Q, roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad2" min="0.0" start="1.0"/>
+    <ScalarVariable name="q_x" valueReference="90" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="q_theta" valueReference="91" description="State weight Q, pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad2" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_y" valueReference="91" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="q_psi" valueReference="92" description="State weight Q, yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/rad2" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_z" valueReference="92" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="q_phi_dot" valueReference="93" description="State weight Q, phi&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_vx" valueReference="93" description="State weight Q, x&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="19.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="q_theta_dot" valueReference="94" description="State weight Q, theta&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.2"/>
+    <ScalarVariable name="q_vy" valueReference="94" description="State weight Q, y&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="19.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="q_psi_dot" valueReference="95" description="State weight Q, psi&apos;" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.2"/>
+    <ScalarVariable name="q_vz" valueReference="95" description="State weight Q, z&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="terminal" valueReference="96" description="Terminal weight H = terminal Q" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10.0"/>
+    <ScalarVariable name="q_phi" valueReference="96" description="State weight Q, roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad2" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="r_T" valueReference="97" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/N2" min="0.0" start="0.0001"/>
+    <ScalarVariable name="q_theta" valueReference="97" description="State weight Q, pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="r_tau_x" valueReference="98" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
+    <ScalarVariable name="q_psi" valueReference="98" description="State weight Q, yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="r_tau_y" valueReference="99" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
+    <ScalarVariable name="q_phi_dot" valueReference="99" description="State weight Q, phi&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="r_tau_z" valueReference="100" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_theta_dot" valueReference="100" description="State weight Q, theta&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="q_psi_dot" valueReference="101" description="State weight Q, psi&apos;" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="terminal" valueReference="102" description="Terminal weight H = terminal Q" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="r_T" valueReference="103" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0.0" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="r_tau_x" valueReference="104" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="r_tau_y" valueReference="105" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="r_tau_z" valueReference="106" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(N.m)2" min="0.0" start="0.0001"/>
     </ScalarVariable>
   </ModelVariables>
@@ -462,47 +486,57 @@
       <Unknown index="71" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="72" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="73" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="75" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="76" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="77" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="78" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="79" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="80" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="81" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="82" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="83" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="84" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="85" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="86" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="87" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="88" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="89" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="90" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

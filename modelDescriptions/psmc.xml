@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{a5b21ba8-037c-5631-a648-6c3e3094732f}" description="Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="psmc" guid="{ffa896de-bc07-5eae-82ef-f9992fd15bcd}" description="Predictive sliding-mode control (MODEL.md §7.3): the NMPC engine with the sliding variables tracking the discrete reaching law, soft terminal sliding region" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="psmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -323,219 +323,243 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="integrator" valueReference="73" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="qp_check_every" valueReference="73" description="Cross-check of our QP solver (qp_solver = 0) against Clarabel on every k-th solved step&apos;s QP: the statuses, and the whole plans at tight tolerances to 1e-6 relative; 0 = off (the default). A verification mode: each check costs tens of QP solves" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="state_set" valueReference="74" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="qp_checks" valueReference="74" description="QPs cross-checked against Clarabel so far (qp_check_every)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="slack_l1" valueReference="75" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1000.0"/>
+    <ScalarVariable name="qp_check_disagreements" valueReference="75" description="Cross-checked QPs where the solvers disagree (one gives a solution and the other not, or the whole plans at tight tolerances differ by more than 1e-6 relative) and our plan is not within 1e-6 of the QP&apos;s verified solution" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="slack_l2" valueReference="76" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10000.0"/>
+    <ScalarVariable name="qp_check_overruled" valueReference="76" description="Cross-checked QPs where the solvers disagree but our plan is within 1e-6 of the QP&apos;s solution, verified as the KKT point of an active set (feasible, multipliers non-negative): Clarabel was off" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="slack" valueReference="77" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qp_check_difference" valueReference="77" description="Whole-plan difference of the last cross-checked QP solved by both, relative to the larger of 1 and the plan&apos;s largest entry (0 before any)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="pred_x" valueReference="78" description="Predicted state one step ahead, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="qp_check_largest" valueReference="78" description="Largest qp_check_difference so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="pred_y" valueReference="79" description="Predicted state one step ahead, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="integrator" valueReference="79" description="Prediction: 0 = RK4, 1 = forward Euler" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="pred_z" valueReference="80" description="Predicted state one step ahead, z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="state_set" valueReference="80" description="Soft state set: 0 = |phi|, |theta| &lt;= 80 deg; 1 = eq. 3.46 (x, y in [-2, 2] m, phi in [-10, 10] deg, theta in [-15, 35] deg, psi in [-pi, pi])" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="pred_phi" valueReference="81" description="Predicted state one step ahead, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="slack_l1" valueReference="81" description="Linear penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="pred_theta" valueReference="82" description="Predicted state one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="slack_l2" valueReference="82" description="Quadratic penalty on the state-constraint slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="pred_psi" valueReference="83" description="Predicted state one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="slack" valueReference="83" description="Largest state-constraint slack of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="lambda_x" valueReference="84" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="71.0"/>
+    <ScalarVariable name="pred_x" valueReference="84" description="Predicted state one step ahead, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="lambda_y" valueReference="85" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="71.0"/>
+    <ScalarVariable name="pred_y" valueReference="85" description="Predicted state one step ahead, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="lambda_z" valueReference="86" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="18.5"/>
+    <ScalarVariable name="pred_z" valueReference="86" description="Predicted state one step ahead, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="lambda_phi" valueReference="87" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="10.0"/>
+    <ScalarVariable name="pred_phi" valueReference="87" description="Predicted state one step ahead, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="lambda_theta" valueReference="88" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="10.0"/>
+    <ScalarVariable name="pred_theta" valueReference="88" description="Predicted state one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="lambda_psi" valueReference="89" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="25.0"/>
+    <ScalarVariable name="pred_psi" valueReference="89" description="Predicted state one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="sigma_x" valueReference="90" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="lambda_x" valueReference="90" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="71.0"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="sigma_y" valueReference="91" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="lambda_y" valueReference="91" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="71.0"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="sigma_z" valueReference="92" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="lambda_z" valueReference="92" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="18.5"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="sigma_phi" valueReference="93" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="lambda_phi" valueReference="93" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="sigma_theta" valueReference="94" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="lambda_theta" valueReference="94" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="sigma_psi" valueReference="95" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="20.0"/>
+    <ScalarVariable name="lambda_psi" valueReference="95" description="Surface slope lambda of s = e&apos; + lambda e (DSMC&apos;s, Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="25.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="mu_x" valueReference="96" description="Reaching-law gain mu (Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="7.9"/>
+    <ScalarVariable name="sigma_x" valueReference="96" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="mu_y" valueReference="97" description="Reaching-law gain mu (Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="7.9"/>
+    <ScalarVariable name="sigma_y" valueReference="97" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="mu_z" valueReference="98" description="Reaching-law gain mu (Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="0.9"/>
+    <ScalarVariable name="sigma_z" valueReference="98" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="mu_phi" valueReference="99" description="Reaching-law gain mu (Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="1.9"/>
+    <ScalarVariable name="sigma_phi" valueReference="99" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="mu_theta" valueReference="100" description="Reaching-law gain mu (Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="1.9"/>
+    <ScalarVariable name="sigma_theta" valueReference="100" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="mu_psi" valueReference="101" description="Reaching-law gain mu (Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s2" min="0.0" start="6.9"/>
+    <ScalarVariable name="sigma_psi" valueReference="101" description="Reaching-law rate sigma (MODEL.md §7.3: 20 on every channel), yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="w_x" valueReference="102" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="0.05"/>
+    <ScalarVariable name="mu_x" valueReference="102" description="Reaching-law gain mu (Table 4.1), x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="7.9"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="w_y" valueReference="103" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="0.05"/>
+    <ScalarVariable name="mu_y" valueReference="103" description="Reaching-law gain mu (Table 4.1), y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="7.9"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="w_z" valueReference="104" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="18.5"/>
+    <ScalarVariable name="mu_z" valueReference="104" description="Reaching-law gain mu (Table 4.1), z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.9"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="w_phi" valueReference="105" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), roll" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="10.0"/>
+    <ScalarVariable name="mu_phi" valueReference="105" description="Reaching-law gain mu (Table 4.1), roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="1.9"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="w_theta" valueReference="106" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="10.0"/>
+    <ScalarVariable name="mu_theta" valueReference="106" description="Reaching-law gain mu (Table 4.1), pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="1.9"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="w_psi" valueReference="107" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), yaw" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="11.0"/>
+    <ScalarVariable name="mu_psi" valueReference="107" description="Reaching-law gain mu (Table 4.1), yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s2" min="0.0" start="6.9"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="terminal" valueReference="108" description="Terminal weight Eta = terminal Lambda" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="10.0"/>
+    <ScalarVariable name="w_x" valueReference="108" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="eta_pos" valueReference="109" description="Boundary layer eta of psign in the reaching law, position channels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0.0" start="0.05"/>
+    <ScalarVariable name="w_y" valueReference="109" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="eta_att" valueReference="110" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="0.0" start="0.05"/>
+    <ScalarVariable name="w_z" valueReference="110" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="18.5"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="r_T" valueReference="111" description="Input weight R, thrust (Table 4.1, legible part)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/N2" min="0.0" start="1.0"/>
+    <ScalarVariable name="w_phi" valueReference="111" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), roll" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="r_tau_x" valueReference="112" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
+    <ScalarVariable name="w_theta" valueReference="112" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="r_tau_y" valueReference="113" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
+    <ScalarVariable name="w_psi" valueReference="113" description="Cost weight Lambda on s_pred - s_ref (Table 4.1&apos;s PSMC &apos;lambda&apos; row), yaw" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="11.0"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="r_tau_z" valueReference="114" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="0.001"/>
+    <ScalarVariable name="terminal" valueReference="114" description="Terminal weight Eta = terminal Lambda" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="s_x" valueReference="115" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="eta_pos" valueReference="115" description="Boundary layer eta of psign in the reaching law, position channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="s_y" valueReference="116" description="Sliding variable s = e&apos; + lambda e, y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="eta_att" valueReference="116" description="Boundary layer eta, attitude channels" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="s_z" valueReference="117" description="Sliding variable s = e&apos; + lambda e, z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="r_T" valueReference="117" description="Input weight R, thrust (Table 4.1, legible part)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="s_phi" valueReference="118" description="Sliding variable s = e&apos; + lambda e, roll" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="r_tau_x" valueReference="118" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="s_theta" valueReference="119" description="Sliding variable s = e&apos; + lambda e, pitch" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="r_tau_y" valueReference="119" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="s_psi" valueReference="120" description="Sliding variable s = e&apos; + lambda e, yaw" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="r_tau_z" valueReference="120" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="s_ref_x" valueReference="121" description="Reaching-law reference of s one step ahead, x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_x" valueReference="121" description="Sliding variable s = e&apos; + lambda e, x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="s_ref_y" valueReference="122" description="Reaching-law reference of s one step ahead, y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_y" valueReference="122" description="Sliding variable s = e&apos; + lambda e, y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="s_ref_z" valueReference="123" description="Reaching-law reference of s one step ahead, z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_z" valueReference="123" description="Sliding variable s = e&apos; + lambda e, z" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="s_ref_phi" valueReference="124" description="Reaching-law reference of s one step ahead, roll" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_phi" valueReference="124" description="Sliding variable s = e&apos; + lambda e, roll" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="s_ref_theta" valueReference="125" description="Reaching-law reference of s one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_theta" valueReference="125" description="Sliding variable s = e&apos; + lambda e, pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="s_ref_psi" valueReference="126" description="Reaching-law reference of s one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="s_psi" valueReference="126" description="Sliding variable s = e&apos; + lambda e, yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="s_ref_x" valueReference="127" description="Reaching-law reference of s one step ahead, x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="s_ref_y" valueReference="128" description="Reaching-law reference of s one step ahead, y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="s_ref_z" valueReference="129" description="Reaching-law reference of s one step ahead, z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="s_ref_phi" valueReference="130" description="Reaching-law reference of s one step ahead, roll" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="s_ref_theta" valueReference="131" description="Reaching-law reference of s one step ahead, pitch" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="s_ref_psi" valueReference="132" description="Reaching-law reference of s one step ahead, yaw" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -566,71 +590,81 @@
       <Unknown index="71" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="72" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="73" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="75" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="76" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="77" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="78" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="79" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="80" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="81" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="82" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="83" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="84" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="116" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="117" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="118" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="119" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="120" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="121" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="85" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="86" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="87" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="88" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="89" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="90" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="122" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="123" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="124" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="125" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="126" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="127" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="128" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="129" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="130" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="131" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="132" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="133" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

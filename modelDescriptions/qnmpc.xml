@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{08067e1c-e5db-58bd-89db-64784877e2d7}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{51b9cab2-4d28-52ff-bc99-0d946fca4ccc}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="qnmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -325,363 +325,387 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="kp_x" valueReference="73" description="Outer PD position gain K_p (eq. 4.28), x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="3.0"/>
+    <ScalarVariable name="qp_check_every" valueReference="73" description="Cross-check of our QP solver (qp_solver = 0) against Clarabel on every k-th solved step&apos;s QP: the statuses, and the whole plans at tight tolerances to 1e-6 relative; 0 = off (the default). A verification mode: each check costs tens of QP solves" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="kp_y" valueReference="74" description="Outer PD position gain K_p (eq. 4.28), y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="3.0"/>
+    <ScalarVariable name="qp_checks" valueReference="74" description="QPs cross-checked against Clarabel so far (qp_check_every)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="kp_z" valueReference="75" description="Outer PD position gain K_p (eq. 4.28), z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s2" min="0.0" start="5.0"/>
+    <ScalarVariable name="qp_check_disagreements" valueReference="75" description="Cross-checked QPs where the solvers disagree (one gives a solution and the other not, or the whole plans at tight tolerances differ by more than 1e-6 relative) and our plan is not within 1e-6 of the QP&apos;s verified solution" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="kd_x" valueReference="76" description="Outer PD velocity gain K_d, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="0.3"/>
+    <ScalarVariable name="qp_check_overruled" valueReference="76" description="Cross-checked QPs where the solvers disagree but our plan is within 1e-6 of the QP&apos;s solution, verified as the KKT point of an active set (feasible, multipliers non-negative): Clarabel was off" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="kd_y" valueReference="77" description="Outer PD velocity gain K_d, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="0.3"/>
+    <ScalarVariable name="qp_check_difference" valueReference="77" description="Whole-plan difference of the last cross-checked QP solved by both, relative to the larger of 1 and the plan&apos;s largest entry (0 before any)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="kd_z" valueReference="78" description="Outer PD velocity gain K_d, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" min="0.0" start="0.5"/>
+    <ScalarVariable name="qp_check_largest" valueReference="78" description="Largest qp_check_difference so far" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="q_x" valueReference="79" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="150.0"/>
+    <ScalarVariable name="kp_x" valueReference="79" description="Outer PD position gain K_p (eq. 4.28), x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="q_y" valueReference="80" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="150.0"/>
+    <ScalarVariable name="kp_y" valueReference="80" description="Outer PD position gain K_p (eq. 4.28), y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="3.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="q_z" valueReference="81" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="100.0"/>
+    <ScalarVariable name="kp_z" valueReference="81" description="Outer PD position gain K_p (eq. 4.28), z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="q_vx" valueReference="82" description="State weight Q, v_x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="19.0"/>
+    <ScalarVariable name="kd_x" valueReference="82" description="Outer PD velocity gain K_d, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="q_vy" valueReference="83" description="State weight Q, v_y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="19.0"/>
+    <ScalarVariable name="kd_y" valueReference="83" description="Outer PD velocity gain K_d, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="0.3"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="q_vz" valueReference="84" description="State weight Q, v_z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="10.0"/>
+    <ScalarVariable name="kd_z" valueReference="84" description="Outer PD velocity gain K_d, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="q_qw" valueReference="85" description="State weight Q, error quaternion q_e0 - 1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="1.0"/>
+    <ScalarVariable name="q_x" valueReference="85" description="State weight Q, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="q_qx" valueReference="86" description="State weight Q, error quaternion q_e1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_y" valueReference="86" description="State weight Q, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="150.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="q_qy" valueReference="87" description="State weight Q, error quaternion q_e2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_z" valueReference="87" description="State weight Q, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="q_qz" valueReference="88" description="State weight Q, error quaternion q_e3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" min="0.0" start="2.0"/>
+    <ScalarVariable name="q_vx" valueReference="88" description="State weight Q, v_x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="19.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="q_p" valueReference="89" description="State weight Q, body rate p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.2"/>
+    <ScalarVariable name="q_vy" valueReference="89" description="State weight Q, v_y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="19.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="q_q" valueReference="90" description="State weight Q, body rate q" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.2"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="q_r" valueReference="91" description="State weight Q, body rate r" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/rad2" min="0.0" start="0.05"/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="qt_x" valueReference="92" description="Terminal weight Q_T (thesis), x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="75.0"/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="qt_y" valueReference="93" description="Terminal weight Q_T (thesis), y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="75.0"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="qt_z" valueReference="94" description="Terminal weight Q_T (thesis), z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="50.0"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="qt_vx" valueReference="95" description="Terminal weight Q_T, v_x (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="9.5"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="qt_vy" valueReference="96" description="Terminal weight Q_T, v_y (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s2/m2" min="0.0" start="9.5"/>
-    </ScalarVariable>
-    <!-- index 98 -->
-    <ScalarVariable name="qt_vz" valueReference="97" description="Terminal weight Q_T, v_z (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="q_vz" valueReference="90" description="State weight Q, v_z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/m2" min="0.0" start="10.0"/>
     </ScalarVariable>
-    <!-- index 99 -->
-    <ScalarVariable name="qt_qw" valueReference="98" description="Terminal weight Q_T, q_e0 - 1 (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 92 -->
+    <ScalarVariable name="q_qw" valueReference="91" description="State weight Q, error quaternion q_e0 - 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
-    <!-- index 100 -->
-    <ScalarVariable name="qt_qx" valueReference="99" description="Terminal weight Q_T, q_e1 (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 93 -->
+    <ScalarVariable name="q_qx" valueReference="92" description="State weight Q, error quaternion q_e1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <!-- index 101 -->
-    <ScalarVariable name="qt_qy" valueReference="100" description="Terminal weight Q_T, q_e2 (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 94 -->
+    <ScalarVariable name="q_qy" valueReference="93" description="State weight Q, error quaternion q_e2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <!-- index 102 -->
-    <ScalarVariable name="qt_qz" valueReference="101" description="Terminal weight Q_T, q_e3 (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 95 -->
+    <ScalarVariable name="q_qz" valueReference="94" description="State weight Q, error quaternion q_e3" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <!-- index 103 -->
-    <ScalarVariable name="qt_p" valueReference="102" description="Terminal weight Q_T, p (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 96 -->
+    <ScalarVariable name="q_p" valueReference="95" description="State weight Q, body rate p" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
-    <!-- index 104 -->
-    <ScalarVariable name="qt_q" valueReference="103" description="Terminal weight Q_T, q (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 97 -->
+    <ScalarVariable name="q_q" valueReference="96" description="State weight Q, body rate q" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
-    <!-- index 105 -->
-    <ScalarVariable name="qt_r" valueReference="104" description="Terminal weight Q_T, r (thesis)" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 98 -->
+    <ScalarVariable name="q_r" valueReference="97" description="State weight Q, body rate r" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s2/rad2" min="0.0" start="0.05"/>
     </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="qt_x" valueReference="98" description="Terminal weight Q_T (thesis), x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="75.0"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="qt_y" valueReference="99" description="Terminal weight Q_T (thesis), y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="75.0"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="qt_z" valueReference="100" description="Terminal weight Q_T (thesis), z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="qt_vx" valueReference="101" description="Terminal weight Q_T, v_x (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="9.5"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="qt_vy" valueReference="102" description="Terminal weight Q_T, v_y (missing in the thesis: Q/2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="9.5"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="qt_vz" valueReference="103" description="Terminal weight Q_T, v_z (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="qt_qw" valueReference="104" description="Terminal weight Q_T, q_e0 - 1 (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="1.0"/>
+    </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="r_T" valueReference="105" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/N2" min="0.0" start="1e-5"/>
+    <ScalarVariable name="qt_qx" valueReference="105" description="Terminal weight Q_T, q_e1 (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="r_tau_x" valueReference="106" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
+    <ScalarVariable name="qt_qy" valueReference="106" description="Terminal weight Q_T, q_e2 (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="r_tau_y" valueReference="107" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
+    <ScalarVariable name="qt_qz" valueReference="107" description="Terminal weight Q_T, q_e3 (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="r_tau_z" valueReference="108" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
+    <ScalarVariable name="qt_p" valueReference="108" description="Terminal weight Q_T, p (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="n_obstacles" valueReference="109" description="Obstacles used (the first n of the slots)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="8" start="3"/>
+    <ScalarVariable name="qt_q" valueReference="109" description="Terminal weight Q_T, q (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="obstacle_x[1]" valueReference="110" description="Obstacle 1 centre x (thesis: (0, 0.8, 0))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="qt_r" valueReference="110" description="Terminal weight Q_T, r (thesis)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/rad2" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="obstacle_x[2]" valueReference="111" description="Obstacle 2 centre x (thesis: (0, 0, 0))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="r_T" valueReference="111" description="Input weight R, thrust" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="obstacle_x[3]" valueReference="112" description="Obstacle 3 centre x (thesis: (0, -0.8, 0))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="r_tau_x" valueReference="112" description="Input weight R, tau_x, x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="obstacle_x[4]" valueReference="113" description="Obstacle 4 centre x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="r_tau_y" valueReference="113" description="Input weight R, tau_x, y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="obstacle_x[5]" valueReference="114" description="Obstacle 5 centre x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="r_tau_z" valueReference="114" description="Input weight R, tau_x, z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(N.m)2" min="0.0" start="1e-5"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="obstacle_x[6]" valueReference="115" description="Obstacle 6 centre x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="n_obstacles" valueReference="115" description="Obstacles used (the first n of the slots)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="8" start="3"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="obstacle_x[7]" valueReference="116" description="Obstacle 7 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[1]" valueReference="116" description="Obstacle 1 centre x (thesis: (0, 0.8, 0))" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="obstacle_x[8]" valueReference="117" description="Obstacle 8 centre x" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[2]" valueReference="117" description="Obstacle 2 centre x (thesis: (0, 0, 0))" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="obstacle_y[1]" valueReference="118" description="Obstacle 1 centre y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.8"/>
+    <ScalarVariable name="obstacle_x[3]" valueReference="118" description="Obstacle 3 centre x (thesis: (0, -0.8, 0))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="obstacle_y[2]" valueReference="119" description="Obstacle 2 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[4]" valueReference="119" description="Obstacle 4 centre x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="obstacle_y[3]" valueReference="120" description="Obstacle 3 centre y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-0.8"/>
+    <ScalarVariable name="obstacle_x[5]" valueReference="120" description="Obstacle 5 centre x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="obstacle_y[4]" valueReference="121" description="Obstacle 4 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[6]" valueReference="121" description="Obstacle 6 centre x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="obstacle_y[5]" valueReference="122" description="Obstacle 5 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[7]" valueReference="122" description="Obstacle 7 centre x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="obstacle_y[6]" valueReference="123" description="Obstacle 6 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_x[8]" valueReference="123" description="Obstacle 8 centre x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="obstacle_y[7]" valueReference="124" description="Obstacle 7 centre y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="obstacle_y[1]" valueReference="124" description="Obstacle 1 centre y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.8"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="obstacle_y[8]" valueReference="125" description="Obstacle 8 centre y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[2]" valueReference="125" description="Obstacle 2 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="obstacle_z[1]" valueReference="126" description="Obstacle 1 centre z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="obstacle_y[3]" valueReference="126" description="Obstacle 3 centre y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.8"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="obstacle_z[2]" valueReference="127" description="Obstacle 2 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[4]" valueReference="127" description="Obstacle 4 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="obstacle_z[3]" valueReference="128" description="Obstacle 3 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[5]" valueReference="128" description="Obstacle 5 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="obstacle_z[4]" valueReference="129" description="Obstacle 4 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[6]" valueReference="129" description="Obstacle 6 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="obstacle_z[5]" valueReference="130" description="Obstacle 5 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[7]" valueReference="130" description="Obstacle 7 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="obstacle_z[6]" valueReference="131" description="Obstacle 6 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_y[8]" valueReference="131" description="Obstacle 8 centre y" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="obstacle_z[7]" valueReference="132" description="Obstacle 7 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[1]" valueReference="132" description="Obstacle 1 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="obstacle_z[8]" valueReference="133" description="Obstacle 8 centre z" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obstacle_z[2]" valueReference="133" description="Obstacle 2 centre z" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="obstacle_d[1]" valueReference="134" description="Obstacle 1 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.1"/>
+    <ScalarVariable name="obstacle_z[3]" valueReference="134" description="Obstacle 3 centre z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="obstacle_d[2]" valueReference="135" description="Obstacle 2 diameter (thesis: 0.15)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.15"/>
+    <ScalarVariable name="obstacle_z[4]" valueReference="135" description="Obstacle 4 centre z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="obstacle_d[3]" valueReference="136" description="Obstacle 3 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.1"/>
+    <ScalarVariable name="obstacle_z[5]" valueReference="136" description="Obstacle 5 centre z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="obstacle_d[4]" valueReference="137" description="Obstacle 4 diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.0"/>
+    <ScalarVariable name="obstacle_z[6]" valueReference="137" description="Obstacle 6 centre z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="obstacle_d[5]" valueReference="138" description="Obstacle 5 diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.0"/>
+    <ScalarVariable name="obstacle_z[7]" valueReference="138" description="Obstacle 7 centre z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="obstacle_d[6]" valueReference="139" description="Obstacle 6 diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.0"/>
+    <ScalarVariable name="obstacle_z[8]" valueReference="139" description="Obstacle 8 centre z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="obstacle_d[7]" valueReference="140" description="Obstacle 7 diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.0"/>
+    <ScalarVariable name="obstacle_d[1]" valueReference="140" description="Obstacle 1 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="obstacle_d[8]" valueReference="141" description="Obstacle 8 diameter" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.0"/>
+    <ScalarVariable name="obstacle_d[2]" valueReference="141" description="Obstacle 2 diameter (thesis: 0.15)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.15"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="vehicle_d" valueReference="142" description="Vehicle diameter d_q (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.2"/>
+    <ScalarVariable name="obstacle_d[3]" valueReference="142" description="Obstacle 3 diameter (thesis: 0.1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="eps" valueReference="143" description="Safety distance eps between vehicle and obstacle spheres (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.05"/>
+    <ScalarVariable name="obstacle_d[4]" valueReference="143" description="Obstacle 4 diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="backoff" valueReference="144" description="Added to eps inside the controller (absorbs model mismatch)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.003"/>
+    <ScalarVariable name="obstacle_d[5]" valueReference="144" description="Obstacle 5 diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="first_stage" valueReference="145" description="First prediction stage with obstacle constraints" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="200" start="2"/>
+    <ScalarVariable name="obstacle_d[6]" valueReference="145" description="Obstacle 6 diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 147 -->
-    <ScalarVariable name="obstacle_l1" valueReference="146" description="Linear penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m" min="0.0" start="10000.0"/>
+    <ScalarVariable name="obstacle_d[7]" valueReference="146" description="Obstacle 7 diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 148 -->
-    <ScalarVariable name="obstacle_l2" valueReference="147" description="Quadratic penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m2" min="0.0" start="5000.0"/>
+    <ScalarVariable name="obstacle_d[8]" valueReference="147" description="Obstacle 8 diameter" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="slack" valueReference="148" description="Largest obstacle slack of the last solve" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="vehicle_d" valueReference="148" description="Vehicle diameter d_q (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.2"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="clearance" valueReference="149" description="Clearance now: smallest |xi - c_i| - (d_q + d_i)/2 over the obstacles (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="eps" valueReference="149" description="Safety distance eps between vehicle and obstacle spheres (eq. 4.38)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.05"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="min_clearance" valueReference="150" description="Smallest clearance over the predicted plan (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="backoff" valueReference="150" description="Added to eps inside the controller (absorbs model mismatch)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.003"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="active_obstacles" valueReference="151" description="Obstacles whose half-space is active (within 1 mm) somewhere on the horizon" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="first_stage" valueReference="151" description="First prediction stage with obstacle constraints" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="200" start="2"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="qe_w" valueReference="152" description="Error quaternion q_d* x q, scalar part (sign-fixed, &gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="obstacle_l1" valueReference="152" description="Linear penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0.0" start="10000.0"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="qe_x" valueReference="153" description="Error quaternion, x part" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="obstacle_l2" valueReference="153" description="Quadratic penalty on the obstacle slack" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0.0" start="5000.0"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="qe_y" valueReference="154" description="Error quaternion, y part" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="slack" valueReference="154" description="Largest obstacle slack of the last solve" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="qe_z" valueReference="155" description="Error quaternion, z part" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="clearance" valueReference="155" description="Clearance now: smallest |xi - c_i| - (d_q + d_i)/2 over the obstacles (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="w_cmd[1]" valueReference="156" description="Rotor speed 1 of the command (allocation)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="min_clearance" valueReference="156" description="Smallest clearance over the predicted plan (1e9 without obstacles)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="w_cmd[2]" valueReference="157" description="Rotor speed 2 of the command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="active_obstacles" valueReference="157" description="Obstacles whose half-space is active (within 1 mm) somewhere on the horizon" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="w_cmd[3]" valueReference="158" description="Rotor speed 3 of the command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="qe_w" valueReference="158" description="Error quaternion q_d* x q, scalar part (sign-fixed, &gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="w_cmd[4]" valueReference="159" description="Rotor speed 4 of the command" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="qe_x" valueReference="159" description="Error quaternion, x part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="pred_x" valueReference="160" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="qe_y" valueReference="160" description="Error quaternion, y part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="pred_y" valueReference="161" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="qe_z" valueReference="161" description="Error quaternion, z part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="pred_z" valueReference="162" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="w_cmd[1]" valueReference="162" description="Rotor speed 1 of the command (allocation)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="w_cmd[2]" valueReference="163" description="Rotor speed 2 of the command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="w_cmd[3]" valueReference="164" description="Rotor speed 3 of the command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="w_cmd[4]" valueReference="165" description="Rotor speed 4 of the command" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="pred_x" valueReference="166" description="Predicted x one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="pred_y" valueReference="167" description="Predicted y one step ahead" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 169 -->
+    <ScalarVariable name="pred_z" valueReference="168" description="Predicted z one step ahead" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -712,12 +736,11 @@
       <Unknown index="71" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="72" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="73" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="149" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="150" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="151" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="152" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="153" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
-      <Unknown index="154" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="75" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="76" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="77" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="78" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="79" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="155" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="156" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="157" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
@@ -727,48 +750,59 @@
       <Unknown index="161" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="162" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
       <Unknown index="163" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="164" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="165" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="166" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="167" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="168" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
+      <Unknown index="169" dependencies="22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="149" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
-      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="167" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
+      <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 58 59 60 61 62 63 64 65 74 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

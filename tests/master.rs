@@ -572,3 +572,73 @@ fn both_qp_solvers_fly_the_predictive_scenarios_alike() {
         }
     }
 }
+
+#[test]
+fn the_qps_of_every_predictive_scenario_equal_clarabel() {
+    // every built-in scenario with a predictive controller, whole, every 10th QP cross-checked
+    // against Clarabel in the FMU (qp_check_every, fmu-controllers' nmpc::check): the statuses
+    // agree and the whole plans are within 1e-6 (relative) at tight tolerances, or our plan
+    // is within 1e-6 of the QP's solution verified as the KKT point of an active set
+    // ("overruled": Clarabel was off). Before a vehicle is lost there is no disagreement; after
+    // the loss (tilt past 90 degrees, the Euler model's singularity) the QPs are out of scope
+    // and their disagreements are only reported. One solve per control step: the checks
+    // count every 10th step exactly.
+    let cases = [
+        ("default", "nmpc"),
+        ("default", "psmc"),
+        ("default", "qnmpc"),
+        ("ch3-nominal", "nmpc"),
+        ("ch3-robust-line", "nmpc"),
+        ("ch3-robust-helix", "nmpc"),
+        ("ch3-robust-spiral", "nmpc"),
+        ("ch3-robust-line-inside", "nmpc"),
+        ("ch3-compare-line", "nmpc"),
+        ("ch3-compare-line-on-reference", "nmpc"),
+        ("ch4-nominal", "nmpc"),
+        ("ch4-nominal", "psmc"),
+        ("ch4-wind", "nmpc"),
+        ("ch4-wind", "psmc"),
+        ("ch4-mismatch", "nmpc"),
+        ("ch4-mismatch", "psmc"),
+        ("ch4-qnmpc", "qnmpc"),
+        ("ch4-qnmpc-nominal", "qnmpc"),
+        ("recovery", "nmpc"),
+        ("recovery", "qnmpc"),
+    ];
+    let names = ["ctrl.qp_checks", "ctrl.qp_check_disagreements", "ctrl.qp_check_overruled", "ctrl.qp_check_largest"];
+    let run = |scenario: &str, controller: &str| {
+        let scn = Scenario::load(scenario).unwrap().with_controller("ctrl", controller).unwrap();
+        let mut o = opts(None);
+        o.set = vec![("ctrl.qp_check_every".into(), quadsim::scenario::Value::Int(10))];
+        let r = fly(&scn, &o, &names);
+        // a solve at every communication point, the last (the outputs at the stop time) too
+        let solves = r.series.time.len();
+        let loss = r.metrics.loss.as_ref().map(|l| l.time);
+        let at = |name: &str, t: f64| {
+            let k = r.series.time.iter().rposition(|&s| s <= t).unwrap();
+            column(&r, name)[k]
+        };
+        let end = *r.series.time.last().unwrap();
+        let [checks, disagreements, overruled, largest] = names.map(|n| at(n, end));
+        (solves, loss, checks, disagreements, loss.map(|t| at("ctrl.qp_check_disagreements", t)).unwrap_or(disagreements), overruled, largest)
+    };
+    let mut results = Vec::new();
+    // two threads, each half of the cases (this machine has two cores)
+    let (a, b) = cases.split_at(cases.len() / 2);
+    std::thread::scope(|s| {
+        let h: Vec<_> = [a, b].map(|half| s.spawn(move || half.iter().map(|&(sc, c)| (sc, c, run(sc, c))).collect::<Vec<_>>())).into_iter().collect();
+        for h in h {
+            results.extend(h.join().unwrap());
+        }
+    });
+    let mut total = (0.0, 0.0);
+    for (sc, c, (solves, loss, checks, disagreements, before_loss, overruled, largest)) in results {
+        println!(
+            "{sc} with {c}: {checks} QPs checked, {before_loss} disagreements before the loss ({disagreements} in all; lost at {loss:?}), {overruled} overruled, largest difference to Clarabel {largest:.1e}"
+        );
+        assert_eq!(checks, solves.div_ceil(10) as f64, "{sc} with {c}: {checks} checks for {solves} communication points (more than one solve at some?)");
+        assert_eq!(before_loss, 0.0, "{sc} with {c}: {before_loss} QPs disagree with Clarabel before the loss (at {loss:?})");
+        total = (total.0 + checks, total.1 + overruled);
+    }
+    println!("{} QPs checked, {} overruled", total.0, total.1);
+}

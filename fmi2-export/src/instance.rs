@@ -344,6 +344,12 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2DoStep`: advance from `t` (which must be the instance's time, to
     /// [`time_tolerance`]) by `h`.
+    ///
+    /// The model steps from the instance's time, the one its outputs were computed at: a
+    /// master's `t` may differ from it by rounding (ours counts `t = start + n h`, the instance
+    /// adds `t + h`), and a model that caches what it computed for its outputs (the predictive
+    /// controllers' command) must find the same time in the step, not solve again. The
+    /// instance's time then becomes the master's `t + h`, so that the two never drift apart.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         self.require(&[Phase::StepComplete])?;
         if !(h.is_finite() && h > 0.0) {
@@ -358,7 +364,7 @@ impl<M: Model> Instance<M> {
         }
         let core = &mut self.core;
         let model = core.model.as_mut().expect("built at initialization");
-        model.step(t, h, &mut core.values).map_err(|e| Fail::Failed(format!("at t = {t}: {}", e.0)))?;
+        model.step(now, h, &mut core.values).map_err(|e| Fail::Failed(format!("at t = {t}: {}", e.0)))?;
         core.time = t + h;
         // the outputs at t + h are computed when first read: a Gauss-Seidel master sets the new
         // inputs first, so a feedthrough model computes them once per step, not twice

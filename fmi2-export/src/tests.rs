@@ -287,3 +287,61 @@ fn guid_changes_when_the_interface_changes() {
     // A binary built from one interface refuses the other's GUID.
     assert!(Instance::<Redescribed>::new("x", true, &xml::guid::<Integrator>(), None, false, Box::new(|_, _, _| {})).is_err());
 }
+
+mod clock_vars {
+    use crate::Variable;
+    crate::variables! {
+        T_OUT = Variable::output("t_out", "s", "Time of the last outputs"),
+    }
+}
+
+/// A model whose step refuses any time but the one its outputs were last computed at (what
+/// a model that caches its outputs' work, like the predictive controllers, relies on).
+#[derive(Clone, Serialize, Deserialize)]
+struct Clock {
+    outputs_at: f64,
+}
+
+impl Model for Clock {
+    const IDENTIFIER: &'static str = "clock";
+    const DESCRIPTION: &'static str = "Test model";
+    const VARIABLES: &'static [Variable] = clock_vars::VARIABLES;
+    fn new(_v: &mut Values, _e: &Experiment) -> Result<Self, ModelError> {
+        Ok(Clock { outputs_at: f64::NAN })
+    }
+    fn restore(fresh: Self, _stored: Self) -> Result<Self, ModelError> {
+        Ok(fresh)
+    }
+    fn outputs(&mut self, t: f64, v: &mut Values) -> Result<(), ModelError> {
+        self.outputs_at = t;
+        v.set_real(clock_vars::T_OUT, t);
+        Ok(())
+    }
+    fn step(&mut self, t: f64, _h: f64, _v: &mut Values) -> Result<(), ModelError> {
+        if t.to_bits() != self.outputs_at.to_bits() {
+            return Err(ModelError::new(format!("step from {t:e}, outputs at {:e}", self.outputs_at)));
+        }
+        Ok(())
+    }
+}
+
+#[test]
+fn the_model_steps_from_its_outputs_time_and_the_instance_follows_the_master() {
+    let mut i = Instance::<Clock>::new("c", true, &xml::guid::<Clock>(), None, false, Box::new(|_, _, _| {})).unwrap();
+    i.setup_experiment(0.0, None).unwrap();
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    // a master counting t = n h, against the instance's t + h: they differ in the last bit at
+    // many steps (e.g. 0.07 + 0.01 != 8 * 0.01)
+    let h = 0.01;
+    let mut differed = 0;
+    let mut out = [0.0];
+    for n in 0..1000 {
+        let t = n as f64 * h;
+        i.get_real(&[clock_vars::T_OUT], &mut out).unwrap();
+        differed += usize::from(out[0] != t);
+        i.do_step(t, h).unwrap_or_else(|e| panic!("step {n}: {e:?}"));
+        assert_eq!(i.time(), t + h);
+    }
+    assert!(differed > 100, "{differed} of 1000 steps had the instance's time differ from the master's");
+}

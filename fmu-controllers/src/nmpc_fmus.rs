@@ -5,6 +5,7 @@ use fmi2_export::{ModelError, Values, Variable};
 use serde::{Deserialize, Serialize};
 
 use crate::controller::State;
+use crate::nmpc::check::CheckStats;
 use crate::nmpc::euler_model::{ix, EulerModel};
 use crate::nmpc::plan::SolveStats;
 use crate::nmpc::{Cost, Integrator, Mode, Nmpc, NmpcSettings};
@@ -35,6 +36,12 @@ macro_rules! engine_variables {
             QP_STATUS = V::output("qp_status", "", "How the last QP ended: 0 solved, 1 almost solved, 2 iteration limit, 3 infeasible, 4 numerical error, 5 invalid data, 6 forced (tests), 7 time budget").integer().feedthrough(),
             COST = V::output("cost", "1", "QP objective of the last solve").feedthrough(),
             FAILURES = V::output("failures", "", "Failed solves so far").integer().feedthrough(),
+            QP_CHECK_EVERY = V::parameter("qp_check_every", 0.0, "", "Cross-check of our QP solver (qp_solver = 0) against Clarabel on every k-th solved step's QP: the statuses, and the whole plans at tight tolerances to 1e-6 relative; 0 = off (the default). A verification mode: each check costs tens of QP solves").integer().range(0.0, 1e6),
+            QP_CHECKS = V::output("qp_checks", "", "QPs cross-checked against Clarabel so far (qp_check_every)").integer().feedthrough(),
+            QP_CHECK_DISAGREEMENTS = V::output("qp_check_disagreements", "", "Cross-checked QPs where the solvers disagree (one gives a solution and the other not, or the whole plans at tight tolerances differ by more than 1e-6 relative) and our plan is not within 1e-6 of the QP's verified solution").integer().feedthrough(),
+            QP_CHECK_OVERRULED = V::output("qp_check_overruled", "", "Cross-checked QPs where the solvers disagree but our plan is within 1e-6 of the QP's solution, verified as the KKT point of an active set (feasible, multipliers non-negative): Clarabel was off").integer().feedthrough(),
+            QP_CHECK_DIFFERENCE = V::output("qp_check_difference", "1", "Whole-plan difference of the last cross-checked QP solved by both, relative to the larger of 1 and the plan's largest entry (0 before any)").feedthrough(),
+            QP_CHECK_LARGEST = V::output("qp_check_largest", "1", "Largest qp_check_difference so far").feedthrough(),
             $($rest)*
         }
     };
@@ -125,6 +132,7 @@ fn base(v: &Values, s: &ShellSettings, cost: Cost, r: [f64; 4], q: [f64; 12], te
         qp_time_limit: v.real(c::QP_TIME_LIMIT),
         qp_solver: qp_solver(v),
         qp_tol: v.real(c::QP_TOL),
+        qp_check_every: v.int(c::QP_CHECK_EVERY) as u32,
         limit: s.limit,
     })
 }
@@ -140,8 +148,13 @@ pub fn qp_solver(v: &Values) -> crate::nmpc::ocp::QpSolver {
 }
 
 /// The engine's outputs (same value references in every table built by `engine_variables!`).
-pub fn write_engine_stats(v: &mut Values, s: &SolveStats) {
+pub fn write_engine_stats(v: &mut Values, s: &SolveStats, check: &CheckStats) {
     use nmpc_vars as n;
+    v.set_int(n::QP_CHECKS, check.checked as i32);
+    v.set_int(n::QP_CHECK_DISAGREEMENTS, check.disagreements as i32);
+    v.set_int(n::QP_CHECK_OVERRULED, check.overruled as i32);
+    v.set_real(n::QP_CHECK_DIFFERENCE, check.difference);
+    v.set_real(n::QP_CHECK_LARGEST, check.largest);
     v.set_real(n::SOLVE_TIME, s.solve_seconds);
     v.set_real(n::QP_TIME, s.qp_seconds);
     v.set_int(n::QP_ITERATIONS, s.qp_iterations as i32);
@@ -155,7 +168,7 @@ pub fn write_engine_stats(v: &mut Values, s: &SolveStats) {
 fn write_stats(c: &Nmpc, v: &mut Values) {
     use nmpc_vars as n;
     let st = &c.stats;
-    write_engine_stats(v, &st.solve);
+    write_engine_stats(v, &st.solve, &c.engine.check.stats);
     v.set_real(n::SLACK, st.max_slack);
     v.set_reals(n::PRED_X, &st.predicted[0..3]);
     v.set_reals(n::PRED_PHI, &st.predicted[6..9]);
@@ -236,9 +249,9 @@ mod tests {
         }
         // the engine's entries sit at the same value references in qnmpc's table
         let q = crate::qnmpc_fmu::qnmpc_vars::VARIABLES;
-        for i in 0..=super::nmpc_vars::FAILURES as usize {
+        for i in 0..=super::nmpc_vars::QP_CHECK_LARGEST as usize {
             assert_eq!(a[i].name, q[i].name);
         }
-        assert_eq!(super::nmpc_vars::FAILURES, crate::qnmpc_fmu::qnmpc_vars::FAILURES);
+        assert_eq!(super::nmpc_vars::QP_CHECK_LARGEST, crate::qnmpc_fmu::qnmpc_vars::QP_CHECK_LARGEST);
     }
 }

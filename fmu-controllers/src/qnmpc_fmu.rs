@@ -122,6 +122,7 @@ pub fn settings(v: &Values, s: &ShellSettings) -> Result<QnmpcSettings, ModelErr
         qp_time_limit: v.real(QP_TIME_LIMIT),
         qp_solver: crate::nmpc_fmus::qp_solver(v),
         qp_tol: v.real(QP_TOL),
+        qp_check_every: v.int(QP_CHECK_EVERY) as u32,
         kp: Vector3::from(v.reals::<3>(KP_X)),
         kd: Vector3::from(v.reals::<3>(KD_X)),
         limit: s.limit,
@@ -155,7 +156,7 @@ impl Declaration for QnmpcDecl {
     fn diagnostics(c: &mut Qnmpc, _t: f64, _x: &State, _tr: &Trajectory, v: &mut Values) {
         use qnmpc_vars::*;
         let st = &c.stats;
-        crate::nmpc_fmus::write_engine_stats(v, &st.solve);
+        crate::nmpc_fmus::write_engine_stats(v, &st.solve, &c.engine.check.stats);
         v.set_real(SLACK, st.max_slack);
         let finite = |x: f64| if x.is_finite() { x } else { 1e9 };
         v.set_real(CLEARANCE, finite(st.clearance));

@@ -12,15 +12,18 @@
 //!    otherwise) from the plan started at the measurement;
 //! 4. on failure [`Engine::fallback_input`] gives the shifted plan's first input when it is
 //!    finite, else the hover input, with the [`Status`] that says which;
-//! 5. after the step [`Engine::shift`] moves the plan one stage on.
+//! 5. after the step [`Engine::shift`] moves the plan one stage on; before it, when
+//!    `qp_check_every` asks for it, [`Engine::check`] compares the step's last QP with Clarabel
+//!    ([`super::check`]).
 
 use std::time::Instant;
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
+use super::check::QpCheck;
 use super::integrate::Step;
-use super::ocp::{Layout, Ocp, QpStatus, U};
+use super::ocp::{Layout, Ocp, QpSolver, QpStatus, U};
 use super::plan::{Iterated, Plan};
 use super::{Mode, Status};
 use crate::controller::CommandCache;
@@ -60,10 +63,18 @@ pub struct Engine<const N: usize> {
     /// Force every QP to fail (tests of the fallback).
     #[serde(skip)]
     pub force_failure: bool,
+    /// The cross-check against Clarabel (`qp_check_every`; off by default): its schedule and
+    /// figures are part of the FMU state.
+    pub check: QpCheck,
 }
 
 impl<const N: usize> Engine<N> {
-    pub fn new(layout: Layout, horizon: usize) -> Result<Engine<N>, String> {
+    /// The engine of `layout` over `horizon` stages, cross-checking every `check_every`-th
+    /// QP against Clarabel (0: none; only with our solver, since it is the one checked).
+    pub fn new(layout: Layout, horizon: usize, check_every: u32) -> Result<Engine<N>, String> {
+        if check_every > 0 && layout.solver != QpSolver::Riccati {
+            return Err("qp_check_every checks our QP solver against Clarabel: it needs qp_solver = 0".into());
+        }
         Ok(Engine {
             ocp: Some(Ocp::new(layout)?),
             plan: Plan::new(horizon),
@@ -71,6 +82,7 @@ impl<const N: usize> Engine<N> {
             urefs: vec![U::zeros(); horizon],
             cache: CommandCache::default(),
             force_failure: false,
+            check: QpCheck::new(check_every),
         })
     }
 
@@ -109,7 +121,15 @@ impl<const N: usize> Engine<N> {
     ) -> Iterated {
         self.plan.start(x0, &self.urefs);
         let max_iter = if mode == Mode::Rti { 1 } else { sqp_max_iter.max(1) };
-        self.plan.iterate(ocp, max_iter, tol, self.force_failure, step, linearised)
+        let it = self.plan.iterate(ocp, max_iter, tol, self.force_failure, step, linearised);
+        self.check.solved(it.status);
+        it
+    }
+
+    /// After the step's figures are taken: cross-check its last QP against Clarabel when it is
+    /// due ([`QpCheck::after_step`]; nothing when `qp_check_every` is 0 or no QP was solved).
+    pub fn check(&mut self) {
+        self.check.after_step(self.ocp.as_ref());
     }
 
     /// The input to apply when the step's solve failed, and how it was chosen: the plan's
@@ -132,7 +152,9 @@ impl<const N: usize> Engine<N> {
 
     /// Take the stored plan (same horizon, finite) of a restored FMU state.
     pub fn resume(&mut self, stored: &Engine<N>) -> Result<(), String> {
-        self.plan.resume(&stored.plan)
+        self.plan.resume(&stored.plan)?;
+        self.check.resume(&stored.check);
+        Ok(())
     }
 
     /// The OCP of the last step (its data still set), for the tests' cross-checks.

@@ -20,6 +20,7 @@
 //! and the design drag); `psi, psi'` from the trajectory; `phi', theta'` references as the
 //! difference of successive stage references; `u_ref = [m |a_ref + g e3 + K v_ref/m|, 0, 0, 0]`.
 
+pub mod check;
 pub mod engine;
 pub mod euler_model;
 pub mod integrate;
@@ -112,6 +113,8 @@ pub struct NmpcSettings {
     /// Which QP solver (the FMUs' `qp_solver`) and its tolerance (`qp_tol`).
     pub qp_solver: QpSolver,
     pub qp_tol: f64,
+    /// Cross-check every k-th QP against Clarabel (the FMUs' `qp_check_every`; 0: none).
+    pub qp_check_every: u32,
     /// For the angle references (§7.1).
     pub limit: TiltLimit,
 }
@@ -228,7 +231,7 @@ pub fn reference_state(model: &EulerModel, limit: &TiltLimit, r: &Reference) -> 
 
 impl Nmpc {
     pub fn new(settings: NmpcSettings) -> Result<Nmpc, String> {
-        let engine = Engine::new(settings.layout(), settings.horizon)?;
+        let engine = Engine::new(settings.layout(), settings.horizon, settings.qp_check_every)?;
         Ok(Nmpc { settings, engine, stats: Stats::default() })
     }
 
@@ -330,7 +333,9 @@ impl Resume for Nmpc {
 
 impl SolveOnce for Nmpc {
     fn solve(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command {
-        self.solve_at(t, x, trajectory)
+        let command = self.solve_at(t, x, trajectory);
+        self.engine.check();
+        command
     }
 
     fn cache(&mut self) -> &mut CommandCache {

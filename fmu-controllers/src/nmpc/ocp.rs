@@ -89,6 +89,16 @@ pub struct Layout {
     pub solver: QpSolver,
 }
 
+/// The KKT point of an active set ([`Ocp::active_set_point`]) and how far it is from being the
+/// QP's solution: its largest constraint violation, and its most negative multiplier of an
+/// inequality row relative to the largest multiplier (both 0 for the exact solution).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ActiveSetPoint {
+    pub z: Vec<f64>,
+    pub violation: f64,
+    pub negative_multiplier: f64,
+}
+
 /// How one QP ended (the backends' statuses, the reason kept).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum QpStatus {
@@ -867,6 +877,60 @@ impl Ocp {
         s.solve();
         let status = clarabel_status(s.solution.status);
         (status, s.solution.x.clone())
+    }
+
+    /// The KKT point of `z`'s active set: the solution of the equality-constrained QP whose
+    /// equalities are the dynamics and the inequality rows active at `z` (slack at most
+    /// `active` times the larger of 1, the row's bound and its largest entry), from a dense LU
+    /// of its KKT matrix. It is the QP's solution exactly (up to the LU's rounding) when it is
+    /// feasible and the multipliers of its inequality rows are non-negative: [`ActiveSetPoint`]
+    /// says how far from that it is. `None` when the KKT matrix is singular. A dense
+    /// factorisation of a few hundred rows: for the cross-check ([`super::check`]), not the
+    /// control loop.
+    pub fn active_set_point(&self, z: &[f64], active: f64) -> Option<ActiveSetPoint> {
+        let nz = z.len();
+        let a = self.clarabel_a();
+        let mut ad = DMatrix::<f64>::zeros(self.b.len(), nz);
+        for c in 0..a.n {
+            for k in a.colptr[c]..a.colptr[c + 1] {
+                ad[(a.rowval[k], c)] = a.nzval[k];
+            }
+        }
+        let n_eq = self.nx * (self.layout.horizon + 1);
+        let az = &ad * nalgebra::DVector::from_column_slice(z);
+        let rows: Vec<usize> =
+            (0..self.b.len()).filter(|&i| i < n_eq || (self.b[i] - az[i]) <= active * (1.0 + self.b[i].abs().max(ad.row(i).amax()))).collect();
+        let m = rows.len();
+        let mut kkt = DMatrix::<f64>::zeros(nz + m, nz + m);
+        let mut rhs = nalgebra::DVector::<f64>::zeros(nz + m);
+        let p = &self.p;
+        for c in 0..p.n {
+            for k in p.colptr[c]..p.colptr[c + 1] {
+                let r = p.rowval[k];
+                kkt[(r, c)] += p.nzval[k];
+                if r != c {
+                    kkt[(c, r)] += p.nzval[k];
+                }
+            }
+        }
+        for (i, q) in self.q.iter().enumerate() {
+            rhs[i] = -q;
+        }
+        for (k, &i) in rows.iter().enumerate() {
+            for c in 0..nz {
+                kkt[(nz + k, c)] = ad[(i, c)];
+                kkt[(c, nz + k)] = ad[(i, c)];
+            }
+            rhs[nz + k] = self.b[i];
+        }
+        let sol = kkt.lu().solve(&rhs)?;
+        let point = sol.as_slice()[..nz].to_vec();
+        // P z + q + A' y = 0 with y >= 0 on the inequality rows (A z + s = b, s >= 0)
+        let y = &sol.as_slice()[nz..];
+        let scale = y.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+        let negative_multiplier = rows.iter().zip(y).filter(|(i, _)| **i >= n_eq).map(|(_, v)| (-v).max(0.0)).fold(0.0, f64::max) / scale;
+        let (_, violation) = self.evaluate_point(&point);
+        point.iter().all(|v| v.is_finite()).then_some(ActiveSetPoint { z: point, violation, negative_multiplier })
     }
 
     /// The objective `1/2 z'Pz + q'z` and the largest constraint violation of a point `z`

@@ -79,6 +79,8 @@ pub struct QnmpcSettings {
     /// Which QP solver (the FMUs' `qp_solver`) and its tolerance (`qp_tol`).
     pub qp_solver: QpSolver,
     pub qp_tol: f64,
+    /// Cross-check every k-th QP against Clarabel (the FMUs' `qp_check_every`; 0: none).
+    pub qp_check_every: u32,
     /// Outer PD gains (1/s², 1/s) per axis.
     pub kp: Vector3<f64>,
     pub kd: Vector3<f64>,
@@ -223,7 +225,7 @@ impl QnmpcSettings {}
 impl Qnmpc {
     pub fn new(settings: QnmpcSettings) -> Result<Qnmpc, String> {
         settings.validate()?;
-        let engine = Engine::new(settings.layout(), settings.horizon)?;
+        let engine = Engine::new(settings.layout(), settings.horizon, settings.qp_check_every)?;
         Ok(Qnmpc { engine, sign: 1.0, stats: QnmpcStats::default(), output_map: Some(DMatrix::zeros(NQ, NQ)), settings })
     }
 
@@ -380,7 +382,9 @@ impl Resume for Qnmpc {
 
 impl SolveOnce for Qnmpc {
     fn solve(&mut self, t: f64, x: &State, trajectory: &Trajectory) -> Command {
-        self.solve_at(t, x, trajectory)
+        let command = self.solve_at(t, x, trajectory);
+        self.engine.check();
+        command
     }
 
     fn cache(&mut self) -> &mut CommandCache {

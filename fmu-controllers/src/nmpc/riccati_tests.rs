@@ -4,6 +4,7 @@
 
 use nalgebra::{DMatrix, Vector3};
 
+use super::check::relative;
 use super::euler_model::{EulerModel, NX, U, X};
 use super::ocp::{InputRow, Layout, Ocp, QpSolver, QpStatus, SoftRow};
 use super::tests::{psmc_settings, settings, thesis_model};
@@ -22,12 +23,6 @@ impl Rng {
         self.0 ^= self.0 << 17;
         lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
     }
-}
-
-/// Largest difference of two solutions relative to the larger's size.
-fn relative(a: &[f64], b: &[f64]) -> f64 {
-    let scale = b.iter().fold(1.0f64, |m, v| m.max(v.abs()));
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max) / scale
 }
 
 /// One random problem: the Euler model linearised along a random plan, the rotor set's rows,
@@ -189,8 +184,8 @@ fn an_infeasible_hard_row_is_infeasible_and_soft_rows_give_slack() {
 ///   of the last stages moves the objective by 1e-12 relative for 2e-4 N), and our stopping
 ///   rule measures the stationarity against the gradient's size (about 1e5 here).
 /// - The same QP solved again, ours at `tight` and Clarabel at 1e-14, each at a looser
-///   tolerance (ten or a hundred times; Clarabel 1e-13, 1e-12) where it does not end solved
-///   there (at most a tenth of the QPs): the whole plan agrees to 1e-6 relative on every QP,
+///   tolerance (ten, a hundred or a thousand times; Clarabel 1e-13, 1e-12) where it does not
+///   end solved there (at most a tenth of the QPs; [`check::tight_plans`]): the whole plan agrees to 1e-6 relative on every QP,
 ///   and on the median one to 1e-8. The flat inputs need the tight tolerance: at 1e-12 the
 ///   barrier's remaining pull on them left 5 of the NMPC's 201 plans and 7 of the quaternion
 ///   NMPC's up to 3.4e-6 away (and Clarabel's own solutions at 1e-12 and 1e-14 differ by up to
@@ -225,25 +220,13 @@ fn cross_check<C: Controller, const N: usize>(
             let mut w = worst.borrow_mut();
             *w = (w.0.max(e_u), w.1.max(e_f), w.2.max(relative(&ocp.z, &reference)), w.3 + 1);
 
-            // either solver at the tightest of three tolerances at which it ends solved: both
-            // work at double precision's edge here, where some QPs end almost solved or at the
-            // iteration limit (counted: at most a tenth may need the looser ones)
-            let (clarabel_looser, (status, reference)) = [1e-14, 1e-13, 1e-12]
-                .into_iter()
-                .map(|t| ocp.clarabel_reference(t))
-                .enumerate()
-                .find(|(_, (s, _))| *s == QpStatus::Solved)
-                .unwrap_or((0, (QpStatus::Inaccurate, vec![])));
-            assert_eq!(status, QpStatus::Solved, "{label}: Clarabel at 1e-14 to 1e-12");
-            let mut again = ocp.clone();
-            let looser = [1.0, 10.0, 100.0].into_iter().position(|f| {
-                again.set_tolerance(tight * f);
-                again.solve() == QpStatus::Solved
-            });
-            let Some(looser) = looser else { panic!("{label}: ours at {tight:e} to {:e} did not end solved", 100.0 * tight) };
+            // both solvers at the tightest tolerance at which each ends solved ([`check::tight_plans`]):
+            // both work at double precision's edge here, where some QPs end almost solved or at
+            // the iteration limit (counted: at most a tenth may need the looser ones)
+            let tight_plans = check::tight_plans(ocp, tight).unwrap_or_else(|e| panic!("{label}: {e}"));
             let mut p = plans.borrow_mut();
-            p.0.push(relative(&again.z, &reference));
-            p.1 += usize::from(looser > 0 || clarabel_looser > 0);
+            p.0.push(tight_plans.difference);
+            p.1 += usize::from(tight_plans.ours_tol > tight || tight_plans.clarabel_tol > 1e-14);
         }
         [0.0; 6]
     });
@@ -293,6 +276,66 @@ fn the_qps_of_every_predictive_controller_equal_clarabel() {
     cross_check("nmpc line", &mut nmpc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &line, &rest, 2.0, 1e-13);
     let mut psmc = Nmpc::new(NmpcSettings { qp_tol: 1e-8, ..psmc_settings(Mode::Rti) }).unwrap();
     cross_check("psmc line", &mut psmc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &line, &rest, 2.0, 1e-11);
+}
+
+/// The run-time cross-check (`qp_check_every`, [`check`]): on schedule, on the QPs the flight
+/// solved, without touching the flight; a failure of ours where Clarabel solves is a
+/// disagreement; it needs our solver.
+#[test]
+fn the_cross_check_compares_every_kth_qp_without_touching_the_flight() {
+    let helix = Trajectory::new(Shape::Helix);
+    let start = at_rest(Vector3::new(0.5, 0.0, 0.0), 0.0);
+    let commands = |every: u32| {
+        let mut c = Nmpc::new(NmpcSettings { qp_check_every: every, ..settings(Mode::Rti) }).unwrap();
+        let trace = fly(&mut c, &helix, &start, 1.0, true, &|_: &Nmpc, _, _| [0.0; 6]);
+        (trace.wrench, c.engine.check.stats)
+    };
+    let (flown, none) = commands(0);
+    let (checked, stats) = commands(10);
+    assert_eq!(none, check::CheckStats::default());
+    assert_eq!(flown, checked, "the check changed the flight");
+    // 101 steps, each solving a QP: steps 1, 11, ..., 101
+    assert_eq!((stats.checked, stats.disagreements), (11, 0), "{stats:?}");
+    assert!(stats.largest > 0.0 && stats.largest <= check::PLAN_TOLERANCE && stats.difference <= stats.largest, "{stats:?}");
+
+    let mut ocp = random_problem(&mut Rng(5), QpSolver::Riccati);
+    assert_eq!(ocp.solve(), QpStatus::Solved);
+    let solved = check::check(&ocp, QpStatus::Solved);
+    assert!(solved.agrees(QpStatus::Solved), "{solved:?}");
+    let failed = check::check(&ocp, QpStatus::NumericalError);
+    assert_eq!((failed.clarabel, failed.plans.is_none()), (QpStatus::Solved, true));
+    assert!(!failed.agrees(QpStatus::NumericalError));
+
+    // the judge: the KKT point of the solution's active set is the solution (here the
+    // solution to 1e-10); of a wrong active set (rows up to 1e-4, 1e-3, 1e-2 away counted
+    // active: measured, violations of 2.8e-3 to 23 and multipliers of the wrong sign) it is not
+    ocp.set_tolerance(1e-10);
+    assert_eq!(ocp.solve(), QpStatus::Solved);
+    let exact = ocp.active_set_point(&ocp.z, 1e-8).unwrap();
+    assert!(
+        exact.violation <= check::CERTIFICATE_TOLERANCE && exact.negative_multiplier <= check::CERTIFICATE_TOLERANCE,
+        "{:.1e} {:.1e}",
+        exact.violation,
+        exact.negative_multiplier
+    );
+    assert!(relative(&ocp.z, &exact.z) <= check::PLAN_TOLERANCE, "{:.1e}", relative(&ocp.z, &exact.z));
+    let wrong: Vec<_> = [1e-4, 1e-3, 1e-2].into_iter().filter_map(|active| ocp.active_set_point(&ocp.z, active)).collect();
+    assert_eq!(wrong.len(), 3);
+    for p in wrong {
+        assert!(p.violation > 1e-6 || p.negative_multiplier > 1e-6, "{:.1e} {:.1e}", p.violation, p.negative_multiplier);
+    }
+    // a plan far from Clarabel's is overruled only when ours is the verified solution
+    let off = check::Verdict {
+        clarabel: QpStatus::Solved,
+        plans: Some(Ok(check::TightPlans { difference: 1e-5, ours_tol: 1e-14, clarabel_tol: 1e-13 })),
+        certified: Some(1e-10),
+    };
+    assert_eq!(off.finding(QpStatus::Solved), check::Finding::Overruled);
+    assert_eq!(check::Verdict { certified: Some(1e-5), ..off.clone() }.finding(QpStatus::Solved), check::Finding::Disagree);
+    assert_eq!(check::Verdict { certified: None, ..off }.finding(QpStatus::Solved), check::Finding::Disagree);
+
+    let err = Nmpc::new(NmpcSettings { qp_check_every: 1, qp_solver: QpSolver::Clarabel, ..settings(Mode::Rti) }).unwrap_err();
+    assert!(err.contains("qp_solver = 0"), "{err}");
 }
 
 /// NMPC and PSMC (the RTI test settings) flying the helix from 0.5 m off, at rest, for

@@ -33,6 +33,7 @@ pub fn settings(mode: Mode) -> NmpcSettings {
         band_l1: 1e3,
         max_qp_iter: 50,
         qp_time_limit: 0.0,
+        qp_check_every: 0,
         qp_solver: QpSolver::default(),
         qp_tol: 1e-6,
         limit: crate::attitude::TiltLimit { tilt_max: 0.785, v3_min: 0.98, a_max: 0.0 },
