@@ -642,3 +642,99 @@ fn the_qps_of_every_predictive_scenario_equal_clarabel() {
     }
     println!("{} QPs checked, {} overruled", total.0, total.1);
 }
+
+#[test]
+fn both_qp_solvers_fly_every_predictive_run_of_the_report_alike() {
+    // every run of the report with a predictive controller (39: each scenario and variant),
+    // whole, with our solver and with Clarabel, both at qp_tol = 1e-9: the same status and loss
+    // time; where the vehicle tracks, no failed solve with either, PRMSE, ARMSE and the
+    // obstacle clearance within 0.5% (or 0.01 cm, 0.01 deg, 0.1 mm where a run starts on its
+    // reference), the same wrench-box violations, and where the QP has the rotor set no rotor
+    // command outside it with either. At the FMUs' default 1e-6 the statuses, loss times and
+    // failed solves agree too, but the runs most sensitive to where a QP stops inside its
+    // tolerance differ by more (measured: the recoveries from 120 and 150 degrees by up to
+    // 5.6% in PRMSE, ch4-mismatch NMPC by 10% in ARMSE while its rotors saturate under the
+    // bias): a property of the tolerance, not of either solver (at 1e-9 the largest
+    // difference is 0.48%).
+    let cases: Vec<_> = quadsim::report::campaign::Campaign::load()
+        .unwrap()
+        .cases()
+        .unwrap()
+        .into_iter()
+        .filter(|c| ["nmpc", "psmc", "qnmpc"].contains(&c.controller.as_str()))
+        .collect();
+    assert!(cases.len() >= 39, "{} predictive runs in the campaign", cases.len());
+    let run = |case: &quadsim::report::campaign::Case, solver: i64| {
+        let scn = Scenario::load(&case.scenario).unwrap().with_controller("ctrl", &case.controller).unwrap();
+        let mut o = opts(None);
+        o.set = case.set.clone();
+        o.set.push(("ctrl.qp_solver".into(), quadsim::scenario::Value::Int(solver)));
+        o.set.push(("ctrl.qp_tol".into(), quadsim::scenario::Value::Float(1e-9)));
+        execute(&scn, &o, &[]).unwrap_or_else(|e| panic!("{}: {e}", case.dir_name())).metrics
+    };
+    let (a, b) = cases.split_at(cases.len() / 2);
+    let mut results = Vec::new();
+    std::thread::scope(|s| {
+        let h: Vec<_> = [a, b].map(|half| s.spawn(move || half.iter().map(|c| (c.clone(), run(c, 0), run(c, 1))).collect::<Vec<_>>())).into_iter().collect();
+        for h in h {
+            results.extend(h.join().unwrap());
+        }
+    });
+    let mut worst = (0.0f64, String::new());
+    for (case, ours, clarabel) in results {
+        let name = case.dir_name();
+        let loss = |m: &quadsim::metrics::Metrics| m.loss.as_ref().map(|l| l.time);
+        let box_violations = |m: &quadsim::metrics::Metrics| m.limit_violations.as_ref().map(|v| v.count);
+        let saturated = |m: &quadsim::metrics::Metrics| m.rotor_saturation.as_ref().map_or(0, |s| s.count);
+        println!(
+            "{name}: {} / {}, lost at {:?} / {:?}, failed solves {:?} / {:?}, PRMSE {:.4} / {:.4} cm, ARMSE {:.4} / {:.4} deg, clearance {:?} / {:?}, saturated rotor samples {} / {}",
+            ours.status.name(),
+            clarabel.status.name(),
+            loss(&ours),
+            loss(&clarabel),
+            ours.failed_solves,
+            clarabel.failed_solves,
+            ours.prmse_cm.unwrap_or(f64::NAN),
+            clarabel.prmse_cm.unwrap_or(f64::NAN),
+            ours.armse_deg.unwrap_or(f64::NAN),
+            clarabel.armse_deg.unwrap_or(f64::NAN),
+            ours.clearance.as_ref().map(|c| c.min_m),
+            clarabel.clearance.as_ref().map(|c| c.min_m),
+            saturated(&ours),
+            saturated(&clarabel),
+        );
+        assert_eq!(ours.status, clarabel.status, "{name}");
+        match (loss(&ours), loss(&clarabel)) {
+            (Some(a), Some(b)) => assert!((a - b).abs() <= 0.05, "{name}: lost at {a} / {b} s"),
+            (a, b) => assert_eq!(a, b, "{name}"),
+        }
+        if ours.loss.is_some() {
+            continue;
+        }
+        assert_eq!((ours.failed_solves, clarabel.failed_solves), (Some(0), Some(0)), "{name}");
+        assert_eq!(box_violations(&ours), box_violations(&clarabel), "{name}: wrench-box violations");
+        let rotor_set_in_the_qp = case.controller == "qnmpc"
+            || case.scenario == "recovery"
+            || case.set.iter().any(|(k, v)| k == "ctrl.input_set" && *v == quadsim::scenario::Value::Int(1));
+        if rotor_set_in_the_qp {
+            assert_eq!((saturated(&ours), saturated(&clarabel)), (0, 0), "{name}: rotor commands outside the rotor set");
+        }
+        let figures = [
+            ("PRMSE", ours.prmse_cm, clarabel.prmse_cm, 0.01),
+            ("ARMSE", ours.armse_deg, clarabel.armse_deg, 0.01),
+            ("clearance", ours.clearance.as_ref().map(|c| c.min_m), clarabel.clearance.as_ref().map(|c| c.min_m), 1e-4),
+        ];
+        for (what, a, b, floor) in figures {
+            let (Some(a), Some(b)) = (a, b) else {
+                assert_eq!(a.is_some(), b.is_some(), "{name}: {what}");
+                continue;
+            };
+            let rel = (a - b).abs() / b.abs().max(floor);
+            if rel > worst.0 {
+                worst = (rel, format!("{name} {what}"));
+            }
+            assert!(rel <= 5e-3, "{name}: {what} {a} / {b} ({:.2}%)", 100.0 * rel);
+        }
+    }
+    println!("largest relative difference where the vehicle tracks: {:.3}% ({})", 100.0 * worst.0, worst.1);
+}
