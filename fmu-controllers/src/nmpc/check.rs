@@ -247,9 +247,19 @@ impl QpCheck {
         s.largest = s.largest.max(s.difference);
     }
 
-    /// A restored FMU state's figures and schedule.
-    pub fn resume(&mut self, stored: &QpCheck) {
+    /// A restored FMU state's figures and schedule, after checking them: the differences finite
+    /// and non-negative, the counts consistent (a forged state is refused, not output).
+    pub fn resume(&mut self, stored: &QpCheck) -> Result<(), String> {
+        let s = &stored.stats;
+        let sane = |d: f64| d.is_finite() && d >= 0.0;
+        if !(sane(s.difference) && sane(s.largest) && s.difference <= s.largest) {
+            return Err(format!("stored state: the QP check's differences are {} and {}", s.difference, s.largest));
+        }
+        if u64::from(s.disagreements) + u64::from(s.overruled) > u64::from(s.checked) || u64::from(s.checked) > stored.steps {
+            return Err(format!("stored state: {} QP checks of {} steps, {} disagreeing, {} overruled", s.checked, stored.steps, s.disagreements, s.overruled));
+        }
         self.steps = stored.steps;
         self.stats = stored.stats;
+        Ok(())
     }
 }

@@ -150,11 +150,11 @@ impl<const N: usize> Engine<N> {
         self.plan.shift(step);
     }
 
-    /// Take the stored plan (same horizon, finite) of a restored FMU state.
+    /// Take the stored plan (same horizon, finite) and cross-check figures of a restored FMU
+    /// state.
     pub fn resume(&mut self, stored: &Engine<N>) -> Result<(), String> {
         self.plan.resume(&stored.plan)?;
-        self.check.resume(&stored.check);
-        Ok(())
+        self.check.resume(&stored.check)
     }
 
     /// The OCP of the last step (its data still set), for the tests' cross-checks.

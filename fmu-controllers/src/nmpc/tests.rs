@@ -184,10 +184,11 @@ fn nmpc_tracks_the_helix_within_the_rotor_limits() {
     }
 }
 
-/// A stored plan whose QP multipliers are not finite and non-negative (a forged FMU state) is
-/// refused; the flown one is taken, multipliers and all.
+/// A stored plan whose QP multipliers are not finite and non-negative, or whose cross-check
+/// figures are not finite or consistent (a forged FMU state), is refused; the flown one is
+/// taken, multipliers, figures and all.
 #[test]
-fn a_stored_plan_with_bad_multipliers_is_refused() {
+fn a_stored_plan_with_bad_multipliers_or_check_figures_is_refused() {
     use crate::controller::Resume;
     let (_, _, flown) = closed_loop(Mode::Rti, 0.2);
     assert!(!flown.engine.plan.multipliers.is_empty(), "the plan keeps its QP's multipliers");
@@ -199,6 +200,22 @@ fn a_stored_plan_with_bad_multipliers_is_refused() {
         forged.engine.plan.multipliers[3] = bad;
         let e = Nmpc::new(settings(Mode::Rti)).unwrap().resume(&forged).unwrap_err();
         assert!(e.contains("multipliers"), "{bad}: {e}");
+    }
+    // the cross-check's figures (qp_check_every): the flown ones are taken, forged ones refused
+    let mut c = Nmpc::new(NmpcSettings { qp_check_every: 5, ..settings(Mode::Rti) }).unwrap();
+    let helix = Trajectory::new(Shape::Helix);
+    crate::closed_loop_tests::fly(&mut c, &helix, &crate::closed_loop_tests::at_rest(Vector3::zeros(), 0.0), 0.2, true, &|_: &Nmpc, _, _| [0.0; 6]);
+    assert_eq!(c.engine.check.stats.checked, 5);
+    let mut fresh = Nmpc::new(NmpcSettings { qp_check_every: 5, ..settings(Mode::Rti) }).unwrap();
+    fresh.resume(&c).unwrap();
+    assert_eq!(fresh.engine.check.stats, c.engine.check.stats);
+    let forgeries: [fn(&mut super::check::CheckStats); 4] =
+        [|s| s.largest = f64::NAN, |s| s.difference = -1.0, |s| s.difference = s.largest + 1.0, |s| s.disagreements = s.checked + 1];
+    for forge in forgeries {
+        let mut forged = c.clone();
+        forge(&mut forged.engine.check.stats);
+        let e = Nmpc::new(settings(Mode::Rti)).unwrap().resume(&forged).unwrap_err();
+        assert!(e.contains("QP check"), "{e}");
     }
 }
 
