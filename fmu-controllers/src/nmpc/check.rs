@@ -100,11 +100,15 @@ pub struct TightPlans {
 /// [`OURS_LADDER`] where it ends solved, Clarabel at the tightest of [`CLARABEL_LADDER`]; `Err`
 /// names the solver that did not end solved at any.
 pub fn tight_plans(ocp: &Ocp, ours_tightest: f64) -> Result<TightPlans, String> {
-    let (clarabel_tol, reference) =
-        clarabel_tight(ocp).ok_or_else(|| format!("Clarabel did not end solved at {:e} to {:e}", CLARABEL_LADDER[0], CLARABEL_LADDER[2]))?;
-    let (ours_tol, ours) =
-        ours_tight(ocp, ours_tightest).ok_or_else(|| format!("ours did not end solved at {ours_tightest:e} to {:e}", ours_tightest * OURS_LADDER[4]))?;
-    Ok(TightPlans { difference: relative(&ours, &reference), ours_tol, clarabel_tol })
+    compare(clarabel_tight(ocp).as_ref(), ours_tight(ocp, ours_tightest).as_ref(), ours_tightest)
+}
+
+/// The two tight solutions ([`clarabel_tight`], [`ours_tight`] from `ours_tightest`) compared,
+/// or which solver has none.
+fn compare(clarabel: Option<&(f64, Vec<f64>)>, ours: Option<&(f64, Vec<f64>)>, ours_tightest: f64) -> Result<TightPlans, String> {
+    let (clarabel_tol, reference) = clarabel.ok_or_else(|| format!("Clarabel did not end solved at {:e} to {:e}", CLARABEL_LADDER[0], CLARABEL_LADDER[2]))?;
+    let (ours_tol, z) = ours.ok_or_else(|| format!("ours did not end solved at {ours_tightest:e} to {:e}", ours_tightest * OURS_LADDER[4]))?;
+    Ok(TightPlans { difference: relative(z, reference), ours_tol: *ours_tol, clarabel_tol: *clarabel_tol })
 }
 
 /// One check's finding.
@@ -163,13 +167,7 @@ pub fn check(ocp: &Ocp, flown: QpStatus) -> Verdict {
     let clarabel = ocp.clarabel_reference(ocp.layout.qp_tol).0;
     let reference = (flown.ok() && clarabel.ok()).then(|| clarabel_tight(ocp));
     let ours = flown.ok().then(|| ours_tight(ocp, OURS_TIGHT)).flatten();
-    let plans = reference.as_ref().map(|r| match (r, &ours) {
-        (None, _) => Err(format!("Clarabel did not end solved at {:e} to {:e}", CLARABEL_LADDER[0], CLARABEL_LADDER[2])),
-        (_, None) => Err(format!("ours did not end solved at {OURS_TIGHT:e} to {:e}", OURS_TIGHT * OURS_LADDER[4])),
-        (Some((clarabel_tol, reference)), Some((ours_tol, z))) => {
-            Ok(TightPlans { difference: relative(z, reference), ours_tol: *ours_tol, clarabel_tol: *clarabel_tol })
-        }
-    });
+    let plans = reference.as_ref().map(|r| compare(r.as_ref(), ours.as_ref(), OURS_TIGHT));
     let mut v = Verdict { clarabel, plans, certified: None };
     if !v.agrees(flown) {
         if let Some((_, z)) = &ours {
@@ -182,7 +180,7 @@ pub fn check(ocp: &Ocp, flown: QpStatus) -> Verdict {
 }
 
 /// The checks of a run so far (the FMU outputs `qp_checks`, `qp_check_disagreements`,
-/// `qp_check_difference`, `qp_check_largest`).
+/// `qp_check_overruled`, `qp_check_difference`, `qp_check_largest`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct CheckStats {
     pub checked: u32,

@@ -266,8 +266,7 @@ fn the_qps_of_every_predictive_controller_equal_clarabel() {
     cross_check("psmc helix", &mut psmc, |c: &Nmpc| (&c.engine, c.stats.solve.qp_status), &helix, &start, 2.0, 1e-11);
     let mut q = qnmpc::Qnmpc::new(qnmpc::QnmpcSettings { qp_tol: 1e-8, ..qnmpc::tests::default_settings() }).unwrap();
     let eight = Trajectory::new(Shape::Eight);
-    let init =
-        fmu_plant::plant::Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() };
+    let init = eight_start();
     cross_check("qnmpc obstacles", &mut q, |c: &qnmpc::Qnmpc| (&c.engine, c.stats.solve.qp_status), &eight, &init, 2.0, 1e-13);
     // the line from rest (ch3-compare-line, the chapter-4 lines)
     let line = Trajectory::new(Shape::Line);
@@ -354,14 +353,19 @@ fn on_the_helix<T>(seconds: f64, each: impl Fn(&str, &Nmpc) -> Option<T>) -> [(&
     })
 }
 
+/// The quaternion NMPC's start on the figure eight (ch4-qnmpc): at rest at (0, 0.8, -0.5),
+/// below the first obstacle.
+fn eight_start() -> fmu_plant::plant::Initial {
+    fmu_plant::plant::Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() }
+}
+
 /// The QPs of `seconds` of three closed loops: NMPC and PSMC on the helix ([`on_the_helix`]),
 /// the quaternion NMPC flying the figure eight past its obstacles from 0.8 m off.
 fn closed_loop_qps(seconds: f64) -> Vec<(&'static str, Vec<Ocp>)> {
     let mut flights: Vec<(&str, Vec<Ocp>)> = on_the_helix(seconds, |_, c| c.engine.last_ocp().cloned()).into_iter().collect();
     let mut q = qnmpc::Qnmpc::new(qnmpc::tests::default_settings()).unwrap();
     let eight = Trajectory::new(Shape::Eight);
-    let init =
-        fmu_plant::plant::Initial { position: Vector3::new(0.0, 0.8, -0.5), velocity: Vector3::zeros(), angles: Vector3::zeros(), rates: Vector3::zeros() };
+    let init = eight_start();
     let qps = std::cell::RefCell::new(Vec::new());
     fly(&mut q, &eight, &init, seconds, true, &|c: &qnmpc::Qnmpc, _, _| {
         qps.borrow_mut().extend(c.engine.last_ocp().cloned());
