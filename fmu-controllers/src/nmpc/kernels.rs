@@ -45,10 +45,32 @@ fn column_updates<const R: usize, const K: usize, const C: usize, I: IntoIterato
     SMatrix::from_data(ArrayStorage(out))
 }
 
-/// `a b`.
+/// `a b`. Two columns are built at once: each column's sums are chains of dependent
+/// additions, and two independent chains keep the adders busy (every entry is still summed in
+/// the order of `k`; measured 45 against 55 ns for `P B` with nx = 13).
 #[inline(always)]
 pub fn mul<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>, b: &SMatrix<f64, K, C>) -> SMatrix<f64, R, C> {
-    column_updates(&a.data.0, &b.data.0, |_| 0..K)
+    let (a, b) = (&a.data.0, &b.data.0);
+    let mut out = [[0.0; R]; C];
+    let mut c = 0;
+    while c + 1 < C {
+        let (mut o0, mut o1) = ([0.0; R], [0.0; R]);
+        for k in 0..K {
+            let (b0, b1) = (b[c][k], b[c + 1][k]);
+            let ak = &a[k];
+            for r in 0..R {
+                o0[r] += ak[r] * b0;
+                o1[r] += ak[r] * b1;
+            }
+        }
+        out[c] = o0;
+        out[c + 1] = o1;
+        c += 2;
+    }
+    if c < C {
+        out[c] = column_updates::<R, K, 1, _>(a, &[b[c]], |_| 0..K).data.0[0];
+    }
+    SMatrix::from_data(ArrayStorage(out))
 }
 
 /// The structural non-zeros of a square matrix by column: `rows[c][..count[c]]` are the rows

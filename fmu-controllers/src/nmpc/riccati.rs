@@ -348,9 +348,16 @@ pub struct Riccati<const NX: usize> {
     p: Vec<SMatrix<f64, NX, NX>>,
     pv: Vec<SVector<f64, NX>>,
     k_gain: Vec<SMatrix<f64, NU, NX>>,
+    /// `P_(j+1) B_j` of the factorisation (the solves' `P B k`).
+    pb: Vec<SMatrix<f64, NX, NU>>,
+    /// Per iteration, every side's `lambda / s` (0 for an absent side).
+    sig: Vec<f64>,
     k_ff: Vec<Vector4<f64>>,
-    rb_chol: Vec<Matrix4<f64>>,
-    q_mod: Vec<SMatrix<f64, NX, NX>>,
+    rb_chol: Vec<Chol4>,
+    /// Per soft row (flat): its coefficients' non-zeros (indices, count) and the weight of its
+    /// rank-one term.
+    soft_nz: Vec<([usize; NX], usize)>,
+    soft_wk: Vec<f64>,
     r_mod: Vec<Matrix4<f64>>,
     gx: Vec<SVector<f64, NX>>,
     gu: Vec<Vector4<f64>>,
@@ -366,48 +373,73 @@ pub struct Riccati<const NX: usize> {
     b_side: Vec<f64>,
 }
 
-/// Cholesky factor (lower) of a 4x4 symmetric positive definite matrix, or `None`.
+/// `P += sum_k c_k c_k' wk_k` over one stage's soft rows, on their non-zeros.
 #[inline(always)]
-fn chol4(m: &Matrix4<f64>) -> Option<Matrix4<f64>> {
-    let mut l = Matrix4::zeros();
-    for j in 0..NU {
-        let mut d = m[(j, j)];
-        for k in 0..j {
-            d -= l[(j, k)] * l[(j, k)];
-        }
-        if !(d > 0.0) || !d.is_finite() {
-            return None;
-        }
-        let d = d.sqrt();
-        l[(j, j)] = d;
-        for i in j + 1..NU {
-            let mut v = m[(i, j)];
-            for k in 0..j {
-                v -= l[(i, k)] * l[(j, k)];
+fn add_soft_terms<const NX: usize>(p: &mut SMatrix<f64, NX, NX>, rows: &[SoftRow<NX>], nz: &[([usize; NX], usize)], wk: &[f64]) {
+    for ((r, (nz, m)), wk) in rows.iter().zip(nz).zip(wk) {
+        for &a in &nz[..*m] {
+            for &b in &nz[..*m] {
+                p[(a, b)] += r.c[a] * r.c[b] * wk;
             }
-            l[(i, j)] = v / d;
         }
     }
-    Some(l)
 }
 
-/// Solve `L L' y = v` with the factor `l`.
-#[inline(always)]
-fn chol4_solve(l: &Matrix4<f64>, v: &Vector4<f64>) -> Vector4<f64> {
-    let mut y = *v;
-    for i in 0..NU {
-        for k in 0..i {
-            y[i] -= l[(i, k)] * y[k];
+/// The Cholesky factor `L` (lower) of a 4x4 symmetric positive definite matrix, with its
+/// pivots' reciprocals (the solves multiply by them instead of dividing).
+#[derive(Clone, Copy, Debug)]
+struct Chol4 {
+    l: Matrix4<f64>,
+    inv: [f64; NU],
+}
+
+impl Chol4 {
+    /// The factor of `m`, or `None` (a non-positive or non-finite pivot).
+    #[inline(always)]
+    fn of(m: &Matrix4<f64>) -> Option<Chol4> {
+        let mut l = Matrix4::zeros();
+        let mut inv = [0.0; NU];
+        for j in 0..NU {
+            let mut d = m[(j, j)];
+            for k in 0..j {
+                d -= l[(j, k)] * l[(j, k)];
+            }
+            if !(d > 0.0) || !d.is_finite() {
+                return None;
+            }
+            let d = d.sqrt();
+            l[(j, j)] = d;
+            inv[j] = 1.0 / d;
+            for i in j + 1..NU {
+                let mut v = m[(i, j)];
+                for k in 0..j {
+                    v -= l[(i, k)] * l[(j, k)];
+                }
+                l[(i, j)] = v * inv[j];
+            }
         }
-        y[i] /= l[(i, i)];
+        Some(Chol4 { l, inv })
     }
-    for i in (0..NU).rev() {
-        for k in i + 1..NU {
-            y[i] -= l[(k, i)] * y[k];
+
+    /// `(L L')^-1 v`.
+    #[inline(always)]
+    fn solve(&self, v: &Vector4<f64>) -> Vector4<f64> {
+        let (l, inv) = (&self.l, &self.inv);
+        let mut y = *v;
+        for i in 0..NU {
+            for k in 0..i {
+                y[i] -= l[(i, k)] * y[k];
+            }
+            y[i] *= inv[i];
         }
-        y[i] /= l[(i, i)];
+        for i in (0..NU).rev() {
+            for k in i + 1..NU {
+                y[i] -= l[(k, i)] * y[k];
+            }
+            y[i] *= inv[i];
+        }
+        y
     }
-    y
 }
 
 impl<const NX: usize> Riccati<NX> {
@@ -455,9 +487,12 @@ impl<const NX: usize> Riccati<NX> {
             p: vec![SMatrix::zeros(); n + 1],
             pv: vec![SVector::zeros(); n + 1],
             k_gain: vec![SMatrix::zeros(); n],
+            pb: vec![SMatrix::zeros(); n],
+            sig: vec![0.0; sides],
             k_ff: vec![Vector4::zeros(); n],
-            rb_chol: vec![Matrix4::zeros(); n],
-            q_mod: vec![SMatrix::zeros(); n + 1],
+            rb_chol: vec![Chol4 { l: Matrix4::zeros(), inv: [0.0; NU] }; n],
+            soft_nz: vec![([0; NX], 0); n_soft],
+            soft_wk: vec![0.0; n_soft],
             r_mod: vec![Matrix4::zeros(); n],
             gx: vec![SVector::zeros(); n + 1],
             gu: vec![Vector4::zeros(); n],
@@ -533,6 +568,7 @@ impl<const NX: usize> Riccati<NX> {
         self.w.e[self.soft_at[j] + k]
     }
 
+    #[inline(always)]
     fn q_of(&self, j: usize) -> &SMatrix<f64, NX, NX> {
         if j == self.n {
             &self.q_terminal
@@ -542,6 +578,7 @@ impl<const NX: usize> Riccati<NX> {
     }
 
     /// `v_i(w)` of input row `i` on stage `j`: (lower, upper) sides.
+    #[inline(always)]
     fn v_in(&self, w: &Point<NX>, j: usize, i: usize) -> (f64, f64) {
         let g = &self.inputs[i];
         let gu = g.g.dot(&w.u[j]);
@@ -549,6 +586,7 @@ impl<const NX: usize> Riccati<NX> {
     }
 
     /// `v_i(w)` of soft row `k` on stage `j`: (lower, upper, e >= 0).
+    #[inline(always)]
     fn v_soft(&self, w: &Point<NX>, j: usize, k: usize) -> [f64; 3] {
         let r = &self.soft[j][k];
         let cx = r.c.dot(&w.x[j]);
@@ -745,7 +783,7 @@ impl<const NX: usize> Riccati<NX> {
         let n = self.n;
         let ni = self.inputs.len();
         for j in 0..=n {
-            self.fx[j] = if j == n { self.q_terminal * self.w.x[j] } else { self.q * self.w.x[j] } + self.qx[j];
+            self.fx[j] = mul(self.q_of(j), &self.w.x[j]) + self.qx[j];
         }
         for j in 0..n {
             self.fu[j] = self.w.u[j].component_mul(&self.r) + self.qu[j];
@@ -819,68 +857,79 @@ impl<const NX: usize> Riccati<NX> {
         worst / scale
     }
 
+    /// The soft rows' non-zero coefficients (once per solve: a row's `c` is fixed within it;
+    /// a state bound has one, an obstacle row three).
+    fn find_soft_nonzeros(&mut self) {
+        for (e_at, r) in self.soft.iter().flatten().enumerate() {
+            let (nz, m) = &mut self.soft_nz[e_at];
+            *m = 0;
+            for (i, v) in r.c.iter().enumerate() {
+                if *v != 0.0 {
+                    nz[*m] = i;
+                    *m += 1;
+                }
+            }
+        }
+    }
+
     /// Stage Hessians and the factorisation for the current `Sigma` (the eliminated slacks'
     /// pivots kept for the solves). `false` on a non-positive pivot.
     #[inline(always)]
     fn factor(&mut self) -> bool {
         let n = self.n;
+        // every side's Sigma = lambda / s (0 for an absent side), once per iteration
+        for (sig, (s, l)) in self.sig.iter_mut().zip(self.d.s.iter().zip(&self.d.l)) {
+            *sig = if *s > 0.0 { l / s } else { 0.0 };
+        }
+        // the soft rows' eliminated slacks: their pivots, and the weights of their rank-one terms
+        // `c c' wk` on the stage Hessians (added in the recursion)
         for j in 0..=n {
-            let qm = &mut self.q_mod[j];
-            qm.copy_from(if j == n { &self.q_terminal } else { &self.q });
             for (k, r) in self.soft[j].iter().enumerate() {
-                let at = self.side_at.soft(self.soft_at[j] + k);
-                let (s, l) = (&self.d.s[at..at + SOFT_SIDES], &self.d.l[at..at + SOFT_SIDES]);
-                let sig = [l[0] / s[0], if s[1] > 0.0 { l[1] / s[1] } else { 0.0 }, l[2] / s[2]];
+                let e_at = self.soft_at[j] + k;
+                let at = self.side_at.soft(e_at);
+                let sig = &self.sig[at..at + SOFT_SIDES];
                 let de = 2.0 * r.l2 + sig[0] + sig[1] + sig[2];
                 let cross = sig[0] - sig[1];
                 let wk = sig[0] + sig[1] - cross * cross / de;
-                // the rank-one term c c' wk over c's non-zeros (a state bound has one)
-                let mut nz = [0usize; NX];
-                let mut m = 0;
-                for (i, v) in r.c.iter().enumerate() {
-                    if *v != 0.0 {
-                        nz[m] = i;
-                        m += 1;
-                    }
+                if !wk.is_finite() {
+                    return false;
                 }
-                for &a in &nz[..m] {
-                    for &b in &nz[..m] {
-                        qm[(a, b)] += r.c[a] * r.c[b] * wk;
-                    }
-                }
-                self.de_piv[self.soft_at[j] + k] = (de, cross);
+                self.soft_wk[e_at] = wk;
+                self.de_piv[e_at] = (de, cross);
             }
         }
         for j in 0..n {
             let mut rm = Matrix4::from_diagonal(&self.r);
             for (i, row) in self.inputs.iter().enumerate() {
                 let at = self.side_at.input(j, i);
-                let (s, l) = (&self.d.s[at..at + IN_SIDES], &self.d.l[at..at + IN_SIDES]);
-                let sig = (if s[0] > 0.0 { l[0] / s[0] } else { 0.0 }) + (if s[1] > 0.0 { l[1] / s[1] } else { 0.0 });
+                let sig = self.sig[at] + self.sig[at + 1];
                 rm += row.g * row.g.transpose() * sig;
             }
             self.r_mod[j] = rm;
         }
-        self.p[n].copy_from(&self.q_mod[n]);
+        self.p[n].copy_from(&self.q_terminal);
+        let at = self.soft_at[n]..self.soft_at[n + 1];
+        add_soft_terms(&mut self.p[n], &self.soft[n], &self.soft_nz[at.clone()], &self.soft_wk[at]);
         for j in (0..n).rev() {
             let (head, tail) = self.p.split_at_mut(j + 1);
             let p1 = &tail[0];
             let a = &self.a[j];
             let pb = mul(p1, &self.b[j]);
-            let rb = self.r_mod[j] + mul(&pb.transpose(), &self.b[j]);
+            let pbt = pb.transpose();
+            let rb = self.r_mod[j] + mul(&pbt, &self.b[j]);
             // near the solution some Sigma entries reach 1e12 and round-off can cost the last
             // pivot: a relative 1e-12 on the diagonal restores it (the step changes by as much)
-            let Some(l) = chol4(&rb).or_else(|| chol4(&(rb + Matrix4::identity() * (1e-12 * rb.diagonal().amax())))) else { return false };
+            let Some(ch) = Chol4::of(&rb).or_else(|| Chol4::of(&(rb + Matrix4::identity() * (1e-12 * rb.diagonal().amax())))) else { return false };
             // Sb = (P B)' A over A's non-zeros; Y = L^-1 Sb, so Sb' Rb^-1 Sb = Y'Y and K = -L^-T Y
-            let mut y = mul_sparse(&pb.transpose(), a, &self.a_pattern);
-            let ld = &l.data.0;
+            let mut y = mul_sparse(&pbt, a, &self.a_pattern);
+            let (ld, inv) = (&ch.l.data.0, &ch.inv);
             for (col, kc) in y.data.0.iter_mut().zip(self.k_gain[j].data.0.iter_mut()) {
                 // forward substitution (column-major: `ld[k][i]` is `L[i, k]`)
                 for i in 0..NU {
                     for k in 0..i {
                         col[i] -= ld[k][i] * col[k];
                     }
-                    col[i] /= ld[i][i];
+                    col[i] *= inv[i];
                 }
                 // back substitution gives Rb^-1 Sb's column
                 let mut x = *col;
@@ -888,15 +937,16 @@ impl<const NX: usize> Riccati<NX> {
                     for k in i + 1..NU {
                         x[i] -= ld[i][k] * x[k];
                     }
-                    x[i] /= ld[i][i];
+                    x[i] *= inv[i];
                 }
                 *kc = x.map(|v| -v);
             }
+            self.pb[j] = pb;
             if j > 0 {
                 // P_j = Q~ + A'PA - Y'Y over A's non-zeros, the upper triangle mirrored (P_j is
                 // exactly symmetric)
                 let pa = mul_sparse(p1, a, &self.a_pattern);
-                let (qd, ad, pad, yd) = (&self.q_mod[j].data.0, &a.data.0, &pa.data.0, &y.data.0);
+                let (qd, ad, pad, yd) = (&self.q.data.0, &a.data.0, &pa.data.0, &y.data.0);
                 let pd = &mut head[j].data.0;
                 let mut finite = true;
                 for c1 in 0..NX {
@@ -917,8 +967,10 @@ impl<const NX: usize> Riccati<NX> {
                 if !finite {
                     return false;
                 }
+                let at = self.soft_at[j]..self.soft_at[j + 1];
+                add_soft_terms(&mut head[j], &self.soft[j], &self.soft_nz[at.clone()], &self.soft_wk[at]);
             }
-            self.rb_chol[j] = l;
+            self.rb_chol[j] = ch;
         }
         true
     }
@@ -966,10 +1018,10 @@ impl<const NX: usize> Riccati<NX> {
         self.pv[n] = self.gx[n];
         for j in (0..n).rev() {
             let rhs = self.gu[j] + mul(&self.pv[j + 1].transpose(), &self.b[j]).transpose();
-            let kf = -chol4_solve(&self.rb_chol[j], &rhs);
+            let kf = -self.rb_chol[j].solve(&rhs);
             self.k_ff[j] = kf;
             if j > 0 {
-                let pbk = mul(&self.p[j + 1], &mul(&self.b[j], &kf));
+                let pbk = mul(&self.pb[j], &kf);
                 self.pv[j] = self.gx[j] + self.a_transpose_times(j, &(self.pv[j + 1] + pbk));
             }
         }
@@ -1021,22 +1073,22 @@ impl<const NX: usize> Riccati<NX> {
     }
 
     /// Largest step in (0, 1] keeping `s + a ds` and `lambda + a dlambda` at least `(1 - tau)`
-    /// of their values.
+    /// of their values: `tau` times the largest `b` (at most `1 / tau`) with `v + b dv >= 0`
+    /// for every slack and multiplier `v`. A side blocks the current `b` only when `v + b dv`
+    /// is negative, which is rare once `b` is small, so the test is a well-predicted branch
+    /// and the division is made only then (an absent side's `v = dv = 0` never blocks).
     #[inline(always)]
     fn step_length(&self, tau: f64) -> f64 {
-        let mut a: f64 = 1.0;
-        let limit = |a: &mut f64, v: f64, dv: f64| {
-            if v > 0.0 && dv < 0.0 {
-                *a = a.min(-tau * v / dv);
-            }
-        };
+        let mut b = 1.0 / tau;
         for (((s, l), ds), dl) in self.d.s.iter().zip(&self.d.l).zip(&self.dd.s).zip(&self.dd.l) {
-            if *s > 0.0 {
-                limit(&mut a, *s, *ds);
-                limit(&mut a, *l, *dl);
+            if s + b * ds < 0.0 {
+                b = -s / ds;
+            }
+            if l + b * dl < 0.0 {
+                b = -l / dl;
             }
         }
-        a
+        (tau * b).min(1.0)
     }
 
     /// `mu` after a step of `alpha` along the current direction (the predictor's estimate).
@@ -1131,6 +1183,7 @@ impl<const NX: usize> Riccati<NX> {
         for (at, a) in self.a_t.iter_mut().zip(&self.a) {
             a.transpose_to(at);
         }
+        self.find_soft_nonzeros();
         self.initialise_warm(self.settings.mu0);
         // the current start's predictor steps still to check against `restart_step`
         let mut checks = self.settings.restart_checks;

@@ -250,9 +250,11 @@ fn cross_check<C: Controller, const N: usize>(
 
 /// [`cross_check`] on five closed loops of 201 QPs: NMPC and PSMC on the helix from 0.5 m off
 /// and on the line from rest, the quaternion NMPC flying the figure eight past its obstacles.
-/// Measured, the whole plans at the tight tolerances: largest differences 3.6e-7 (NMPC helix),
-/// 9.1e-8 (NMPC line), 4.7e-8 and 7.4e-8 (PSMC), 5.9e-7 (quaternion NMPC); PSMC needs the
-/// looser 1e-10 on 17 QPs of each flight.
+/// Measured, the whole plans at the tight tolerances: largest differences 3.0e-7 (NMPC helix),
+/// 1.1e-7 (NMPC line), 5.1e-8 and 3.8e-8 (PSMC), 2.6e-7 (quaternion NMPC); the looser
+/// tolerances were needed on 14 and 20 of PSMC's QPs (20 is the limit; the count moves by a
+/// few with any change of round-off: 17 and 17 before the solver's reciprocal pivots), 1 and
+/// 5 of the NMPC's, 1 of the quaternion NMPC's.
 #[test]
 fn the_qps_of_every_predictive_controller_equal_clarabel() {
     let helix = Trajectory::new(Shape::Helix);
