@@ -6,6 +6,12 @@
 //! rows; with `--python`, the same OCP solved by CasADi + IPOPT (`tools/nmpc_ipopt.py`) on the
 //! helix in the same run, for the timing ratio and the quality comparison of MODEL.md §7.2.
 //!
+//! With `--repeat R` every row is run `R` times and each control step's time is the fastest of
+//! its `R` runs ([`best_of`]): the runs are deterministic (the same QPs, checked step by step
+//! through the iteration counts), so the minimum removes what the host added (another tenant,
+//! the hypervisor) and keeps what the step costs. A single run's times are that plus noise: on
+//! a shared 2-core host its p99 moves by up to 1.7x from run to run.
+//!
 //! The quality comparison runs both on the thesis' Euler model as the plant (`plant.model = 1`)
 //! for `quality_seconds`, NMPC with the general state set (inactive on this run), so that the
 //! two closed loops solve the same problem on the same plant.
@@ -39,26 +45,69 @@ pub struct Row {
     pub failures: f64,
     /// Share of the solve time inside the QP solver.
     pub qp_share: f64,
+    /// Runs per row: each step's time is the fastest of them ([`best_of`]).
+    pub repeats: usize,
+}
+
+/// Each step's fastest time over deterministic runs of the same row (`runs[r][k]`: run `r`,
+/// step `k`), after checking that they are the same runs: the same number of steps and the same
+/// QP iterations at every step (`iterations[r][k]`). An error names the first difference.
+pub fn best_of(runs: &[Vec<f64>], iterations: &[Vec<f64>]) -> Result<Vec<f64>, String> {
+    let (Some(first), Some(its)) = (runs.first(), iterations.first()) else { return Err("no run".into()) };
+    for (r, (t, i)) in runs.iter().zip(iterations).enumerate().skip(1) {
+        if t.len() != first.len() || i.len() != its.len() {
+            return Err(format!("run {} has {} steps, the first {}: the runs differ", r + 1, t.len(), first.len()));
+        }
+        if let Some(k) = i.iter().zip(its).position(|(a, b)| a.to_bits() != b.to_bits()) {
+            return Err(format!(
+                "run {} differs from the first at step {k} ({} QP iterations against {}): the runs are not deterministic",
+                r + 1,
+                i[k],
+                its[k]
+            ));
+        }
+    }
+    Ok((0..first.len()).map(|k| runs.iter().map(|t| t[k]).fold(f64::INFINITY, f64::min)).collect())
 }
 
 /// The QP solvers of the predictive FMUs (`qp_solver`): (value, name).
 const SOLVERS: [(i64, &str); 2] = [(0, "riccati"), (1, "clarabel")];
 
-fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, solver: (i64, &'static str), set: Vec<(String, Value)>) -> Result<Row, String> {
+fn run_one(
+    scn: &Scenario,
+    fmu_dir: Option<&Path>,
+    controller: &str,
+    mode: i64,
+    solver: (i64, &'static str),
+    set: Vec<(String, Value)>,
+    repeats: usize,
+) -> Result<Row, String> {
     let s = scn.with_controller("ctrl", controller)?;
     let mut set = set;
     set.push(("ctrl.mode".into(), Value::Int(mode)));
     set.push(("ctrl.qp_solver".into(), Value::Int(solver.0)));
     let keep = ["ctrl.solve_time", "ctrl.qp_time", "ctrl.qp_iterations", "ctrl.sqp_iterations", "ctrl.failures"].map(String::from).to_vec();
     let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), set, minimal_record: true, ..Default::default() };
-    let r = crate::runner::execute(&s, &opts, &keep)?;
-    if let Some(e) = &r.outcome.error {
-        return Err(e.to_string());
+    let (mut times, mut qp_times, mut iterations) = (Vec::new(), Vec::new(), Vec::new());
+    let mut first = None;
+    for _ in 0..repeats.max(1) {
+        let r = crate::runner::execute(&s, &opts, &keep)?;
+        if let Some(e) = &r.outcome.error {
+            return Err(e.to_string());
+        }
+        let col = |n: &str| r.series.get(n).map(|v| v[1..].to_vec()).unwrap_or_default();
+        times.push(col("ctrl.solve_time"));
+        qp_times.push(col("ctrl.qp_time"));
+        iterations.push(col("ctrl.qp_iterations"));
+        first.get_or_insert(r);
     }
+    let label = format!("bench-mpc: {} {controller} mode {mode} {}", scn.name, solver.1);
+    let mut t = best_of(&times, &iterations).map_err(|e| format!("{label}: {e}"))?;
+    let qp = best_of(&qp_times, &iterations).map_err(|e| format!("{label}: {e}"))?;
+    let Some(r) = first else { return Err(format!("{label}: no run")) };
     let m = &r.metrics;
     let col = |n: &str| r.series.get(n).map(|v| v[1..].to_vec()).unwrap_or_default();
-    let mut t = col("ctrl.solve_time");
-    let qp_share = col("ctrl.qp_time").iter().sum::<f64>() / t.iter().sum::<f64>().max(1e-300);
+    let qp_share = qp.iter().sum::<f64>() / t.iter().sum::<f64>().max(1e-300);
     t.sort_by(f64::total_cmp);
     let mean = |v: Vec<f64>| v.iter().sum::<f64>() / v.len().max(1) as f64;
     let solve_ms = [50.0, 95.0, 99.0, 100.0].map(|p| percentile(&t, p) * 1e3);
@@ -77,6 +126,7 @@ fn run_one(scn: &Scenario, fmu_dir: Option<&Path>, controller: &str, mode: i64, 
         armse_deg: m.armse_deg.unwrap_or(f64::NAN),
         failures: col("ctrl.failures").last().copied().unwrap_or(0.0),
         qp_share,
+        repeats: repeats.max(1),
     })
 }
 
@@ -111,7 +161,10 @@ pub fn table(rows: &[Row]) -> String {
 }
 
 /// The benchmark table, then (with `python`) the IPOPT comparison.
-pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds: f64, json: Option<&Path>) -> Result<String, String> {
+pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds: f64, json: Option<&Path>, repeats: usize) -> Result<String, String> {
+    if repeats == 0 {
+        return Err("bench-mpc: --repeat must be at least 1".into());
+    }
     let mut rows = Vec::new();
     for name in ["ch3-compare-line", "ch3-nominal"] {
         let scn = Scenario::load(name)?;
@@ -119,19 +172,20 @@ pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds:
             for mode in [0, 1] {
                 for solver in SOLVERS {
                     eprintln!("bench-mpc: {name} {c} mode {mode} {}", solver.1);
-                    rows.push(run_one(&scn, fmu_dir, c, mode, solver, vec![])?);
+                    rows.push(run_one(&scn, fmu_dir, c, mode, solver, vec![], repeats)?);
                 }
             }
         }
     }
-    let mut out = format!("NMPC/PSMC per control step (N = 20, one thread):\n\n{}", table(&rows));
+    let per_step = if repeats > 1 { format!(", each step's time the fastest of {repeats} runs") } else { String::new() };
+    let mut out = format!("NMPC/PSMC per control step (N = 20, one thread{per_step}):\n\n{}", table(&rows));
     // the quaternion NMPC in its scenario: N = 30, three obstacles, 600 rad/s rotors
     let q = Scenario::load("ch4-qnmpc")?;
     let mut qrows = Vec::new();
     for mode in [0, 1] {
         for solver in SOLVERS {
             eprintln!("bench-mpc: ch4-qnmpc qnmpc mode {mode} {}", solver.1);
-            qrows.push(run_one(&q, fmu_dir, "qnmpc", mode, solver, vec![])?);
+            qrows.push(run_one(&q, fmu_dir, "qnmpc", mode, solver, vec![], repeats)?);
         }
     }
     out.push_str(&format!("\nQuaternion NMPC per control step (N = 30, three obstacles, one thread):\n\n{}", table(&qrows)));
@@ -142,7 +196,7 @@ pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds:
     let mut ours: Vec<Row> = Vec::new();
     for m in [0, 1] {
         for solver in SOLVERS {
-            ours.push(run_one(&scn, fmu_dir, "nmpc", m, solver, euler_plant())?);
+            ours.push(run_one(&scn, fmu_dir, "nmpc", m, solver, euler_plant(), repeats)?);
         }
     }
     out.push_str(&format!("\nNMPC on the Euler-model plant, ch3-nominal helix, {quality_seconds} s:\n\n{}", table(&ours)));
@@ -179,4 +233,26 @@ pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds:
         out.push_str(&format!("\nwrote {}\n", path.display()));
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::best_of;
+
+    #[test]
+    fn best_of_takes_each_steps_fastest_run_and_refuses_runs_that_differ() {
+        let its = vec![vec![1.0, 8.0, 2.0]; 3];
+        let runs = vec![vec![3e-4, 9e-4, 2e-4], vec![1e-4, 1.2e-3, 2.5e-4], vec![2e-4, 8e-4, 4e-4]];
+        assert_eq!(best_of(&runs, &its).unwrap(), vec![1e-4, 8e-4, 2e-4]);
+        // one run is its own best
+        assert_eq!(best_of(&runs[..1], &its[..1]).unwrap(), runs[0]);
+        // a run with other iterations is another run: refused, with the step named
+        let mut other = its.clone();
+        other[2][1] = 9.0;
+        let e = best_of(&runs, &other).unwrap_err();
+        assert!(e.contains("run 3") && e.contains("step 1") && e.contains("not deterministic"), "{e}");
+        let e = best_of(&[runs[0].clone(), vec![1e-4]], &[its[0].clone(), vec![1.0]]).unwrap_err();
+        assert!(e.contains("run 2 has 1 steps"), "{e}");
+        assert!(best_of(&[], &[]).is_err());
+    }
 }

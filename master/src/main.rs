@@ -134,6 +134,9 @@ enum Command {
         /// Also write the rows as JSON (scenario, controller, mode, qp_solver, median_ms, p95_ms, p99_ms, max_ms, qp_iterations, prmse_cm, armse_deg, failed_solves, ...).
         #[arg(long)]
         json: Option<PathBuf>,
+        /// Run every row this many times; each control step's time is the fastest of its runs (the runs are deterministic and checked to be the same).
+        #[arg(long, default_value_t = 1)]
+        repeat: usize,
     },
     /// Benchmark the master: per-step overhead on the `bench` scenario, and the ratio to an fmpy loop.
     Bench {
@@ -457,9 +460,9 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::BenchMpc { fmu_dir, python, seconds, json } => {
+        Command::BenchMpc { fmu_dir, python, seconds, json, repeat } => {
             logging::init(true);
-            emit(&quadsim::bench_mpc::bench_mpc(fmu_dir.as_deref(), python.as_deref(), seconds, json.as_deref())?);
+            emit(&quadsim::bench_mpc::bench_mpc(fmu_dir.as_deref(), python.as_deref(), seconds, json.as_deref(), repeat)?);
             Ok(ExitCode::SUCCESS)
         }
         Command::Bench { fmu_dir, repeat, python } => {
