@@ -873,7 +873,7 @@ impl<const NX: usize> Riccati<NX> {
     }
 
     /// Stage Hessians and the factorisation for the current `Sigma` (the eliminated slacks'
-    /// pivots kept for the solves). `false` on a non-positive pivot.
+    /// pivots kept for the solves). `false` on a non-positive pivot or a non-finite entry.
     #[inline(always)]
     fn factor(&mut self) -> bool {
         let n = self.n;
