@@ -853,6 +853,14 @@ impl Ocp {
         }
     }
 
+    /// The Riccati solver's [`riccati::Settings::restart_mu`] (10 by default): the tests compare
+    /// it with infinity (never).
+    pub fn set_restart_mu(&mut self, ratio: f64) {
+        if let Some(st) = &mut self.structured {
+            with_riccati!(st, q => q.settings.restart_mu = ratio);
+        }
+    }
+
     /// Clarabel's constraint matrix with the current Jacobians (with the Riccati backend a copy
     /// filled from its stages).
     fn clarabel_a(&self) -> std::borrow::Cow<'_, CscMatrix<f64>> {

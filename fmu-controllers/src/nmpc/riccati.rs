@@ -54,6 +54,15 @@
 //! scenario runs, QP iterations per step at p99 / max: ch4-qnmpc 13 / 19 against 17 / 20, the
 //! NMPC on the Euler plant 9 / 18 against 14 / 29, on the line 8 / 9 against 9 / 14; means
 //! 3.62 against 3.85, 1.95 and 1.25 unchanged; `mu0_retry` 1e-2 gave 15 / 19 on ch4-qnmpc).
+//! A warm start whose complementarity is already above `restart_mu` (10) times `mu0` is
+//! dropped for the second one before its first iteration: a soft row the shifted plan violates
+//! starts with its multiplier near the penalty, and such a start's predictor step was short
+//! almost always (the quaternion NMPC's QPs on the figure eight: 413 of 425 starts above
+//! 10 `mu0` restarted, 176 of 1776 below). That saves the iteration the check costs
+//! (closed-loop QPs of 22 s, `restart_mu` 10 against never, in one process: iterations PSMC
+//! 2039 against 2162, the quaternion NMPC 7528 against 7951, its QPs of 10 iterations or more
+//! 213 against 225 ms and its slowest QP 0.78 against 0.89 ms; 100 and 1000 measured within
+//! 1% of 10; the tracking NMPC's starts are centred and unchanged).
 //! The warm start also takes the multipliers of the plan's QP ([`Riccati::set_prior`]; the
 //! plan keeps them and shifts them with itself): a side that was active starts at
 //! `max(v, mu0 / lambda_prior)` with the multiplier `mu0 / s`, i.e. near its old multiplier, and
@@ -148,6 +157,11 @@ pub struct Settings {
     /// How many of the first warm start's predictor steps are checked against `restart_step`
     /// (default 2; the second warm start's first one is; see the module's docs).
     pub restart_checks: u32,
+    /// The first warm start is dropped before its first iteration, for the second one, when
+    /// its complementarity is above `restart_mu` times `mu0` (default 10; infinite: never): it
+    /// is then far from the central path it was centred on, and its predictor step is short
+    /// (see the module's docs).
+    pub restart_mu: f64,
     /// Solved needs the complementarity below `mu_ratio tol` (default 0.03; not below 1e-8
     /// unless `tol` is, see `MU_FLOOR`): the barrier's
     /// pull on weakly penalised inputs (the late stages' thrust) is about `mu / (s H_uu)`, and
@@ -174,6 +188,7 @@ impl Default for Settings {
             mu0_retry: 1e-1,
             restart_step: 0.05,
             restart_checks: 2,
+            restart_mu: 10.0,
             mu_ratio: 0.03,
             trial_step: true,
             time_limit: f64::INFINITY,
@@ -188,11 +203,12 @@ impl Settings {
             || !(self.mu0 > 0.0 && self.mu0.is_finite())
             || !(self.mu0_retry > 0.0 && self.mu0_retry.is_finite())
             || !(0.0..=1.0).contains(&self.restart_step)
+            || !(self.restart_mu >= 1.0)
             || !(self.mu_ratio > 0.0 && self.mu_ratio <= 1.0)
             || !(self.time_limit > 0.0)
         {
             return Err(format!(
-                "QP settings: need max_iter >= 1, 0 < tol <= tol_inaccurate, mu0 > 0, mu0_retry > 0, restart_step in [0, 1], mu_ratio in (0, 1] and time_limit > 0, got {self:?}"
+                "QP settings: need max_iter >= 1, 0 < tol <= tol_inaccurate, mu0 > 0, mu0_retry > 0, restart_step in [0, 1], restart_mu >= 1, mu_ratio in (0, 1] and time_limit > 0, got {self:?}"
             ));
         }
         Ok(self)
@@ -1189,6 +1205,12 @@ impl<const NX: usize> Riccati<NX> {
         let mut checks = self.settings.restart_checks;
         // the warm starts still to try after the first (the retry only above mu0)
         let mut retry = self.settings.mu0_retry > self.settings.mu0;
+        if retry && self.mu() > self.settings.restart_mu * self.settings.mu0 {
+            // off-centre from the outset: the second warm start at once
+            retry = false;
+            checks = 1;
+            self.initialise_warm(self.settings.mu0_retry);
+        }
         let data_scale = 1.0 + self.inputs.iter().flat_map(|r| [r.lo, r.hi]).filter(|v| v.is_finite()).fold(0.0, |a: f64, v| a.max(v.abs()));
         let tol = self.settings.tol;
         // the complementarity's tolerance, not below what round-off lets the iteration reach

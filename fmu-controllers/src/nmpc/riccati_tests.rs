@@ -510,6 +510,37 @@ fn the_previous_multipliers_shorten_the_transients() {
     }
 }
 
+/// A warm start whose complementarity is already above `restart_mu` = 10 times `mu0` (a soft
+/// row the shifted plan violates, its multiplier near the penalty) is dropped before its first
+/// iteration, for the second warm start it would reach after a short predictor step: on the
+/// QPs of 12 s of three closed loops both ways solve, with fewer iterations in all for PSMC and
+/// the quaternion NMPC (measured: PSMC 2239 against 2362, the quaternion NMPC 4348 against
+/// 4572; the tracking NMPC's starts are centred: 1966 both ways), and the first inputs agree to
+/// 1e-3 relative (measured 6.2e-4; the QPs are flat, see `cross_check`).
+#[test]
+fn an_off_centre_warm_start_is_dropped_at_once() {
+    for (label, qps) in closed_loop_qps(12.0) {
+        let (mut with, mut without, mut worst) = (0u32, 0u32, 0.0f64);
+        for (k, q) in qps.into_iter().enumerate() {
+            let mut a = q.clone();
+            let mut b = q;
+            b.set_restart_mu(f64::INFINITY);
+            assert_eq!((a.solve(), b.solve()), (QpStatus::Solved, QpStatus::Solved), "{label} QP {k}");
+            with += a.iterations;
+            without += b.iterations;
+            let u_col = (a.layout.horizon + 1) * a.layout.nx;
+            worst = worst.max(relative(&a.z[u_col..u_col + 4], &b.z[u_col..u_col + 4]));
+        }
+        println!("{label}: QP iterations dropping off-centre warm starts at once / not: {with} / {without}; u0 within {worst:.1e}");
+        if label == "nmpc" {
+            assert!(with <= without, "{label}: {with} iterations, {without} without");
+        } else {
+            assert!(f64::from(with) < 0.97 * f64::from(without), "{label}: {with} iterations, {without} without");
+        }
+        assert!(worst < 1e-3, "{label}: u0 differs by {worst:.1e}");
+    }
+}
+
 /// A Jacobian entry outside the declared pattern would be dropped by either backend: the
 /// solve refuses the data instead (`InvalidData`), and the next data within the pattern solve.
 #[test]
