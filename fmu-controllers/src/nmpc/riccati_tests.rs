@@ -510,6 +510,34 @@ fn the_previous_multipliers_shorten_the_transients() {
     }
 }
 
+/// Settings out of their ranges are an error at construction, naming the settings; the
+/// defaults and the edges of the ranges are accepted.
+#[test]
+fn settings_out_of_range_are_refused_at_construction() {
+    use super::riccati::{Riccati, Settings};
+    let d = Settings::default();
+    let build = |s: Settings| Riccati::<12>::new(2, Vec::new(), vec![Vec::new(); 3], s);
+    for ok in [d, Settings { restart_mu: 1.0, ..d }, Settings { restart_mu: f64::INFINITY, ..d }, Settings { restart_step: 0.0, ..d }] {
+        assert!(build(ok).is_ok(), "{ok:?}");
+    }
+    let bad = [
+        Settings { max_iter: 0, ..d },
+        Settings { tol: 0.0, ..d },
+        Settings { tol_inaccurate: 0.5 * d.tol, ..d },
+        Settings { mu0: f64::NAN, ..d },
+        Settings { mu0_retry: -1.0, ..d },
+        Settings { restart_step: 1.5, ..d },
+        Settings { restart_mu: 0.5, ..d },
+        Settings { restart_mu: f64::NAN, ..d },
+        Settings { mu_ratio: 0.0, ..d },
+        Settings { time_limit: 0.0, ..d },
+    ];
+    for s in bad {
+        let e = build(s).expect_err("out of range");
+        assert!(e.starts_with("QP settings: need") && e.contains("restart_mu >= 1"), "{e}");
+    }
+}
+
 /// A warm start whose complementarity is already above `restart_mu` = 10 times `mu0` (a soft
 /// row the shifted plan violates, its multiplier near the penalty) is dropped before its first
 /// iteration, for the second warm start it would reach after a short predictor step: on the
