@@ -738,3 +738,29 @@ fn both_qp_solvers_fly_every_predictive_run_of_the_report_alike() {
     }
     println!("largest relative difference where the vehicle tracks: {:.3}% ({})", 100.0 * worst.0, worst.1);
 }
+
+#[test]
+fn bench_mpc_takes_each_steps_fastest_run_over_rounds_and_keeps_every_runs_p99() {
+    // two short rows (ch3-nominal, 0.5 s: the transient's heavy QPs among them), both QP
+    // solvers, three rounds: each row is the fastest of its three runs per step, so its
+    // percentiles are at most every run's own; the runs' own p99s are kept, in order
+    use quadsim::bench_mpc::{run_cases, Case, SOLVERS};
+    let mut scn = Scenario::load("ch3-nominal").unwrap();
+    scn.stop = 0.5;
+    let cases: Vec<Case> = SOLVERS.iter().map(|&solver| Case { scn: scn.clone(), controller: "nmpc", mode: 0, solver, set: vec![] }).collect();
+    let rows = run_cases(&cases, Some(&packed_fmus()), 3).unwrap();
+    assert_eq!(rows.len(), 2);
+    for (r, solver) in rows.iter().zip(SOLVERS) {
+        println!("{} {}: median {:.3} p99 {:.3} ms, each run {:?}", r.controller, r.qp_solver, r.median_ms, r.p99_ms, r.p99_each_run_ms);
+        assert_eq!((r.qp_solver, r.mode, r.repeats), (solver.1, "RTI", 3));
+        assert_eq!(r.p99_each_run_ms.len(), 3);
+        assert!(r.median_ms > 0.0 && r.median_ms <= r.p95_ms && r.p95_ms <= r.p99_ms && r.p99_ms <= r.max_ms, "{r:?}");
+        // the fastest of the runs per step is below each run step by step, so its p99 is too
+        let fastest_run = r.p99_each_run_ms.iter().copied().fold(f64::INFINITY, f64::min);
+        assert!(r.p99_ms <= fastest_run, "{r:?}");
+        assert_eq!(r.failures, 0.0);
+        assert!(r.qp_iterations >= 1.0 && r.prmse_cm.is_finite(), "{r:?}");
+    }
+    // the same closed loop with either solver
+    assert!((rows[0].prmse_cm - rows[1].prmse_cm).abs() < 5e-3 * rows[1].prmse_cm);
+}

@@ -6,11 +6,15 @@
 //! rows; with `--python`, the same OCP solved by CasADi + IPOPT (`tools/nmpc_ipopt.py`) on the
 //! helix in the same run, for the timing ratio and the quality comparison of MODEL.md §7.2.
 //!
-//! With `--repeat R` every row is run `R` times and each control step's time is the fastest of
-//! its `R` runs ([`best_of`]): the runs are deterministic (the same QPs, checked step by step
-//! through the iteration counts), so the minimum removes what the host added (another tenant,
-//! the hypervisor) and keeps what the step costs. A single run's times are that plus noise: on
-//! a shared 2-core host its p99 moves by up to 1.7x from run to run.
+//! With `--repeat R` every row is run `R` times, in rounds (each round runs every row once, so
+//! that a row's runs are minutes apart), and each control step's time is the fastest of its
+//! `R` runs ([`best_of`]): the runs are deterministic (the same QPs, checked step by step
+//! through the iteration counts), so the minimum removes what the host added and keeps what the
+//! step costs. Each timed run follows a quarter second of arithmetic ([`warm_up`]). A single
+//! run's times are that plus the host's noise: on this shared 2-core host whole runs go at
+//! half speed at random (the same ch4-qnmpc run eight times back to back: p99 0.69-1.09 ms; the
+//! fastest of three runs per step 0.68-0.71 ms, of eight 0.675 ms), so every run's own p99 is
+//! in the table too.
 //!
 //! The quality comparison runs both on the thesis' Euler model as the plant (`plant.model = 1`)
 //! for `quality_seconds`, NMPC with the general state set (inactive on this run), so that the
@@ -37,6 +41,8 @@ pub struct Row {
     pub p95_ms: f64,
     pub p99_ms: f64,
     pub max_ms: f64,
+    /// Each run's own p99 (ms), in the order they ran: what the host added shows here.
+    pub p99_each_run_ms: Vec<f64>,
     pub qp_iterations: f64,
     pub sqp_iterations: f64,
     pub prmse_cm: f64,
@@ -71,67 +77,132 @@ pub fn best_of(runs: &[Vec<f64>], iterations: &[Vec<f64>]) -> Result<Vec<f64>, S
 }
 
 /// The QP solvers of the predictive FMUs (`qp_solver`): (value, name).
-const SOLVERS: [(i64, &str); 2] = [(0, "riccati"), (1, "clarabel")];
+pub const SOLVERS: [(i64, &str); 2] = [(0, "riccati"), (1, "clarabel")];
 
-fn run_one(
-    scn: &Scenario,
-    fmu_dir: Option<&Path>,
-    controller: &str,
-    mode: i64,
-    solver: (i64, &'static str),
-    set: Vec<(String, Value)>,
-    repeats: usize,
-) -> Result<Row, String> {
-    let s = scn.with_controller("ctrl", controller)?;
-    let mut set = set;
-    set.push(("ctrl.mode".into(), Value::Int(mode)));
-    set.push(("ctrl.qp_solver".into(), Value::Int(solver.0)));
-    let keep = ["ctrl.solve_time", "ctrl.qp_time", "ctrl.qp_iterations", "ctrl.sqp_iterations", "ctrl.failures"].map(String::from).to_vec();
-    let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), set, minimal_record: true, ..Default::default() };
-    let (mut times, mut qp_times, mut iterations) = (Vec::new(), Vec::new(), Vec::new());
-    let mut first = None;
-    for _ in 0..repeats.max(1) {
-        let r = crate::runner::execute(&s, &opts, &keep)?;
-        if let Some(e) = &r.outcome.error {
-            return Err(e.to_string());
+/// How long the core works before each timed run ([`warm_up`]).
+const WARM_UP: std::time::Duration = std::time::Duration::from_millis(250);
+
+/// Busy arithmetic for `d`: this host runs a core that comes back from idle at up to half speed
+/// for a few hundred milliseconds (measured: the Euler-plant NMPC row after 2 s idle at 74-78
+/// us per QP iteration in two runs of three, right after 1 s of arithmetic at 39 us in three of
+/// three), so that no timed run starts on a slow core.
+pub fn warm_up(d: std::time::Duration) -> f64 {
+    let start = std::time::Instant::now();
+    let mut x = 1.0f64;
+    while start.elapsed() < d {
+        for _ in 0..10_000 {
+            x = std::hint::black_box(x * 1.000_000_1 + 1e-9);
         }
-        let col = |n: &str| r.series.get(n).map(|v| v[1..].to_vec()).unwrap_or_default();
-        times.push(col("ctrl.solve_time"));
-        qp_times.push(col("ctrl.qp_time"));
-        iterations.push(col("ctrl.qp_iterations"));
-        first.get_or_insert(r);
     }
-    let label = format!("bench-mpc: {} {controller} mode {mode} {}", scn.name, solver.1);
-    let mut t = best_of(&times, &iterations).map_err(|e| format!("{label}: {e}"))?;
-    let qp = best_of(&qp_times, &iterations).map_err(|e| format!("{label}: {e}"))?;
-    let Some(r) = first else { return Err(format!("{label}: no run")) };
+    x
+}
+
+/// One row of the tables: a scenario (with its stop time), a controller, its mode (0 RTI, 1
+/// SQP), a QP solver (one of [`SOLVERS`]) and further parameters.
+#[derive(Clone, Debug)]
+pub struct Case {
+    pub scn: Scenario,
+    pub controller: &'static str,
+    pub mode: i64,
+    pub solver: (i64, &'static str),
+    pub set: Vec<(String, Value)>,
+}
+
+impl Case {
+    fn label(&self) -> String {
+        format!("{} {} mode {} {}", self.scn.name, self.controller, self.mode, self.solver.1)
+    }
+}
+
+/// The runs of one case: per run, per control step, the solve time, the QP time and the QP
+/// iterations; and the first run (its metrics and series).
+#[derive(Default)]
+struct Runs {
+    times: Vec<Vec<f64>>,
+    qp_times: Vec<Vec<f64>>,
+    iterations: Vec<Vec<f64>>,
+    first: Option<crate::runner::Run>,
+}
+
+const KEEP: [&str; 5] = ["ctrl.solve_time", "ctrl.qp_time", "ctrl.qp_iterations", "ctrl.sqp_iterations", "ctrl.failures"];
+
+/// Run a case once more, after the warm-up, into its runs.
+fn run_once(case: &Case, fmu_dir: Option<&Path>, runs: &mut Runs) -> Result<(), String> {
+    let s = case.scn.with_controller("ctrl", case.controller)?;
+    let mut set = case.set.clone();
+    set.push(("ctrl.mode".into(), Value::Int(case.mode)));
+    set.push(("ctrl.qp_solver".into(), Value::Int(case.solver.0)));
+    let keep = KEEP.map(String::from).to_vec();
+    let opts = RunOptions { fmu_dir: fmu_dir.map(Path::to_path_buf), set, minimal_record: true, ..Default::default() };
+    warm_up(WARM_UP);
+    let r = crate::runner::execute(&s, &opts, &keep)?;
+    if let Some(e) = &r.outcome.error {
+        return Err(format!("bench-mpc: {}: {e}", case.label()));
+    }
+    let col = |n: &str| r.series.get(n).map(|v| v[1..].to_vec()).unwrap_or_default();
+    runs.times.push(col("ctrl.solve_time"));
+    runs.qp_times.push(col("ctrl.qp_time"));
+    runs.iterations.push(col("ctrl.qp_iterations"));
+    runs.first.get_or_insert(r);
+    Ok(())
+}
+
+/// The row of a case from its runs: each step's fastest time over them ([`best_of`]).
+fn row(case: &Case, runs: &Runs) -> Result<Row, String> {
+    let label = format!("bench-mpc: {}", case.label());
+    let mut t = best_of(&runs.times, &runs.iterations).map_err(|e| format!("{label}: {e}"))?;
+    let qp = best_of(&runs.qp_times, &runs.iterations).map_err(|e| format!("{label}: {e}"))?;
+    let Some(r) = &runs.first else { return Err(format!("{label}: no run")) };
     let m = &r.metrics;
     let col = |n: &str| r.series.get(n).map(|v| v[1..].to_vec()).unwrap_or_default();
     let qp_share = qp.iter().sum::<f64>() / t.iter().sum::<f64>().max(1e-300);
     t.sort_by(f64::total_cmp);
     let mean = |v: Vec<f64>| v.iter().sum::<f64>() / v.len().max(1) as f64;
     let solve_ms = [50.0, 95.0, 99.0, 100.0].map(|p| percentile(&t, p) * 1e3);
+    let p99_each_run_ms = runs
+        .times
+        .iter()
+        .map(|v| {
+            let mut v = v.clone();
+            v.sort_by(f64::total_cmp);
+            percentile(&v, 99.0) * 1e3
+        })
+        .collect();
     Ok(Row {
         median_ms: solve_ms[0],
         p95_ms: solve_ms[1],
         p99_ms: solve_ms[2],
         max_ms: solve_ms[3],
-        scenario: scn.name.clone(),
-        controller: controller.to_uppercase(),
-        mode: if mode == 0 { "RTI" } else { "SQP" },
-        qp_solver: solver.1,
+        p99_each_run_ms,
+        scenario: case.scn.name.clone(),
+        controller: case.controller.to_uppercase(),
+        mode: if case.mode == 0 { "RTI" } else { "SQP" },
+        qp_solver: case.solver.1,
         qp_iterations: mean(col("ctrl.qp_iterations")),
         sqp_iterations: mean(col("ctrl.sqp_iterations")),
         prmse_cm: m.prmse_cm.unwrap_or(f64::NAN),
         armse_deg: m.armse_deg.unwrap_or(f64::NAN),
         failures: col("ctrl.failures").last().copied().unwrap_or(0.0),
         qp_share,
-        repeats: repeats.max(1),
+        repeats: runs.times.len(),
     })
 }
 
+/// Every case `repeats` times, in rounds (each round runs every case once, so that a case's
+/// runs are minutes apart and meet the host in different states), then their rows.
+pub fn run_cases(cases: &[Case], fmu_dir: Option<&Path>, repeats: usize) -> Result<Vec<Row>, String> {
+    let mut runs: Vec<Runs> = cases.iter().map(|_| Runs::default()).collect();
+    for round in 1..=repeats {
+        for (case, runs) in cases.iter().zip(&mut runs) {
+            eprintln!("bench-mpc: {} (run {round} of {repeats})", case.label());
+            run_once(case, fmu_dir, runs)?;
+        }
+    }
+    cases.iter().zip(&runs).map(|(c, r)| row(c, r)).collect()
+}
+
 pub fn table(rows: &[Row]) -> String {
-    let mut s = String::from("| scenario | controller | mode | QP solver | median ms | p95 ms | p99 ms | max ms | QP iterations | SQP iterations | in the QP solver | PRMSE cm | ARMSE deg | failed solves | Clarabel / ours (median) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    let mut s = String::from("| scenario | controller | mode | QP solver | median ms | p95 ms | p99 ms | p99 ms of each run | max ms | QP iterations | SQP iterations | in the QP solver | PRMSE cm | ARMSE deg | failed solves | Clarabel / ours (median) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for r in rows {
         // the ratio on the row of our solver: the Clarabel row of the same case
         let ratio = rows
@@ -139,8 +210,9 @@ pub fn table(rows: &[Row]) -> String {
             .find(|o| o.qp_solver == "clarabel" && r.qp_solver == "riccati" && o.scenario == r.scenario && o.controller == r.controller && o.mode == r.mode)
             .map(|o| format!("{:.2}x", o.median_ms / r.median_ms))
             .unwrap_or_default();
+        let each: Vec<String> = r.p99_each_run_ms.iter().map(|v| format!("{v:.3}")).collect();
         s.push_str(&format!(
-            "| {} | {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.1} | {:.2} | {:.0}% | {:.3} | {:.3} | {} | {ratio} |\n",
+            "| {} | {} | {} | {} | {:.3} | {:.3} | {:.3} | {} | {:.3} | {:.1} | {:.2} | {:.0}% | {:.3} | {:.3} | {} | {ratio} |\n",
             r.scenario,
             r.controller,
             r.mode,
@@ -148,6 +220,7 @@ pub fn table(rows: &[Row]) -> String {
             r.median_ms,
             r.p95_ms,
             r.p99_ms,
+            each.join(" "),
             r.max_ms,
             r.qp_iterations,
             r.sqp_iterations,
@@ -165,41 +238,44 @@ pub fn bench_mpc(fmu_dir: Option<&Path>, python: Option<&Path>, quality_seconds:
     if repeats == 0 {
         return Err("bench-mpc: --repeat must be at least 1".into());
     }
-    let mut rows = Vec::new();
+    let mut cases = Vec::new();
+    let case = |scn: &Scenario, controller, mode, solver, set| Case { scn: scn.clone(), controller, mode, solver, set };
     for name in ["ch3-compare-line", "ch3-nominal"] {
         let scn = Scenario::load(name)?;
         for c in ["nmpc", "psmc"] {
             for mode in [0, 1] {
                 for solver in SOLVERS {
-                    eprintln!("bench-mpc: {name} {c} mode {mode} {}", solver.1);
-                    rows.push(run_one(&scn, fmu_dir, c, mode, solver, vec![], repeats)?);
+                    cases.push(case(&scn, c, mode, solver, vec![]));
                 }
             }
         }
     }
-    let per_step = if repeats > 1 { format!(", each step's time the fastest of {repeats} runs") } else { String::new() };
-    let mut out = format!("NMPC/PSMC per control step (N = 20, one thread{per_step}):\n\n{}", table(&rows));
+    let n_tracking = cases.len();
     // the quaternion NMPC in its scenario: N = 30, three obstacles, 600 rad/s rotors
     let q = Scenario::load("ch4-qnmpc")?;
-    let mut qrows = Vec::new();
     for mode in [0, 1] {
         for solver in SOLVERS {
-            eprintln!("bench-mpc: ch4-qnmpc qnmpc mode {mode} {}", solver.1);
-            qrows.push(run_one(&q, fmu_dir, "qnmpc", mode, solver, vec![], repeats)?);
+            cases.push(case(&q, "qnmpc", mode, solver, vec![]));
         }
     }
-    out.push_str(&format!("\nQuaternion NMPC per control step (N = 30, three obstacles, one thread):\n\n{}", table(&qrows)));
+    let n_quaternion = cases.len() - n_tracking;
     // the same OCP on the Euler-model plant: ours in both modes, and IPOPT
     let mut scn = Scenario::load("ch3-nominal")?;
     scn.stop = quality_seconds;
     let euler_plant = || vec![("plant.model".to_string(), Value::Int(1)), ("ctrl.state_set".to_string(), Value::Int(0))];
-    let mut ours: Vec<Row> = Vec::new();
     for m in [0, 1] {
         for solver in SOLVERS {
-            ours.push(run_one(&scn, fmu_dir, "nmpc", m, solver, euler_plant(), repeats)?);
+            cases.push(case(&scn, "nmpc", m, solver, euler_plant()));
         }
     }
-    out.push_str(&format!("\nNMPC on the Euler-model plant, ch3-nominal helix, {quality_seconds} s:\n\n{}", table(&ours)));
+    let mut all = run_cases(&cases, fmu_dir, repeats)?;
+    let ours = all.split_off(n_tracking + n_quaternion);
+    let qrows = all.split_off(n_tracking);
+    let rows = all;
+    let per_step = if repeats > 1 { format!(", each step's time the fastest of {repeats} runs") } else { String::new() };
+    let mut out = format!("NMPC/PSMC per control step (N = 20, one thread{per_step}):\n\n{}", table(&rows));
+    out.push_str(&format!("\nQuaternion NMPC per control step (N = 30, three obstacles, one thread{per_step}):\n\n{}", table(&qrows)));
+    out.push_str(&format!("\nNMPC on the Euler-model plant, ch3-nominal helix, {quality_seconds} s{per_step}:\n\n{}", table(&ours)));
     if let Some(py) = python {
         let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
         let script = dir.path().join("nmpc_ipopt.py");

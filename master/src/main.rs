@@ -134,8 +134,8 @@ enum Command {
         /// Also write the rows as JSON (scenario, controller, mode, qp_solver, median_ms, p95_ms, p99_ms, max_ms, qp_iterations, prmse_cm, armse_deg, failed_solves, ...).
         #[arg(long)]
         json: Option<PathBuf>,
-        /// Run every row this many times; each control step's time is the fastest of its runs (the runs are deterministic and checked to be the same).
-        #[arg(long, default_value_t = 1)]
+        /// Run every row this many times, in rounds (every row once per round); each control step's time is the fastest of its runs (the runs are deterministic and checked to be the same), and each run's own p99 is shown beside.
+        #[arg(long, default_value_t = 3)]
         repeat: usize,
     },
     /// Benchmark the master: per-step overhead on the `bench` scenario, and the ratio to an fmpy loop.
