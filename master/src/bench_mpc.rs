@@ -86,7 +86,7 @@ const WARM_UP: std::time::Duration = std::time::Duration::from_millis(250);
 /// for a few hundred milliseconds (measured: the Euler-plant NMPC row after 2 s idle at 74-78
 /// us per QP iteration in two runs of three, right after 1 s of arithmetic at 39 us in three of
 /// three), so that no timed run starts on a slow core.
-pub fn warm_up(d: std::time::Duration) -> f64 {
+pub fn warm_up(d: std::time::Duration) {
     let start = std::time::Instant::now();
     let mut x = 1.0f64;
     while start.elapsed() < d {
@@ -94,7 +94,6 @@ pub fn warm_up(d: std::time::Duration) -> f64 {
             x = std::hint::black_box(x * 1.000_000_1 + 1e-9);
         }
     }
-    x
 }
 
 /// One row of the tables: a scenario (with its stop time), a controller, its mode (0 RTI, 1
