@@ -111,8 +111,10 @@ def run(fmu_dir, stop=30.0, h=0.01, record=True, controller="pid"):
     n_steps = round(stop / h)
     slaves = [plant.slave, motors.slave, wind.slave, ctrl.slave]
     t_start = time.perf_counter()
+    # quadsim's grid: t_n counted in whole nanoseconds, each step ending exactly on t_(n+1)
+    h_ns = round(h * 1e9)
     for n in range(n_steps + 1):
-        t = n * h
+        t, t_next = n * h_ns / 1e9, (n + 1) * h_ns / 1e9
         exchange()
         if record:
             times.append(t)
@@ -122,7 +124,7 @@ def run(fmu_dir, stop=30.0, h=0.01, record=True, controller="pid"):
         if n == n_steps:
             break
         for s in slaves:
-            s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
     loop_seconds = time.perf_counter() - t_start
     for i in inst.values():
         i.slave.terminate()

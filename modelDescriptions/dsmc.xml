@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="dsmc" guid="{bdb44ccf-22ea-5602-b7b2-10590ed7b9c5}" description="Discrete sliding-mode cascade controller with reaching law (MODEL.md §7.1, thesis 4.2)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="dsmc" guid="{7b4e6113-6ab1-5c4a-9781-2ba9a66f4973}" description="Discrete sliding-mode cascade controller with reaching law (MODEL.md §7.1, thesis 4.2)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="dsmc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -95,7 +95,7 @@
       <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it, but for the last step to the stop time (the controller advances over it) and a shorter step that ends on the sample grid or lasts under a millionth of h (the command is held, the controller&apos;s state does not move)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 19 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ibc" guid="{c1238d5e-8ca5-53c2-bd8d-fb50feecd45b}" description="Integral backstepping cascade controller (MODEL.md §7.1, thesis 3.3)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ibc" guid="{620994f1-6a91-508e-bc0c-c04aaf6f700f}" description="Integral backstepping cascade controller (MODEL.md §7.1, thesis 3.3)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ibc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -97,7 +97,7 @@
       <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it, but for the last step to the stop time (the controller advances over it) and a shorter step that ends on the sample grid or lasts under a millionth of h (the command is held, the controller&apos;s state does not move)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 19 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{3c9c0c4e-6c9e-5cec-9918-a65b69aba365}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="nmpc" guid="{3c5ab435-de69-5d85-9935-a32d77764350}" description="NMPC on the Euler model (MODEL.md §7.2): multiple shooting, RK4 with exact Jacobians, Gauss-Newton SQP or real-time iteration, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="nmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -99,7 +99,7 @@
       <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it, but for the last step to the stop time (the controller advances over it) and a shorter step that ends on the sample grid or lasts under a millionth of h (the command is held, the controller&apos;s state does not move)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 19 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{51b9cab2-4d28-52ff-bc99-0d946fca4ccc}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="qnmpc" guid="{9defcfbe-097e-5217-96b5-d3d91b6857d7}" description="Quaternion NMPC with PD outer loop and obstacle avoidance (MODEL.md §7.4): 13-state model, rotor-speed limits, linearised soft obstacle half-spaces, each QP solved by a Riccati interior-point method (Clarabel as the reference, qp_solver = 1)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="qnmpc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -101,7 +101,7 @@
       <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it, but for the last step to the stop time (the controller advances over it) and a shorter step that ends on the sample grid or lasts under a millionth of h (the command is held, the controller&apos;s state does not move)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 19 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="smc" guid="{75cdc0fa-8e19-5222-aaf6-6406726292d0}" description="Sliding-mode cascade controller with psign boundary layer (MODEL.md §7.1, thesis 3.4)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="smc" guid="{a7daa5b8-3e42-5faa-a5d4-a740f3db6ca9}" description="Sliding-mode cascade controller with psign boundary layer (MODEL.md §7.1, thesis 3.4)" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="smc" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -95,7 +95,7 @@
       <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="h" valueReference="17" description="Control period; the communication step must equal it, but for the last step to the stop time (the controller advances over it) and a shorter step that ends on the sample grid or lasts under a millionth of h (the command is held, the controller&apos;s state does not move)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 19 -->

@@ -9,6 +9,7 @@
 //! figures; [`logging`] is the FMU log with its rate limit; [`error`] is the typed error.
 
 pub mod error;
+pub mod grid;
 pub mod import;
 pub mod logging;
 pub mod results;

@@ -4,11 +4,12 @@
 //!   resolves the parameters (scenario-wide, per instance, `--set`), the connections, the input
 //!   signals, the recorded and the watched variables, and builds the schedule. No FMU code runs
 //!   but the loaders' version checks.
-//! - [`Plan::run`] instantiates, sets the parameters, initialises (one exchange at `t0`), and
-//!   steps at a fixed communication step with `t_n = t0 + n h`. At each communication point it
+//! - [`Plan::run`] instantiates, sets the parameters, initialises (the exchange at `t0`
+//!   repeated until the connected values settle, in either stepping order), and
+//!   steps on the grid `t_n = t0 + n h` ([`crate::grid`]). At each communication point it
 //!   evaluates the input signals, runs the scheduled `fmi2Get*`/`fmi2Set*` calls, checks every
 //!   Real it reads for NaN/inf, writes a row of `results.csv` and hands the watched values to
-//!   the caller; then every instance does `fmi2DoStep(t_n, h)`.
+//!   the caller; then every instance does `fmi2DoStep(t_n, t_(n+1) - t_n)`.
 //!
 //! A failure during the loop does not lose the run: [`Outcome::error`] says what failed
 //! (file, instance, call, time), the rows so far stay in `results.csv`, and the caller's
@@ -22,6 +23,7 @@ use std::collections::{BTreeMap, HashMap};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use crate::grid::Grid;
 use crate::import::{Causality, FmuFile, Slave, StepEnd, VarType};
 use crate::results::CsvWriter;
 use crate::scenario::{split_name, Order, Scenario, Value};
@@ -688,12 +690,51 @@ impl Plan {
         self.step
     }
 
+    /// Initialisation mode: repeat the exchange until every value that is set is the same as in
+    /// the pass before, bit for bit, so that the initial values are consistent whatever the
+    /// stepping order (a Jacobi pass alone would hand the motors a command computed before the
+    /// controller saw the plant's state). An acyclic graph of `n` instances settles within `n`
+    /// passes, the last of them a check; a graph that still moves after `n + 1` passes is an
+    /// error naming the value that moved.
+    fn settle_initial_values(&self, slaves: &mut [Slave<'_>], bus: &mut Bus) -> Result<(), Error> {
+        let passes = self.instances.len() + 1;
+        // the values that are set: recorded outputs nothing reads (a solve time) may move
+        let set: Vec<usize> = self.ops.iter().filter(|op| op.dir == Dir::Set).flat_map(|op| op.slots.iter().copied()).collect();
+        let mut before = bus.values.clone();
+        for pass in 0..=passes {
+            exchange(slaves, &self.ops, bus, &self.driven, self.start, None)?;
+            let moved = set.iter().copied().find(|&k| bus.values[k].to_bits() != before[k].to_bits());
+            match moved {
+                None if pass > 0 => return Ok(()),
+                Some(slot) if pass == passes => {
+                    let what = self.slot_name(slot).unwrap_or_else(|| format!("bus slot {slot}"));
+                    return Err(format!(
+                        "initialisation: the connected values did not settle in {passes} exchanges ('{what}' went from {} to {}): the connections form a loop through direct feedthrough in initialisation mode",
+                        before[slot], bus.values[slot]
+                    )
+                    .into());
+                }
+                _ => before.copy_from_slice(&bus.values),
+            }
+        }
+        Ok(())
+    }
+
+    /// The variable a get writes into bus slot `slot`, as `instance.variable`.
+    fn slot_name(&self, slot: usize) -> Option<String> {
+        self.ops.iter().filter(|op| op.dir == Dir::Get).find_map(|op| {
+            let k = op.slots.iter().position(|&s| s == slot)?;
+            let (inst, var) = op.vars[k];
+            Some(format!("{}.{}", self.instances[inst].name, self.files[self.instances[inst].file].info.variables[var].name))
+        })
+    }
+
     /// Run the plan; `observe(t, watched)` sees every recorded row. `Err` only when the run could
     /// not start (instantiation, parameters, initialisation, the output folder); a failure during
     /// the step loop is [`Outcome::error`].
     pub fn run(&self, opts: &RunOptions, observe: &mut dyn FnMut(f64, &[f64])) -> Result<Outcome, Error> {
         let wall = Instant::now();
-        let h = self.step;
+        let grid = Grid::new(self.start, self.step);
         let info = |v: VarId| &self.files[self.instances[v.0].file].info.variables[v.1];
         let name_of = |v: VarId| format!("{}.{}", self.instances[v.0].name, info(v).name);
         let mut bus = Bus { values: vec![0.0; self.bus_len] };
@@ -717,7 +758,7 @@ impl Plan {
         for s in slaves.iter_mut() {
             s.enter_initialization(self.start, Some(self.stop))?;
         }
-        exchange(&mut slaves, &self.ops, &mut bus, &self.driven, self.start, None)?;
+        self.settle_initial_values(&mut slaves, &mut bus)?;
         for s in slaves.iter_mut() {
             s.exit_initialization(self.start)?;
         }
@@ -753,7 +794,7 @@ impl Plan {
         let mut last_t = self.start;
         let mut completed = 0u64;
         for n in 0..=self.steps {
-            let t = self.start + n as f64 * h;
+            let (t, h) = (grid.time(n), grid.step(n));
             let clock = if opts.profile_calls { Some(&mut call_seconds) } else { None };
             if let Err(e) = exchange(&mut slaves, &self.ops, &mut bus, &self.driven, t, clock).and_then(|_| record_row(t, &bus, &mut csv)) {
                 error = Some(e);
@@ -772,7 +813,7 @@ impl Plan {
                 match r {
                     Ok(StepEnd::Completed) => {}
                     Ok(StepEnd::Terminated) => {
-                        terminated.get_or_insert(Terminated { instance: s.name.clone(), time: t + h });
+                        terminated.get_or_insert(Terminated { instance: s.name.clone(), time: grid.time(n + 1) });
                     }
                     Err(e) => {
                         error = Some(e);

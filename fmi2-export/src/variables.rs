@@ -59,6 +59,10 @@ pub struct Variable {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub dependencies: Dependencies,
+    /// Inputs an output depends on in initialisation mode only, besides `dependencies` (an
+    /// output computed from the inputs when the model is built, held over the steps after):
+    /// `InitialUnknowns` lists them, `Outputs` does not.
+    pub initially: &'static [u32],
 }
 
 impl Variable {
@@ -75,6 +79,7 @@ impl Variable {
             min: None,
             max: None,
             dependencies: Dependencies::None,
+            initially: &[],
         }
     }
     /// A continuous Real input.
@@ -116,6 +121,11 @@ impl Variable {
     /// Declare the inputs this output depends on directly.
     pub const fn depends_on(self, inputs: &'static [u32]) -> Self {
         Variable { dependencies: Dependencies::Inputs(inputs), ..self }
+    }
+    /// Declare the inputs this output depends on in initialisation mode only (see
+    /// [`Variable::initially`]).
+    pub const fn initially_depends_on(self, inputs: &'static [u32]) -> Self {
+        Variable { initially: inputs, ..self }
     }
     /// Declare that this output depends directly on every input.
     pub const fn feedthrough(self) -> Self {

@@ -129,6 +129,9 @@ pub fn check_declaration(vars: &[Variable]) -> Vec<String> {
                 }
             }
         }
+        if v.initially.iter().any(|&vr| vars.get(vr as usize).is_none_or(|i| i.causality != Causality::Input)) {
+            problems.push(format!("'{}' initially depends on a value reference that is not an input", v.name));
+        }
         if v.causality != Causality::Output && v.dependencies != Dependencies::None {
             problems.push(format!("'{}' declares dependencies but is not an output", v.name));
         }
@@ -279,6 +282,7 @@ fn write_document<M: Model>(guid: &str) -> String {
                 Dependencies::AllInputs => inputs.clone(),
                 Dependencies::Inputs(list) => list.iter().map(|&vr| vr as usize + 1).collect(),
             };
+            deps.extend(v.initially.iter().map(|&vr| vr as usize + 1));
             deps.extend(&parameters);
             deps.sort_unstable();
             deps.dedup();

@@ -42,8 +42,10 @@ pub struct Command {
 }
 
 /// The command computed for one `(t, state)`: the FMU shell reads the outputs and then steps
-/// with the same inputs, and the step reuses the command instead of solving again.
-#[derive(Clone, Copy, Debug, Default)]
+/// with the same inputs, and the step reuses the command instead of solving again. It is part
+/// of the FMU state: a state taken after the outputs were read (the solve done, the plan moved)
+/// must step with that command, not solve again from the moved plan.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
 pub struct CommandCache(Option<(f64, State, Command)>);
 
 impl CommandCache {
@@ -58,6 +60,19 @@ impl CommandCache {
 
     pub fn clear(&mut self) {
         self.0 = None;
+    }
+
+    /// Take a stored cache (a deserialized FMU state), every value finite.
+    pub fn resume(&mut self, stored: &CommandCache) -> Result<(), String> {
+        if let Some((t, x, c)) = &stored.0 {
+            let state = [&x.pos, &x.vel, &x.euler, &x.euler_rates, &x.body_rates].into_iter().flat_map(|v| v.iter()).chain(x.quat.iter());
+            let r = &c.reference;
+            let reference = [&r.pos, &r.vel, &r.acc, &r.jerk].into_iter().flat_map(|v| v.iter()).chain([&r.psi, &r.psi_dot, &r.psi_ddot]);
+            let command = c.wrench.iter().chain(c.desired.iter()).chain(reference);
+            finite_state("the cached command", std::iter::once(t).chain(state).chain(command))?;
+        }
+        *self = *stored;
+        Ok(())
     }
 }
 

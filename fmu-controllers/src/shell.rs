@@ -7,7 +7,14 @@
 //! (direct feedthrough, declared in ModelStructure); `fmi2DoStep(t_k, h)` then advances the
 //! controller's own state. With `delay = true` the outputs at `t_k` are the command computed at
 //! `t_{k-1}` (one sample of computation delay; at `t_0` the command of `t_0`). The communication
-//! step must equal the controller's period `h`.
+//! step must equal the controller's period `h` (to a relative 1e-9), with two exceptions:
+//!
+//! - the master's last step to the stop time it gave (`fmi2SetupExperiment`) may be shorter:
+//!   the controller advances over it;
+//! - a step shorter than the period that ends on the sample grid `t_0 + k h` or is below a
+//!   millionth of the period (OMSimulator, set up with no stop time, adds `t += h` and ends
+//!   with a step of about 1e-13 s) is no sample: the command of the last sample is held until
+//!   the next full step, and the controller's state does not move.
 //!
 //! A controller FMU declares its variable table with [`controller_variables!`] (the common part
 //! first, so the common value references are the same in every controller; the cascades use
@@ -49,7 +56,7 @@ macro_rules! controller_variables {
             W_MIN = V::parameter("w_min", ::vehicle::ROTOR_MIN, "rad/s", "Smallest rotor speed (the motors' limit)").min(0.0),
             W_MAX = V::parameter("w_max", ::vehicle::ROTOR_MAX, "rad/s", "Largest rotor speed (the motors' limit)").min(0.0),
             INPUT_SET = V::parameter("input_set", 1.0, "", "Limits of the command: 0 = none (ideal actuators, the thesis' chapter 3); 1 = the rotor set w_min^2 <= M^-1 u <= w_max^2 (prioritised allocation: roll/pitch, then thrust, then yaw); 2 = the wrench box, the rotor set's bounding box (the thesis' formulation)").integer().range(0.0, 2.0),
-            PERIOD = V::parameter("h", 0.01, "s", "Control period; the communication step must equal it").min(0.0),
+            PERIOD = V::parameter("h", 0.01, "s", "Control period; the communication step must equal it, but for the last step to the stop time (the controller advances over it) and a shorter step that ends on the sample grid or lasts under a millionth of h (the command is held, the controller's state does not move)").min(0.0),
             DELAY = V::parameter("delay", 0.0, "", "One sample of computation delay: output at t_k the command computed at t_(k-1)").boolean(),
             TILT_MAX = V::parameter("tilt_max", std::f64::consts::FRAC_PI_4, "rad", "Largest tilt the position loop may ask for (the horizontal acceleration is scaled down beyond it)").range(0.0, std::f64::consts::FRAC_PI_2),
             V3_MIN = V::parameter("v3_min", 0.9806, "m/s2", "Smallest vertical virtual acceleration (gravity included): never ask for an inverted attitude").min(0.0),
@@ -145,6 +152,9 @@ pub struct ControllerFmu<D: Declaration> {
     delay: bool,
     /// With `delay`: the command to output until the next step.
     held: Option<Command>,
+    /// After a step that was no sample (see the module docs): every output holds until the
+    /// next full step.
+    holding: bool,
 }
 
 /// The plant state from the inputs.
@@ -207,6 +217,16 @@ fn write_command(c: &Command, v: &mut Values) {
     v.set_reals(PHI_D, c.desired.as_slice());
 }
 
+impl<D: Declaration> ControllerFmu<D> {
+    /// Is a step from `t` by `h` (shorter than the period) no sample: below a millionth of the
+    /// period, or ending on the sample grid `start + k period`?
+    fn no_sample(&self, t: f64, h: f64) -> bool {
+        let k = ((t + h - self.experiment.start) / self.period).round();
+        let on_grid = (self.experiment.start + k * self.period - (t + h)).abs() <= fmi2_export::instance::time_tolerance(t + h);
+        h <= 1e-6 * self.period || on_grid
+    }
+}
+
 impl<D: Declaration> Model for ControllerFmu<D> {
     const IDENTIFIER: &'static str = D::IDENTIFIER;
     const DESCRIPTION: &'static str = D::DESCRIPTION;
@@ -219,10 +239,13 @@ impl<D: Declaration> Model for ControllerFmu<D> {
         let s = settings(v)?;
         let shape = Shape::from_index(v.int(TRAJECTORY) as i64).ok_or_else(|| ModelError::new(format!("'trajectory' = {} is not 0..5", v.int(TRAJECTORY))))?;
         let trajectory = Trajectory { shape, t_offset: v.real(T_OFFSET), scale: v.real(SCALE) };
-        Ok(ControllerFmu { controller: D::build(v, s)?, trajectory, period: s.h, experiment: *experiment, delay: v.bool(DELAY), held: None })
+        Ok(ControllerFmu { controller: D::build(v, s)?, trajectory, period: s.h, experiment: *experiment, delay: v.bool(DELAY), held: None, holding: false })
     }
 
     fn outputs(&mut self, t: f64, v: &mut Values) -> Result<(), ModelError> {
+        if self.holding {
+            return Ok(());
+        }
         let x = state(v);
         let cmd = match (self.delay, self.held) {
             (true, Some(c)) => c,
@@ -241,6 +264,7 @@ impl<D: Declaration> Model for ControllerFmu<D> {
             all_finite("the held command", c.wrench.iter().chain(c.desired.iter()).chain(c.reference.pos.iter()))?;
         }
         m.held = stored.held;
+        m.holding = stored.holding;
         Ok(m)
     }
 
@@ -248,11 +272,19 @@ impl<D: Declaration> Model for ControllerFmu<D> {
         let period = (h - self.period).abs() <= 1e-9 * self.period;
         let last = h < self.period && self.experiment.ends_at_stop(t, h);
         if !(period || last) {
+            if h < self.period && self.no_sample(t, h) {
+                // the outputs of the sample at t (computed now if the master did not read
+                // them) hold over a step that is no sample
+                self.outputs(t, v)?;
+                self.holding = true;
+                return Ok(());
+            }
             return Err(ModelError::new(format!(
-                "communication step {h} s differs from the controller period 'h' = {} s (only the last step to the stop time may be shorter); set 'h' to the step",
+                "communication step {h} s at t = {t} s differs from the controller period 'h' = {} s (only the last step to the stop time, a step back onto the sample grid or one below a millionth of the period may be shorter); set 'h' to the step",
                 self.period
             )));
         }
+        self.holding = false;
         let x = state(v);
         if self.delay {
             self.held = Some(self.controller.command(t, &x, &self.trajectory));

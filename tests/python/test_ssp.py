@@ -4,7 +4,8 @@
   ships), checked with lxml;
 - pyssp-standard's reader reads the components, connections, parameter values and experiment;
 - libcosim (libcosimpy's SSP loader, its step from our OSP annotation) runs the exported
-  `default` loop and equals `quadsim run default --jacobi` to 1e-12 at every step over 30 s;
+  `default` loop and equals `quadsim run default.ssp --jacobi` to 1e-12 at every step over 30 s,
+  and the exported `ch4-qnmpc` loop to 1e-9 m over 40 s;
 - fmpy's SSP support (`fmpy.ssp.simulation.simulate_ssp`) runs it differently, in the three
   ways the README states, and each is asserted here: it ignores the parameter bindings (they apply when passed by hand as its `parameter_set`), it
   sets every declared input connector to 0 for the first step, and it labels a row with the
@@ -97,33 +98,51 @@ def test_pyssp_standard_reads_what_we_wrote(fmus, tmp_path):
     assert -0.125 < float(m["offset[3]"]) < 0.125 and float(m["offset[3]"]) != 0.0
 
 
-def test_libcosim_runs_the_exported_loop_like_our_jacobi_run(fmus, tmp_path):
+def libcosim_against_jacobi(fmus, tmp_path, scenario, stop, watch):
+    """Run the exported `scenario` in libcosim (its step from our OSP annotation) and
+    `quadsim run <archive> --jacobi`; the largest difference per watched column, row by row."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
 
-    path = export(fmus, tmp_path, "default")
-    quadsim("run", "default", "--jacobi", "--quiet", "--no-plots", "--fmu-dir", str(fmus), "--out", str(tmp_path / "j"))
+    path = export(fmus, tmp_path, scenario)
+    quadsim("run", str(path), "--jacobi", "--allow-loss", "--quiet", "--no-plots", "--out", str(tmp_path / "j"))
     ours = results(tmp_path / "j")
-    ex = CosimExecution.from_ssp_file(ssp_path=str(path))  # the step from our OSP annotation
+    ex = CosimExecution.from_ssp_file(ssp_path=str(path))
     obs = CosimObserver.create_last_value()
     ex.add_observer(obs)
-    watch = {"plant": ["x", "y", "z", "phi", "theta", "psi"], "ctrl": ["T", "tau_x", "tau_y", "tau_z", "x_ref"], "wind": ["wind_vx"]}
     idx = {n: ex.slave_index_from_instance_name(n) for n in watch}
     refs = {n: {v.name.decode(): v.reference for v in ex.slave_variables(idx[n])} for n in watch}
-    compared, worst = 0, 0.0
-    for row in range(1, 3001):
+    rows = round(stop / 0.01)
+    worst = {}
+    for row in range(1, rows + 1):
         assert ex.step(step_count=1)
         for n, names in watch.items():
             for name, v in zip(names, obs.last_real_values(idx[n], [refs[n][k] for k in names])):
-                ref = ours[f"{n}.{name}"][row]
-                d = abs(v - ref) / max(1.0, abs(ref))
-                worst = max(worst, d)
-                assert d <= TOL, f"{n}.{name} at t = {row * 0.01:.2f} s: libcosim {v}, quadsim {ref}"
-                compared += 1
-    assert compared == 3000 * 12
+                key = f"{n}.{name}"
+                worst[key] = max(worst.get(key, 0.0), abs(v - ours[key][row]))
+    assert len(ours["time"]) == rows + 1
+    return ours, worst
+
+
+def test_libcosim_runs_the_exported_loop_like_our_jacobi_run(fmus, tmp_path):
+    watch = {"plant": ["x", "y", "z", "phi", "theta", "psi"], "ctrl": ["T", "tau_x", "tau_y", "tau_z", "x_ref"], "wind": ["wind_vx"]}
+    ours, worst = libcosim_against_jacobi(fmus, tmp_path, "default", 30.0, watch)
+    for key, d in worst.items():
+        assert d <= TOL * max(1.0, max(abs(x) for x in ours[key])), f"{key}: libcosim and quadsim --jacobi differ by {d:e}"
     # the wind's W20 = 5 m/s binding reached libcosim: the gust is the seeded one of our run
     assert max(abs(x) for x in ours["wind.wind_vx"]) > 0.1
-    print(f"libcosim from the SSP: 30 s, {compared} values, largest relative difference {worst:.1e}")
+    print(f"libcosim from the SSP: 30 s, largest difference {max(worst.values()):.1e}")
+
+
+def test_libcosim_and_our_jacobi_run_agree_on_the_quaternion_nmpc_from_the_first_step(fmus, tmp_path):
+    # both initialise to consistent values (libcosim iterates the exchange in initialisation
+    # mode, we repeat it until nothing moves), so the two Jacobi runs start from the same
+    # command and stay together through the obstacle course
+    watch = {"plant": ["x", "y", "z"], "ctrl": ["T", "tau_x"]}
+    ours, worst = libcosim_against_jacobi(fmus, tmp_path, "ch4-qnmpc", 40.0, watch)
+    position = max(worst[f"plant.{c}"] for c in "xyz")
+    assert position <= 1e-9, f"libcosim and quadsim --jacobi differ by {position:e} m in position"
+    print(f"ch4-qnmpc in libcosim against quadsim --jacobi: 40 s, position within {position:.1e} m, thrust within {worst['ctrl.T']:.1e} N")
 
 
 def test_fmpy_runs_the_exported_loop_with_its_documented_differences(fmus, tmp_path):

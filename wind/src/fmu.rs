@@ -59,11 +59,11 @@ pub mod vars {
         GUST_U = V::output("gust_u", "m/s", "Gust along the turbulence u axis (mean-wind heading), 0 outside the window"),
         GUST_V = V::output("gust_v", "m/s", "Gust along the turbulence v axis (horizontal, left of u)"),
         GUST_W = V::output("gust_w", "m/s", "Gust along the turbulence w axis (up)"),
-        V_C = V::output("V_c", "m/s", "Convection speed the filters currently use"),
-        SIGMA_U = V::output("sigma_u", "m/s", "Longitudinal turbulence intensity sigma_u (= sigma_v)"),
-        SIGMA_W = V::output("sigma_w", "m/s", "Vertical turbulence intensity sigma_w"),
-        L_U = V::output("L_u", "m", "Longitudinal scale length L_u (= L_v)"),
-        L_W = V::output("L_w", "m", "Vertical scale length L_w"),
+        V_C = V::output("V_c", "m/s", "Convection speed the filters currently use (at initialisation from the inputs' velocity)").initially_depends_on(&[VX, VY, VZ]),
+        SIGMA_U = V::output("sigma_u", "m/s", "Longitudinal turbulence intensity sigma_u (= sigma_v)").initially_depends_on(&[Z]),
+        SIGMA_W = V::output("sigma_w", "m/s", "Vertical turbulence intensity sigma_w").initially_depends_on(&[Z]),
+        L_U = V::output("L_u", "m", "Longitudinal scale length L_u (= L_v)").initially_depends_on(&[Z]),
+        L_W = V::output("L_w", "m", "Vertical scale length L_w").initially_depends_on(&[Z]),
     }
 }
 

@@ -58,7 +58,7 @@ pub struct Engine<const N: usize> {
     pub ys: Vec<SVector<f64, N>>,
     #[serde(skip)]
     pub urefs: Vec<U>,
-    #[serde(skip)]
+    /// The command of the current step once solved (part of the FMU state).
     cache: CommandCache,
     /// Force every QP to fail (tests of the fallback).
     #[serde(skip)]
@@ -150,10 +150,11 @@ impl<const N: usize> Engine<N> {
         self.plan.shift(step);
     }
 
-    /// Take the stored plan (same horizon, finite) and cross-check figures of a restored FMU
-    /// state.
+    /// Take the stored plan (same horizon, finite), command cache and cross-check figures of a
+    /// restored FMU state.
     pub fn resume(&mut self, stored: &Engine<N>) -> Result<(), String> {
         self.plan.resume(&stored.plan)?;
+        self.cache.resume(&stored.cache)?;
         self.check.resume(&stored.check)
     }
 

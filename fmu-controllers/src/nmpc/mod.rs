@@ -322,11 +322,15 @@ impl Nmpc {
 }
 
 impl Resume for Nmpc {
-    /// The stored plan (same horizon, finite) and failure count; the QP and its solver are
-    /// this controller's own, built from the parameters.
+    /// The stored plan (same horizon, finite), command cache and the last solve's figures
+    /// (the outputs of a cached command); the QP and its solver are this controller's own,
+    /// built from the parameters.
     fn resume(&mut self, stored: &Self) -> Result<(), String> {
         self.engine.resume(&stored.engine)?;
-        self.stats.solve.failures = stored.stats.solve.failures;
+        let s = &stored.stats;
+        s.solve.check()?;
+        crate::controller::finite_state("the last solve's figures", [&s.max_slack].into_iter().chain(&s.predicted).chain(&s.surface).chain(&s.surface_ref))?;
+        self.stats = *s;
         Ok(())
     }
 }

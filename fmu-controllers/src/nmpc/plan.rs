@@ -34,6 +34,15 @@ pub struct SolveStats {
 }
 
 impl SolveStats {
+    /// The figures of a stored FMU state: times finite and non-negative, statuses known.
+    pub fn check(&self) -> Result<(), String> {
+        crate::controller::finite_state("the last solve's times", [&self.solve_seconds, &self.qp_seconds])?;
+        if self.solve_seconds < 0.0 || self.qp_seconds < 0.0 || self.status > Status::Hover as u8 || self.qp_status > QpStatus::MaxTime as u8 {
+            return Err(format!("stored state: the last solve's figures are out of range ({self:?})"));
+        }
+        Ok(())
+    }
+
     /// A step whose QPs succeeded (`it`), started at `started`.
     pub fn solved(started: std::time::Instant, it: &Iterated, rti: bool, cost: f64, failures: u32) -> SolveStats {
         let status = if it.status == QpStatus::Solved && (it.converged || rti) { Status::Solved } else { Status::Inaccurate };

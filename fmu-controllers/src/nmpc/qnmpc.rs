@@ -368,14 +368,23 @@ impl Qnmpc {
 }
 
 impl Resume for Qnmpc {
-    /// The stored plan (same horizon, finite), the error quaternion's sign (±1) and failure count.
+    /// The stored plan (same horizon, finite), command cache, the error quaternion's sign (±1)
+    /// and the last solve's figures (the outputs of a cached command).
     fn resume(&mut self, stored: &Self) -> Result<(), String> {
         if stored.sign != 1.0 && stored.sign != -1.0 {
             return Err(format!("stored state: the error-quaternion sign is {}", stored.sign));
         }
         self.engine.resume(&stored.engine)?;
+        let s = &stored.stats;
+        s.solve.check()?;
+        let figures = [&s.max_slack].into_iter().chain(&s.q_error).chain(&s.rotor_speeds).chain(&s.predicted);
+        crate::controller::finite_state("the last solve's figures", figures)?;
+        // +inf without obstacles
+        if s.clearance.is_nan() || s.min_clearance_horizon.is_nan() {
+            return Err("stored state: a clearance is NaN".into());
+        }
         self.sign = stored.sign;
-        self.stats.solve.failures = stored.stats.solve.failures;
+        self.stats = *s;
         Ok(())
     }
 }
