@@ -58,8 +58,8 @@ fn hover_wrench_holds_hover() {
     assert_eq!(rows[1000][0], 10.0);
     let z = cols.iter().position(|c| c == "plant.z").unwrap() + 1;
     assert!((rows[1000][z] - 1.0).abs() < 1e-9);
-    // time is t0 + n h: row n has exactly n * 0.01
-    assert!(rows.iter().enumerate().all(|(n, r)| r[0] == n as f64 * 0.01));
+    // time is t0 + n h on the nanosecond grid: row n holds exactly the correctly rounded n / 100
+    assert!(rows.iter().enumerate().all(|(n, r)| r[0] == n as f64 / 100.0));
 }
 
 #[test]

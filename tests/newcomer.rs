@@ -234,3 +234,35 @@ fn animate_writes_one_frame_per_interval() {
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--fps"));
 }
+
+#[test]
+fn every_built_in_scenario_shown_runs_as_a_file_of_its_own_and_equals_the_built_in() {
+    // `quadsim scenarios --show NAME > my.toml; quadsim run my.toml`: the shown scenario has its
+    // bases merged in, so it runs as it is, and gives the built-in's run (1 s of each)
+    let dir = tempfile::tempdir().unwrap();
+    let fmus = packed_fmus();
+    let run = |what: &str, out: &Path| {
+        let o = Command::new(quadsim())
+            .args(["run", what, "--stop", "1", "--no-plots", "--quiet", "--allow-loss", "--fmu-dir", fmus.to_str().unwrap(), "--out", out.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{what}: {}", String::from_utf8_lossy(&o.stderr));
+        quadsim::results::read_csv(&out.join("results.csv")).unwrap()
+    };
+    for (name, _) in quadsim::scenario::BUILTIN {
+        let o = Command::new(quadsim()).args(["scenarios", "--show", name]).output().unwrap();
+        assert!(o.status.success(), "{name}: {}", String::from_utf8_lossy(&o.stderr));
+        let file = dir.path().join(format!("{name}.toml"));
+        std::fs::write(&file, &o.stdout).unwrap();
+        let (cols, copied) = run(file.to_str().unwrap(), &dir.path().join(format!("{name}-copy")));
+        let (cols2, built_in) = run(name, &dir.path().join(name));
+        assert_eq!(cols, cols2, "{name}: the columns differ");
+        let timing: Vec<bool> = cols.iter().map(|c| c.ends_with("solve_time") || c.ends_with("qp_time")).collect();
+        for (k, (a, b)) in copied.iter().zip(&built_in).enumerate() {
+            // column 0 is the time; cols names the recorded columns after it
+            let same = a.iter().zip(b).enumerate().all(|(i, (x, y))| x.to_bits() == y.to_bits() || (i > 0 && timing[i - 1]));
+            assert!(same, "{name}: row {k} differs between the shown file and the built-in");
+        }
+        assert_eq!(copied.len(), built_in.len(), "{name}");
+    }
+}

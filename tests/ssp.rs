@@ -120,7 +120,11 @@ fn hostile_and_unsupported_archives_are_clear_errors() {
             "parameter mappings (ssd:ParameterMapping) are not supported",
         ),
         ("other component type", Box::new(|s| s.replacen("application/x-fmu-sharedlibrary", "application/x-ssp-package", 1)), "only FMUs"),
-        ("not SSP 1", Box::new(|s| s.replacen(r#" version="1.0" name="default""#, r#" version="2.0" name="default""#, 1)), "this master reads SSP 1.x"),
+        (
+            "not SSP 1 or 2.0",
+            Box::new(|s| s.replacen(r#" version="1.0" name="default""#, r#" version="3.0" name="default""#, 1)),
+            "this master reads SSP 1.x and 2.0",
+        ),
         ("deep nesting", Box::new(|s| s.replace("<ssd:Units>", &("<a>".repeat(80) + &"</a>".repeat(80) + "<ssd:Units>"))), "nested deeper than 64"),
         ("broken XML", Box::new(|s| s.replace("</ssd:Elements>", "")), "not well-formed XML"),
         (
@@ -154,6 +158,74 @@ fn hostile_and_unsupported_archives_are_clear_errors() {
         assert_eq!(o.status.code(), Some(1), "{err}");
         assert!(err.contains(want) && err.contains(path.file_name().unwrap().to_str().unwrap()), "expected '{want}' naming the file in: {err}");
     }
+}
+
+/// Our export without our annotation and libcosim's, as version 2.0 with OMSimulator's step of
+/// `oms` s and the controller's period bound to it on the system (how OMSimulator writes one).
+fn as_omsimulator_export(ssd: &str, oms: &str, keep_osp: bool) -> String {
+    let ours = ssd.find(r#"<ssc:Annotation type="io.github.quadsim.scenario">"#).unwrap();
+    let end = ssd[ours..].find("</ssc:Annotation>").unwrap() + ours + "</ssc:Annotation>".len();
+    let mut s = format!("{}{}", &ssd[..ours], &ssd[end..]);
+    s = s.replacen(r#" version="1.0" name="default""#, r#" version="2.0" name="default""#, 1);
+    s = s.replacen(
+        r#"<oms:FixedStepMaster description="oms-ma" stepSize="0.01"/>"#,
+        &format!(r#"<oms:FixedStepMaster description="oms-ma" stepSize="{oms}"/>"#),
+        1,
+    );
+    if !keep_osp {
+        let a = s.find(r#"<ssc:Annotation type="com.opensimulationplatform">"#).unwrap();
+        let b = s[a..].find("</ssc:Annotation>").unwrap() + a + "</ssc:Annotation>".len();
+        s = format!("{}{}", &s[..a], &s[b..]);
+    }
+    let binding = format!(
+        r#"<ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues><ssv:ParameterSet version="1.0" name="system"><ssv:Parameters><ssv:Parameter name="ctrl.h"><ssv:Real value="{oms}"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet></ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>"#
+    );
+    s.replacen("    <ssd:Elements>", &format!("    {binding}\n    <ssd:Elements>"), 1)
+}
+
+#[test]
+fn an_ssp_2_0_archive_runs_at_omsimulators_step_and_errors_name_the_archives_entry() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = dir.path().join("default.ssp");
+    export("default", &good, &["--stop", "1"]);
+    // our export carries the step for OMSimulator too, first among the system's annotations
+    let mut text = String::new();
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(&good).unwrap()).unwrap();
+    std::io::Read::read_to_string(&mut archive.by_name("SystemStructure.ssd").unwrap(), &mut text).unwrap();
+    let system_notes = &text[text.find("  </ssd:Connections>").unwrap()..text.find("  </ssd:System>").unwrap()];
+    let (oms, ours) = (system_notes.find("org.openmodelica").unwrap(), system_notes.find("io.github.quadsim.scenario").unwrap());
+    assert!(oms < ours && !text.contains("\n  <ssd:Annotations>"), "{system_notes}");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        assert_eq!(std::fs::metadata(&good).unwrap().permissions().mode() & 0o777, 0o644);
+    }
+
+    // OMSimulator's 5 ms, version 2.0, no other step annotation: the run steps at 5 ms
+    let oms = dir.path().join("oms.ssp");
+    with_ssd(&good, &oms, |s| as_omsimulator_export(s, "0.005", false), &[]);
+    let out = dir.path().join("oms-run");
+    run(oms.to_str().unwrap(), &out, &[]);
+    let (_, rows) = read_csv(&out.join("results.csv")).unwrap();
+    assert_eq!(rows.len(), 201, "1 s at 5 ms");
+    assert!((rows[1][0] - 0.005).abs() < 1e-15 && (rows[200][0] - 1.0).abs() < 1e-12);
+
+    // two step annotations that disagree are refused, naming both
+    let both = dir.path().join("both.ssp");
+    with_ssd(&good, &both, |s| as_omsimulator_export(s, "0.005", true), &[]);
+    let o = quadsim(&["run", both.to_str().unwrap(), "--no-plots", "--quiet", "--out", dir.path().join("both-run").to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("step annotations disagree") && err.contains("libcosim") && err.contains("OMSimulator") && err.contains("0.005"), "{err}");
+
+    // a broken FMU inside the archive is named as archive!/entry, not by its temporary folder
+    let broken = dir.path().join("broken.ssp");
+    rewrite_fmu(&good, &broken, |name, bytes| Some((name.to_string(), if name == "resources/pid.fmu" { b"not a zip".to_vec() } else { bytes })), &[]);
+    let o = quadsim(&["run", broken.to_str().unwrap(), "--no-plots", "--quiet", "--out", dir.path().join("broken-run").to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains(&format!("{}!/resources/pid.fmu", broken.display())), "{err}");
+    assert!(!err.contains("/tmp/ssp-") && !err.contains(&std::env::temp_dir().join("ssp-").display().to_string()), "{err}");
 }
 
 fn scenario_file(dir: &Path, name: &str, inputs: &str) -> PathBuf {

@@ -48,6 +48,20 @@ impl std::fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
+impl Error {
+    /// The same error naming `shown` where it names the file `real` (an archive's entry).
+    pub fn shown_as(self, real: &std::path::Path, shown: &std::path::Path) -> Error {
+        let name = |file: PathBuf| if file == real { shown.to_path_buf() } else { file };
+        let text = |m: String| m.replace(&real.display().to_string(), &shown.display().to_string());
+        match self {
+            Error::Import { file, message } => Error::Import { file: name(file), message: text(message) },
+            Error::Call { file, instance, call, status, time, detail } => Error::Call { file: name(file), instance, call, status, time, detail: text(detail) },
+            Error::Scenario(m) => Error::Scenario(text(m)),
+            e => e,
+        }
+    }
+}
+
 /// Plain messages are scenario errors (the checks of [`crate::scenario`] and [`crate::sim`]).
 impl From<String> for Error {
     fn from(m: String) -> Error {

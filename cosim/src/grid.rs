@@ -6,8 +6,8 @@
 //! `t0 + n h` in floating point. Each step is `h_n = t_(n+1) - t_n`, computed from the two
 //! points, so that `t_n + h_n` is `t_(n+1)` exactly (Sterbenz: the difference of two nearby
 //! doubles is exact) and an FMU's own time never drifts from the master's. `h_n` differs from
-//! `h` in the last bits only (0.0099999999999999985 for 0.01 at some points), which every FMI
-//! tool must accept.
+//! `h` by the spacing of the doubles at `t_n` at most (0.0099999999999999985 for 0.01 at some
+//! points, 0.010000000000001563 near 8 s), which an FMU must accept as `h`.
 
 /// Nanoseconds per second.
 const NS: f64 = 1e9;
@@ -64,7 +64,8 @@ mod tests {
             // the correctly rounded n / 100, as libcosim's nanosecond clock gives it
             assert_eq!(g.time(n), (n * 10_000_000) as f64 / 1e9, "t_{n}");
             assert_eq!(g.time(n) + g.step(n), g.time(n + 1), "t_{n} + h_{n}");
-            assert!((g.step(n) - 0.01).abs() <= 1e-15, "h_{n} = {}", g.step(n));
+            // h_n is 0.01 to the spacing of the doubles at t_(n+1)
+            assert!((g.step(n) - 0.01).abs() <= 2.0 * f64::EPSILON * g.time(n + 1).max(1.0), "h_{n} = {}", g.step(n));
         }
         // 3 x 0.01 in floating point is 0.030000000000000002; the grid's point is 0.03
         assert_eq!(g.time(3), 0.03);

@@ -209,6 +209,10 @@ pub struct Scenario {
     /// The merged TOML this scenario was read from (for `scenarios --show`).
     #[serde(skip)]
     pub source: String,
+    /// An archive's scenario (SSP): the folder it was unpacked to and the archive, so that an
+    /// error names `archive.ssp!/resources/x.fmu`, not the folder.
+    #[serde(skip)]
+    pub archive: Option<(PathBuf, PathBuf)>,
 }
 
 fn default_step() -> f64 {
@@ -225,6 +229,20 @@ const NAME_FORBIDDEN: &[char] = &['.', ',', '"', '\n', '\r'];
 
 /// Steps a run may have (1e9: 10^7 s at 10 ms).
 pub const MAX_STEPS: f64 = 1e9;
+
+impl Scenario {
+    /// How a file of this scenario is named to the user: `archive.ssp!/entry` for a file the
+    /// archive's folder holds, else its path.
+    pub fn shown_path(&self, path: &Path) -> PathBuf {
+        match &self.archive {
+            Some((dir, archive)) => match path.strip_prefix(dir) {
+                Ok(entry) => PathBuf::from(format!("{}!/{}", archive.display(), entry.display())),
+                Err(_) => path.to_path_buf(),
+            },
+            None => path.to_path_buf(),
+        }
+    }
+}
 
 /// Split `instance.variable` (the variable part may contain dots and brackets).
 pub fn split_name(s: &str) -> Result<(&str, &str), String> {

@@ -222,7 +222,7 @@ fn exchange(slaves: &mut [Slave<'_>], ops: &[Op], bus: &mut Bus, driven: &[Drive
                         let x = scratch[k];
                         if !x.is_finite() {
                             return Err(Error::Call {
-                                file: slave.file.path.clone(),
+                                file: slave.file.shown.clone(),
                                 instance: slave.name.clone(),
                                 call: format!("output '{}' is {x}", slave.file.info.variables[op.vars[done + k].1].name),
                                 status: None,
@@ -393,7 +393,15 @@ impl Plan {
                 unique.push(p.clone());
             }
         }
-        let files: Vec<FmuFile> = unique.iter().map(|p| FmuFile::open(p)).collect::<Result<_, _>>()?;
+        let files: Vec<FmuFile> = unique
+            .iter()
+            .map(|p| {
+                let shown = scn.shown_path(p);
+                let mut f = FmuFile::open(p).map_err(|e| e.shown_as(p, &shown))?;
+                f.shown = shown;
+                Ok(f)
+            })
+            .collect::<Result<_, Error>>()?;
         let instances: Vec<InstanceOf> =
             scn.fmu.iter().zip(&paths).map(|(spec, p)| InstanceOf { name: spec.name.clone(), file: unique.iter().position(|u| u == p).unwrap_or(0) }).collect();
         let info = |v: VarId| &files[instances[v.0].file].info.variables[v.1];
@@ -407,7 +415,7 @@ impl Plan {
                 format!(
                     "'{full}': FMU {} ({}) has no variable '{var}'{}",
                     f.info.identifier,
-                    f.path.display(),
+                    f.shown.display(),
                     crate::suggest::closest(var, f.info.variables.iter().map(|v| v.name.as_str()))
                         .map(|c| format!("; did you mean '{c}'?"))
                         .unwrap_or_default()
@@ -678,7 +686,7 @@ impl Plan {
 
     /// The FMU files of the run: (path, model identifier, GUID).
     pub fn fmus(&self) -> Vec<(PathBuf, String, String)> {
-        self.files.iter().map(|f| (f.path.clone(), f.info.identifier.clone(), f.info.guid.clone())).collect()
+        self.files.iter().map(|f| (f.shown.clone(), f.info.identifier.clone(), f.info.guid.clone())).collect()
     }
 
     /// Communication steps from start to stop.

@@ -475,7 +475,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             match show {
                 Some(name) => {
                     let s = Scenario::load(&name)?;
-                    emit(&format!("# {name}: the built-in merged with its bases (extends); copy and edit it\n{}", s.source));
+                    emit(&standalone(&name, &s.source)?);
                 }
                 None => {
                     for (name, _) in scenario::BUILTIN {
@@ -576,6 +576,18 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             Ok(ExitCode::SUCCESS)
         }
     }
+}
+
+/// A merged scenario as a file that runs on its own: its bases are merged in, so the `extends`
+/// list is a comment (applying them again would drive every input twice).
+fn standalone(name: &str, merged: &str) -> Result<String, String> {
+    let mut table: toml::Table = toml::from_str(merged).map_err(|e| format!("{name}: {e}"))?;
+    let bases = match table.remove("extends") {
+        Some(toml::Value::Array(a)) => a.iter().filter_map(|v| v.as_str().map(String::from)).collect::<Vec<_>>().join(", "),
+        _ => "none".into(),
+    };
+    let body = toml::to_string(&table).map_err(|e| format!("{name}: {e}"))?;
+    Ok(format!("# {name}: the built-in with its bases ({bases}) merged in; it runs as it is: copy and edit it\n{body}"))
 }
 
 fn main() -> ExitCode {

@@ -184,6 +184,7 @@ impl Scenario {
         let imported = cosim::ssp::import(path)?;
         let text = toml::to_string(&imported.table).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut s = Scenario::parse(&text, &path.display().to_string(), imported.dir.path())?;
+        s.archive = Some((imported.dir.path().to_path_buf(), path.to_path_buf()));
         s.unpacked = Some(std::sync::Arc::new(imported.dir));
         Ok(s)
     }

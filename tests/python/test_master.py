@@ -133,3 +133,18 @@ def test_libcosim_jacobi_equals_quadsim_jacobi(fmus, tmp_path):
     ours_gs = prmse_cm(gs, rows)
     print(f"PRMSE over 10 s: libcosim (Jacobi) {jacobi:.3f} cm, quadsim (Gauss-Seidel) {ours_gs:.3f} cm")
     assert abs(jacobi - ours_gs) <= 0.25 * ours_gs, f"Jacobi {jacobi} cm against Gauss-Seidel {ours_gs} cm"
+
+
+def test_hover_holds_its_setpoint_exactly_with_jacobi_stepping_too(fmus, tmp_path):
+    # the initial values settle before the first step whatever the stepping order: the motors
+    # start from the command the controller computed from the plant's initial state
+    for order in ([], ["--jacobi"]):
+        out = tmp_path / ("j" if order else "gs")
+        r = subprocess.run([QUADSIM, "run", "hover", "--quiet", "--no-plots", "--fmu-dir", str(fmus), "--out", str(out), *order],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        m = json.load(open(out / "metrics.json"))
+        assert m["status"] == "ok" and m["max_position_error_m"] <= 1e-9, (order, m["max_position_error_m"])
+        with open(out / "results.csv") as f:
+            rows = list(csv.DictReader(f))
+        assert float(rows[0]["motors.tau_x_real"]) == 0.0 and float(rows[0]["ctrl.tau_x"]) == 0.0, rows[0]

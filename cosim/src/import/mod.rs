@@ -37,6 +37,8 @@ pub const PLATFORM: &str = "linux64";
 /// An FMU unpacked into a temporary folder, with its parsed description and loaded binary.
 pub struct FmuFile {
     pub path: PathBuf,
+    /// How errors name the file (`archive.ssp!/resources/x.fmu` for an archive's; else `path`).
+    pub shown: PathBuf,
     pub info: ModelInfo,
     /// Dropped before `dir` (fields drop in order): the library is unloaded, then the folder
     /// is removed.
@@ -72,7 +74,7 @@ impl FmuFile {
             Some("default") => {}
             other => return Err(err(path, format!("fmi2GetTypesPlatform returned {other:?}, expected \"default\""))),
         }
-        Ok(FmuFile { path: path.to_path_buf(), info, binary, dir })
+        Ok(FmuFile { path: path.to_path_buf(), shown: path.to_path_buf(), info, binary, dir })
     }
 
     /// The folder the archive was unpacked into.
@@ -88,7 +90,7 @@ impl FmuFile {
             Ok(comp) => Ok(Slave { file: self, name: instance_name.to_string(), comp }),
             Err((e, log)) => {
                 let why = log.with(|b| b.take_last_error()).map(|m| format!(": {m}")).unwrap_or_default();
-                Err(Error::Call { file: self.path.clone(), instance: instance_name.to_string(), call: e, status: None, time: None, detail: why })
+                Err(Error::Call { file: self.shown.clone(), instance: instance_name.to_string(), call: e, status: None, time: None, detail: why })
             }
         }
     }
@@ -116,7 +118,7 @@ impl Slave<'_> {
     fn failure(&mut self, call: &str, s: fmi2Status, t: f64, extra: &str) -> Error {
         let why = self.comp.log.with(|b| b.take_last_error()).map(|m| format!(": {m}")).unwrap_or_default();
         Error::Call {
-            file: self.file.path.clone(),
+            file: self.file.shown.clone(),
             instance: self.name.clone(),
             call: call.to_string(),
             status: Some(s),

@@ -6,7 +6,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 use super::xml::{esc, real};
-use super::{ANNOTATION, OSP_ANNOTATION, SIGNAL_ALWAYS, SIGNAL_TERMS, SSD, STRUCTURAL_KEYS};
+use super::{ANNOTATION, OMS_ANNOTATION, OMS_NAMESPACE, OSP_ANNOTATION, SIGNAL_ALWAYS, SIGNAL_TERMS, SSD, STRUCTURAL_KEYS};
 use crate::import::{Causality, ModelInfo, VarType};
 use crate::scenario::{Order, Scenario};
 use crate::signals::{Shape, Source};
@@ -273,6 +273,25 @@ pub fn export(plan: &Plan, opts: &ExportOptions<'_>, out: &Path) -> Result<Expor
         }
         let _ = writeln!(w, "    </ssd:Connections>");
     }
+    // --- our annotation: what the SSD has no place for
+    let mut app = opts.application.clone();
+    for k in STRUCTURAL_KEYS {
+        app.remove(*k);
+    }
+    app.insert("name".into(), toml::Value::String(scn.name.clone()));
+    app.insert("step".into(), toml::Value::Float(plan.step));
+    app.insert("seed".into(), toml::Value::Integer(i64::try_from(opts.seed).unwrap_or(i64::MAX)));
+    app.insert("order".into(), toml::Value::String(if opts.order == Order::Jacobi { "jacobi" } else { "gauss-seidel" }.into()));
+    if !scn.description.is_empty() {
+        app.insert("description".into(), toml::Value::String(scn.description.clone()));
+    }
+    let toml_text = toml::to_string(&app).map_err(|e| fail(format!("annotation: {e}")))?;
+    let _ = writeln!(
+        w,
+        "    <ssd:Annotations>\n      <ssc:Annotation type=\"{OMS_ANNOTATION}\"><oms:Annotations xmlns:oms=\"{OMS_NAMESPACE}\"><oms:SimulationInformation><oms:FixedStepMaster description=\"oms-ma\" stepSize=\"{}\"/></oms:SimulationInformation></oms:Annotations></ssc:Annotation>\n      <ssc:Annotation type=\"{ANNOTATION}\"><qs:Scenario xmlns:qs=\"urn:quadsim:ssp:scenario:1\" format=\"toml\">{}</qs:Scenario></ssc:Annotation>\n    </ssd:Annotations>",
+        real(plan.step),
+        esc(&toml_text)
+    );
     let _ = writeln!(w, "  </ssd:System>");
     if !units_used.is_empty() {
         let _ = writeln!(w, "  <ssd:Units>");
@@ -289,24 +308,6 @@ pub fn export(plan: &Plan, opts: &ExportOptions<'_>, out: &Path) -> Result<Expor
         real(plan.start),
         real(plan.stop),
         real(plan.step)
-    );
-    // --- our annotation: what the SSD has no place for
-    let mut app = opts.application.clone();
-    for k in STRUCTURAL_KEYS {
-        app.remove(*k);
-    }
-    app.insert("name".into(), toml::Value::String(scn.name.clone()));
-    app.insert("step".into(), toml::Value::Float(plan.step));
-    app.insert("seed".into(), toml::Value::Integer(i64::try_from(opts.seed).unwrap_or(i64::MAX)));
-    app.insert("order".into(), toml::Value::String(if opts.order == Order::Jacobi { "jacobi" } else { "gauss-seidel" }.into()));
-    if !scn.description.is_empty() {
-        app.insert("description".into(), toml::Value::String(scn.description.clone()));
-    }
-    let toml_text = toml::to_string(&app).map_err(|e| fail(format!("annotation: {e}")))?;
-    let _ = writeln!(
-        w,
-        "  <ssd:Annotations>\n    <ssc:Annotation type=\"{ANNOTATION}\"><qs:Scenario xmlns:qs=\"urn:quadsim:ssp:scenario:1\" format=\"toml\">{}</qs:Scenario></ssc:Annotation>\n  </ssd:Annotations>",
-        esc(&toml_text)
     );
     let _ = writeln!(w, "</ssd:SystemStructureDescription>");
 
@@ -333,6 +334,12 @@ pub fn export(plan: &Plan, opts: &ExportOptions<'_>, out: &Path) -> Result<Expor
             zip.write_all(&bytes).map_err(io)?;
         }
         zip.finish().map_err(ze)?;
+    }
+    // a temporary file is created 0600; the archive gets the usual mode of a new file
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o644)).map_err(|e| fail(e.to_string()))?;
     }
     tmp.persist(out).map_err(|e| fail(e.to_string()))?;
     Ok(Exported { components: comps.len(), connections: links.len(), parameters, constant_inputs, signal_inputs })

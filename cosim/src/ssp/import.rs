@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use super::xml::Node;
-use super::{ANNOTATION, OSP_ANNOTATION, SSD, STRUCTURAL_KEYS};
+use super::{ANNOTATION, OMS_ANNOTATION, OSP_ANNOTATION, SSD, STRUCTURAL_KEYS};
 use crate::import::archive::{safe_entry_name, Archive};
 use crate::Error;
 
@@ -13,8 +13,9 @@ use crate::Error;
 pub struct Imported {
     pub table: toml::Table,
     pub dir: tempfile::TempDir,
-    /// Where the step came from (`annotation`, `libcosim annotation`, `default 0.01 s`).
-    pub step_from: &'static str,
+    /// Where the step came from (`annotation`, `libcosim annotation`, `OMSimulator annotation`,
+    /// several of them, or `default 0.01 s`).
+    pub step_from: String,
 }
 
 /// A parameter set: name -> value, in file order.
@@ -104,8 +105,8 @@ pub fn import(path: &Path) -> Result<Imported, Error> {
         return Err(err(format!("{SSD}: the root element is <{}>, not <ssd:SystemStructureDescription>", root.name)));
     }
     let version = root.attr("version").unwrap_or("");
-    if !version.starts_with("1.") {
-        return Err(err(format!("{SSD}: SSP version '{version}'; this master reads SSP 1.x")));
+    if !(version.starts_with("1.") || version == "2.0") {
+        return Err(err(format!("{SSD}: SSP version '{version}'; this master reads SSP 1.x and 2.0")));
     }
     let system = root.child("System").ok_or_else(|| err(format!("{SSD}: no <ssd:System>")))?;
     let sys_name = system.attr("name").unwrap_or("system").to_string();
@@ -170,10 +171,11 @@ pub fn import(path: &Path) -> Result<Imported, Error> {
         }
     }
 
-    // --- experiment and our annotation
+    // --- experiment and our annotation (on the system; older exports put it at the top level)
     let mut app = toml::Table::new();
-    let annotations = root.child("Annotations").map(|a| a.children.as_slice()).unwrap_or_default();
-    if let Some(a) = annotations.iter().find(|a| a.attr("type") == Some(ANNOTATION)) {
+    let annotations = |n: &Node| n.child("Annotations").map(|a| a.children.clone()).unwrap_or_default();
+    let (system_notes, root_notes) = (annotations(system), annotations(&root));
+    if let Some(a) = system_notes.iter().chain(&root_notes).find(|a| a.attr("type") == Some(ANNOTATION)) {
         let text = a.children.first().map(|s| s.text.as_str()).unwrap_or("");
         app = toml::from_str(text).map_err(|e| err(format!("{SSD}: annotation {ANNOTATION}: {}", e.message())))?;
         for k in STRUCTURAL_KEYS {
@@ -197,14 +199,40 @@ pub fn import(path: &Path) -> Result<Imported, Error> {
         .transpose()
         .map_err(err)?
         .flatten();
-    let step_from = if app.contains_key("step") {
-        "annotation"
-    } else if let Some(h) = osp_step {
-        app.insert("step".into(), toml::Value::Float(h));
-        "libcosim annotation"
-    } else {
-        app.insert("step".into(), toml::Value::Float(0.01));
-        "default 0.01 s"
+    let oms_step = system_notes
+        .iter()
+        .filter(|a| a.attr("type") == Some(OMS_ANNOTATION))
+        .filter_map(|a| a.child("Annotations").or(Some(a)).and_then(|x| x.child("SimulationInformation")).and_then(|x| x.child("FixedStepMaster")).cloned())
+        .next()
+        .map(|f| number(&f, "stepSize", "oms:FixedStepMaster"))
+        .transpose()
+        .map_err(err)?
+        .flatten();
+    let ours = match app.get("step") {
+        None => None,
+        Some(v) => {
+            Some(v.as_float().or(v.as_integer().map(|i| i as f64)).ok_or_else(|| err(format!("{SSD}: annotation {ANNOTATION}: step = {v} is not a number")))?)
+        }
+    };
+    let steps: Vec<(&str, f64)> =
+        [("our annotation", ours), ("libcosim's FixedStepAlgorithm baseStepSize", osp_step), ("OMSimulator's FixedStepMaster stepSize", oms_step)]
+            .into_iter()
+            .filter_map(|(k, h)| h.map(|h| (k, h)))
+            .collect();
+    if let Some((a, ha)) = steps.first() {
+        if let Some((b, hb)) = steps.iter().find(|(_, h)| (h - ha).abs() > 1e-6 * ha.abs()) {
+            return Err(err(format!("{SSD}: the step annotations disagree: {a} says {ha} s, {b} says {hb} s")));
+        }
+    }
+    let step_from = match steps.first() {
+        Some(&(_, h)) => {
+            app.insert("step".into(), toml::Value::Float(h));
+            steps.iter().map(|(k, _)| *k).collect::<Vec<_>>().join(", ")
+        }
+        None => {
+            app.insert("step".into(), toml::Value::Float(0.01));
+            "default 0.01 s".to_string()
+        }
     };
     app.entry("name").or_insert_with(|| toml::Value::String(root.attr("name").unwrap_or(&sys_name).to_string()));
     if let Some(d) = system.attr("description") {
