@@ -266,3 +266,18 @@ fn every_built_in_scenario_shown_runs_as_a_file_of_its_own_and_equals_the_built_
         assert_eq!(copied.len(), built_in.len(), "{name}");
     }
 }
+
+#[test]
+fn a_run_of_no_steps_is_refused_with_what_to_change() {
+    // `--stop 0` used to exit 0 with "0 samples" and a PRMSE of NaN
+    let dir = tempfile::tempdir().unwrap();
+    let fmus = packed_fmus();
+    let o = Command::new(quadsim())
+        .args(["run", "hover", "--stop", "0", "--no-plots", "--quiet", "--fmu-dir", fmus.to_str().unwrap(), "--out", dir.path().join("o").to_str().unwrap()])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("--stop") && err.contains("nothing to simulate") && err.lines().count() == 1, "{err}");
+    assert!(!dir.path().join("o").join("metrics.json").exists(), "nothing ran, nothing written");
+}

@@ -373,8 +373,12 @@ impl Plan {
         let order = opts.order.unwrap_or(scn.order);
         let seed = opts.seed.unwrap_or(scn.seed);
         let stop = opts.stop.unwrap_or(scn.stop);
-        if !(stop.is_finite() && stop >= scn.start) {
-            return Err(format!("stop time {stop} s must be finite and not before the start {} s", scn.start).into());
+        if !(stop.is_finite() && stop > scn.start) {
+            return Err(format!(
+                "stop time {stop} s (the scenario's `stop` or --stop) must be finite and after the start {} s: a run of no steps has nothing to simulate",
+                scn.start
+            )
+            .into());
         }
         let steps_f = ((stop - scn.start) / scn.step).round();
         if !(steps_f <= crate::scenario::MAX_STEPS) || (scn.start + steps_f * scn.step - stop).abs() > 1e-6 * scn.step + 8.0 * f64::EPSILON * stop.abs() {
