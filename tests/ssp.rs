@@ -308,6 +308,14 @@ fn an_archive_in_another_tools_style_runs() {
     z.finish().unwrap();
     let scn = quadsim::scenario::Scenario::load(path.to_str().unwrap()).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!((scn.name.as_str(), scn.step, scn.stop), ("hover-elsewhere", 0.01, 2.0));
+    // no step annotation: the default step, and the run says so
+    assert!(scn.notes.iter().any(|n| n.contains("no step annotation") && n.contains("0.01 s")), "{:?}", scn.notes);
+    let o = quadsim(&["run", path.to_str().unwrap(), "--no-plots", "--out", dir.path().join("said").to_str().unwrap()]);
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("warning: ") && String::from_utf8_lossy(&o.stderr).contains("no step annotation"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let out = dir.path().join("out");
     run(path.to_str().unwrap(), &out, &[]);
     let (h, rows) = read_csv(&out.join("results.csv")).unwrap();

@@ -213,6 +213,10 @@ pub struct Scenario {
     /// error names `archive.ssp!/resources/x.fmu`, not the folder.
     #[serde(skip)]
     pub archive: Option<(PathBuf, PathBuf)>,
+    /// What the loader assumed and a run reports among its warnings (an archive with no step
+    /// annotation runs at the default step).
+    #[serde(skip)]
+    pub notes: Vec<String>,
 }
 
 fn default_step() -> f64 {

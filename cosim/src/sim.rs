@@ -364,6 +364,8 @@ pub struct Plan {
     pub(crate) stop: f64,
     pub(crate) step: f64,
     steps: u64,
+    /// The scenario's notes, reported with the run's warnings.
+    notes: Vec<String>,
 }
 
 impl Plan {
@@ -670,6 +672,7 @@ impl Plan {
             stop,
             step: scn.step,
             steps: steps_f as u64,
+            notes: scn.notes.clone(),
         })
     }
 
@@ -850,7 +853,7 @@ impl Plan {
                 error = Some(Error::Kept { error: Box::new(e), rows: w.rows(), results: w.path().to_path_buf() });
             }
         }
-        let mut warnings = Vec::new();
+        let mut warnings = self.notes.clone();
         if error.is_none() {
             for s in slaves.iter_mut() {
                 if let Err(e) = s.terminate() {

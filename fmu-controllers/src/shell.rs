@@ -13,7 +13,7 @@
 //!   the controller advances over it;
 //! - a step shorter than the period that ends on the sample grid `t_0 + k h` or is below a
 //!   millionth of the period (OMSimulator, set up with no stop time, adds `t += h` and ends
-//!   with a step of about 1e-13 s) is no sample: the command of the last sample is held until
+//!   with a step of about 1e-13 s) is no sample: every output of the last sample holds until
 //!   the next full step, and the controller's state does not move.
 //!
 //! A controller FMU declares its variable table with [`controller_variables!`] (the common part

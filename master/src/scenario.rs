@@ -185,6 +185,9 @@ impl Scenario {
         let text = toml::to_string(&imported.table).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut s = Scenario::parse(&text, &path.display().to_string(), imported.dir.path())?;
         s.archive = Some((imported.dir.path().to_path_buf(), path.to_path_buf()));
+        if imported.default_step {
+            s.notes.push(format!("{}: no step annotation (ours, libcosim's or OMSimulator's): stepping at the default 0.01 s", path.display()));
+        }
         s.unpacked = Some(std::sync::Arc::new(imported.dir));
         Ok(s)
     }

@@ -13,9 +13,8 @@ use crate::Error;
 pub struct Imported {
     pub table: toml::Table,
     pub dir: tempfile::TempDir,
-    /// Where the step came from (`annotation`, `libcosim annotation`, `OMSimulator annotation`,
-    /// several of them, or `default 0.01 s`).
-    pub step_from: String,
+    /// No step annotation was found: the table's step is the default 0.01 s.
+    pub default_step: bool,
 }
 
 /// A parameter set: name -> value, in file order.
@@ -224,16 +223,8 @@ pub fn import(path: &Path) -> Result<Imported, Error> {
             return Err(err(format!("{SSD}: the step annotations disagree: {a} says {ha} s, {b} says {hb} s")));
         }
     }
-    let step_from = match steps.first() {
-        Some(&(_, h)) => {
-            app.insert("step".into(), toml::Value::Float(h));
-            steps.iter().map(|(k, _)| *k).collect::<Vec<_>>().join(", ")
-        }
-        None => {
-            app.insert("step".into(), toml::Value::Float(0.01));
-            "default 0.01 s".to_string()
-        }
-    };
+    let default_step = steps.is_empty();
+    app.insert("step".into(), toml::Value::Float(steps.first().map_or(0.01, |&(_, h)| h)));
     app.entry("name").or_insert_with(|| toml::Value::String(root.attr("name").unwrap_or(&sys_name).to_string()));
     if let Some(d) = system.attr("description") {
         app.entry("description").or_insert_with(|| toml::Value::String(d.to_string()));
@@ -266,5 +257,5 @@ pub fn import(path: &Path) -> Result<Imported, Error> {
         })
         .collect();
     app.insert("connection".into(), toml::Value::Array(conns));
-    Ok(Imported { table: app, dir, step_from })
+    Ok(Imported { table: app, dir, default_step })
 }

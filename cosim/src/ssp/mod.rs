@@ -37,7 +37,7 @@
 //! exports wrote it). The step is the one every step annotation present agrees on: ours,
 //! libcosim's `FixedStepAlgorithm baseStepSize` and OMSimulator's `FixedStepMaster stepSize`
 //! (steps that differ by more than a millionth are an error naming both); with none, 0.01 s,
-//! and the run says so. The archive gets the same checks as an FMU
+//! and the run's warnings say so. The archive gets the same checks as an FMU
 //! (no entry may escape the folder or be a link, size and entry caps), and a `source` must be
 //! a relative path inside it. What this master does not run is an error naming it: nested
 //! systems, non-FMU components, system-level connectors in a connection, parameter mappings,
