@@ -348,15 +348,15 @@ fn signals_drive_inputs_at_the_right_samples() {
 }
 
 #[test]
-fn the_readme_scenario_example_parses() {
-    let readme = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../README.md")).unwrap();
-    let start = readme.find("```toml\nname = \"example\"").expect("the README has the scenario example");
+fn the_documented_scenario_example_parses() {
+    let readme = std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/SCENARIOS.md")).unwrap();
+    let start = readme.find("```toml\nname = \"example\"").expect("docs/SCENARIOS.md has the scenario example");
     let body = &readme[start + 8..];
     let text = &body[..body.find("```").unwrap()];
     // with the yaw-torque table it names, in a folder of its own
     let dir = tempfile::tempdir().unwrap();
     std::fs::write(dir.path().join("yaw_torque.csv"), "time,tau\n0,0\n30,0.01\n").unwrap();
-    let s = Scenario::parse(text, "README example", dir.path()).unwrap_or_else(|e| panic!("{e}"));
+    let s = Scenario::parse(text, "docs/SCENARIOS.md example", dir.path()).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(s.input.len(), 5);
     // the bases' 19 state + 4 wrench + 4 rotor-speed connections, and the example's 1 + 5 + 4
     assert_eq!(s.connections().unwrap().len(), 37);

@@ -1,6 +1,6 @@
 //! A lower bound on a condensed QP solver's time, against our Riccati interior-point solver's
-//! as flown, in one process on the same closed-loop QPs (issue 15: "a condensed variant if it
-//! measures faster"). Run: `cargo run --release -p fmu-controllers --example condensing_bound`.
+//! as flown, in one process on the same closed-loop QPs (a condensed variant would be built if
+//! it measured faster). Run: `cargo run --release -p fmu-controllers --example condensing_bound`.
 //!
 //! The NMPC (the FMU's defaults: N = 20, RK4, the rotor set, real-time iteration) flies the
 //! helix from 0.5 m off on the plant library for 10 s. An interior-point method visits the same
@@ -17,7 +17,7 @@
 //! The condensed Hessian is checked on every QP (`u' H u` against the cost of the states `u`
 //! drives, to 1e-10).
 //!
-//! Measured 2026-12-20 on the project's 2-core machine, three runs, medians over the 1000 QPs
+//! Measured on the project's 2-core machine, three runs, medians over the 1000 QPs
 //! (1.76 iterations each): ours 34.1-35.6 us for the whole solve; condensing 70.7-74.6 us, one
 //! Cholesky 21.6-22.2 us, the bound 93.4-97.8 us, 2.7 times ours. The factorisations alone
 //! (1.76 x 22 us) already take longer than our whole solve, whatever the condensing costs

@@ -1,4 +1,4 @@
-//! Physics acceptance tests of issue 2 (tolerances stated in each assertion).
+//! Physics acceptance tests (tolerances stated in each assertion).
 
 use nalgebra::{Vector3, Vector4};
 

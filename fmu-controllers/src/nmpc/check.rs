@@ -1,5 +1,5 @@
 //! The QP cross-check (`qp_check_every`): our Riccati solver against Clarabel on the QPs of
-//! any run, the acceptance of issue 15 applied to whatever a user flies.
+//! any run: the solver's acceptance tests applied to whatever a user flies.
 //!
 //! Every k-th control step that solved a QP, that step's last QP (its data as solved, kept by
 //! the [`super::engine::Engine`]) is solved again, on copies, by both solvers:

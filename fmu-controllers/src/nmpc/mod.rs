@@ -1,5 +1,6 @@
 //! The NMPC engine (MODEL.md §7.2): direct multiple shooting over `N` stages of the Euler model with
-//! RK4 (or forward Euler), exact Jacobians, Gauss–Newton SQP with each QP solved by Clarabel.
+//! RK4 (or forward Euler), exact Jacobians, Gauss–Newton SQP with each QP solved by the Riccati
+//! interior-point method ([`riccati`]; Clarabel with `qp_solver = 1`).
 //!
 //! - **Real-time iteration** (`Mode::Rti`): one QP per control step, linearised along the
 //!   previous plan shifted by one stage (its first state replaced by the measurement).

@@ -1,5 +1,6 @@
-//! The optimal control problem of MODEL.md §7.2–§7.4 as one sparse QP per SQP iteration, solved by
-//! Clarabel (direct multiple shooting; the cost is quadratic in x and u, so the Gauss–Newton
+//! The optimal control problem of MODEL.md §7.2–§7.4 as one QP per SQP iteration, solved by the
+//! stage-structured Riccati interior-point method ([`super::riccati`], the default) or by Clarabel
+//! on the sparse form below (`qp_solver = 1`, the reference) (direct multiple shooting; the cost is quadratic in x and u, so the Gauss–Newton
 //! Hessian is the exact one and `P` never changes). The state dimension `nx` is the model's
 //! (12 for the Euler model, 13 for the quaternion model); the input is `u = [T, tau_x, tau_y, tau_z]`.
 //!
