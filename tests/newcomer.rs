@@ -281,3 +281,107 @@ fn a_run_of_no_steps_is_refused_with_what_to_change() {
     assert!(err.contains("--stop") && err.contains("nothing to simulate") && err.lines().count() == 1, "{err}");
     assert!(!dir.path().join("o").join("metrics.json").exists(), "nothing ran, nothing written");
 }
+
+#[test]
+fn bad_input_gets_the_documented_exit_code_and_a_message_naming_what_to_change() {
+    // (label, arguments after `run`, a scenario file's text or none, exit code, what the first
+    // line of stderr must say); a usage error is 2, a bad scenario or value 1
+    let dir = tempfile::tempdir().unwrap();
+    let fmus = packed_fmus();
+    let ssp = dir.path().join("default.ssp");
+    let o = Command::new(quadsim())
+        .args(["export-ssp", "default", "--stop", "1", "--quiet", "--fmu-dir", fmus.to_str().unwrap(), "--out", ssp.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let head = "name = \"t\"\nextends = [\"loop\"]\n";
+    type Case<'a> = (&'a str, Vec<&'a str>, Option<String>, i32, Vec<&'a str>);
+    let cases: Vec<Case<'_>> = vec![
+        ("--set without a value", vec!["--set", "plant.m"], None, 2, vec!["--set", "expected instance.variable=value"]),
+        ("--set with a word", vec!["--set", "plant.m=abc"], None, 2, vec!["--set", "'abc' is not a number or boolean"]),
+        ("a boolean for a Real", vec!["--set", "plant.m=true"], None, 1, vec!["plant.m is a Real variable", "true does not fit"]),
+        ("a fraction for an Integer", vec!["--set", "plant.model=1.5"], None, 1, vec!["plant.model is an Integer variable"]),
+        ("a mistyped controller", vec!["--controller", "nmcp"], None, 1, vec!["'nmcp.fmu' (instance 'ctrl')", "did you mean 'nmpc.fmu'?"]),
+        ("no steps", vec!["--stop", "0"], None, 1, vec!["--stop", "nothing to simulate"]),
+        (
+            "a string parameter",
+            vec![],
+            Some(format!("{head}stop = 1.0\nparameters = {{ trajectory = \"helix\" }}\n")),
+            1,
+            vec!["t.toml", "`parameters.trajectory` (line 4)", "a number or a boolean"],
+        ),
+        ("a string stop time", vec![], Some(format!("{head}stop = \"five\"\n")), 1, vec!["t.toml", "`stop` (line 3)", "expected a number"]),
+        (
+            "a misspelt key",
+            vec![],
+            Some(format!("{head}stpo = 5.0\n")),
+            1,
+            vec!["t.toml", "missing field `stop`", "'stpo' (line 3) is unknown: did you mean 'stop'?"],
+        ),
+        ("an unknown key", vec![], Some(format!("{head}stop = 1.0\nseeed = 3\n")), 1, vec!["t.toml", "unknown key 'seeed'", "did you mean 'seed'?"]),
+        (
+            "controller parameters without the list",
+            vec![],
+            Some(format!("{head}stop = 1.0\n[controller_parameters.nmpc]\nN = 3\n")),
+            1,
+            vec!["[controller_parameters.nmpc] needs the scenario's `controllers` list"],
+        ),
+        (
+            "an FMU that is nowhere",
+            vec![],
+            Some(format!("{head}stop = 1.0\n[[fmu]]\nname = \"w\"\npath = \"nosuch.fmu\"\n")),
+            1,
+            vec!["'nosuch.fmu' (instance 'w')"],
+        ),
+        (
+            "a non-finite limit",
+            vec![],
+            Some(format!("{head}stop = 1.0\n[metrics]\ninputs = [\"ctrl.T\"]\ninput_min = [nan]\n")),
+            1,
+            vec!["metrics.input_min holds NaN"],
+        ),
+        ("a controller swap on an archive", vec![ssp.to_str().unwrap(), "--controller", "nmpc"], None, 1, vec!["not supported for an SSP archive"]),
+    ];
+    for (label, args, file, code, want) in cases {
+        let mut all = vec!["run".to_string()];
+        if let Some(text) = &file {
+            let path = dir.path().join("t.toml");
+            std::fs::write(&path, text).unwrap();
+            all.push(path.display().to_string());
+        }
+        all.extend(args.iter().map(|s| s.to_string()));
+        all.extend(["--quiet", "--no-plots", "--fmu-dir", fmus.to_str().unwrap(), "--out", dir.path().join("o").to_str().unwrap()].map(String::from));
+        let o = Command::new(quadsim()).args(&all).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        let first = err.lines().next().unwrap_or("");
+        assert_eq!(o.status.code(), Some(code), "{label}: {err}");
+        for w in want {
+            assert!(first.contains(w), "{label}: expected '{w}' in the first line: {first}");
+        }
+        if code == 1 {
+            assert_eq!(err.lines().count(), 1, "{label}: one line: {err}");
+        }
+    }
+    // a QUADSIM_FMU_DIR that is not a folder is said, not silently ignored
+    let o = Command::new(quadsim())
+        .args(["run", "--stop", "0.1", "--quiet", "--no-plots", "--fmu-dir", fmus.to_str().unwrap(), "--out", dir.path().join("w").to_str().unwrap()])
+        .env("QUADSIM_FMU_DIR", "/nonexistent")
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("QUADSIM_FMU_DIR=/nonexistent is not a folder"), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+#[test]
+fn the_status_line_and_the_provenance_name_the_controller() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmus = packed_fmus();
+    let o = Command::new(quadsim())
+        .args(["run", "--stop", "0.5", "--no-plots", "--fmu-dir", fmus.to_str().unwrap(), "--out", dir.path().to_str().unwrap()])
+        .output()
+        .unwrap();
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.lines().next().unwrap_or("").contains("scenario default, controller pid"), "{out}");
+    assert_eq!(metrics(dir.path())["provenance"]["controller"], "pid");
+    assert!(!out.contains("does not by the end"), "{out}");
+}

@@ -47,12 +47,36 @@ pub enum Order {
 }
 
 /// A parameter or start value: TOML integer, float or boolean.
-#[derive(Clone, Debug, Deserialize, PartialEq)]
-#[serde(untagged)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     Bool(bool),
     Int(i64),
     Float(f64),
+}
+
+impl<'de> Deserialize<'de> for Value {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Value, D::Error> {
+        struct Visitor;
+        impl serde::de::Visitor<'_> for Visitor {
+            type Value = Value;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a number or a boolean (true, false)")
+            }
+            fn visit_bool<E>(self, b: bool) -> Result<Value, E> {
+                Ok(Value::Bool(b))
+            }
+            fn visit_i64<E>(self, i: i64) -> Result<Value, E> {
+                Ok(Value::Int(i))
+            }
+            fn visit_u64<E: serde::de::Error>(self, u: u64) -> Result<Value, E> {
+                i64::try_from(u).map(Value::Int).map_err(|_| E::custom(format!("{u} does not fit a 64-bit integer")))
+            }
+            fn visit_f64<E>(self, x: f64) -> Result<Value, E> {
+                Ok(Value::Float(x))
+            }
+        }
+        d.deserialize_any(Visitor)
+    }
 }
 
 impl Value {
@@ -322,13 +346,51 @@ fn resolve(text: &str, origin: &str, base_dir: &Path, library: Library<'_>, dept
     Ok(merged)
 }
 
+/// The line of `text` (1-based) where the key `key` is written: `key = ...`, inside an inline
+/// table, or as a table header.
+pub fn line_of(text: &str, key: &str) -> Option<usize> {
+    let is_key_at = |l: &str, i: usize| {
+        let before = l[..i].chars().last();
+        let after = l[i + key.len()..].trim_start();
+        before.is_none_or(|c| c == '{' || c == ',' || c == ' ' || c == '.' || c == '[') && (after.starts_with('=') || after.starts_with(']'))
+    };
+    text.lines()
+        .position(|l| {
+            let l = l.trim_start();
+            !l.starts_with('#') && l.match_indices(key).any(|(i, _)| is_key_at(l, i))
+        })
+        .map(|n| n + 1)
+}
+
+/// A deserialization error as one line: the file, the key's path and line, what was wrong;
+/// for a missing key, the unknown keys that look like it (`stpo` for `stop`).
+pub fn explain(origin: &str, text: &str, e: &serde_path_to_error::Error<toml::de::Error>, keys: &[String], known: &[&str]) -> String {
+    let path = e.path().to_string();
+    let message = e.inner().message().replace("expected f64", "expected a number").replace("expected u64", "expected a whole number");
+    let last = path.rsplit('.').next().unwrap_or("").split('[').next().unwrap_or("").to_string();
+    let at = match line_of(text, &last) {
+        Some(n) if !last.is_empty() => format!(" (line {n})"),
+        _ => String::new(),
+    };
+    let mut out = if path.is_empty() || path == "." { format!("{origin}: {message}") } else { format!("{origin}: key `{path}`{at}: {message}") };
+    if let Some(missing) = message.strip_prefix("missing field `").and_then(|m| m.split('`').next()) {
+        let unknown = keys.iter().filter(|k| !known.contains(&k.as_str()));
+        if let Some(k) = unknown.into_iter().find(|k| crate::suggest::closest(k, [missing]).is_some()) {
+            let line = line_of(text, k).map(|n| format!(" (line {n})")).unwrap_or_default();
+            out.push_str(&format!("; the key '{k}'{line} is unknown: did you mean '{missing}'?"));
+        }
+    }
+    out
+}
+
 impl Scenario {
     /// Parse a scenario that may carry application keys (in [`Scenario::extra`]); `library`
     /// resolves `extends` names. The generic keys are checked here; the caller checks its own.
     pub fn parse_extended(text: &str, origin: &str, base_dir: &Path, library: Library<'_>) -> Result<Scenario, String> {
         let table = resolve(text, origin, base_dir, library, 0)?;
         let source = toml::to_string(&table).unwrap_or_default();
-        let mut s = Scenario::deserialize(toml::Value::Table(table)).map_err(|e| format!("{origin}: {}", e.message()))?;
+        let keys: Vec<String> = table.keys().cloned().collect();
+        let mut s: Scenario = serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| explain(origin, text, &e, &keys, KEYS))?;
         s.base_dir = base_dir.to_path_buf();
         s.source = source;
         s.check().map_err(|e| format!("{origin}: {e}"))?;

@@ -186,6 +186,7 @@ pub(crate) struct ParameterSet {
 
 fn value_of(full: &str, v: &Value, ty: VarType) -> Result<f64, String> {
     match (ty, v) {
+        (VarType::Real, Value::Bool(_)) => Err(format!("{full} is a Real variable; {v} does not fit (give a number)")),
         (VarType::Real, _) => {
             let x = v.as_f64();
             if x.is_finite() {
@@ -199,7 +200,7 @@ fn value_of(full: &str, v: &Value, ty: VarType) -> Result<f64, String> {
         }
         (VarType::Boolean, Value::Bool(b)) => Ok(*b as i32 as f64),
         (VarType::Boolean, Value::Int(i @ (0 | 1))) => Ok(*i as f64),
-        (ty, v) => Err(format!("{full} is a {} variable; {v} does not fit", ty.name())),
+        (ty, v) => Err(format!("{full} is {} variable; {v} does not fit", crate::suggest::a(ty.name()))),
     }
 }
 
@@ -488,7 +489,9 @@ impl Plan {
             let id = resolve(full)?;
             let vi = info(id);
             if !matches!(vi.causality, Causality::Parameter | Causality::Input) {
-                return Err(format!("'{full}' is a {} variable; only parameters and inputs can be set before the run", vi.causality.name()).into());
+                return Err(
+                    format!("'{full}' is {} variable; only parameters and inputs can be set before the run", crate::suggest::a(vi.causality.name())).into()
+                );
             }
             if vi.variability == "constant" {
                 return Err(format!("'{full}' is a constant and cannot be set").into());
@@ -536,10 +539,10 @@ impl Plan {
             links.push((from, to));
             let (fi, ti) = (info(from), info(to));
             if fi.causality != Causality::Output {
-                return Err(format!("connection {from_name} -> {to_name}: '{from_name}' is a {}, not an output", fi.causality.name()).into());
+                return Err(format!("connection {from_name} -> {to_name}: '{from_name}' is {}, not an output", crate::suggest::a(fi.causality.name())).into());
             }
             if ti.causality != Causality::Input {
-                return Err(format!("connection {from_name} -> {to_name}: '{to_name}' is a {}, not an input", ti.causality.name()).into());
+                return Err(format!("connection {from_name} -> {to_name}: '{to_name}' is {}, not an input", crate::suggest::a(ti.causality.name())).into());
             }
             if fi.ty != ti.ty {
                 return Err(format!("connection {from_name} -> {to_name}: type mismatch ({} -> {})", fi.ty.name(), ti.ty.name()).into());
@@ -561,7 +564,12 @@ impl Plan {
             let to = resolve(&i.to)?;
             let ti = info(to);
             if ti.causality != Causality::Input {
-                return Err(format!("[[input]] '{}' is a {}, not an input (set parameters under [fmu.parameters])", i.to, ti.causality.name()).into());
+                return Err(format!(
+                    "[[input]] '{}' is {}, not an input (set parameters under [fmu.parameters])",
+                    i.to,
+                    crate::suggest::a(ti.causality.name())
+                )
+                .into());
             }
             if ti.ty == VarType::String {
                 return Err(format!("[[input]] '{}': String inputs are not supported", i.to).into());

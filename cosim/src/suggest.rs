@@ -1,19 +1,26 @@
 //! "Did you mean ...?" for misspelled names (scenarios, controllers, keys).
 
-/// Edit distance (Levenshtein) between two short strings.
+/// Edit distance between two short strings: insertions, deletions, substitutions and swaps of
+/// two neighbours (optimal string alignment), each one edit, so that `nmcp` is one from `nmpc`.
 fn distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let next = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(row[j + 1] + 1);
-            prev = row[j + 1];
-            row[j + 1] = next;
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+    for (i, row) in d.iter_mut().enumerate() {
+        row[0] = i;
+    }
+    for j in 0..=b.len() {
+        d[0][j] = j;
+    }
+    for i in 1..=a.len() {
+        for j in 1..=b.len() {
+            let cost = usize::from(a[i - 1] != b[j - 1]);
+            d[i][j] = (d[i - 1][j - 1] + cost).min(d[i - 1][j] + 1).min(d[i][j - 1] + 1);
+            if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                d[i][j] = d[i][j].min(d[i - 2][j - 2] + 1);
+            }
         }
     }
-    row[b.len()]
+    d[a.len()][b.len()]
 }
 
 /// The closest candidate within a third of the word's length (at least 2 edits), if any.
@@ -31,6 +38,12 @@ pub fn hint<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str> + Clon
     }
 }
 
+/// `word` with its indefinite article: "an Integer", "a Real", "an input", "a parameter".
+pub fn a(word: &str) -> String {
+    let vowel = word.chars().next().is_some_and(|c| "aeiouAEIOU".contains(c));
+    format!("{} {word}", if vowel { "an" } else { "a" })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -38,9 +51,12 @@ mod tests {
     #[test]
     fn close_names_are_suggested() {
         assert_eq!(distance("kitten", "sitting"), 3);
+        assert_eq!(distance("nmcp", "nmpc"), 1);
+        assert_eq!(closest("nmcp.fmu", ["smc.fmu", "nmpc.fmu", "pid.fmu"]), Some("nmpc.fmu"));
         assert_eq!(closest("nmcp", ["nmpc", "psmc", "pid"]), Some("nmpc"));
         assert_eq!(closest("ch4-wnd", ["ch4-wind", "ch4-nominal"]), Some("ch4-wind"));
         assert_eq!(closest("zzzzzz", ["nmpc", "psmc"]), None);
         assert!(hint("psmx", ["psmc", "pid"]).contains("did you mean 'psmc'"));
+        assert_eq!((a("Integer"), a("Real"), a("input")), ("an Integer".to_string(), "a Real".to_string(), "an input".to_string()));
     }
 }

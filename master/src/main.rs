@@ -80,6 +80,7 @@ enum Command {
     },
     /// List the built-in scenarios, or print one's TOML (merged with its bases) with --show NAME.
     Scenarios {
+        /// Print this scenario with its bases merged in: a file that runs as it is (`quadsim scenarios --show hover > my.toml`).
         #[arg(long, value_name = "NAME")]
         show: Option<String>,
     },
@@ -109,6 +110,7 @@ enum Command {
     },
     /// Run the thesis' experiments with the controllers and write DIR/RESULTS.md with plots (docs/results is the committed copy).
     Report {
+        /// Folder of the .fmu files (default: the search of `quadsim run --help`).
         #[arg(long)]
         fmu_dir: Option<PathBuf>,
         /// Writes OUT/RESULTS.md and the runs' folders in OUT/results/.
@@ -121,8 +123,9 @@ enum Command {
         #[arg(long)]
         jobs: Option<usize>,
     },
-    /// Benchmark NMPC and PSMC: per-step solve time, iterations, tracking, both modes; with --python, against CasADi + IPOPT.
+    /// Benchmark the predictive controllers (NMPC, PSMC, the quaternion NMPC): per-step solve time, iterations, tracking, both QP solvers and both modes; with --python, against CasADi + IPOPT.
     BenchMpc {
+        /// Folder of the .fmu files (default: the search of `quadsim run --help`).
         #[arg(long)]
         fmu_dir: Option<PathBuf>,
         /// A Python with casadi (tools/requirements-reference.txt): also run the IPOPT reference.
@@ -140,6 +143,7 @@ enum Command {
     },
     /// Benchmark the master: per-step overhead on the `bench` scenario, and the ratio to an fmpy loop.
     Bench {
+        /// Folder of the .fmu files (default: the search of `quadsim run --help`).
         #[arg(long)]
         fmu_dir: Option<PathBuf>,
         /// Runs of each loop; the best counts.
@@ -176,6 +180,7 @@ enum Command {
     Animate {
         /// The run's output folder (what `quadsim run --out` wrote).
         run_dir: PathBuf,
+        /// The GIF to write (e.g. results/q/q.gif).
         #[arg(long)]
         out: PathBuf,
         /// Frames per second of the GIF.
@@ -220,7 +225,7 @@ enum Command {
 
 #[derive(clap::Args, Clone)]
 struct RunArgs {
-    /// Folder of the .fmu files (default: the scenario's `fmu_dir`, or `fmus` for built-ins).
+    /// Folder of the .fmu files. Without it the first folder that holds every FMU the scenario needs: QUADSIM_FMU_DIR, the scenario's `fmu_dir` (or a scenario file's folder), fmus/ here, then the repository the binary was built in (fmus/, target/fmus).
     #[arg(long)]
     fmu_dir: Option<PathBuf>,
     /// Jacobi stepping (every FMU steps on the previous outputs) instead of Gauss-Seidel.
@@ -229,8 +234,8 @@ struct RunArgs {
     /// Seed of the scenario's random signals (overrides the scenario's `seed`).
     #[arg(long)]
     seed: Option<u64>,
-    /// Set a parameter: --set instance.variable=value (repeatable).
-    #[arg(long = "set", value_name = "INSTANCE.VAR=VALUE")]
+    /// Set a parameter: --set instance.variable=value, or variable=value for every instance that has it (repeatable).
+    #[arg(long = "set", value_name = "INSTANCE.VAR=VALUE", value_parser = setting)]
     set: Vec<String>,
     /// Print nothing but errors (no summary, no progress bar, no FMU warnings).
     #[arg(long, short)]
@@ -238,6 +243,16 @@ struct RunArgs {
     /// Stop time (s), overriding the scenario's.
     #[arg(long)]
     stop: Option<f64>,
+}
+
+/// A `--set` argument: `name=value` with a number or boolean value (a usage error otherwise).
+fn setting(s: &str) -> Result<String, String> {
+    let (k, v) = s.split_once('=').ok_or_else(|| format!("'{s}': expected instance.variable=value (or variable=value for every instance that has it)"))?;
+    if k.trim().is_empty() {
+        return Err(format!("'{s}': the variable name is empty"));
+    }
+    Value::parse(v).ok_or_else(|| format!("'{s}': '{}' is not a number or boolean (true, false)", v.trim()))?;
+    Ok(s.to_string())
 }
 
 impl RunArgs {
@@ -590,7 +605,17 @@ fn standalone(name: &str, merged: &str) -> Result<String, String> {
     Ok(format!("# {name}: the built-in with its bases ({bases}) merged in; it runs as it is: copy and edit it\n{body}"))
 }
 
+/// A `QUADSIM_FMU_DIR` that is not a folder is ignored by the search: say so.
+fn check_fmu_dir_variable() {
+    if let Some(d) = std::env::var_os("QUADSIM_FMU_DIR") {
+        if !std::path::Path::new(&d).is_dir() {
+            eprintln!("quadsim: warning: QUADSIM_FMU_DIR={} is not a folder; the FMUs are looked for elsewhere", d.to_string_lossy());
+        }
+    }
+}
+
 fn main() -> ExitCode {
+    check_fmu_dir_variable();
     match run(Cli::parse()) {
         Ok(code) => code,
         Err(e) => {

@@ -147,6 +147,8 @@ pub struct Metrics {
     /// Why the status is not `ok`.
     pub status_reason: Option<String>,
     pub scenario: String,
+    /// The controller the instance `ctrl` runs (its FMU's name), if the scenario has one.
+    pub controller: Option<String>,
     /// How the run was made (the CLI fills it).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub provenance: Option<serde_json::Value>,
@@ -508,6 +510,7 @@ impl Accumulator {
             status,
             status_reason,
             scenario: self.scenario.clone(),
+            controller: None,
             provenance: None,
             loss: self.loss.clone(),
             error: o.error.as_ref().map(ToString::to_string),
@@ -569,9 +572,13 @@ fn length(m: f64) -> String {
 impl Metrics {
     /// The human summary printed after a run: the status first.
     pub fn summary(&self) -> String {
+        let of = match &self.controller {
+            Some(c) => format!("scenario {}, controller {c}", self.scenario),
+            None => format!("scenario {}", self.scenario),
+        };
         let mut s = match self.status {
-            Status::Ok => format!("status: ok — scenario {}\n", self.scenario),
-            st => format!("status: {} — {} (scenario {})\n", st.name().to_uppercase(), self.status_reason.as_deref().unwrap_or(""), self.scenario),
+            Status::Ok => format!("status: ok — {of}\n"),
+            st => format!("status: {} — {} ({of})\n", st.name().to_uppercase(), self.status_reason.as_deref().unwrap_or("")),
         };
         if let (Some(l), Status::Failed) = (&self.loss, self.status) {
             s.push_str(&format!("  the vehicle was lost before: {} (t = {:.2} s)\n", l.reason, l.time));
@@ -622,7 +629,7 @@ impl Metrics {
             s.push_str(&format!("  failed solves: {f}\n"));
         }
         if let Some(st) = &self.settling {
-            let from = |x: Option<f64>| x.map_or("does not by the end".to_string(), |t| format!("from t = {t:.2} s"));
+            let from = |x: Option<f64>| x.map_or("not reached by the end".to_string(), |t| format!("from t = {t:.2} s"));
             s.push_str(&format!(
                 "  settling: error within {} m {}, tilt below {}° {}; final position error {}\n",
                 st.position_within_m,

@@ -50,7 +50,8 @@ pub fn execute(scn: &Scenario, opts: &RunOptions, keep: &[String]) -> Result<Run
         }
         series.push(t, &row);
     })?;
-    let metrics = acc.finish(&outcome);
+    let mut metrics = acc.finish(&outcome);
+    metrics.controller = scn.controller();
     Ok(Run { outcome, metrics, series, parameters: plan.parameters().clone(), fmus: plan.fmus() })
 }
 
@@ -112,8 +113,30 @@ pub fn locate_fmus(scn: &Scenario, explicit: Option<&std::path::Path>) -> Result
 }
 
 fn missing(scn: &Scenario, looked: &[std::path::PathBuf]) -> String {
-    let files: Vec<String> = scn.fmu.iter().map(|f| f.path.display().to_string()).collect();
     let places: Vec<String> = looked.iter().map(|p| p.display().to_string()).collect();
+    // the FMUs no folder holds: when the others are there, name only those, with the nearest
+    // file a folder has (a mistyped controller)
+    let held = |f: &cosim::scenario::FmuSpec, d: &std::path::Path| scn.fmu_path(f, Some(d)).is_file();
+    let absent: Vec<&cosim::scenario::FmuSpec> = scn.fmu.iter().filter(|f| !looked.iter().any(|d| held(f, d))).collect();
+    if !absent.is_empty() && absent.len() < scn.fmu.len() {
+        let present: Vec<String> = looked
+            .iter()
+            .filter_map(|d| std::fs::read_dir(d).ok())
+            .flatten()
+            .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
+            .filter(|n| n.ends_with(".fmu"))
+            .collect();
+        let names: Vec<String> = absent
+            .iter()
+            .map(|f| {
+                let file = f.path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+                let near = cosim::suggest::closest(&file, present.iter().map(String::as_str)).map(|c| format!("; did you mean '{c}'?")).unwrap_or_default();
+                format!("'{file}' (instance '{}'){near}", f.name)
+            })
+            .collect();
+        return format!("scenario '{}': no FMU folder holds {} (looked in: {})", scn.name, names.join(", "), places.join(", "));
+    }
+    let files: Vec<String> = scn.fmu.iter().map(|f| f.path.display().to_string()).collect();
     format!(
         "scenario '{}' needs {} and no folder holds them (looked in: {}); build and pack them with `cargo build --release && target/release/quadsim pack --out fmus`, or pass --fmu-dir DIR (or set QUADSIM_FMU_DIR)",
         scn.name,
@@ -156,7 +179,7 @@ impl Provenance<'_> {
         serde_json::json!({
             "scenario": self.scenario,
             "scenario_name": scn.name,
-            "controller": self.controller,
+            "controller": self.controller.map(String::from).or_else(|| scn.controller()),
             "title": crate::plots::run_title(scn, self.controller),
             "seed": self.seed.unwrap_or(scn.seed),
             "set": self.set,

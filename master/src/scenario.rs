@@ -148,7 +148,9 @@ impl Scenario {
             let known = cosim::scenario::KEYS.iter().chain(STUDY_KEYS).copied();
             return Err(format!("{origin}: unknown key '{k}'{}", cosim::suggest::hint(k, known)));
         }
-        let study = Study::deserialize(toml::Value::Table(extra)).map_err(|e| format!("{origin}: {}", e.message()))?;
+        let keys: Vec<String> = extra.keys().cloned().collect();
+        let study: Study =
+            serde_path_to_error::deserialize(toml::Value::Table(extra)).map_err(|e| cosim::scenario::explain(origin, text, &e, &keys, STUDY_KEYS))?;
         let s = Scenario {
             system,
             deviations: study.deviations,
@@ -208,6 +210,11 @@ impl Scenario {
                 return Err(format!("metrics.{k} needs {n} variables, got {}", v.len()));
             }
         }
+        for (k, v) in [("input_min", &m.input_min), ("input_max", &m.input_max)] {
+            if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+                return Err(format!("metrics.{k} holds {x}: every limit must be a finite number"));
+            }
+        }
         if !m.input_min.is_empty() && m.input_min.len() != m.inputs.len() {
             return Err("metrics.input_min must have one value per metrics.inputs".into());
         }
@@ -224,6 +231,9 @@ impl Scenario {
             return Err(format!("[loss] needs position_error_m > 0, duration_s >= 0 and tilt_deg in (0, 180], got {l:?}"));
         }
         for c in self.controller_parameters.keys() {
+            if self.controllers.is_empty() {
+                return Err(format!("[controller_parameters.{c}] needs the scenario's `controllers` list to name '{c}' (controllers = [\"{c}\", ...])"));
+            }
             if !self.controllers.contains(c) {
                 return Err(format!(
                     "[controller_parameters.{c}]: '{c}' is not one of the scenario's controllers{}",
@@ -238,9 +248,19 @@ impl Scenario {
     /// instance's parameters are kept where the new FMU has them too (`parameters_if_present`:
     /// the common parameters of the two FMUs, found from the new one's variables when the plan
     /// is compiled), and the scenario's `[controller_parameters.<name>]` are added.
+    /// The controller the instance `ctrl` runs: its FMU file's name without `.fmu`.
+    pub fn controller(&self) -> Option<String> {
+        self.fmu.iter().find(|f| f.name == "ctrl").and_then(|f| f.path.file_stem()).map(|s| s.to_string_lossy().into_owned())
+    }
+
     pub fn with_controller(&self, instance: &str, name: &str) -> Result<Scenario, String> {
         if name.is_empty() || name.contains(['/', '\\']) {
             return Err(format!("controller '{name}' must be a plain name (its FMU is <name>.fmu in the FMU folder)"));
+        }
+        if self.unpacked.is_some() {
+            return Err(format!(
+                "controller '{name}': a controller swap is not supported for an SSP archive (its FMUs are the archive's); export the scenario with `quadsim export-ssp SCENARIO --controller {name}` instead"
+            ));
         }
         let mut s = self.clone();
         let spec = s

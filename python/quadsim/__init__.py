@@ -23,6 +23,7 @@ pack --out fmus``).
 from __future__ import annotations
 
 import json
+import math
 import os
 import shutil
 import tempfile
@@ -32,6 +33,15 @@ from . import _quadsim
 from ._quadsim import QuadsimError, RunError, ScenarioError
 
 __all__ = ["Scenario", "Result", "scenarios", "load", "run", "sweep", "QuadsimError", "ScenarioError", "RunError", "__version__"]
+
+
+def _settings(what: str, values: Mapping[str, Any]) -> str:
+    """``values`` as JSON for the Rust layer; a non-finite number is refused here, by name (JSON
+    has no NaN or infinity)."""
+    for k, v in values.items():
+        if isinstance(v, float) and not math.isfinite(v):
+            raise ScenarioError(f"{what} '{k}' = {v} is not a finite number")
+    return json.dumps(dict(values))
 __version__: str = _quadsim.__version__
 
 Number = Union[int, float, bool]
@@ -127,8 +137,11 @@ class Scenario:
         return p
 
     def set_parameter(self, name: str, value: Number) -> "Scenario":
-        """Set ``instance.name`` (or a bare name, on every instance that has it). Checked when the
-        run compiles (an unknown variable is an error naming it); returns the scenario."""
+        """Set ``instance.name`` (or a bare name, on every instance that has it); returns the
+        scenario. An unknown instance, or (when the FMUs can be found, as a run looks for them) a
+        name that is not a parameter or input of the instance's FMU, raises
+        :class:`ScenarioError` here; anything else is checked when the run compiles."""
+        _settings("parameter", {name: value})
         return self._edit({"op": "parameter", "name": name, "value": value})
 
     @property
@@ -172,7 +185,9 @@ class Result:
         status = m.get("status", "?")
         shown = status.upper() if status != "ok" else status
         reason = f": {m.get('status_reason')}" if m.get("status_reason") else ""
-        return f"Result({m.get('scenario')!r}, status {shown}{reason}, PRMSE {m.get('prmse_cm')} cm)"
+        prmse = m.get("prmse_cm")
+        figure = f"PRMSE {prmse:.3f} cm" if isinstance(prmse, (int, float)) else "no PRMSE"
+        return f"Result({m.get('scenario')!r}, status {shown}{reason}, {figure})"
 
     @property
     def status(self) -> str:
@@ -225,7 +240,7 @@ def run(
     os.makedirs(folder, exist_ok=True)
     try:
         metrics, error = _quadsim.run(
-            scn._source, json.dumps(scn._edits), folder, controller=controller, seed=seed, set=json.dumps(dict(set or {})),
+            scn._source, json.dumps(scn._edits), folder, controller=controller, seed=seed, set=_settings("set", set or {}),
             fmu_dir=os.fspath(fmu_dir) if fmu_dir is not None else None, stop=stop, jacobi=jacobi,
         )
     except BaseException:

@@ -11,6 +11,7 @@ How the FMUs reach a Dask worker:
 from __future__ import annotations
 
 import concurrent.futures
+import contextlib
 import hashlib
 import json
 import multiprocessing
@@ -52,6 +53,26 @@ def _run_one(job: Dict[str, Any], case: Dict[str, Any], bundle: Optional[Dict[st
                                             controller_instance=job["controller_instance"], stop=job["stop"], jacobi=job["jacobi"]))
     except BaseException as e:  # noqa: BLE001 - a case never loses the sweep
         return _failed_row(job, case, e)
+
+
+@contextlib.contextmanager
+def _workers_without_main():
+    """Start "spawn" workers that do not re-import the caller's ``__main__``: a worker only runs
+    :func:`_run_one` of this module, so a script without an ``if __name__ == "__main__"`` guard
+    does not run itself again in every worker. Python's spawn re-imports ``__main__`` from its
+    ``__spec__`` or ``__file__``; both are hidden while the pool starts its processes."""
+    main = sys.modules.get("__main__")
+    saved = {k: getattr(main, k) for k in ("__file__", "__spec__") if main is not None and hasattr(main, k)}
+    try:
+        for k in saved:
+            if k == "__spec__":
+                main.__spec__ = None
+            else:
+                delattr(main, k)
+        yield
+    finally:
+        for k, v in saved.items():
+            setattr(main, k, v)
 
 
 class _Progress:
@@ -101,7 +122,7 @@ def sweep(
     """
     import pandas as pd
 
-    from . import Scenario, _as_scenario
+    from . import Scenario, _as_scenario, _settings
 
     scn: Scenario = _as_scenario(scenario)
     grid_list = [[k, list(v)] for k, v in (grid or {}).items()]
@@ -111,7 +132,7 @@ def sweep(
     probe = controllers[0] if controllers else None
     where = _quadsim.locate_fmus(scn._source, json.dumps(scn._edits), os.fspath(fmu_dir) if fmu_dir is not None else None, probe, controller_instance)
     job = {
-        "name": scn.name, "source": scn._source, "edits": json.dumps(scn._edits), "grid_keys": grid_keys, "set": json.dumps(dict(set or {})),
+        "name": scn.name, "source": scn._source, "edits": json.dumps(scn._edits), "grid_keys": grid_keys, "set": _settings("set", set or {}),
         "fmu_dir": where, "controller_instance": controller_instance, "stop": stop, "jacobi": jacobi,
     }
     status_column = 3 + len(grid_keys)
@@ -119,7 +140,7 @@ def sweep(
     bar = _Progress(len(cases), progress)
     if client is None:
         workers = jobs or os.cpu_count() or 1
-        with concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
+        with _workers_without_main(), concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
             futures = {pool.submit(_run_one, job, c): i for i, c in enumerate(cases)}
             for f in concurrent.futures.as_completed(futures):
                 rows[futures[f]] = f.result()

@@ -48,7 +48,36 @@ fn assignments(set: &str) -> Result<Vec<(String, Value)>, String> {
     m.iter().map(|(k, v)| value(&format!("set {k}"), v).map(|x| (k.clone(), x))).collect()
 }
 
+/// When the FMUs can be found (as a run looks for them), `inst.var` must be a parameter or an
+/// input of the instance's FMU: a misspelt name is refused at the edit, not at the run.
+fn check_variable(scn: &Scenario, name: &str, inst: &str, var: &str) -> Result<(), String> {
+    let (Some(spec), Ok(dir)) = (scn.fmu.iter().find(|f| f.name == inst), runner::locate_fmus(scn, None)) else { return Ok(()) };
+    let path = scn.fmu_path(spec, dir.as_deref());
+    let Ok(mut archive) = cosim::import::archive::Archive::open(&path, "FMU") else { return Ok(()) };
+    let Ok(info) = archive.read_text("modelDescription.xml").map_err(|e| e.to_string()).and_then(|x| cosim::import::parse_model_description(&x)) else {
+        return Ok(());
+    };
+    use cosim::import::Causality;
+    match info.variable(var) {
+        Some(v) if matches!(v.causality, Causality::Parameter | Causality::Input) => Ok(()),
+        Some(v) => Err(format!(
+            "parameter '{name}': '{var}' of FMU {} is {} variable, not a parameter or an input",
+            info.identifier,
+            cosim::suggest::a(v.causality.name())
+        )),
+        None => Err(format!(
+            "parameter '{name}': FMU {} ({}) has no variable '{var}'{}",
+            info.identifier,
+            path.display(),
+            cosim::suggest::closest(var, info.variables.iter().map(|v| v.name.as_str())).map(|c| format!("; did you mean '{c}'?")).unwrap_or_default()
+        )),
+    }
+}
+
 fn set_parameter(scn: &mut Scenario, name: &str, v: Value) -> Result<(), String> {
+    if let Some((inst, var)) = name.split_once('.') {
+        check_variable(scn, name, inst, var)?;
+    }
     match name.split_once('.') {
         Some((inst, var)) => {
             let names: Vec<String> = scn.fmu.iter().map(|f| f.name.clone()).collect();

@@ -6,6 +6,7 @@ import json
 import os
 import pathlib
 import subprocess
+import sys
 import threading
 
 import pandas as pd
@@ -208,4 +209,51 @@ def test_the_notebook_runs_headless(fmus, tmp_path):
         os.environ.pop("QUADSIM_FMU_DIR", None)
     errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []) if o.get("output_type") == "error"]
     assert not errors, errors
+    # the figure cell shows its figure (an inline PNG), as in a notebook opened by a person
+    images = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", []) if "image/png" in o.get("data", {})]
+    assert images, "the executed notebook holds no image"
     assert any("PRMSE" in "".join(o.get("text", "")) for c in nb.cells for o in c.get("outputs", []))
+
+
+def python_block_of_readme():
+    text = (ROOT / "README.md").read_text()
+    start = text.index("```python\n") + len("```python\n")
+    return text[start:text.index("```", start)]
+
+
+def test_the_readme_python_block_runs_as_a_script(fmus, tmp_path):
+    # as a user saves it: a file run by python, the FMUs in ./fmus as the build command packs them
+    (tmp_path / "fmus").symlink_to(pathlib.Path(fmus).resolve())
+    script = tmp_path / "first.py"
+    script.write_text(python_block_of_readme() + "\nprint('status', r.status, round(r.metrics['prmse_cm'], 3))\n")
+    p = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    assert "status ok" in p.stdout, p.stdout
+
+
+def test_a_sweep_runs_from_a_script_without_a_main_guard(fmus, tmp_path):
+    # the process pool's "spawn" workers do not re-import the script: it prints once
+    script = tmp_path / "sweep_script.py"
+    script.write_text(
+        "import quadsim\n"
+        f"t = quadsim.sweep('default', seeds=range(2), controllers=['pid'], fmu_dir={str(pathlib.Path(fmus).resolve())!r}, stop=1.0, jobs=2)\n"
+        "print('rows', len(t), list(t.status))\n"
+    )
+    p = subprocess.run([sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.count("rows 2") == 1 and "'ok', 'ok'" in p.stdout, p.stdout
+
+
+def test_a_misspelt_parameter_is_refused_at_the_edit_and_figures_print_with_sensible_digits(fmus, monkeypatch):
+    monkeypatch.setenv("QUADSIM_FMU_DIR", str(pathlib.Path(fmus).resolve()))
+    s = quadsim.load("default")
+    with pytest.raises(quadsim.ScenarioError, match=r"no variable 'W2O'; did you mean 'W20'\?"):
+        s.set_parameter("wind.W2O", 8)
+    with pytest.raises(quadsim.ScenarioError, match=r"parameter 'wind.W20' = nan is not a finite number"):
+        s.set_parameter("wind.W20", float("nan"))
+    with pytest.raises(quadsim.ScenarioError, match=r"set 'wind.W20' = inf is not a finite number"):
+        quadsim.run(s, set={"wind.W20": float("inf")}, stop=0.1)
+    r = quadsim.run(s.set_parameter("wind.W20", 8), stop=1.0)
+    shown = repr(r)
+    assert shown.startswith("Result('default', status ok, PRMSE ") and shown.endswith(" cm)"), shown
+    assert len(shown.split("PRMSE ")[1].split(" ")[0].split(".")[1]) == 3, shown
