@@ -385,3 +385,36 @@ fn the_status_line_and_the_provenance_name_the_controller() {
     assert_eq!(metrics(dir.path())["provenance"]["controller"], "pid");
     assert!(!out.contains("does not by the end"), "{out}");
 }
+
+#[test]
+fn the_step_time_table_counts_every_fmi_call_so_a_predictive_solve_shows_under_its_instance() {
+    // PSMC solves when its outputs are read (fmi2GetReal of the communication point), not in
+    // fmi2DoStep: the time of all its calls holds the solve, fmi2DoStep alone does not
+    let dir = tempfile::tempdir().unwrap();
+    let fmus = packed_fmus();
+    let o = Command::new(quadsim())
+        .args([
+            "run",
+            "default",
+            "--controller",
+            "psmc",
+            "--stop",
+            "2",
+            "--no-plots",
+            "--fmu-dir",
+            fmus.to_str().unwrap(),
+            "--out",
+            dir.path().to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let m = metrics(dir.path());
+    let of = |table: &str, inst: &str| m[table].as_array().unwrap().iter().find(|t| t["instance"] == inst).unwrap()["median_us"].as_f64().unwrap();
+    let (calls, do_step) = (of("call_time", "ctrl"), of("step_time", "ctrl"));
+    assert!(calls >= 10.0 * do_step && calls > 10.0, "ctrl: all calls {calls} us, fmi2DoStep {do_step} us");
+    for inst in ["plant", "motors", "wind"] {
+        assert!(of("call_time", inst) >= of("step_time", inst), "{inst}: all calls include fmi2DoStep");
+    }
+    assert!(String::from_utf8_lossy(&o.stdout).contains("ctrl       all calls mean"), "{}", String::from_utf8_lossy(&o.stdout));
+}

@@ -81,11 +81,14 @@ pub struct Column {
     slot: usize,
 }
 
-/// Per-instance `fmi2DoStep` wall time.
+/// Per-instance wall time per communication step: of `fmi2DoStep`, and of every FMI call of the
+/// step (the gets and sets of its communication point and the `fmi2DoStep`: a feedthrough
+/// controller computes its command when its outputs are read).
 #[derive(Clone, Debug)]
 pub struct StepTimes {
     pub instance: String,
     pub seconds: Histogram,
+    pub calls: Histogram,
 }
 
 /// Which instance ended the run early, and at which communication point (s).
@@ -204,80 +207,101 @@ fn value_of(full: &str, v: &Value, ty: VarType) -> Result<f64, String> {
     }
 }
 
-/// Run the batched calls of one communication point.
-fn exchange(slaves: &mut [Slave<'_>], ops: &[Op], bus: &mut Bus, driven: &[Driven], t: f64, mut clock: Option<&mut f64>) -> Result<(), Error> {
+/// Run the batched calls of one communication point; with `spent`, the wall time of each
+/// instance's calls is added to its entry (one clock read per call).
+fn exchange(
+    slaves: &mut [Slave<'_>],
+    ops: &[Op],
+    bus: &mut Bus,
+    driven: &[Driven],
+    t: f64,
+    mut clock: Option<&mut f64>,
+    mut spent: Option<&mut [f64]>,
+) -> Result<(), Error> {
     for d in driven {
         bus.values[d.slot] = d.parts.iter().map(|p| p.value(t)).sum();
     }
+    let mut mark = spent.as_ref().map(|_| Instant::now());
     for op in ops {
-        let slave = &mut slaves[op.slave];
-        let n = op.vrs.len();
-        match (op.dir, op.ty) {
-            (Dir::Get, VarType::Real) => {
-                let mut scratch = [0.0f64; 64];
-                let mut done = 0;
-                while done < n {
-                    let m = (n - done).min(64);
-                    timed(&mut clock, || slave.get_real(&op.vrs[done..done + m], &mut scratch[..m], t))?;
-                    for k in 0..m {
-                        let x = scratch[k];
-                        if !x.is_finite() {
-                            return Err(Error::Call {
-                                file: slave.file.shown.clone(),
-                                instance: slave.name.clone(),
-                                call: format!("output '{}' is {x}", slave.file.info.variables[op.vars[done + k].1].name),
-                                status: None,
-                                time: Some(t),
-                                detail: String::new(),
-                            });
-                        }
-                        bus.values[op.slots[done + k]] = x;
+        call(&mut slaves[op.slave], op, bus, t, &mut clock)?;
+        if let (Some(s), Some(m)) = (spent.as_deref_mut(), mark.as_mut()) {
+            let now = Instant::now();
+            s[op.slave] += (now - *m).as_secs_f64();
+            *m = now;
+        }
+    }
+    Ok(())
+}
+
+/// One batched `fmi2Get*` or `fmi2Set*` call of `op` (in chunks of 64 values), checking every
+/// Real it reads for NaN/inf.
+fn call(slave: &mut Slave<'_>, op: &Op, bus: &mut Bus, t: f64, clock: &mut Option<&mut f64>) -> Result<(), Error> {
+    let n = op.vrs.len();
+    match (op.dir, op.ty) {
+        (Dir::Get, VarType::Real) => {
+            let mut scratch = [0.0f64; 64];
+            let mut done = 0;
+            while done < n {
+                let m = (n - done).min(64);
+                timed(clock, || slave.get_real(&op.vrs[done..done + m], &mut scratch[..m], t))?;
+                for k in 0..m {
+                    let x = scratch[k];
+                    if !x.is_finite() {
+                        return Err(Error::Call {
+                            file: slave.file.shown.clone(),
+                            instance: slave.name.clone(),
+                            call: format!("output '{}' is {x}", slave.file.info.variables[op.vars[done + k].1].name),
+                            status: None,
+                            time: Some(t),
+                            detail: String::new(),
+                        });
                     }
-                    done += m;
+                    bus.values[op.slots[done + k]] = x;
                 }
+                done += m;
             }
-            (Dir::Set, VarType::Real) => {
-                let mut scratch = [0.0f64; 64];
-                let mut done = 0;
-                while done < n {
-                    let m = (n - done).min(64);
-                    for k in 0..m {
-                        scratch[k] = bus.values[op.slots[done + k]];
-                    }
-                    timed(&mut clock, || slave.set_real(&op.vrs[done..done + m], &scratch[..m], t))?;
-                    done += m;
+        }
+        (Dir::Set, VarType::Real) => {
+            let mut scratch = [0.0f64; 64];
+            let mut done = 0;
+            while done < n {
+                let m = (n - done).min(64);
+                for k in 0..m {
+                    scratch[k] = bus.values[op.slots[done + k]];
                 }
+                timed(clock, || slave.set_real(&op.vrs[done..done + m], &scratch[..m], t))?;
+                done += m;
             }
-            (dir, ty) => {
-                let mut scratch = [0i32; 64];
-                let mut done = 0;
-                while done < n {
-                    let m = (n - done).min(64);
-                    let vrs = &op.vrs[done..done + m];
-                    match dir {
-                        Dir::Get => {
-                            if ty == VarType::Boolean {
-                                timed(&mut clock, || slave.get_boolean(vrs, &mut scratch[..m], t))?;
-                            } else {
-                                timed(&mut clock, || slave.get_integer(vrs, &mut scratch[..m], t))?;
-                            }
-                            for k in 0..m {
-                                bus.values[op.slots[done + k]] = if ty == VarType::Boolean { (scratch[k] != 0) as i32 as f64 } else { scratch[k] as f64 };
-                            }
+        }
+        (dir, ty) => {
+            let mut scratch = [0i32; 64];
+            let mut done = 0;
+            while done < n {
+                let m = (n - done).min(64);
+                let vrs = &op.vrs[done..done + m];
+                match dir {
+                    Dir::Get => {
+                        if ty == VarType::Boolean {
+                            timed(clock, || slave.get_boolean(vrs, &mut scratch[..m], t))?;
+                        } else {
+                            timed(clock, || slave.get_integer(vrs, &mut scratch[..m], t))?;
                         }
-                        Dir::Set => {
-                            for k in 0..m {
-                                scratch[k] = bus.values[op.slots[done + k]].round() as i32;
-                            }
-                            if ty == VarType::Boolean {
-                                timed(&mut clock, || slave.set_boolean(vrs, &scratch[..m], t))?;
-                            } else {
-                                timed(&mut clock, || slave.set_integer(vrs, &scratch[..m], t))?;
-                            }
+                        for k in 0..m {
+                            bus.values[op.slots[done + k]] = if ty == VarType::Boolean { (scratch[k] != 0) as i32 as f64 } else { scratch[k] as f64 };
                         }
                     }
-                    done += m;
+                    Dir::Set => {
+                        for k in 0..m {
+                            scratch[k] = bus.values[op.slots[done + k]].round() as i32;
+                        }
+                        if ty == VarType::Boolean {
+                            timed(clock, || slave.set_boolean(vrs, &scratch[..m], t))?;
+                        } else {
+                            timed(clock, || slave.set_integer(vrs, &scratch[..m], t))?;
+                        }
+                    }
                 }
+                done += m;
             }
         }
     }
@@ -725,7 +749,7 @@ impl Plan {
         let set: Vec<usize> = self.ops.iter().filter(|op| op.dir == Dir::Set).flat_map(|op| op.slots.iter().copied()).collect();
         let mut before = bus.values.clone();
         for pass in 0..=passes {
-            exchange(slaves, &self.ops, bus, &self.driven, self.start, None)?;
+            exchange(slaves, &self.ops, bus, &self.driven, self.start, None, None)?;
             let moved = set.iter().copied().find(|&k| bus.values[k].to_bits() != before[k].to_bits());
             match moved {
                 None if pass > 0 => return Ok(()),
@@ -794,7 +818,9 @@ impl Plan {
             }
             None => None,
         };
-        let mut step_times: Vec<StepTimes> = self.instances.iter().map(|f| StepTimes { instance: f.name.clone(), seconds: Histogram::default() }).collect();
+        let mut step_times: Vec<StepTimes> =
+            self.instances.iter().map(|f| StepTimes { instance: f.name.clone(), seconds: Histogram::default(), calls: Histogram::default() }).collect();
+        let mut spent = vec![0.0f64; self.instances.len()];
         let mut progress = Progress::new(opts.progress, self.steps);
         let mut rows = 0u64;
         let mut record_row = |t: f64, bus: &Bus, csv: &mut Option<CsvWriter>| -> Result<(), Error> {
@@ -819,7 +845,8 @@ impl Plan {
         for n in 0..=self.steps {
             let (t, h) = (grid.time(n), grid.step(n));
             let clock = if opts.profile_calls { Some(&mut call_seconds) } else { None };
-            if let Err(e) = exchange(&mut slaves, &self.ops, &mut bus, &self.driven, t, clock).and_then(|_| record_row(t, &bus, &mut csv)) {
+            spent.fill(0.0);
+            if let Err(e) = exchange(&mut slaves, &self.ops, &mut bus, &self.driven, t, clock, Some(&mut spent)).and_then(|_| record_row(t, &bus, &mut csv)) {
                 error = Some(e);
                 break;
             }
@@ -832,6 +859,7 @@ impl Plan {
                 let r = s.do_step(t, h);
                 let dt = t0.elapsed().as_secs_f64();
                 step_times[k].seconds.add(dt);
+                step_times[k].calls.add(spent[k] + dt);
                 call_seconds += dt;
                 match r {
                     Ok(StepEnd::Completed) => {}

@@ -173,7 +173,11 @@ pub struct Metrics {
     pub failed_solves: Option<u64>,
     pub settling: Option<Settling>,
     pub clearance: Option<Clearance>,
+    /// Per instance, `fmi2DoStep` alone.
     pub step_time: Vec<TimeStats>,
+    /// Per instance, every FMI call of a communication step (gets, sets and `fmi2DoStep`): where
+    /// a feedthrough controller's solve shows, which runs when its outputs are read.
+    pub call_time: Vec<TimeStats>,
     pub wall_seconds: f64,
     pub loop_seconds: f64,
     pub sim_seconds: f64,
@@ -549,6 +553,7 @@ impl Accumulator {
                 vehicle_d_m: self.vehicle_d,
             }),
             step_time: o.step_times.iter().map(|s| TimeStats::of(&s.instance, &s.seconds)).collect(),
+            call_time: o.step_times.iter().map(|s| TimeStats::of(&s.instance, &s.calls)).collect(),
             wall_seconds: o.wall_seconds,
             loop_seconds: o.loop_seconds,
             sim_seconds: o.sim_seconds,
@@ -648,10 +653,13 @@ impl Metrics {
             };
             s.push_str(&format!("  clearance: {n}smallest {:.4} m at t = {:.2} s{verdict}\n", c.min_m, c.at_s));
         }
-        for t in &self.step_time {
+        if !self.call_time.is_empty() {
+            s.push_str("  time per step in each instance's FMI calls (get, set, fmi2DoStep), and in fmi2DoStep alone:\n");
+        }
+        for (t, d) in self.call_time.iter().zip(&self.step_time) {
             s.push_str(&format!(
-                "  {:<10} fmi2DoStep mean {:.2} us, median {:.2} us, p95 {:.2} us, max {:.2} us\n",
-                t.instance, t.mean_us, t.median_us, t.p95_us, t.max_us
+                "  {:<10} all calls mean {:.2} us, median {:.2} us, p95 {:.2} us, max {:.2} us; fmi2DoStep median {:.2} us\n",
+                t.instance, t.mean_us, t.median_us, t.p95_us, t.max_us, d.median_us
             ));
         }
         s
