@@ -42,13 +42,13 @@ def test_run_default_equals_the_cli(fmus, tmp_path):
         for i, row in enumerate(rows[1:]):
             ref = float(row[j])
             assert abs(col[i] - ref) <= TOL * max(1.0, abs(ref)), f"{name} row {i}"
-    # metrics.json: every key the same; the numbers to 1e-12 (wall-clock figures and how the
-    # run was launched aside)
+    # metrics.json: every key the same; the numbers to 1e-12 (wall-clock figures, the call
+    # timings and how the run was launched aside)
     theirs = json.load(open(tmp_path / "cli" / "metrics.json"))
     assert set(r.metrics) == set(theirs)
 
     def compare(a, b, path):
-        if path.split(".")[-1] in {"wall_seconds", "loop_seconds", "real_time_factor", "step_time_us", "provenance"} or "step_time" in path:
+        if path.split(".")[-1] in {"wall_seconds", "loop_seconds", "real_time_factor", "step_time_us", "provenance"} or "step_time" in path or "call_time" in path:
             return
         if isinstance(a, dict):
             assert set(a) == set(b), path
