@@ -1,6 +1,7 @@
 //! The README is a user's guide and the docs match the code: the README stays under 300 lines,
 //! no document carries dates, commit hashes or words about issues and sessions (a reader has
-//! none of them), and every relative link and every repository path a document names exists.
+//! none of them), every relative link and every repository path a document names exists, and
+//! docs/ stays a size a clone should carry.
 
 use std::path::{Path, PathBuf};
 
@@ -137,4 +138,28 @@ fn every_relative_link_and_repository_path_in_the_docs_exists() {
     assert!(missing.is_empty(), "{}", missing.join("\n"));
     assert_eq!(links("[a](docs/MODEL.md#x) [b](https://x.org) [c](#top)"), vec!["docs/MODEL.md"]);
     assert_eq!(paths("`cosim/src/grid.rs` `results/x` `fmu-plant/fmus/<id>/` `master/src/x.rs::f`"), vec!["cosim/src/grid.rs", "master/src/x.rs"]);
+}
+
+/// Bytes of every file under `dir`.
+fn size_of(dir: &Path) -> u64 {
+    std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().path()).map(|p| if p.is_dir() { size_of(&p) } else { std::fs::metadata(&p).unwrap().len() }).sum()
+}
+
+#[test]
+fn docs_stay_under_five_megabytes_with_every_run_s_metrics_and_only_the_linked_plots() {
+    let docs = repo().join("docs");
+    let bytes = size_of(&docs);
+    assert!(bytes < 5_000_000, "docs/ holds {bytes} bytes; the budget is 5 MB (quadsim report keeps only the campaign's `figures` beside RESULTS.md)");
+    // every run folder has its metrics (the test that the report is current reads them), and
+    // holds no plot the document does not link
+    let results = std::fs::read_to_string(docs.join("RESULTS.md")).unwrap();
+    let runs: Vec<PathBuf> = std::fs::read_dir(docs.join("results")).unwrap().map(|e| e.unwrap().path()).filter(|p| p.is_dir()).collect();
+    assert!(runs.len() > 60, "{} run folders", runs.len());
+    for run in runs.iter().filter(|r| !r.ends_with("monte-carlo")) {
+        assert!(run.join("metrics.json").is_file(), "{}", run.display());
+        for f in std::fs::read_dir(run).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "svg")) {
+            let link = format!("results/{}", f.strip_prefix(&docs.join("results")).unwrap().display());
+            assert!(results.contains(&format!("({link})")), "{} is not linked from docs/RESULTS.md", f.display());
+        }
+    }
 }

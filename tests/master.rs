@@ -508,7 +508,18 @@ fn the_committed_results_document_is_current() {
         assert_eq!(committed["status"].as_str(), Some(m.status.name()), "{}", path.display());
         let cell = format!("{:.2} cm, {:.2}°", m.prmse_cm.unwrap(), m.armse_deg.unwrap());
         assert!(doc.contains(&cell), "docs/RESULTS.md lacks '{cell}' for {scenario} {controller}{variant} (rerun quadsim report)");
+        assert_eq!(committed["verdict"].as_str(), m.verdict.map(|v| v.name()), "{}", path.display());
     }
+    // the statements the document owes its reader (computed by the report from its runs)
+    for statement in [
+        "the thesis' formulation misses eps by 0.2 mm, and the back-off is ours",
+        "zero error and zero torque are the trivial fixed point of the closed loop",
+        "The NMPC is the worst of the three, as in the thesis, but it is not lost",
+        "**degraded** (PRMSE 100.81 cm > 30 cm",
+    ] {
+        assert!(doc.contains(statement), "docs/RESULTS.md lacks: {statement}");
+    }
+    assert!(!doc.contains("| spiral | SMC | tracks"), "a run a metre off its reference is called tracking");
 }
 
 #[test]

@@ -340,6 +340,14 @@ fn bad_input_gets_the_documented_exit_code_and_a_message_naming_what_to_change()
             1,
             vec!["metrics.input_min holds NaN"],
         ),
+        (
+            "a non-finite tracking bound",
+            vec![],
+            Some(format!("{head}stop = 1.0\n[tracking]\npeak_m = nan\n")),
+            1,
+            vec!["t.toml", "tracking.peak_m = NaN", "finite number >= 0"],
+        ),
+        ("a misspelt tracking key", vec![], Some(format!("{head}stop = 1.0\n[tracking]\npeak = 0.2\n")), 1, vec!["t.toml", "peak"]),
         ("a controller swap on an archive", vec![ssp.to_str().unwrap(), "--controller", "nmpc"], None, 1, vec!["not supported for an SSP archive"]),
     ];
     for (label, args, file, code, want) in cases {
@@ -370,6 +378,43 @@ fn bad_input_gets_the_documented_exit_code_and_a_message_naming_what_to_change()
         .unwrap();
     assert!(o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("QUADSIM_FMU_DIR=/nonexistent is not a folder"), "{}", String::from_utf8_lossy(&o.stderr));
+}
+
+#[test]
+fn a_run_far_off_its_reference_is_degraded_and_never_said_to_track() {
+    // ch3-robust-spiral: SMC is not lost but ends a metre off (PRMSE 1 m, a 4.5 m peak); IBC
+    // stays within the default bounds (PRMSE <= 30 cm, <= 0.5 m after 5 s)
+    let fmus = packed_fmus();
+    for (controller, verdict) in [("smc", "degraded"), ("ibc", "tracks")] {
+        let dir = tempfile::tempdir().unwrap();
+        let o = Command::new(quadsim())
+            .args([
+                "run",
+                "ch3-robust-spiral",
+                "--controller",
+                controller,
+                "--no-plots",
+                "--fmu-dir",
+                fmus.to_str().unwrap(),
+                "--out",
+                dir.path().to_str().unwrap(),
+            ])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let first = String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or("").to_string();
+        let m = metrics(dir.path());
+        assert_eq!((m["status"].as_str(), m["verdict"].as_str()), (Some("ok"), Some(verdict)), "{controller}: {first}");
+        let outside = m["tracking"]["outside"].as_array().unwrap();
+        if verdict == "degraded" {
+            assert!(!first.contains("tracks") && first.contains("DEGRADED"), "{first}");
+            assert!(first.contains("PRMSE 100.81 cm > 30 cm") && first.contains("m > 0.5 m after 5 s"), "{first}");
+            assert_eq!(outside.len(), 2, "{m}");
+        } else {
+            assert!(first.contains("tracks (PRMSE ≤ 30 cm, peak error ≤ 0.5 m after 5 s)"), "{first}");
+            assert!(outside.is_empty() && m["tracking"]["peak_after_m"].as_f64().unwrap() <= 0.5, "{m}");
+        }
+    }
 }
 
 #[test]

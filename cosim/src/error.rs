@@ -36,7 +36,7 @@ impl std::fmt::Display for Error {
                     write!(f, " returned {}", s.name())?;
                 }
                 if let Some(t) = time {
-                    write!(f, " at t = {t} s")?;
+                    write!(f, " at t = {} s", fmi2_sys::Time(*t))?;
                 }
                 f.write_str(detail)
             }

@@ -364,7 +364,7 @@ impl<M: Model> Instance<M> {
         }
         let core = &mut self.core;
         let model = core.model.as_mut().expect("built at initialization");
-        model.step(now, h, &mut core.values).map_err(|e| Fail::Failed(format!("at t = {t}: {}", e.0)))?;
+        model.step(now, h, &mut core.values).map_err(|e| Fail::Failed(format!("at t = {}: {}", fmi2_sys::Time(t), e.0)))?;
         core.time = t + h;
         // the outputs at t + h are computed when first read: a Gauss-Seidel master sets the new
         // inputs first, so a feedthrough model computes them once per step, not twice
@@ -490,7 +490,7 @@ fn check_value(v: &Variable, x: f64) -> Result<(), String> {
 fn check_outputs<M: Model>(values: &Values, t: f64) -> Result<(), Fail> {
     for (vr, v) in M::VARIABLES.iter().enumerate() {
         if v.causality == Causality::Output && !values.real(vr as u32).is_finite() {
-            return Err(Fail::Failed(format!("output '{}' is not finite at t = {t}", v.name)));
+            return Err(Fail::Failed(format!("output '{}' is not finite at t = {}", v.name, fmi2_sys::Time(t))));
         }
     }
     Ok(())

@@ -25,10 +25,11 @@ pub mod values;
 pub mod variables;
 pub mod xml;
 
-pub use instance::{Fail, Instance, Phase};
-pub use model::{all_finite, finite, positive, Experiment, Model, ModelError};
 /// For [`variables!`]'s channel families (the `_X` ... `_PSI` names).
 #[doc(hidden)]
+pub use fmi2_sys::Time;
+pub use instance::{Fail, Instance, Phase};
+pub use model::{all_finite, finite, positive, Experiment, Model, ModelError};
 pub use paste;
 pub use values::Values;
 pub use variables::{Causality, Dependencies, Kind, Variability, Variable};

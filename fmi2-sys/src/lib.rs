@@ -187,3 +187,35 @@ mod tests {
         assert_eq!(names.len(), 34);
     }
 }
+
+/// A communication time as people read it in a message: rounded to the nanosecond, trailing
+/// zeros dropped (`40.3`, not the `40.300000000000004` a master that adds its steps passes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Time(pub fmi2Real);
+
+impl std::fmt::Display for Time {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if !self.0.is_finite() {
+            return write!(f, "{}", self.0);
+        }
+        let s = format!("{:.9}", self.0);
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        f.write_str(if s == "-0" { "0" } else { s })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Time;
+
+    #[test]
+    fn times_print_to_the_nanosecond_without_trailing_zeros() {
+        assert_eq!(Time(40.300000000000004).to_string(), "40.3");
+        assert_eq!(Time(0.0099999999999999985).to_string(), "0.01");
+        assert_eq!(Time(2.0).to_string(), "2");
+        assert_eq!(Time(1e-13).to_string(), "0");
+        assert_eq!(Time(-1.5e-10).to_string(), "0");
+        assert_eq!(Time(1.000000001).to_string(), "1.000000001");
+        assert_eq!(Time(f64::INFINITY).to_string(), "inf");
+    }
+}

@@ -280,7 +280,8 @@ impl<D: Declaration> Model for ControllerFmu<D> {
                 return Ok(());
             }
             return Err(ModelError::new(format!(
-                "communication step {h} s at t = {t} s differs from the controller period 'h' = {} s (only the last step to the stop time, a step back onto the sample grid or one below a millionth of the period may be shorter); set 'h' to the step",
+                "communication step {h} s at t = {} s differs from the controller period 'h' = {} s (only the last step to the stop time, a step back onto the sample grid or one below a millionth of the period may be shorter); set 'h' to the step",
+                fmi2_export::Time(t),
                 self.period
             )));
         }

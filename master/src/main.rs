@@ -113,9 +113,12 @@ enum Command {
         /// Folder of the .fmu files (default: the search of `quadsim run --help`).
         #[arg(long)]
         fmu_dir: Option<PathBuf>,
-        /// Writes OUT/RESULTS.md and the runs' folders in OUT/results/.
+        /// Writes OUT/RESULTS.md, and per run OUT/results/<run>/ with its metrics.json and the plots the document links.
         #[arg(long, default_value = "docs")]
         out: PathBuf,
+        /// Every plot of every run (PLOTS/<run>/) and the Monte-Carlo tables (PLOTS/monte-carlo/).
+        #[arg(long, default_value = "results/report")]
+        plots: PathBuf,
         /// Monte-Carlo seeds of ch4-wind and ch4-mismatch: `0..50` or `1,2,7`; `none` skips them.
         #[arg(long, default_value = "0..50")]
         seeds: String,
@@ -407,9 +410,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             quadsim::sweep::write_table(&out, &scn.name, &runs)?;
             let count = |st: Status| runs.iter().filter(|r| r.status() == st).count();
             let (lost, failed) = (count(Status::Lost), count(Status::Failed));
+            let degraded = runs.iter().filter(|r| r.result.as_ref().is_ok_and(|m| m.verdict == Some(quadsim::metrics::Verdict::Degraded))).count();
             if !run.quiet {
                 say!(
-                    "{} runs: {} ok, {lost} lost, {failed} failed, in {:.2} s on {jobs} threads; wrote {}",
+                    "{} runs: {} ok ({degraded} of them degraded: outside the scenario's tracking bounds), {lost} lost, {failed} failed, in {:.2} s on {jobs} threads; wrote {}",
                     runs.len(),
                     count(Status::Ok),
                     t0.elapsed().as_secs_f64(),
@@ -432,12 +436,12 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::Report { fmu_dir, out, seeds, jobs } => {
+        Command::Report { fmu_dir, out, plots, seeds, jobs } => {
             logging::init(true);
             let t0 = std::time::Instant::now();
             let seeds = if seeds == "none" { Vec::new() } else { quadsim::sweep::parse_seeds(&seeds)? };
             let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
-            let path = quadsim::report::report(fmu_dir.as_deref(), &out, &seeds, jobs)?;
+            let path = quadsim::report::report(fmu_dir.as_deref(), quadsim::report::Folders { document: &out, plots: &plots }, &seeds, jobs)?;
             say!("wrote {} in {:.1} s", path.display(), t0.elapsed().as_secs_f64());
             Ok(ExitCode::SUCCESS)
         }

@@ -31,7 +31,7 @@
 
 use serde::Serialize;
 
-use crate::scenario::{LossSpec, MetricsSpec};
+use crate::scenario::{LossSpec, MetricsSpec, TrackingSpec};
 use crate::sim::{Outcome, Plan, Watch};
 use crate::timing::Histogram;
 
@@ -100,6 +100,40 @@ impl Status {
     }
 }
 
+/// What a run's figures say about its tracking: `tracks` within the scenario's bounds
+/// ([`TrackingSpec`]), `degraded` when not lost but outside them, `lost`, `failed`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    Tracks,
+    Degraded,
+    Lost,
+    Failed,
+}
+
+impl Verdict {
+    pub fn name(self) -> &'static str {
+        match self {
+            Verdict::Tracks => "tracks",
+            Verdict::Degraded => "degraded",
+            Verdict::Lost => "lost",
+            Verdict::Failed => "failed",
+        }
+    }
+}
+
+/// The tracking bounds a run was judged by, and its figures against them.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Tracking {
+    pub prmse_bound_cm: f64,
+    pub peak_bound_m: f64,
+    pub after_s: f64,
+    /// Largest position error from `after_s` on (m; `null` when the run ended before).
+    pub peak_after_m: Option<f64>,
+    /// The bounds the run broke, in words (empty when it tracks).
+    pub outside: Vec<String>,
+}
+
 /// When and why the vehicle was lost.
 #[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct Loss {
@@ -146,6 +180,11 @@ pub struct Metrics {
     pub status: Status,
     /// Why the status is not `ok`.
     pub status_reason: Option<String>,
+    /// The tracking verdict (`null` when the scenario measures no position against a reference
+    /// and the run is `ok`).
+    pub verdict: Option<Verdict>,
+    /// The tracking bounds and the run's figures against them (runs with a position).
+    pub tracking: Option<Tracking>,
     pub scenario: String,
     /// The controller the instance `ctrl` runs (its FMU's name), if the scenario has one.
     pub controller: Option<String>,
@@ -220,6 +259,7 @@ struct Index {
 pub struct Accumulator {
     spec: MetricsSpec,
     loss_spec: LossSpec,
+    tracking: TrackingSpec,
     scenario: String,
     idx: Index,
     limits: Option<(Vec<f64>, Vec<f64>)>,
@@ -232,6 +272,8 @@ pub struct Accumulator {
     att_axis: [f64; 3],
     att_ref_sq: [f64; 3],
     max_error: f64,
+    /// Largest position error from `tracking.after_s` on, if a row got there.
+    peak_after: Option<f64>,
     cse: Vec<f64>,
     cee: Vec<f64>,
     previous_u: Vec<f64>,
@@ -295,6 +337,7 @@ impl Accumulator {
         Accumulator {
             spec: spec.clone(),
             loss_spec: loss.clone(),
+            tracking: TrackingSpec::default(),
             scenario: scenario.to_string(),
             idx,
             limits: None,
@@ -306,6 +349,7 @@ impl Accumulator {
             att_axis: [0.0; 3],
             att_ref_sq: [0.0; 3],
             max_error: 0.0,
+            peak_after: None,
             cse: vec![0.0; ni],
             cee: vec![0.0; ni],
             previous_u: vec![0.0; ni],
@@ -326,6 +370,12 @@ impl Accumulator {
             spheres: Vec::new(),
             vehicle_d: None,
         }
+    }
+
+    /// Judge the tracking by `bounds` instead of the defaults.
+    pub fn tracking(mut self, bounds: &TrackingSpec) -> Accumulator {
+        self.tracking = bounds.clone();
+        self
     }
 
     /// Take the input limits from the plan: `input_min`/`input_max` if given, else the wrench
@@ -388,6 +438,12 @@ impl Accumulator {
             let e = e2.sqrt();
             if !(e <= self.max_error) {
                 self.max_error = if e.is_finite() { e } else { f64::INFINITY };
+            }
+            if t >= self.tracking.after_s - 1e-9 {
+                let peak = self.peak_after.get_or_insert(0.0);
+                if !(e <= *peak) {
+                    *peak = if e.is_finite() { e } else { f64::INFINITY };
+                }
             }
             if !e.is_finite() {
                 self.lose(t, "the position is not finite".into());
@@ -477,6 +533,20 @@ impl Accumulator {
         }
     }
 
+    /// The run's figures against the tracking bounds (`prmse_cm`: the run's PRMSE).
+    fn judge(&self, prmse_cm: f64) -> Tracking {
+        let b = &self.tracking;
+        let mut outside = Vec::new();
+        if !(prmse_cm <= b.prmse_cm) {
+            outside.push(format!("PRMSE {prmse_cm:.2} cm > {} cm", b.prmse_cm));
+        }
+        match self.peak_after {
+            Some(p) if !(p <= b.peak_m) => outside.push(format!("peak error {p:.2} m > {} m after {} s", b.peak_m, b.after_s)),
+            _ => {}
+        }
+        Tracking { prmse_bound_cm: b.prmse_cm, peak_bound_m: b.peak_m, after_s: b.after_s, peak_after_m: self.peak_after, outside }
+    }
+
     /// The metrics of the run so far, with the outcome's timing and error.
     pub fn finish(&self, o: &Outcome) -> Metrics {
         let n = self.rows.saturating_sub(1);
@@ -510,9 +580,17 @@ impl Accumulator {
         } else {
             (Status::Ok, None)
         };
+        let tracking = prmse_cm.map(|p| self.judge(p));
+        let verdict = match status {
+            Status::Failed => Some(Verdict::Failed),
+            Status::Lost => Some(Verdict::Lost),
+            Status::Ok => tracking.as_ref().map(|t| if t.outside.is_empty() { Verdict::Tracks } else { Verdict::Degraded }),
+        };
         Metrics {
             status,
             status_reason,
+            verdict,
+            tracking,
             scenario: self.scenario.clone(),
             controller: None,
             provenance: None,
@@ -581,15 +659,19 @@ impl Metrics {
             Some(c) => format!("scenario {}, controller {c}", self.scenario),
             None => format!("scenario {}", self.scenario),
         };
-        let mut s = match self.status {
-            Status::Ok => format!("status: ok — {of}\n"),
-            st => format!("status: {} — {} ({of})\n", st.name().to_uppercase(), self.status_reason.as_deref().unwrap_or("")),
+        let mut s = match (self.status, &self.tracking) {
+            (Status::Ok, Some(t)) if t.outside.is_empty() => {
+                format!("status: ok, tracks (PRMSE ≤ {} cm, peak error ≤ {} m after {} s) — {of}\n", t.prmse_bound_cm, t.peak_bound_m, t.after_s)
+            }
+            (Status::Ok, Some(t)) => format!("status: ok, DEGRADED ({}) — {of}\n", t.outside.join(", ")),
+            (Status::Ok, None) => format!("status: ok — {of}\n"),
+            (st, _) => format!("status: {} — {} ({of})\n", st.name().to_uppercase(), self.status_reason.as_deref().unwrap_or("")),
         };
         if let (Some(l), Status::Failed) = (&self.loss, self.status) {
             s.push_str(&format!("  the vehicle was lost before: {} (t = {:.2} s)\n", l.reason, l.time));
         }
         if let Some((inst, t)) = &self.terminated {
-            s.push_str(&format!("  instance '{inst}' ended the simulation at t = {t} s (fmi2Terminated)\n"));
+            s.push_str(&format!("  instance '{inst}' ended the simulation at t = {} s (fmi2Terminated)\n", fmi2_sys::Time(*t)));
         }
         s.push_str(&format!(
             "  {} samples, {:.2} s simulated in {:.3} s (step loop {:.3} s, {:.0}x real time)\n",
@@ -607,6 +689,9 @@ impl Metrics {
         }
         if !line.is_empty() {
             s.push_str(&line);
+            if self.status == Status::Failed {
+                s.push_str(&format!("  (partial: the {} samples before the failure)", self.samples));
+            }
             s.push('\n');
         }
         if !self.rmse.is_empty() {
@@ -702,6 +787,47 @@ mod tests {
             acc.push(k as f64 * 0.01, &w);
         }
         acc.finish(&outcome())
+    }
+
+    /// A run along x with the given errors (m) at t = 0, 0.01, ... judged by `bounds`.
+    fn judged(errors: &[f64], bounds: TrackingSpec) -> Metrics {
+        let spec = MetricsSpec { position: names(&["x", "y", "y"]), position_ref: names(&["xr", "y", "y"]), ..MetricsSpec::default() };
+        let mut watch = Vec::new();
+        let mut acc = Accumulator::new(&spec, &LossSpec::default(), "t", &mut watch).tracking(&bounds);
+        for (k, e) in errors.iter().enumerate() {
+            let w: Vec<f64> = watch.iter().map(|w| if w.name == "x" { *e } else { 0.0 }).collect();
+            acc.push(k as f64 * 0.01, &w);
+        }
+        acc.finish(&outcome())
+    }
+
+    #[test]
+    fn the_verdict_is_tracks_only_within_both_bounds_and_says_which_it_broke() {
+        let b = |prmse_cm, peak_m, after_s| TrackingSpec { prmse_cm, peak_m, after_s };
+        // errors 0.3 (t0, not counted), 0.2, 0.1, 0.1: PRMSE 100 sqrt(0.06/3) = 14.14 cm
+        let e = [0.3, 0.2, 0.1, 0.1];
+        let m = judged(&e, b(15.0, 0.15, 0.015));
+        assert_eq!(m.verdict, Some(Verdict::Tracks), "{:?}", m.tracking);
+        let t = m.tracking.clone().unwrap();
+        assert_eq!((t.peak_after_m, t.outside.len()), (Some(0.1), 0));
+        // the PRMSE bound just below the run's
+        let m = judged(&e, b(14.1, 0.15, 0.015));
+        assert_eq!(m.verdict, Some(Verdict::Degraded));
+        assert_eq!(m.tracking.unwrap().outside, vec!["PRMSE 14.14 cm > 14.1 cm".to_string()]);
+        // the peak counts from after_s on: 0.2 m at t = 0.01 s is inside the transient at 0.015
+        // and outside it at 0.01
+        assert_eq!(judged(&e, b(15.0, 0.15, 0.01)).verdict, Some(Verdict::Degraded));
+        let m = judged(&e, b(15.0, 0.15, 0.01));
+        assert_eq!(m.tracking.unwrap().outside, vec!["peak error 0.20 m > 0.15 m after 0.01 s".to_string()]);
+        // a run that ends before after_s is judged by its PRMSE alone
+        assert_eq!(judged(&e, b(15.0, 0.0, 10.0)).tracking.unwrap().peak_after_m, None);
+        assert_eq!(judged(&e, b(15.0, 0.0, 10.0)).verdict, Some(Verdict::Tracks));
+        // a non-finite error breaks the bound (and loses the vehicle): never "tracks"
+        let m = judged(&[0.0, 0.1, f64::NAN], b(1e9, 1e9, 0.0));
+        assert_eq!((m.status, m.verdict), (Status::Lost, Some(Verdict::Lost)));
+        // no position: no verdict on an ok run
+        let none = Accumulator::new(&MetricsSpec::default(), &LossSpec::default(), "t", &mut Vec::new()).finish(&outcome());
+        assert_eq!((none.verdict, none.tracking), (None, None));
     }
 
     #[test]

@@ -27,7 +27,7 @@ fn metric_names(scn: &Scenario) -> Vec<String> {
 /// those of the last two only when the FMUs have them.
 pub fn execute(scn: &Scenario, opts: &RunOptions, keep: &[String]) -> Result<Run, String> {
     let mut watch = Vec::new();
-    let mut acc = Accumulator::new(&scn.metrics, &scn.loss, &scn.name, &mut watch);
+    let mut acc = Accumulator::new(&scn.metrics, &scn.loss, &scn.name, &mut watch).tracking(&scn.tracking);
     let split = watch.len();
     let mut names = metric_names(scn);
     let required = names.len();

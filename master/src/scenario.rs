@@ -1,9 +1,10 @@
 //! The quadrotor study's scenarios: a generic [`cosim::scenario::Scenario`] (FMUs, parameters,
 //! connections, inputs, records, composition) plus the study's own top-level keys — which
 //! variables the metrics read (`[metrics]`), when the vehicle counts as lost (`[loss]`), the
-//! controllers an experiment compares and their parameters, and how the scenario deviates
-//! from the thesis. The README documents every key with an example; `quadsim scenarios` lists
-//! the built-in ones (embedded from `master/scenarios/`, bases in `master/scenarios/base/`).
+//! bounds within which it counts as tracking (`[tracking]`), the controllers an experiment
+//! compares and their parameters, and how the scenario deviates from the thesis.
+//! docs/SCENARIOS.md documents every key with an example; `quadsim scenarios` lists the
+//! built-in ones (embedded from `master/scenarios/`, bases in `master/scenarios/base/`).
 
 use std::collections::BTreeMap;
 use std::ops::{Deref, DerefMut};
@@ -85,6 +86,45 @@ impl Default for LossSpec {
     }
 }
 
+/// When a run that is neither lost nor failed counts as tracking its reference (verdict
+/// `tracks`) rather than `degraded` (MODEL.md §8; the scenario may change the defaults).
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct TrackingSpec {
+    /// Largest position RMSE over the run (cm).
+    #[serde(default = "default_track_prmse")]
+    pub prmse_cm: f64,
+    /// Largest position error from `after_s` on (m).
+    #[serde(default = "default_track_peak")]
+    pub peak_m: f64,
+    /// Time given to the initial transient before the peak error counts (s).
+    #[serde(default = "default_track_after")]
+    pub after_s: f64,
+}
+
+fn default_track_prmse() -> f64 {
+    30.0
+}
+fn default_track_peak() -> f64 {
+    0.5
+}
+fn default_track_after() -> f64 {
+    5.0
+}
+
+impl Default for TrackingSpec {
+    fn default() -> Self {
+        TrackingSpec { prmse_cm: default_track_prmse(), peak_m: default_track_peak(), after_s: default_track_after() }
+    }
+}
+
+impl TrackingSpec {
+    /// The bounds in words: "PRMSE <= 30 cm, peak error <= 0.5 m after 5 s".
+    pub fn describe(&self) -> String {
+        format!("PRMSE ≤ {} cm, peak error ≤ {} m after {} s", self.prmse_cm, self.peak_m, self.after_s)
+    }
+}
+
 /// The study's keys of a scenario file (the generic ones are [`cosim::scenario::Scenario`]'s).
 #[derive(Clone, Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -96,13 +136,15 @@ struct Study {
     #[serde(default)]
     loss: LossSpec,
     #[serde(default)]
+    tracking: TrackingSpec,
+    #[serde(default)]
     controllers: Vec<String>,
     #[serde(default)]
     controller_parameters: BTreeMap<String, BTreeMap<String, Value>>,
 }
 
 /// The study's top-level keys (for "did you mean" on an unknown one).
-const STUDY_KEYS: &[&str] = &["deviations", "metrics", "loss", "controllers", "controller_parameters"];
+const STUDY_KEYS: &[&str] = &["deviations", "metrics", "loss", "tracking", "controllers", "controller_parameters"];
 
 /// A scenario of the study: the co-simulation (`system`, also reached through `Deref`) and
 /// what the study measures.
@@ -113,6 +155,7 @@ pub struct Scenario {
     pub deviations: Vec<String>,
     pub metrics: MetricsSpec,
     pub loss: LossSpec,
+    pub tracking: TrackingSpec,
     /// The controllers this experiment compares (their `<name>.fmu` swapped into the instance
     /// `ctrl` by `quadsim run --controller`, `sweep` and `report`).
     pub controllers: Vec<String>,
@@ -156,6 +199,7 @@ impl Scenario {
             deviations: study.deviations,
             metrics: study.metrics,
             loss: study.loss,
+            tracking: study.tracking,
             controllers: study.controllers,
             controller_parameters: study.controller_parameters,
             unpacked: None,
@@ -229,6 +273,12 @@ impl Scenario {
         let l = &self.loss;
         if !(l.position_error_m > 0.0 && l.duration_s >= 0.0 && l.tilt_deg > 0.0 && l.tilt_deg <= 180.0) {
             return Err(format!("[loss] needs position_error_m > 0, duration_s >= 0 and tilt_deg in (0, 180], got {l:?}"));
+        }
+        let k = &self.tracking;
+        for (key, v) in [("prmse_cm", k.prmse_cm), ("peak_m", k.peak_m), ("after_s", k.after_s)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("tracking.{key} = {v}: every tracking bound must be a finite number >= 0"));
+            }
         }
         for c in self.controller_parameters.keys() {
             if self.controllers.is_empty() {

@@ -168,8 +168,9 @@ impl std::fmt::Display for Cell {
     }
 }
 
-const METRIC_COLUMNS: [&str; 17] = [
+const METRIC_COLUMNS: [&str; 18] = [
     "status",
+    "verdict",
     "prmse_cm",
     "armse_deg",
     "max_position_error_m",
@@ -208,6 +209,7 @@ pub fn row(scenario: &str, r: &SweepRun, grid_keys: &[String]) -> Vec<Cell> {
     cells.push(Cell::Text(r.status().name().to_string()));
     match &r.result {
         Ok(m) => {
+            cells.push(m.verdict.map_or(Cell::Empty, |v| Cell::Text(v.name().to_string())));
             let four = |v: &Option<Vec<f64>>| (0..4).map(|i| real(v.as_ref().and_then(|v| v.get(i).copied()))).collect::<Vec<_>>();
             cells.extend([real(m.prmse_cm), real(m.armse_deg), real(m.max_position_error_m)]);
             cells.extend(four(&m.cse));
@@ -217,7 +219,10 @@ pub fn row(scenario: &str, r: &SweepRun, grid_keys: &[String]) -> Vec<Cell> {
             cells.push(m.failed_solves.map_or(Cell::Empty, Cell::Count));
             cells.extend([Cell::Real(m.loop_seconds), Cell::Real(m.real_time_factor)]);
         }
-        Err(_) => cells.extend(std::iter::repeat_n(Cell::Empty, METRIC_COLUMNS.len() - 1)),
+        Err(_) => {
+            cells.push(Cell::Text(crate::metrics::Verdict::Failed.name().to_string()));
+            cells.extend(std::iter::repeat_n(Cell::Empty, METRIC_COLUMNS.len() - 2));
+        }
     }
     cells.push(r.reason().map_or(Cell::Empty, Cell::Text));
     cells

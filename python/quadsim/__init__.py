@@ -184,6 +184,8 @@ class Result:
         m = self.metrics
         status = m.get("status", "?")
         shown = status.upper() if status != "ok" else status
+        if status == "ok" and m.get("verdict"):
+            shown = f"ok, {m['verdict']}"
         reason = f": {m.get('status_reason')}" if m.get("status_reason") else ""
         prmse = m.get("prmse_cm")
         figure = f"PRMSE {prmse:.3f} cm" if isinstance(prmse, (int, float)) else "no PRMSE"
@@ -197,6 +199,12 @@ class Result:
     @property
     def ok(self) -> bool:
         return self.status == "ok"
+
+    @property
+    def verdict(self) -> str | None:
+        """``tracks`` (within the scenario's tracking bounds), ``degraded`` (ok, outside them),
+        ``lost`` or ``failed``; None for an ok run without a position to judge."""
+        return self.metrics.get("verdict")
 
     def frame(self):
         """results.csv as a pandas DataFrame: ``time`` as the index, ``instance.variable`` columns

@@ -255,5 +255,5 @@ def test_a_misspelt_parameter_is_refused_at_the_edit_and_figures_print_with_sens
         quadsim.run(s, set={"wind.W20": float("inf")}, stop=0.1)
     r = quadsim.run(s.set_parameter("wind.W20", 8), stop=1.0)
     shown = repr(r)
-    assert shown.startswith("Result('default', status ok, PRMSE ") and shown.endswith(" cm)"), shown
+    assert shown.startswith("Result('default', status ok, tracks, PRMSE ") and shown.endswith(" cm)") and r.verdict == "tracks", shown
     assert len(shown.split("PRMSE ")[1].split(" ")[0].split(".")[1]) == 3, shown

@@ -27,6 +27,10 @@ pub struct RunBlock {
     /// `"thesis"`: add the controller's table of `thesis_gains.toml` (as `ctrl.<name>`).
     #[serde(default)]
     pub gains: Option<String>,
+    /// The plots (file stems, e.g. `"position"`) kept beside the document and linked from it;
+    /// every run's full set goes to the plots folder only.
+    #[serde(default)]
+    pub figures: Vec<String>,
 }
 
 #[derive(Clone, Debug, Deserialize)]
@@ -74,9 +78,16 @@ pub struct Case {
     pub controller: String,
     pub variant: String,
     pub set: Vec<(String, Value)>,
+    /// The plots kept beside the document (file stems).
+    pub figures: Vec<String>,
 }
 
 impl Case {
+    /// Is the plot `file` (`"position.svg"`) one the document keeps and links?
+    pub fn keeps(&self, file: &str) -> bool {
+        self.figures.iter().any(|f| file.strip_suffix(".svg") == Some(f.as_str()))
+    }
+
     pub fn dir_name(&self) -> String {
         if self.variant.is_empty() {
             format!("{}-{}", self.scenario, self.controller)
@@ -114,7 +125,7 @@ impl Campaign {
                     Some("thesis") => set.extend(Self::thesis_gains(c)?),
                     Some(other) => return Err(format!("campaign: gains = '{other}' is not known (only \"thesis\")")),
                 }
-                out.push(Case { scenario: b.scenario.clone(), controller: c.clone(), variant: b.variant.clone(), set });
+                out.push(Case { scenario: b.scenario.clone(), controller: c.clone(), variant: b.variant.clone(), set, figures: b.figures.clone() });
             }
         }
         Ok(out)

@@ -1,7 +1,9 @@
-//! `quadsim report --out DIR`: run the campaign (`master/campaign/thesis.toml`: the thesis'
-//! experiments of MODEL.md §9, like-for-like chapter-4 variants, the thesis' gains, the quaternion
-//! NMPC and recovery runs, Monte-Carlo sweeps) and write `DIR/RESULTS.md` with one folder of
-//! plots and metrics per run in `DIR/results/`.
+//! `quadsim report --out DIR --plots PLOTS`: run the campaign (`master/campaign/thesis.toml`: the
+//! thesis' experiments of MODEL.md §9, like-for-like chapter-4 variants, the thesis' gains, the
+//! quaternion NMPC and recovery runs, Monte-Carlo sweeps) and write `DIR/RESULTS.md` with one
+//! folder per run in `DIR/results/` holding its `metrics.json` and the few plots the document
+//! links (the campaign's `figures`), small enough to commit; every plot of every run and the
+//! sweeps' tables go to `PLOTS/<run>/`.
 //!
 //! The report is three parts: the campaign as data ([`campaign`]), the runs and what is read off
 //! their series ([`Figures`]), and the rendering with the claims computed from the metrics
@@ -29,6 +31,8 @@ pub const RUNS: &str = "results";
 pub struct Extra {
     /// Smallest clearance over the run (m), from the controller's `clearance` output.
     pub min_clearance: Option<f64>,
+    /// Samples whose clearance is below the controller's `eps`.
+    pub below_eps: usize,
     /// Range of the motors' rotor speeds (rad/s).
     pub rotor_speeds: Option<(f64, f64)>,
     /// Time after which the tilt stays below 2° and the position error below 1 cm (s; None:
@@ -68,8 +72,17 @@ fn settled(t: &[f64], bad: impl Fn(usize) -> bool) -> Option<f64> {
     }
 }
 
-fn extra_figures(s: &Series, scn: &Scenario) -> Extra {
-    let mut x = Extra { min_clearance: s.get("ctrl.clearance").map(|v| v.iter().copied().fold(f64::INFINITY, f64::min)), ..Extra::default() };
+fn extra_figures(s: &Series, scn: &Scenario, metrics: &Metrics) -> Extra {
+    let clearance = s.get("ctrl.clearance");
+    let eps = metrics.clearance.as_ref().and_then(|c| c.eps_m);
+    let mut x = Extra {
+        min_clearance: clearance.map(|v| v.iter().copied().fold(f64::INFINITY, f64::min)),
+        below_eps: match (clearance, eps) {
+            (Some(v), Some(e)) => v.get(1..).unwrap_or_default().iter().filter(|c| **c < e).count(),
+            _ => 0,
+        },
+        ..Extra::default()
+    };
     let speeds: Vec<&[f64]> = (1..=4).filter_map(|i| s.get(&format!("motors.omega[{i}]"))).collect();
     if speeds.len() == 4 {
         let lo = speeds.iter().flat_map(|v| v.iter()).copied().fold(f64::INFINITY, f64::min);
@@ -112,8 +125,29 @@ fn extra_figures(s: &Series, scn: &Scenario) -> Extra {
     x
 }
 
-fn run_case(case: Case, fmu_dir: Option<&Path>, out: &Path) -> Done {
-    let dir = out.join(RUNS).join(case.dir_name());
+/// Where the report writes: the document's folder and the folder of every run's plots.
+#[derive(Clone, Copy)]
+pub struct Folders<'a> {
+    pub document: &'a Path,
+    pub plots: &'a Path,
+}
+
+/// Keep the run's metrics and the plots the document links beside the document.
+fn keep_beside_document(case: &Case, from: &Path, document: &Path) -> Result<(), String> {
+    let to = document.join(RUNS).join(case.dir_name());
+    if to.is_dir() {
+        std::fs::remove_dir_all(&to).map_err(|e| format!("{}: {e}", to.display()))?;
+    }
+    std::fs::create_dir_all(&to).map_err(|e| format!("{}: {e}", to.display()))?;
+    let files = std::iter::once("metrics.json".to_string()).chain(case.figures.iter().map(|f| format!("{f}.svg")));
+    for f in files {
+        std::fs::copy(from.join(&f), to.join(&f)).map_err(|e| format!("{}: {e}", from.join(&f).display()))?;
+    }
+    Ok(())
+}
+
+fn run_case(case: Case, fmu_dir: Option<&Path>, out: Folders<'_>) -> Done {
+    let dir = out.plots.join(case.dir_name());
     let result = (|| {
         let scn = Scenario::load(&case.scenario)?.with_controller("ctrl", &case.controller)?;
         let keep = ["ctrl.solve_time", "ctrl.failures"].map(String::from);
@@ -129,7 +163,8 @@ fn run_case(case: Case, fmu_dir: Option<&Path>, out: &Path) -> Done {
             format!("{} with {} ({})", case.scenario, case.controller, case.variant)
         };
         crate::plots::study_plots(&run, &scn.metrics, &title, &dir)?;
-        Ok(Figures { extra: extra_figures(&run.series, &scn), metrics: run.metrics, solve })
+        keep_beside_document(&case, &dir, out.document)?;
+        Ok(Figures { extra: extra_figures(&run.series, &scn, &run.metrics), metrics: run.metrics, solve })
     })();
     // the CSV is for local study (quadsim run); the report keeps the plots and metrics
     let _ = std::fs::remove_file(dir.join("results.csv"));
@@ -138,7 +173,7 @@ fn run_case(case: Case, fmu_dir: Option<&Path>, out: &Path) -> Done {
 }
 
 /// Run the cases on `jobs` threads, in their order.
-fn run_all(cases: Vec<Case>, fmu_dir: Option<&Path>, out: &Path, jobs: usize) -> Vec<Done> {
+fn run_all(cases: Vec<Case>, fmu_dir: Option<&Path>, out: Folders<'_>, jobs: usize) -> Vec<Done> {
     let n = cases.len();
     let next = AtomicUsize::new(0);
     let slots: Mutex<Vec<Option<Done>>> = Mutex::new((0..n).map(|_| None).collect());
@@ -182,10 +217,12 @@ fn spread(v: &[f64]) -> (f64, f64) {
     (crate::metrics::percentile(&f, 50.0), crate::metrics::percentile(&f, 95.0))
 }
 
-fn monte_carlo(campaign: &Campaign, fmu_dir: Option<&Path>, out: &Path, seeds: &[u64], jobs: usize) -> Result<Vec<McRow>, String> {
+fn monte_carlo(campaign: &Campaign, fmu_dir: Option<&Path>, out: Folders<'_>, seeds: &[u64], jobs: usize) -> Result<Vec<McRow>, String> {
     use crate::metrics::Status;
-    let dir = out.join(RUNS).join("monte-carlo");
-    std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let (dir, tables) = (out.document.join(RUNS).join("monte-carlo"), out.plots.join("monte-carlo"));
+    for d in [&dir, &tables] {
+        std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
+    }
     let mut rows = Vec::new();
     for mc in &campaign.monte_carlo {
         let scn = Scenario::load(&mc.scenario)?;
@@ -199,7 +236,7 @@ fn monte_carlo(campaign: &Campaign, fmu_dir: Option<&Path>, out: &Path, seeds: &
         };
         let cases = crate::sweep::cases(&scn.controllers, &[], seeds)?;
         let runs = crate::sweep::sweep(&scn, &base, &cases, "ctrl", jobs)?;
-        crate::sweep::write_table(&dir.join(format!("{name}.csv")), &mc.scenario, &runs)?;
+        crate::sweep::write_table(&tables.join(format!("{name}.csv")), &mc.scenario, &runs)?;
         let mut boxes = Vec::new();
         for c in &scn.controllers {
             let mine: Vec<&crate::sweep::SweepRun> = runs.iter().filter(|r| r.controller() == Some(c.as_str())).collect();
@@ -227,15 +264,17 @@ fn monte_carlo(campaign: &Campaign, fmu_dir: Option<&Path>, out: &Path, seeds: &
     Ok(rows)
 }
 
-/// Run everything and write `out/RESULTS.md`; returns its path. `seeds` are the Monte-Carlo
-/// seeds (none: no Monte-Carlo section); runs and sweeps use `jobs` threads.
-pub fn report(fmu_dir: Option<&Path>, out: &Path, seeds: &[u64], jobs: usize) -> Result<PathBuf, String> {
-    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+/// Run everything and write `RESULTS.md` in the document's folder; returns its path. `seeds`
+/// are the Monte-Carlo seeds (none: no Monte-Carlo section); runs and sweeps use `jobs` threads.
+pub fn report(fmu_dir: Option<&Path>, out: Folders<'_>, seeds: &[u64], jobs: usize) -> Result<PathBuf, String> {
+    for d in [out.document, out.plots] {
+        std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
+    }
     let campaign = Campaign::load()?;
     let done = run_all(campaign.cases()?, fmu_dir, out, jobs);
     let mc = if seeds.is_empty() { Vec::new() } else { monte_carlo(&campaign, fmu_dir, out, seeds, jobs)? };
     let md = render::document(&campaign, &done, &mc, seeds)?;
-    let path = out.join("RESULTS.md");
+    let path = out.document.join("RESULTS.md");
     std::fs::write(&path, md).map_err(|e| format!("{}: {e}", path.display()))?;
     let failed: Vec<String> = done.iter().filter(|d| d.result.is_err()).map(|d| d.case.dir_name()).collect();
     if !failed.is_empty() {

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 
 use super::campaign::{Campaign, Case};
 use super::{Done, Extra, Figures, McRow, RUNS};
-use crate::metrics::{percentile, Metrics, Status};
+use crate::metrics::{percentile, Metrics, Status, Verdict};
 use crate::scenario::Scenario;
 
 fn find<'a>(done: &'a [Done], scenario: &str, controller: &str, variant: &str) -> Option<&'a Done> {
@@ -33,8 +33,14 @@ fn sci(v: &[f64]) -> String {
     v.iter().map(|x| format!("{x:.3e}")).collect::<Vec<_>>().join(" / ")
 }
 
+/// A link to one of the run's plots if the document keeps it (every plot of every run is in
+/// the plots folder, which is not committed).
 fn link(case: &Case, file: &str) -> String {
-    format!("[{}]({RUNS}/{}/{file})", file.trim_end_matches(".svg"), case.dir_name())
+    if case.keeps(file) {
+        format!("[{}]({RUNS}/{}/{file})", file.trim_end_matches(".svg"), case.dir_name())
+    } else {
+        String::new()
+    }
 }
 
 /// Samples whose command was outside the limits: the larger of the wrench-box and the rotor-set
@@ -45,18 +51,27 @@ fn outside(m: &Metrics) -> u64 {
 
 /// The verdict of a run, from its status and numbers.
 fn verdict_of(m: &Metrics) -> String {
-    match m.status {
-        Status::Failed => format!("**failed** ({})", m.status_reason.as_deref().map(short).unwrap_or_default()),
-        Status::Lost => format!("**lost** at {} s", num(m.loss.as_ref().map(|l| l.time), 1)),
-        Status::Ok if outside(m) > 0 => {
-            let share = 100.0 * outside(m) as f64 / m.samples.max(1) as f64;
-            if share >= 1.0 {
-                format!("tracks, over the limits in {share:.0}% of samples")
-            } else {
-                format!("tracks, over the limits in {} samples", outside(m))
-            }
+    let over = match outside(m) {
+        0 => String::new(),
+        n if 100 * n >= m.samples.max(1) => format!(", over the limits in {:.0}% of samples", 100.0 * n as f64 / m.samples.max(1) as f64),
+        n => format!(", over the limits in {n} samples"),
+    };
+    match m.verdict {
+        Some(Verdict::Failed) => format!("**failed** ({})", m.status_reason.as_deref().map(short).unwrap_or_default()),
+        Some(Verdict::Lost) => format!("**lost** at {} s", num(m.loss.as_ref().map(|l| l.time), 1)),
+        Some(Verdict::Degraded) => {
+            format!("**degraded** ({}){over}", m.tracking.as_ref().map(|t| t.outside.join(", ")).unwrap_or_default())
         }
-        Status::Ok => "tracks".into(),
+        Some(Verdict::Tracks) => format!("tracks{over}"),
+        None => format!("ran{over}"),
+    }
+}
+
+/// A run's PRMSE for a table: marked as partial when the run failed part-way.
+fn prmse_cell(m: &Metrics, digits: usize) -> String {
+    match (m.status, m.prmse_cm) {
+        (Status::Failed, Some(_)) => format!("{} (partial)", num(m.prmse_cm, digits)),
+        _ => num(m.prmse_cm, digits),
     }
 }
 
@@ -99,7 +114,7 @@ fn table_runs(w: &mut String, done: &[Done], scenario: &str, rows: &[(&str, &str
                     w,
                     "| {label} | {} | {} | {} | {} | {} | {} / {} | {} {} {} {} |",
                     verdict_of(m),
-                    num(m.prmse_cm, 3),
+                    prmse_cell(m, 3),
                     num(m.armse_deg, 3),
                     num(m.max_position_error_m, 3),
                     m.cse.as_deref().map(sci).unwrap_or_default(),
@@ -126,6 +141,48 @@ fn secs(x: Option<f64>) -> String {
     x.map(|v| format!("{v:.2}")).unwrap_or_else(|| "never".into())
 }
 
+/// The thesis' ch4-wind claim: NMPC fails to track the square under wind (errors up to 0.4 m in x
+/// and y, worse than PSMC and DSMC).
+fn wind_claim(w: &mut String, done: &[Done]) {
+    let worst = |c: &str| fig(done, "ch4-wind", c, "").map(|f| f.extra.worst_after_5);
+    let rows: Vec<(&str, f64)> = ["nmpc", "dsmc", "psmc"].iter().filter_map(|c| worst(c).map(|x| (*c, x))).collect();
+    if rows.len() < 3 {
+        let _ = writeln!(w, "- **\"NMPC fails to track the square under wind (errors up to 0.4 m).\"** Not all ch4-wind runs ran.");
+        return;
+    }
+    let nmpc = rows[0].1;
+    let worst_of_three = rows.iter().all(|(_, x)| *x <= nmpc);
+    let _ = writeln!(
+        w,
+        "- **\"NMPC fails to track the square under wind (errors up to 0.4 m in x and y).\"** Largest position error after 5 s in ch4-wind (as written): NMPC {nmpc:.3} m ({}), DSMC {:.3} m, PSMC {:.3} m. The NMPC {} of the three{}, but it is not lost and stays {} the thesis' 0.4 m: {}. Our gusts (W20 = 7.7 m/s, K_ft = 0.2 N/(m/s)) are a stated choice; the thesis gives neither its intensity nor its drag.",
+        verdict(find(done, "ch4-wind", "nmpc", "")),
+        rows[1].1,
+        rows[2].1,
+        if worst_of_three { "is the worst" } else { "is not the worst" },
+        if worst_of_three { ", as in the thesis" } else { "" },
+        if nmpc < 0.4 { "below" } else { "above" },
+        if nmpc < 0.4 { "the ranking is reproduced, the failure is not" } else { "confirmed" }
+    );
+}
+
+/// What the "on the reference" rows of Table 3.3 are: a start on the reference is a fixed point.
+fn fixed_point_note(w: &mut String, done: &[Done], campaign: &Campaign) -> Result<(), String> {
+    let ours: Vec<f64> = ["ibc", "smc", "nmpc", "pid"].iter().filter_map(|c| prmse(done, "ch3-compare-line-on-reference", c, "")).collect();
+    let thesis: Vec<f64> = campaign.table_3_3()?.iter().filter(|r| r.case == "without").map(|r| r.prmse_cm).collect();
+    let (lo, hi) = thesis.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    let largest = ours.iter().copied().fold(0.0, f64::max);
+    let _ = writeln!(
+        w,
+        "\n**The \"on the reference\" rows.** {} Started at rest on the setpoint with the hover thrust, every controller sits at its equilibrium: zero error and zero torque are the trivial fixed point of the closed loop, not a reproduction of the thesis' {lo}–{hi} cm, which need some initial error or excitation the thesis does not state (MODEL.md erratum 21).",
+        if ours.len() == 4 && largest == 0.0 {
+            "Their PRMSE and torque figures are exactly zero for all four controllers.".to_string()
+        } else {
+            format!("Their largest PRMSE is {largest:.3e} cm.")
+        }
+    );
+    Ok(())
+}
+
 /// The whole document.
 pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64]) -> Result<String, String> {
     let mut md = String::new();
@@ -135,7 +192,7 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
     let _ = writeln!(w, "# Results: the thesis' experiments\n");
     let _ = writeln!(
         w,
-        "Generated by `target/release/quadsim report` (after the README's build command; it writes `docs/RESULTS.md` and `docs/results/`) from the campaign `master/campaign/thesis.toml`; every run is deterministic, only the timing columns depend on the machine. Each run's plots and `metrics.json` are in `results/<run>/`. NMPC and PSMC run in real-time-iteration mode with their FMU defaults (N = 20), the quaternion NMPC with N = 30. A test (`tests/master.rs`) reruns a subset and checks that the committed figures are current.\n"
+        "Generated by `target/release/quadsim report` (after the README's build command) from the campaign `master/campaign/thesis.toml`; every run is deterministic, only the timing columns depend on the machine. It writes this document, each run's `metrics.json` in `docs/results/<run>/` with the few plots linked here, and every plot of every run in `results/report/<run>/` (`--plots`; not committed). NMPC and PSMC run in real-time-iteration mode with their FMU defaults (N = 20), the quaternion NMPC with N = 30. A test (`tests/master.rs`) reruns a subset and checks that the committed figures are current.\n"
     );
     let _ = writeln!(
         w,
@@ -144,13 +201,13 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
     );
     let _ = writeln!(
         w,
-        "**Verdicts** are computed from each run's metrics: **lost** when the position error stays above the scenario's threshold (1 m) for its duration (2 s unless the scenario says otherwise) or the tilt exceeds 90°; **failed** when the run stopped with an error or the controller's solver failed; otherwise \"tracks\", with the share of samples over the limits when there are any.\n"
+        "**Verdicts** are computed from each run's metrics: **lost** when the position error stays above the scenario's threshold (1 m) for its duration (2 s unless the scenario says otherwise) or the tilt exceeds 90°; **failed** when the run stopped with an error or the controller's solver failed (its figures are those of the samples before, marked partial); otherwise **tracks** when the PRMSE and the largest position error after the initial transient are within the scenario's tracking bounds (`[tracking]`, listed with the scenarios below; by default PRMSE <= 30 cm and peak error <= 0.5 m after 5 s), and **degraded**, with the bound it broke, when they are not. The share of samples over the limits is added when there are any.\n"
     );
 
     // ---------------------------------------------------------------- scenarios
     let _ = writeln!(w, "## The scenarios and how they deviate from the thesis\n");
-    let _ = writeln!(w, "| scenario | what it is | deviations from MODEL.md §9 / the thesis |");
-    let _ = writeln!(w, "|---|---|---|");
+    let _ = writeln!(w, "| scenario | what it is | deviations from MODEL.md §9 / the thesis | tracking bounds |");
+    let _ = writeln!(w, "|---|---|---|---|");
     let mut seen: Vec<&str> = Vec::new();
     for case in done.iter().map(|d| &d.case) {
         if seen.contains(&case.scenario.as_str()) {
@@ -160,10 +217,11 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
         let s = Scenario::load(&case.scenario)?;
         let _ = writeln!(
             w,
-            "| `{}` | {} | {} |",
+            "| `{}` | {} | {} | {} |",
             s.name,
             s.description.replace('|', "\\|"),
-            s.deviations.iter().map(|d| format!("• {d}")).collect::<Vec<_>>().join("<br>").replace('|', "\\|")
+            s.deviations.iter().map(|d| format!("• {d}")).collect::<Vec<_>>().join("<br>").replace('|', "\\|"),
+            s.tracking.describe()
         );
     }
 
@@ -174,7 +232,7 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
     let _ = writeln!(w, "|---|---|---|---|---|---|---|---|");
     for (s, c) in [("ch3-nominal", "ibc"), ("ch3-nominal", "smc"), ("ch4-nominal", "dsmc"), ("ch4-wind", "dsmc"), ("ch4-mismatch", "dsmc")] {
         let (th, ours) = (find(done, s, c, "thesis-gains"), find(done, s, c, ""));
-        let pm = |v: &str| met(done, s, c, v).map(|m| (num(m.prmse_cm, 2), num(m.armse_deg, 2))).unwrap_or(("–".into(), "–".into()));
+        let pm = |v: &str| met(done, s, c, v).map(|m| (prmse_cell(m, 2), num(m.armse_deg, 2))).unwrap_or(("–".into(), "–".into()));
         let ((tp, ta), (op, oa)) = (pm("thesis-gains"), pm(""));
         let _ = writeln!(w, "| {s} | {} | {} | {tp} | {ta} | {} | {op} | {oa} |", c.to_uppercase(), verdict(th), verdict(ours));
     }
@@ -209,7 +267,7 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
                         ths[1],
                         ths[2],
                         ths[3],
-                        num(m.prmse_cm, 2),
+                        prmse_cell(m, 2),
                         num(m.armse_deg, 2),
                         d.map(|d| link(&d.case, "trajectory_3d.svg")).unwrap_or_default()
                     );
@@ -265,12 +323,14 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
                     verdict_of(m),
                     m.cse.as_deref().map(sci).unwrap_or_default(),
                     m.cee.as_deref().map(sci).unwrap_or_default(),
-                    num(m.prmse_cm, 4),
+                    prmse_cell(m, 4),
                     num(m.armse_deg, 4)
                 );
             }
         }
     }
+
+    fixed_point_note(w, done, campaign)?;
 
     // ---------------------------------------------------------------- chapter 4, like for like
     chapter_4(w, done);
@@ -315,7 +375,7 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
         let _ = writeln!(w, "\n## Monte-Carlo robustness over {} seeds\n", seeds.len());
         let _ = writeln!(
             w,
-            "`quadsim sweep` over seeds {}..{} per controller (the seed draws the Dryden gusts of ch4-wind and gamma of ch4-mismatch). ch4-wind with real motors and every controller in the rotor set (like for like); ch4-mismatch as the thesis ran it (ideal actuators: with rotor saturation every controller loses the bias window, see above). Median and 95th percentile over the seeds; the status counts every run. Every run's figures: `results/monte-carlo/<scenario>.csv`.\n",
+            "`quadsim sweep` over seeds {}..{} per controller (the seed draws the Dryden gusts of ch4-wind and gamma of ch4-mismatch). ch4-wind with real motors and every controller in the rotor set (like for like); ch4-mismatch as the thesis ran it (ideal actuators: with rotor saturation every controller loses the bias window, see above). Median and 95th percentile over the seeds; the status counts every run. Every run's figures: `results/report/monte-carlo/<scenario>.csv` after `quadsim report`.\n",
             seeds.first().copied().unwrap_or(0),
             seeds.last().copied().unwrap_or(0) + 1
         );
@@ -362,7 +422,7 @@ fn cell(m: Option<&Metrics>) -> String {
         Some(m) => format!(
             "{}<br>{} cm, {}°<br>over limits: {} box / {} rotor",
             verdict_of(m),
-            num(m.prmse_cm, 2),
+            prmse_cell(m, 2),
             num(m.armse_deg, 2),
             m.limit_violations.as_ref().map_or(0, |v| v.count),
             m.rotor_saturation.as_ref().map_or(0, |v| v.count)
@@ -431,10 +491,10 @@ fn mismatch(w: &mut String, done: &[Done], v: &vehicle::Vehicle) {
         w,
         "\n**A DSMC that survives the mismatch.** Our default DSMC gains (`docs/CONTROLLERS.md`) were placed for the nominal runs; DSMC has no integral action, and the mass rises by up to 52% in [10, 30) s, so the altitude surface needs a faster slope and reaching law. With `lambda_z = 10`, `sigma_z = 30`, `sigma_x = sigma_y = 4` (the rest default) and the command clipped to the wrench box (`input_set = 2`, ideal actuators as the thesis ran it) DSMC {} with PRMSE {} cm and ARMSE {}° (an independent reference reached 10.5 cm with a wrench-box clip); with the default gains and no clip it {} with PRMSE {} cm. The clip to the box makes the yaw give way (its 0.0507 N.m bound is the bias plus 1.4%), which is why the position loop tilts for the heading the vehicle has, not the desired one (docs/MODEL.md).\n",
         tuned.map(verdict_of).unwrap_or_default(),
-        num(tuned.and_then(|m| m.prmse_cm), 2),
+        tuned.map(|m| prmse_cell(m, 2)).unwrap_or_default(),
         num(tuned.and_then(|m| m.armse_deg), 2),
         ours.map(verdict_of).unwrap_or_default(),
-        num(ours.and_then(|m| m.prmse_cm), 2)
+        ours.map(|m| prmse_cell(m, 2)).unwrap_or_default()
     );
 }
 
@@ -464,6 +524,8 @@ fn qnmpc_section(w: &mut String, done: &[Done]) {
         ("ch4-qnmpc", "", "ch4-qnmpc (mass/inertia varying)"),
         ("ch4-qnmpc-nominal", "", "ch4-qnmpc-nominal"),
         ("ch4-qnmpc-nominal", "no-obstacles", "nominal, no obstacles"),
+        ("ch4-qnmpc", "no-backoff", "ch4-qnmpc, no back-off (the thesis' rows)"),
+        ("ch4-qnmpc-nominal", "no-backoff", "nominal, no back-off"),
     ] {
         let d = find(done, s, "qnmpc", v);
         match d.and_then(|d| d.result.as_ref().ok().map(|f| (d, f))) {
@@ -488,7 +550,7 @@ fn qnmpc_section(w: &mut String, done: &[Done]) {
                     w,
                     "| {label} | {} | {} | {} | {:.2} / {:.2} | {clearance} | {speeds} | {} | {:.3} / {:.3} | {plots} |",
                     verdict_of(m),
-                    num(m.prmse_cm, 3),
+                    prmse_cell(m, 3),
                     num(m.armse_deg, 3),
                     x.rms_after_5 * 1e3,
                     x.worst_after_5 * 1e3,
@@ -641,6 +703,7 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
         sat_verdicts.join("; "),
         if wind_lost { "DSMC loses the square as the thesis says" } else { "DSMC keeps the square: not confirmed under wind" }
     );
+    wind_claim(w, done);
     // 4. PSMC against DSMC, like for like
     let pair = |s: &str, var: &str| {
         format!(
@@ -654,7 +717,7 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
     let psmc_ok_rotor = ["ch4-nominal", "ch4-wind"].iter().all(|s| ok(s, "psmc", "rotor-set"));
     let _ = writeln!(
         w,
-        "- **\"PSMC tracks like DSMC while staying inside the limits.\"** Compared like for like, both on real motors with their commands in the rotor set: {}; {}; {}. As the thesis ran it (ideal actuators, PSMC within the box, DSMC without limits): {}. {}. Earlier versions of this document compared PSMC with box limits on ideal actuators against DSMC clipped by real rotors, which is not a comparison of the controllers.",
+        "- **\"PSMC tracks like DSMC while staying inside the limits.\"** Compared like for like, both on real motors with their commands in the rotor set: {}; {}; {}. As the thesis ran it (ideal actuators, PSMC within the box, DSMC without limits): {}. {}.",
         pair("ch4-nominal", "rotor-set"),
         pair("ch4-wind", "rotor-set"),
         pair("ch4-mismatch", "rotor-set"),
@@ -665,9 +728,18 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
     let clear = |s: &str| fig(done, s, "qnmpc", "").and_then(|f| f.extra.min_clearance);
     let (c1, c2) = (clear("ch4-qnmpc"), clear("ch4-qnmpc-nominal"));
     let kept = c1.is_some_and(|c| c >= 0.05) && c2.is_some_and(|c| c >= 0.05) && ok("ch4-qnmpc", "qnmpc", "") && ok("ch4-qnmpc-nominal", "qnmpc", "");
+    let bare = |s: &str| fig(done, s, "qnmpc", "no-backoff").and_then(|f| f.extra.min_clearance.map(|c| (c, f.extra.below_eps)));
+    let thesis_rows = match (bare("ch4-qnmpc"), bare("ch4-qnmpc-nominal")) {
+        (Some((a, na)), Some((b, nb))) => format!(
+            "Without it (`ctrl.backoff = 0`, the thesis' formulation of the obstacle rows) the smallest clearance is {a:.5} m with {na} samples below eps ({b:.5} m and {nb} samples on the nominal plant): the thesis' formulation {} by {:.1} mm, and the back-off is ours.",
+            if a.min(b) < 0.05 { "misses eps" } else { "keeps eps, with a margin" },
+            1e3 * (0.05 - a.min(b)).abs()
+        ),
+        _ => "The runs without the back-off did not run.".into(),
+    };
     let _ = writeln!(
         w,
-        "- **\"The quaternion NMPC avoids all obstacles with the required clearance\" (eps = 5 cm).** {}: smallest clearance {} m with the time-varying mass and inertia, {} m with the nominal plant (the controller aims at eps plus a 3 mm back-off), rotor commands within the 600 rad/s set.",
+        "- **\"The quaternion NMPC avoids all obstacles with the required clearance\" (eps = 5 cm).** {} with our formulation: smallest clearance {} m with the time-varying mass and inertia, {} m with the nominal plant (the controller aims at eps plus a 3 mm back-off), rotor commands within the 600 rad/s set. {thesis_rows}",
         if kept { "Confirmed" } else { "**Not confirmed**" },
         num(c1, 4),
         num(c2, 4)
