@@ -169,25 +169,6 @@ pub const FUNCTION_NAMES: [&str; 34] = [
     "fmi2GetStringStatus",
 ];
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn statuses_order_by_severity_and_unknown_values_are_named() {
-        assert!(fmi2Status::fmi2OK < fmi2Status::fmi2Warning);
-        assert_eq!(fmi2Status::fmi2Warning.max(fmi2Status::fmi2Error), fmi2Status::fmi2Error);
-        assert!(fmi2Status::fmi2Pending.is_known());
-        assert!(!fmi2Status(42).is_known());
-        assert!(fmi2Status(42).name().contains("42"));
-        assert_eq!(std::mem::size_of::<fmi2Status>(), std::mem::size_of::<c_int>());
-        let mut names = FUNCTION_NAMES.to_vec();
-        names.sort_unstable();
-        names.dedup();
-        assert_eq!(names.len(), 34);
-    }
-}
-
 /// A communication time as people read it in a message: rounded to the nanosecond, trailing
 /// zeros dropped (`40.3`, not the `40.300000000000004` a master that adds its steps passes).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -206,12 +187,26 @@ impl std::fmt::Display for Time {
 
 #[cfg(test)]
 mod tests {
-    use super::Time;
+    use super::*;
+
+    #[test]
+    fn statuses_order_by_severity_and_unknown_values_are_named() {
+        assert!(fmi2Status::fmi2OK < fmi2Status::fmi2Warning);
+        assert_eq!(fmi2Status::fmi2Warning.max(fmi2Status::fmi2Error), fmi2Status::fmi2Error);
+        assert!(fmi2Status::fmi2Pending.is_known());
+        assert!(!fmi2Status(42).is_known());
+        assert!(fmi2Status(42).name().contains("42"));
+        assert_eq!(std::mem::size_of::<fmi2Status>(), std::mem::size_of::<c_int>());
+        let mut names = FUNCTION_NAMES.to_vec();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), 34);
+    }
 
     #[test]
     fn times_print_to_the_nanosecond_without_trailing_zeros() {
         assert_eq!(Time(40.300000000000004).to_string(), "40.3");
-        assert_eq!(Time(0.0099999999999999985).to_string(), "0.01");
+        assert_eq!(Time(0.01 - 1.7e-18).to_string(), "0.01");
         assert_eq!(Time(2.0).to_string(), "2");
         assert_eq!(Time(1e-13).to_string(), "0");
         assert_eq!(Time(-1.5e-10).to_string(), "0");
