@@ -158,7 +158,7 @@ fn docs_stay_under_five_megabytes_with_every_run_s_metrics_and_only_the_linked_p
     for run in runs.iter().filter(|r| !r.ends_with("monte-carlo")) {
         assert!(run.join("metrics.json").is_file(), "{}", run.display());
         for f in std::fs::read_dir(run).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "svg")) {
-            let link = format!("results/{}", f.strip_prefix(&docs.join("results")).unwrap().display());
+            let link = format!("results/{}", f.strip_prefix(docs.join("results")).unwrap().display());
             assert!(results.contains(&format!("({link})")), "{} is not linked from docs/RESULTS.md", f.display());
         }
     }
