@@ -8,7 +8,7 @@ use cosim::sim::{run, Plan, RunOptions};
 use integration_tests::faulty_fmu;
 
 fn scenario(mode: i32, extra: &str) -> Result<Scenario, String> {
-    let text = format!("name = 'third-party'\nstop = 1.0\n{extra}\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nparameters = {{ mode = {mode}, t_fail = 0.3 }}\n");
+    let text = format!("name = 'third-party'\nstop = 1.0\n{extra}\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nisolate = false\nparameters = {{ mode = {mode}, t_fail = 0.3 }}\n");
     Scenario::parse(&text, "generic", Path::new("."), &[])
 }
 

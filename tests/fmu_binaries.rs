@@ -57,6 +57,18 @@ fn wrong_guid_gives_null_and_a_logged_message() {
 }
 
 #[test]
+fn an_instance_name_that_is_not_utf8_gets_its_own_message() {
+    let fmu = plant();
+    let inst = fmu.instantiate_bytes(b"plant\xff\xfe", &fmu.guid);
+    assert!(inst.c.is_null());
+    let msgs = inst.messages();
+    assert!(msgs.iter().any(|m| m.contains("instanceName") && m.contains("is not UTF-8 text")), "{msgs:?}");
+    assert!(!msgs.iter().any(|m| m.contains("is empty")), "{msgs:?}");
+    let empty = fmu.instantiate("", &fmu.guid);
+    assert!(empty.c.is_null() && empty.messages().iter().any(|m| m.contains("instanceName is empty")));
+}
+
+#[test]
 fn out_of_order_calls_are_errors_and_the_process_lives() {
     let fmu = plant();
     let i = fmu.instantiate("p", &fmu.guid);

@@ -16,7 +16,9 @@ fn scenario(text: &str) -> Scenario {
 }
 
 fn faulty(mode: i32, stop: f64) -> Scenario {
-    scenario(&format!("name = 'faulty'\nstop = {stop}\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nparameters = {{ mode = {mode}, t_fail = 0.3 }}\n"))
+    scenario(&format!(
+        "name = 'faulty'\nstop = {stop}\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nisolate = false\nparameters = {{ mode = {mode}, t_fail = 0.3 }}\n"
+    ))
 }
 
 fn opts(dir: &Path, out: Option<PathBuf>) -> RunOptions {
@@ -204,7 +206,7 @@ fn memory_does_not_grow_with_the_run_length() {
         let scn = dir.path().join(format!("long{stop}.toml"));
         std::fs::write(
             &scn,
-            format!("name = 'long'\nstop = {stop}\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nparameters = {{ mode = 8 }}\n[metrics]\ninputs = ['f.y']\n"),
+            format!("name = 'long'\nstop = {stop}\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nisolate = false\nparameters = {{ mode = 8 }}\n[metrics]\ninputs = ['f.y']\n"),
         )
         .unwrap();
         let exe: PathBuf = lib_dir().join("quadsim");
@@ -266,4 +268,67 @@ fn usage_errors_and_misspellings_get_help() {
     let o = std::process::Command::new(&exe).args(["run", "ch4-wind", "--controller", "psmx", "--quiet"]).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("did you mean 'psmc'"), "{err}");
+}
+
+#[test]
+fn a_scenario_name_never_decides_a_path_outside_the_results_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmus = packed_fmus();
+    for bad in ["../x", "/abs", "a/b", "a\\\\b", ".hidden", "..", "tab\\there", ""] {
+        let text = format!("name = \"{bad}\"\nstop = 1.0\n[[fmu]]\nname = 'm'\npath = 'motors.fmu'\n");
+        let e = Scenario::parse(&text, "t.toml", dir.path()).map(|_| ()).unwrap_err();
+        assert!(e.contains("t.toml") && e.contains("the scenario's name") && e.contains("plain folder name"), "{bad:?}: {e}");
+    }
+    // from the command line, without --out: refused, nothing written next to the working folder
+    let work = dir.path().join("work");
+    std::fs::create_dir(&work).unwrap();
+    std::fs::write(work.join("t.toml"), "name = '../escaped'\nstop = 1.0\n[[fmu]]\nname = 'm'\npath = 'motors.fmu'\n").unwrap();
+    let quadsim = lib_dir().join("quadsim");
+    let o =
+        std::process::Command::new(&quadsim).args(["run", "t.toml", "--no-plots", "--fmu-dir", fmus.to_str().unwrap()]).current_dir(&work).output().unwrap();
+    assert_eq!(o.status.code(), Some(1), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("the scenario's name \"../escaped\""));
+    assert!(!dir.path().join("escaped").exists() && !work.join("results").exists());
+    // an SSP archive whose SSD root, system and our annotation name a path
+    let ssp = dir.path().join("d.ssp");
+    let o = std::process::Command::new(&quadsim)
+        .args(["export-ssp", "default", "--stop", "1", "--quiet", "--fmu-dir", fmus.to_str().unwrap(), "--out", ssp.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    type Edit = [(&'static str, &'static str); 2];
+    let cases: [(&str, Edit); 2] = [
+        ("the SSD's names (no name in the annotation)", [("name=\"default\"", "name=\"../evil\""), ("name = &quot;default&quot;", "")]),
+        ("the annotation's name", [("name = &quot;default&quot;", "name = &quot;/tmp/evil&quot;"), ("", "")]),
+    ];
+    for (label, edits) in cases {
+        let edit = |text: String| edits.iter().filter(|(f, _)| !f.is_empty()).fold(text, |t, (f, to)| t.replace(f, to));
+        let evil = dir.path().join("evil.ssp");
+        rewrite_fmu(
+            &ssp,
+            &evil,
+            |n, b| Some((n.to_string(), if n == "SystemStructure.ssd" { edit(String::from_utf8(b).unwrap()).into_bytes() } else { b })),
+            &[],
+        );
+        let o = std::process::Command::new(&quadsim).args(["run", evil.to_str().unwrap(), "--no-plots", "--quiet"]).current_dir(&work).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{label}: {err}");
+        assert!(err.contains("evil.ssp") && err.contains("the scenario's name"), "{label}: {err}");
+        assert!(!dir.path().join("evil").exists() && !Path::new("/tmp/evil").exists() && !work.join("results").exists(), "{label}");
+    }
+}
+
+#[test]
+fn a_variable_recorded_twice_is_one_column() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmus = packed_fmus();
+    let text =
+        format!("name = 'r'\nstop = 0.1\nrecord = ['m.omega[1]', 'm.omega[1]', 'm.*']\n[[fmu]]\nname = 'm'\npath = '{}'\n", fmus.join("motors.fmu").display());
+    let out = dir.path().join("out");
+    run(&scenario(&text), &RunOptions { out: Some(out.clone()), ..Default::default() }).unwrap();
+    let (names, _) = read_csv(&out.join("results.csv")).unwrap();
+    assert_eq!(names.iter().filter(|n| *n == "m.omega[1]").count(), 1, "{names:?}");
+    assert_eq!(names[0], "m.omega[1]", "the first mention decides the order: {names:?}");
+    let unique: std::collections::HashSet<&String> = names.iter().collect();
+    assert_eq!(unique.len(), names.len(), "{names:?}");
 }

@@ -81,12 +81,17 @@ impl Fmu {
     }
 
     pub fn instantiate(&self, name: &str, guid: &str) -> Instance<'_> {
+        self.instantiate_bytes(name.as_bytes(), guid)
+    }
+
+    /// [`Fmu::instantiate`] with an instance name of any bytes (not UTF-8 included).
+    pub fn instantiate_bytes(&self, name: &[u8], guid: &str) -> Instance<'_> {
         let log: Box<LogBook> = Box::default();
         let callbacks = callbacks(record, &*log as *const LogBook as *mut c_void);
         let f: Symbol<
             unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component,
         > = self.sym("fmi2Instantiate");
-        let n = CString::new(name).unwrap();
+        let n = CString::new(name.to_vec()).unwrap();
         let g = CString::new(guid).unwrap();
         let res = CString::new("file:///tmp/resources").unwrap();
         let c = unsafe { f(n.as_ptr(), FMI2_COSIMULATION, g.as_ptr(), res.as_ptr(), &*callbacks, 0, 0) };
@@ -245,6 +250,12 @@ pub fn rewrite_fmu(src: &std::path::Path, dst: &std::path::Path, mut edit: impl 
         w.write_all(b).unwrap();
     }
     w.finish().unwrap();
+}
+
+/// Isolated FMUs hosted by the built `quadsim` executable (`quadsim fmu-host`), as the CLI does.
+pub fn hosting() -> cosim::import::remote::Hosting {
+    let host = cosim::import::remote::Host { program: lib_dir().join("quadsim"), args: vec![cosim::import::remote::SUBCOMMAND.into()] };
+    cosim::import::remote::Hosting { host: Some(host), ..Default::default() }
 }
 
 /// The hand-written C FMU `tests/fixtures/faulty.c`, compiled with the system C compiler and

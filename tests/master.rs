@@ -265,7 +265,9 @@ fn an_fmu_error_mid_run_stops_with_the_time_and_keeps_the_rows() {
 }
 
 fn faulty_scenario(mode: i32) -> Scenario {
-    scenario(&format!("name = 'faulty'\nstop = 1.0\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nparameters = {{ mode = {mode}, t_fail = 0.3 }}\n"))
+    scenario(&format!(
+        "name = 'faulty'\nstop = 1.0\n[[fmu]]\nname = 'f'\npath = 'faulty.fmu'\nisolate = false\nparameters = {{ mode = {mode}, t_fail = 0.3 }}\n"
+    ))
 }
 
 #[test]
@@ -292,7 +294,11 @@ fn nan_outputs_and_fatal_statuses_of_a_foreign_fmu() {
         assert!(e.contains(p), "'{p}' missing in: {e}");
     }
     // our structural validator runs on a foreign FMU too
-    assert!(quadsim::inspect::structural_problems(&fmu).is_empty(), "{:?}", quadsim::inspect::structural_problems(&fmu));
+    assert!(
+        quadsim::inspect::structural_problems(&fmu, &integration_tests::hosting()).is_empty(),
+        "{:?}",
+        quadsim::inspect::structural_problems(&fmu, &integration_tests::hosting())
+    );
 }
 
 #[test]
@@ -446,7 +452,7 @@ fn sweep_runs_seeds_and_controllers_in_parallel_threads() {
 fn our_fmus_pass_our_validator() {
     for e in bundle::catalog::all() {
         let path = packed_fmus().join(format!("{}.fmu", e.identifier));
-        let problems = quadsim::inspect::structural_problems(&path);
+        let problems = quadsim::inspect::structural_problems(&path, &integration_tests::hosting());
         assert!(problems.is_empty(), "{}: {problems:?}", e.identifier);
         let f = quadsim::import::FmuFile::open(&path).unwrap();
         let text = quadsim::inspect::info_text(&f.info);
@@ -468,7 +474,7 @@ fn our_fmus_pass_our_validator() {
         },
         &[],
     );
-    let problems = quadsim::inspect::structural_problems(&bad);
+    let problems = quadsim::inspect::structural_problems(&bad, &integration_tests::hosting());
     assert!(problems.iter().any(|p| p.contains("unit 'rad/s'")), "{problems:?}");
 }
 
@@ -667,12 +673,14 @@ fn both_qp_solvers_fly_every_predictive_run_of_the_report_alike() {
     // 5.6% in PRMSE, ch4-mismatch NMPC by 10% in ARMSE while its rotors saturate under the
     // bias): a property of the tolerance, not of either solver (at 1e-9 the largest
     // difference is 0.48%).
+    // (the no-back-off variants of the quaternion NMPC differ from their base runs by one
+    // parameter of the obstacle rows and are left out)
     let cases: Vec<_> = quadsim::report::campaign::Campaign::load()
         .unwrap()
         .cases()
         .unwrap()
         .into_iter()
-        .filter(|c| ["nmpc", "psmc", "qnmpc"].contains(&c.controller.as_str()))
+        .filter(|c| ["nmpc", "psmc", "qnmpc"].contains(&c.controller.as_str()) && c.variant != "no-backoff")
         .collect();
     assert!(cases.len() >= 39, "{} predictive runs in the campaign", cases.len());
     let run = |case: &quadsim::report::campaign::Case, solver: i64| {
@@ -683,14 +691,28 @@ fn both_qp_solvers_fly_every_predictive_run_of_the_report_alike() {
         o.set.push(("ctrl.qp_tol".into(), quadsim::scenario::Value::Float(1e-9)));
         execute(&scn, &o, &[]).unwrap_or_else(|e| panic!("{}: {e}", case.dir_name())).metrics
     };
-    let (a, b) = cases.split_at(cases.len() / 2);
-    let mut results = Vec::new();
+    // every (run, solver) is a task for two workers, the costliest first (Clarabel's, the
+    // longest runs, the quaternion NMPC's larger QPs), so that neither waits for the other
+    let cost = |c: &quadsim::report::campaign::Case, solver: i64| {
+        let s = Scenario::load(&c.scenario).unwrap();
+        (s.stop - s.start) * if c.controller == "qnmpc" { 3.0 } else { 1.0 } * if solver == 1 { 20.0 } else { 1.0 }
+    };
+    let mut tasks: Vec<(usize, i64)> = (0..cases.len()).flat_map(|i| [(i, 0), (i, 1)]).collect();
+    tasks.sort_by(|x, y| cost(&cases[y.0], y.1).total_cmp(&cost(&cases[x.0], x.1)));
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let done = std::sync::Mutex::new(std::collections::HashMap::new());
     std::thread::scope(|s| {
-        let h: Vec<_> = [a, b].map(|half| s.spawn(move || half.iter().map(|c| (c.clone(), run(c, 0), run(c, 1))).collect::<Vec<_>>())).into_iter().collect();
-        for h in h {
-            results.extend(h.join().unwrap());
+        for _ in 0..2 {
+            s.spawn(|| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&(i, solver)) = tasks.get(k) else { break };
+                let m = run(&cases[i], solver);
+                done.lock().unwrap().insert((i, solver), m);
+            });
         }
     });
+    let mut done = done.into_inner().unwrap();
+    let results: Vec<_> = (0..cases.len()).map(|i| (cases[i].clone(), done.remove(&(i, 0)).unwrap(), done.remove(&(i, 1)).unwrap())).collect();
     let mut worst = (0.0f64, String::new());
     for (case, ours, clarabel) in results {
         let name = case.dir_name();

@@ -13,6 +13,19 @@ fn quadsim() -> PathBuf {
     lib_dir().join("quadsim")
 }
 
+/// `quadsim run ARGS --no-plots` with the packed FMUs into `out`; it must succeed.
+fn run_into(out: &Path, args: &[&str]) -> std::process::Output {
+    let fmus = packed_fmus();
+    let o = Command::new(quadsim())
+        .arg("run")
+        .args(args)
+        .args(["--no-plots", "--fmu-dir", fmus.to_str().unwrap(), "--out", out.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    o
+}
+
 fn metrics(dir: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(dir.join("metrics.json")).unwrap()).unwrap()
 }
@@ -384,24 +397,9 @@ fn bad_input_gets_the_documented_exit_code_and_a_message_naming_what_to_change()
 fn a_run_far_off_its_reference_is_degraded_and_never_said_to_track() {
     // ch3-robust-spiral: SMC is not lost but ends a metre off (PRMSE 1 m, a 4.5 m peak); IBC
     // stays within the default bounds (PRMSE <= 30 cm, <= 0.5 m after 5 s)
-    let fmus = packed_fmus();
     for (controller, verdict) in [("smc", "degraded"), ("ibc", "tracks")] {
         let dir = tempfile::tempdir().unwrap();
-        let o = Command::new(quadsim())
-            .args([
-                "run",
-                "ch3-robust-spiral",
-                "--controller",
-                controller,
-                "--no-plots",
-                "--fmu-dir",
-                fmus.to_str().unwrap(),
-                "--out",
-                dir.path().to_str().unwrap(),
-            ])
-            .output()
-            .unwrap();
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let o = run_into(dir.path(), &["ch3-robust-spiral", "--controller", controller]);
         let first = String::from_utf8_lossy(&o.stdout).lines().next().unwrap_or("").to_string();
         let m = metrics(dir.path());
         assert_eq!((m["status"].as_str(), m["verdict"].as_str()), (Some("ok"), Some(verdict)), "{controller}: {first}");
@@ -436,24 +434,7 @@ fn the_step_time_table_counts_every_fmi_call_so_a_predictive_solve_shows_under_i
     // PSMC solves when its outputs are read (fmi2GetReal of the communication point), not in
     // fmi2DoStep: the time of all its calls holds the solve, fmi2DoStep alone does not
     let dir = tempfile::tempdir().unwrap();
-    let fmus = packed_fmus();
-    let o = Command::new(quadsim())
-        .args([
-            "run",
-            "default",
-            "--controller",
-            "psmc",
-            "--stop",
-            "2",
-            "--no-plots",
-            "--fmu-dir",
-            fmus.to_str().unwrap(),
-            "--out",
-            dir.path().to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run_into(dir.path(), &["default", "--controller", "psmc", "--stop", "2"]);
     let m = metrics(dir.path());
     let of = |table: &str, inst: &str| m[table].as_array().unwrap().iter().find(|t| t["instance"] == inst).unwrap()["median_us"].as_f64().unwrap();
     let (calls, do_step) = (of("call_time", "ctrl"), of("step_time", "ctrl"));

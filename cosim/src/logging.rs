@@ -46,7 +46,21 @@ pub struct LogBook {
     suppressed: u64,
     /// Messages received in all (printed or not).
     pub received: u64,
+    /// In an FMU host process: the messages are kept here for the master instead of printed.
+    forward: Option<Vec<Message>>,
 }
+
+/// One logged message as the FMU passed it, for a book in another process.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Message {
+    pub status: i32,
+    pub category: Option<String>,
+    pub text: String,
+    pub full_length: usize,
+}
+
+/// Messages a forwarding book keeps between two takes (the rest are counted, not kept).
+pub const FORWARD_MAX: usize = 256;
 
 fn level(status: fmi2Status) -> Option<&'static str> {
     match status {
@@ -60,12 +74,43 @@ fn level(status: fmi2Status) -> Option<&'static str> {
 
 impl LogBook {
     pub fn new(instance: &str) -> LogBook {
-        LogBook { instance: instance.to_string(), quiet: quiet(), last_error: None, tokens: BURST, refilled: Instant::now(), suppressed: 0, received: 0 }
+        LogBook {
+            instance: instance.to_string(),
+            quiet: quiet(),
+            last_error: None,
+            tokens: BURST,
+            refilled: Instant::now(),
+            suppressed: 0,
+            received: 0,
+            forward: None,
+        }
+    }
+
+    /// A book that keeps the messages for [`LogBook::take_forwarded`] (an FMU host's).
+    pub fn forwarding(instance: &str) -> LogBook {
+        let mut book = LogBook::new(instance);
+        book.forward = Some(Vec::new());
+        book
+    }
+
+    /// The messages kept since the last take, and how many were received beyond
+    /// [`FORWARD_MAX`].
+    pub fn take_forwarded(&mut self) -> (Vec<Message>, u64) {
+        let kept = self.forward.as_mut().map(std::mem::take).unwrap_or_default();
+        (kept, std::mem::take(&mut self.suppressed))
     }
 
     /// One message from the FMU. `full_length` is the formatted length before truncation.
-    pub fn record(&mut self, _name: Option<&str>, status: fmi2Status, _category: Option<&str>, message: &str, full_length: usize) {
+    pub fn record(&mut self, _name: Option<&str>, status: fmi2Status, category: Option<&str>, message: &str, full_length: usize) {
         self.received += 1;
+        if let Some(kept) = &mut self.forward {
+            if kept.len() < FORWARD_MAX {
+                kept.push(Message { status: status.0, category: category.map(String::from), text: message.to_string(), full_length });
+            } else {
+                self.suppressed += 1;
+            }
+            return;
+        }
         let mut msg = message.trim_end().to_string();
         if full_length >= MAX_MESSAGE {
             msg.push_str(&format!(" [message truncated: {full_length} bytes]"));
@@ -105,7 +150,7 @@ impl LogBook {
 
 impl Drop for LogBook {
     fn drop(&mut self) {
-        if self.suppressed > 0 {
+        if self.suppressed > 0 && self.forward.is_none() {
             let _ = writeln!(std::io::stderr(), "[{}] ({} more messages were not printed: rate limit)", self.instance, self.suppressed);
         }
     }

@@ -125,6 +125,10 @@ pub struct FmuSpec {
     /// instance keeps when another FMU is swapped in.
     #[serde(default)]
     pub parameters_if_present: BTreeMap<String, Value>,
+    /// Run the instance in a process of its own (`true`) or in the master's (`false`); unset:
+    /// FMUs this workspace did not build are isolated.
+    #[serde(default)]
+    pub isolate: Option<bool>,
 }
 
 /// The variables of a connection between two instances.
@@ -207,6 +211,10 @@ pub struct Scenario {
     pub seed: u64,
     #[serde(default)]
     pub order: Order,
+    /// Longest an FMI call to an isolated FMU may take before its process is stopped (s;
+    /// default 30).
+    #[serde(default)]
+    pub call_timeout: Option<f64>,
     /// Folder of the FMUs (relative to the scenario file).
     #[serde(default)]
     pub fmu_dir: Option<PathBuf>,
@@ -248,8 +256,47 @@ fn default_step() -> f64 {
 }
 
 /// The generic top-level keys (for "did you mean" on an unknown one).
-pub const KEYS: &[&str] =
-    &["name", "description", "extends", "start", "stop", "step", "seed", "order", "fmu_dir", "parameters", "fmu", "connection", "input", "record"];
+pub const KEYS: &[&str] = &[
+    "name",
+    "description",
+    "extends",
+    "start",
+    "stop",
+    "step",
+    "seed",
+    "order",
+    "call_timeout",
+    "fmu_dir",
+    "parameters",
+    "fmu",
+    "connection",
+    "input",
+    "record",
+];
+
+/// A scenario's name names its results folder (`results/<name>-<controller>`): it must be one
+/// plain folder name, so that no name writes outside the results folder.
+pub fn check_name(name: &str) -> Result<(), String> {
+    let bad = if name.is_empty() {
+        Some("is empty")
+    } else if name.contains(['/', '\\']) {
+        Some("contains a path separator")
+    } else if name.starts_with('.') {
+        Some("starts with a dot (`.` and `..` are not folders of their own)")
+    } else if name.chars().any(char::is_control) {
+        Some("contains a control character")
+    } else if name.len() > 200 {
+        Some("is longer than 200 bytes")
+    } else {
+        None
+    };
+    match bad {
+        Some(why) => {
+            Err(format!("the scenario's name {name:?} {why}: it names the results folder, so it must be a plain folder name (choose the folder with --out)"))
+        }
+        None => Ok(()),
+    }
+}
 
 /// Characters an instance name may not contain: the `.` of `instance.variable`, and what would
 /// break a CSV header or a one-line message.
@@ -419,6 +466,10 @@ impl Scenario {
     }
 
     fn check(&self) -> Result<(), String> {
+        check_name(&self.name)?;
+        if let Some(t) = self.call_timeout {
+            crate::import::remote::timeout(t).map_err(|e| format!("call_timeout = {e}"))?;
+        }
         if !(self.step.is_finite() && self.step > 0.0) {
             return Err(format!("step = {} must be positive", self.step));
         }

@@ -54,6 +54,8 @@ pub struct RunOptions {
     pub profile_calls: bool,
     /// Overrides the scenario's stop time (s).
     pub stop: Option<f64>,
+    /// Which FMUs run in a process of their own, started how, watched how long per call.
+    pub hosting: crate::import::remote::Hosting,
 }
 
 /// A variable the caller wants each row of; `required = false` gives NaN when it is missing.
@@ -117,6 +119,8 @@ pub struct Outcome {
     pub warnings: Vec<String>,
     /// With `profile_calls`: wall time spent inside FMU calls during the step loop (s).
     pub fmu_call_seconds: Option<f64>,
+    /// Values got or set per communication point (every connection, input and recorded output).
+    pub exchanged: u64,
     /// An FMU ended the simulation before the stop time.
     pub terminated: Option<Terminated>,
     /// The run stopped here: file, instance, call, time, and the rows kept.
@@ -428,7 +432,10 @@ impl Plan {
             .iter()
             .map(|p| {
                 let shown = scn.shown_path(p);
-                let mut f = FmuFile::open(p).map_err(|e| e.shown_as(p, &shown))?;
+                // an instance's own choice; two instances of one file that disagree isolate it
+                let choices = scn.fmu.iter().zip(&paths).filter(|(_, q)| *q == p).filter_map(|(spec, _)| spec.isolate);
+                let choice = choices.fold(None, |a: Option<bool>, c| Some(a.unwrap_or(false) || c));
+                let mut f = FmuFile::open_hosted(p, |info| opts.hosting.hosted(choice, info, scn.call_timeout)).map_err(|e| e.shown_as(p, &shown))?;
                 f.shown = shown;
                 Ok(f)
             })
@@ -661,6 +668,9 @@ impl Plan {
                 Err(e) => return Err(format!("metrics: {e}").into()),
             }
         }
+        // a variable named twice (`plant.x` and `plant.*`) is one column, where it first appears
+        let mut seen = std::collections::HashSet::new();
+        record.retain(|id| seen.insert(*id));
         let columns: Vec<Column> = record
             .iter()
             .map(|&id| {
@@ -729,6 +739,11 @@ impl Plan {
     }
 
     /// Communication steps from start to stop.
+    /// Does the instance run in a process of its own?
+    pub fn isolated(&self, instance: &str) -> bool {
+        self.instances.iter().find(|i| i.name == instance).is_some_and(|i| self.files[i.file].isolated())
+    }
+
     pub fn steps(&self) -> u64 {
         self.steps
     }
@@ -776,18 +791,10 @@ impl Plan {
         })
     }
 
-    /// Run the plan; `observe(t, watched)` sees every recorded row. `Err` only when the run could
-    /// not start (instantiation, parameters, initialisation, the output folder); a failure during
-    /// the step loop is [`Outcome::error`].
-    pub fn run(&self, opts: &RunOptions, observe: &mut dyn FnMut(f64, &[f64])) -> Result<Outcome, Error> {
-        let wall = Instant::now();
-        let grid = Grid::new(self.start, self.step);
+    /// Instantiate every instance, set the parameters and initialise (the settled exchange).
+    fn start_instances(&self, bus: &mut Bus) -> Result<Vec<Slave<'_>>, Error> {
         let info = |v: VarId| &self.files[self.instances[v.0].file].info.variables[v.1];
         let name_of = |v: VarId| format!("{}.{}", self.instances[v.0].name, info(v).name);
-        let mut bus = Bus { values: vec![0.0; self.bus_len] };
-        let mut watched = vec![f64::NAN; self.watched.len()];
-
-        // --- instantiate and initialise
         let mut slaves: Vec<Slave<'_>> = Vec::with_capacity(self.instances.len());
         for inst in &self.instances {
             slaves.push(self.files[inst.file].instantiate(&inst.name)?);
@@ -805,12 +812,46 @@ impl Plan {
         for s in slaves.iter_mut() {
             s.enter_initialization(self.start, Some(self.stop))?;
         }
-        self.settle_initial_values(&mut slaves, &mut bus)?;
+        self.settle_initial_values(&mut slaves, bus)?;
         for s in slaves.iter_mut() {
             s.exit_initialization(self.start)?;
         }
+        Ok(slaves)
+    }
 
-        // --- results
+    /// An outcome of no steps for a run that failed before its first row.
+    fn failed_start(&self, error: Error, csv: Option<&CsvWriter>, wall: Instant) -> Outcome {
+        let error = match csv {
+            Some(w) => Error::Kept { error: Box::new(error), rows: 0, results: w.path().to_path_buf() },
+            None => error,
+        };
+        Outcome {
+            scenario: self.scenario.clone(),
+            steps: 0,
+            rows: 0,
+            loop_seconds: 0.0,
+            wall_seconds: wall.elapsed().as_secs_f64(),
+            sim_seconds: 0.0,
+            step_times: Vec::new(),
+            columns: self.columns.iter().map(|c| c.name.clone()).collect(),
+            warnings: self.notes.clone(),
+            fmu_call_seconds: None,
+            exchanged: 0,
+            terminated: None,
+            error: Some(error),
+        }
+    }
+
+    /// Run the plan; `observe(t, watched)` sees every recorded row. `Err` only when the output
+    /// folder cannot be written; a failure of an FMU (at instantiation, initialisation or in
+    /// the step loop) is [`Outcome::error`], with the rows before it kept.
+    pub fn run(&self, opts: &RunOptions, observe: &mut dyn FnMut(f64, &[f64])) -> Result<Outcome, Error> {
+        let wall = Instant::now();
+        let grid = Grid::new(self.start, self.step);
+        let mut bus = Bus { values: vec![0.0; self.bus_len] };
+        let mut watched = vec![f64::NAN; self.watched.len()];
+
+        // --- results (the file exists, with its header, whatever happens next)
         let mut csv = match &opts.out {
             Some(dir) => {
                 std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
@@ -818,6 +859,18 @@ impl Plan {
             }
             None => None,
         };
+
+        // --- instantiate and initialise
+        let mut slaves = match self.start_instances(&mut bus) {
+            Ok(s) => s,
+            Err(e) => {
+                if let Some(w) = csv.as_mut() {
+                    w.flush()?;
+                }
+                return Ok(self.failed_start(e, csv.as_ref(), wall));
+            }
+        };
+
         let mut step_times: Vec<StepTimes> =
             self.instances.iter().map(|f| StepTimes { instance: f.name.clone(), seconds: Histogram::default(), calls: Histogram::default() }).collect();
         let mut spent = vec![0.0f64; self.instances.len()];
@@ -854,9 +907,14 @@ impl Plan {
             if n == self.steps || terminated.is_some() {
                 break;
             }
+            // isolated instances step in parallel: every step is begun, then each is finished
+            // (for an isolated one its time is the wait for its answer)
+            for s in slaves.iter_mut() {
+                s.start_step(t, h);
+            }
             for (k, s) in slaves.iter_mut().enumerate() {
                 let t0 = Instant::now();
-                let r = s.do_step(t, h);
+                let r = s.finish_step();
                 let dt = t0.elapsed().as_secs_f64();
                 step_times[k].seconds.add(dt);
                 step_times[k].calls.add(spent[k] + dt);
@@ -909,6 +967,7 @@ impl Plan {
             columns: self.columns.iter().map(|c| c.name.clone()).collect(),
             warnings,
             fmu_call_seconds: opts.profile_calls.then_some(call_seconds),
+            exchanged: self.ops.iter().map(|o| o.vrs.len() as u64).sum(),
             terminated,
             error,
         })

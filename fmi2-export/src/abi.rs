@@ -55,6 +55,19 @@ unsafe fn opt_str<'a>(p: fmi2String) -> Option<&'a str> {
     }
 }
 
+/// A string argument: NULL, UTF-8 text, or bytes that are not UTF-8 (shown lossily).
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string that lives across the call.
+unsafe fn text_arg<'a>(p: fmi2String) -> Result<Option<&'a str>, String> {
+    if p.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: see the function's contract.
+    let c = unsafe { CStr::from_ptr(p) };
+    c.to_str().map(Some).map_err(|_| c.to_string_lossy().into_owned())
+}
+
 pub unsafe fn instantiate<M: Model>(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
@@ -71,9 +84,16 @@ pub unsafe fn instantiate<M: Model>(
         } else {
             unsafe { *functions }
         };
-        let name = unsafe { opt_str(instance_name) }.unwrap_or("");
+        let (name, not_utf8) = match unsafe { text_arg(instance_name) } {
+            Ok(n) => (n.unwrap_or(""), None),
+            Err(lossy) => ("", Some(lossy)),
+        };
         let cname = CString::new(if name.is_empty() { M::IDENTIFIER } else { name }).unwrap_or_default();
-        let log = c_logger(functions, cname);
+        let mut log = c_logger(functions, cname);
+        if let Some(lossy) = not_utf8 {
+            log(fmi2Status::fmi2Error, "logStatusError", &format!("fmi2Instantiate: instanceName {lossy:?} is not UTF-8 text"));
+            return std::ptr::null_mut();
+        }
         let guid = unsafe { opt_str(guid) }.unwrap_or("");
         let resources = unsafe { opt_str(resource_location) };
         match Instance::<M>::new(name, fmu_type == FMI2_COSIMULATION, guid, resources, logging_on != 0, log) {

@@ -47,9 +47,11 @@ pub fn info_text(info: &ModelInfo) -> String {
     s
 }
 
-/// Our structural checks; returns the problems found (empty = none).
-pub fn structural_problems(path: &Path) -> Vec<String> {
-    let f = match FmuFile::open(path) {
+/// Our structural checks; returns the problems found (empty = none). The FMU is instantiated
+/// where `hosting` puts it (a third-party FMU in a process of its own, so that one that crashes
+/// is a problem found, not a crash).
+pub fn structural_problems(path: &Path, hosting: &cosim::import::remote::Hosting) -> Vec<String> {
+    let f = match FmuFile::open_hosted(path, |info| hosting.hosted(None, info, None)) {
         Ok(f) => f,
         Err(e) => return vec![e.to_string()],
     };

@@ -211,6 +211,9 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Serve one FMU over CHANNEL for a master that isolates it (started by the master itself).
+    #[command(name = "fmu-host", hide = true)]
+    FmuHost { channel: PathBuf },
     /// Plot the ensemble Welch PSD of u, v, w against the analytic Dryden spectra (SVG) and print the band errors.
     WindPsd {
         #[command(flatten)]
@@ -246,6 +249,19 @@ struct RunArgs {
     /// Stop time (s), overriding the scenario's.
     #[arg(long)]
     stop: Option<f64>,
+    /// Run every FMU in a process of its own (by default only FMUs this project did not build are isolated; an instance's `isolate` decides for it).
+    #[arg(long)]
+    isolate: bool,
+    /// Longest an FMI call to an isolated FMU may take before its process is stopped and the run fails (s; default: the scenario's `call_timeout`, else 30).
+    #[arg(long, value_name = "SECONDS", value_parser = seconds)]
+    call_timeout: Option<f64>,
+}
+
+/// A `--call-timeout` argument: seconds in (0, 86400].
+fn seconds(s: &str) -> Result<f64, String> {
+    let t: f64 = s.trim().parse().map_err(|_| format!("'{s}' is not a number of seconds"))?;
+    cosim::import::remote::timeout(t)?;
+    Ok(t)
 }
 
 /// A `--set` argument: `name=value` with a number or boolean value (a usage error otherwise).
@@ -274,6 +290,11 @@ impl RunArgs {
             set,
             progress: !self.quiet && std::io::stderr().is_terminal(),
             stop: self.stop,
+            hosting: cosim::import::remote::Hosting {
+                isolation: if self.isolate { cosim::import::remote::Isolation::All } else { cosim::import::remote::Isolation::Auto },
+                host: Some(cosim::import::remote::Host::this_executable()?),
+                call_timeout: self.call_timeout.map(std::time::Duration::from_secs_f64),
+            },
             ..Default::default()
         })
     }
@@ -486,7 +507,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         }
         Command::Bench { fmu_dir, repeat, python } => {
             logging::init(true);
-            let report = quadsim::bench::bench(fmu_dir.as_deref(), repeat, python.as_deref())?;
+            let report = quadsim::bench::bench(fmu_dir.as_deref(), repeat, python.as_deref(), Some(cosim::import::remote::Host::this_executable()?))?;
             emit(&report.text());
             Ok(ExitCode::SUCCESS)
         }
@@ -507,8 +528,9 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         }
         Command::Validate { fmu } => {
             let mut bad = 0;
+            let hosting = cosim::import::remote::Hosting { host: Some(cosim::import::remote::Host::this_executable()?), ..Default::default() };
             for f in &fmu {
-                let mut problems = quadsim::inspect::structural_problems(f);
+                let mut problems = quadsim::inspect::structural_problems(f, &hosting);
                 let fmpy = quadsim::inspect::fmpy_problems(f);
                 let fmpy_note = match fmpy {
                     None => "fmpy not installed: its checks were skipped".to_string(),
@@ -582,6 +604,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             emit(&catalog::variables_markdown());
             Ok(ExitCode::SUCCESS)
         }
+        Command::FmuHost { channel } => cosim::import::remote::serve(&channel).map(|_| ExitCode::SUCCESS),
         Command::WindSeries { wind, seconds, out } => bundle::wind_tools::write_series(&wind.case()?, seconds, &out).map(|_| ExitCode::SUCCESS),
         Command::WindPsd { wind, runs, seconds, out } => {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
@@ -619,8 +642,13 @@ fn check_fmu_dir_variable() {
 }
 
 fn main() -> ExitCode {
-    check_fmu_dir_variable();
-    match run(Cli::parse()) {
+    let cli = Cli::parse();
+    if !matches!(cli.command, Command::FmuHost { .. }) {
+        check_fmu_dir_variable();
+        // what a killed run left in the temporary folders (unpacked FMUs, channel files)
+        cosim::import::remote::remove_stale_everywhere();
+    }
+    match run(cli) {
         Ok(code) => code,
         Err(e) => {
             eprintln!("quadsim: error: {e}");

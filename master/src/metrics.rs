@@ -771,6 +771,7 @@ mod tests {
             columns: vec![],
             warnings: vec![],
             fmu_call_seconds: None,
+            exchanged: 0,
             terminated: None,
             error: None,
         }

@@ -233,6 +233,8 @@ def run(
     out: Optional[Union[str, os.PathLike]] = None,
     stop: Optional[float] = None,
     jacobi: bool = False,
+    isolate: bool = False,
+    call_timeout: Optional[float] = None,
 ) -> Result:
     """Run a scenario as ``quadsim run`` does (the same results.csv and metrics.json).
 
@@ -240,7 +242,10 @@ def run(
     ``instance.variable`` (or a bare name) to a value; ``out`` keeps the files in a folder.
     Raises :class:`ScenarioError` for a bad scenario or setting, :class:`RunError` when the run
     cannot start or fails part-way (then ``error.result`` holds what was computed). The GIL is
-    released while the run steps, so runs in threads proceed in parallel.
+    released while the run steps, so runs in threads proceed in parallel. FMUs this project did
+    not build run in a process of their own (``isolate=True``: every FMU), so one that crashes
+    or hangs (``call_timeout`` seconds per call, default 30) raises RunError and the
+    interpreter goes on.
     """
     scn = _as_scenario(scenario)
     temporary = out is None
@@ -250,6 +255,7 @@ def run(
         metrics, error = _quadsim.run(
             scn._source, json.dumps(scn._edits), folder, controller=controller, seed=seed, set=_settings("set", set or {}),
             fmu_dir=os.fspath(fmu_dir) if fmu_dir is not None else None, stop=stop, jacobi=jacobi,
+            isolate=isolate, call_timeout=call_timeout,
         )
     except BaseException:
         if temporary:

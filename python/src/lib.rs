@@ -12,6 +12,7 @@ use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use serde_json::{json, Value as Json};
 
+use cosim::import::remote::{self, Hosting};
 use cosim::scenario::{InputSpec, Value};
 use quadsim::runner;
 use quadsim::scenario::Scenario;
@@ -185,6 +186,27 @@ fn options(set: &str, seed: Option<u64>, stop: Option<f64>, jacobi: bool) -> Res
     Ok(RunOptions { order: jacobi.then_some(cosim::scenario::Order::Jacobi), seed, set: assignments(set)?, stop, progress: false, ..Default::default() })
 }
 
+/// Isolated FMUs run in `python -m quadsim._fmu_host` (this interpreter, this extension): an FMU
+/// that crashes ends its host, and the run raises RunError.
+fn hosting(py: Python<'_>, isolate: bool, call_timeout: Option<f64>) -> PyResult<Hosting> {
+    let program: PathBuf = py.import("sys")?.getattr("executable")?.extract()?;
+    let call_timeout = match call_timeout {
+        Some(t) => Some(remote::timeout(t).map_err(|e| ScenarioError::new_err(format!("call_timeout = {e}")))?),
+        None => None,
+    };
+    Ok(Hosting {
+        isolation: if isolate { remote::Isolation::All } else { remote::Isolation::Auto },
+        host: Some(remote::Host { program, args: vec!["-m".into(), "quadsim._fmu_host".into()] }),
+        call_timeout,
+    })
+}
+
+/// Serve one FMU over the channel file (the body of `python -m quadsim._fmu_host CHANNEL`).
+#[pyfunction]
+fn serve_fmu(py: Python<'_>, channel: PathBuf) -> PyResult<()> {
+    py.detach(|| remote::serve(&channel)).map_err(RunError::new_err)
+}
+
 /// Where the FMUs are (as `quadsim run` looks), absolute; None: the scenario's own paths.
 #[pyfunction]
 #[pyo3(signature = (source, edits, fmu_dir=None, controller=None, controller_instance="ctrl"))]
@@ -200,7 +222,7 @@ fn locate_fmus(source: &str, edits: &str, fmu_dir: Option<PathBuf>, controller: 
 /// Run like `quadsim run`: results.csv, columns.json and metrics.json (with provenance) in
 /// `out`. Returns the metrics (JSON) and the error that ended the run part-way, if any.
 #[pyfunction]
-#[pyo3(signature = (source, edits, out, controller=None, seed=None, set="{}", fmu_dir=None, stop=None, jacobi=false))]
+#[pyo3(signature = (source, edits, out, controller=None, seed=None, set="{}", fmu_dir=None, stop=None, jacobi=false, isolate=false, call_timeout=None))]
 #[allow(clippy::too_many_arguments)]
 fn run(
     py: Python<'_>,
@@ -213,6 +235,8 @@ fn run(
     fmu_dir: Option<PathBuf>,
     stop: Option<f64>,
     jacobi: bool,
+    isolate: bool,
+    call_timeout: Option<f64>,
 ) -> PyResult<(String, Option<String>)> {
     let started = std::time::SystemTime::now();
     let mut scn = build(source, edits).map_err(scenario_error)?;
@@ -220,6 +244,7 @@ fn run(
         scn = scn.with_controller("ctrl", c).map_err(scenario_error)?;
     }
     let mut opts = options(set, seed, stop, jacobi).map_err(scenario_error)?;
+    opts.hosting = hosting(py, isolate, call_timeout)?;
     let set_text: Vec<String> = opts.set.iter().map(|(k, v)| format!("{k}={v}")).collect();
     opts.fmu_dir = runner::locate_fmus(&scn, fmu_dir.as_deref()).map_err(RunError::new_err)?;
     opts.out = Some(out);
@@ -305,6 +330,7 @@ fn run_case(
     let case = case_of(case).map_err(scenario_error)?;
     let mut opts = options(set, None, stop, jacobi).map_err(scenario_error)?;
     opts.fmu_dir = fmu_dir;
+    opts.hosting = hosting(py, false, None)?;
     let r = py.detach(|| sweep::run_case(&scn, &opts, &case, controller_instance));
     let cells: Vec<Json> = sweep::row(&scn.name, &r, &grid_keys)
         .into_iter()
@@ -325,6 +351,7 @@ fn _quadsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("RunError", m.py().get_type::<RunError>())?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     for f in [
+        wrap_pyfunction!(serve_fmu, m)?,
         wrap_pyfunction!(scenarios, m)?,
         wrap_pyfunction!(describe, m)?,
         wrap_pyfunction!(locate_fmus, m)?,

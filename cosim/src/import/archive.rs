@@ -95,10 +95,14 @@ impl Archive {
         String::from_utf8(bytes).map_err(|_| err(&path, format!("{name} is not UTF-8 text")))
     }
 
-    /// Unpack everything into a new temporary folder.
+    /// Unpack everything into a new temporary folder `PREFIX-PID-*` (the PID lets a later run
+    /// remove what a killed one left: [`crate::import::remote::remove_stale`]).
     pub fn unpack(&mut self, prefix: &str) -> Result<tempfile::TempDir, Error> {
         let path = self.path.clone();
-        let dir = tempfile::Builder::new().prefix(prefix).tempdir().map_err(|e| err(&path, format!("temporary folder: {e}")))?;
+        let dir = tempfile::Builder::new()
+            .prefix(&format!("{prefix}-{}-", std::process::id()))
+            .tempdir()
+            .map_err(|e| err(&path, format!("temporary folder: {e}")))?;
         let mut written = 0u64;
         for i in 0..self.zip.len() {
             let mut entry = self.zip.by_index(i).map_err(|e| err(&path, format!("corrupt zip entry {i}: {e}")))?;

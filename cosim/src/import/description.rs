@@ -67,6 +67,12 @@ pub struct ModelInfo {
 }
 
 impl ModelInfo {
+    /// Built by this workspace's export layer (`generationTool="fmi2-export <version>"`): the
+    /// bundle's own FMUs, which run in the master's process unless told otherwise.
+    pub fn is_from_this_workspace(&self) -> bool {
+        self.generation_tool.as_deref().is_some_and(|g| g.starts_with("fmi2-export "))
+    }
+
     pub fn variable(&self, name: &str) -> Option<&VarInfo> {
         self.by_name.get(name).map(|&i| &self.variables[i])
     }

@@ -167,6 +167,21 @@ impl Binary {
         Ok(Binary { api, _lib: lib })
     }
 
+    /// [`Binary::load`] and the checks of an FMI 2.0 binary: `fmi2GetVersion` is "2.0" and
+    /// `fmi2GetTypesPlatform` "default".
+    pub fn load_checked(path: &Path) -> Result<Binary, String> {
+        let binary = Binary::load(path)?;
+        match binary.version().as_deref() {
+            Some("2.0") => {}
+            other => return Err(format!("fmi2GetVersion returned {other:?}, expected \"2.0\"")),
+        }
+        match binary.types_platform().as_deref() {
+            Some("default") => {}
+            other => return Err(format!("fmi2GetTypesPlatform returned {other:?}, expected \"default\"")),
+        }
+        Ok(binary)
+    }
+
     fn version_string(f: unsafe extern "C" fn() -> *const c_char) -> Option<String> {
         // SAFETY: a function of the FMI 2.0 signature `const char* f(void)`; the string it
         // returns is static in the FMU (NULL handled).

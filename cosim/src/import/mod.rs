@@ -17,11 +17,15 @@
 //!
 //! The unpacked folder is owned by [`FmuFile`] and removed when it drops; every [`Slave`]
 //! borrows it, so the folder and the binary outlive every instance.
+//!
+//! An FMU opened [`Hosted::Isolated`] is not loaded into this process at all: each instance
+//! runs in a host process of its own ([`remote`]), behind the same [`Slave`].
 
 pub mod archive;
 pub mod description;
 #[allow(unsafe_code)]
 mod ffi;
+pub mod remote;
 
 use std::path::{Path, PathBuf};
 
@@ -42,8 +46,22 @@ pub struct FmuFile {
     pub info: ModelInfo,
     /// Dropped before `dir` (fields drop in order): the library is unloaded, then the folder
     /// is removed.
-    binary: ffi::Binary,
+    binary: Loaded,
     dir: tempfile::TempDir,
+}
+
+/// Where an FMU's instances run.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Hosted {
+    /// In this process (the binary is loaded here).
+    InProcess,
+    /// Each instance in a host process started with `host`, every call watched by `timeout`.
+    Isolated { host: remote::Host, timeout: std::time::Duration },
+}
+
+enum Loaded {
+    Here(ffi::Binary),
+    Elsewhere { binary: PathBuf, host: remote::Host, timeout: std::time::Duration },
 }
 
 fn err(path: &Path, msg: impl std::fmt::Display) -> Error {
@@ -51,8 +69,14 @@ fn err(path: &Path, msg: impl std::fmt::Display) -> Error {
 }
 
 impl FmuFile {
-    /// Open, check, unpack and load `path`.
+    /// Open, check, unpack and load `path` into this process.
     pub fn open(path: &Path) -> Result<FmuFile, Error> {
+        FmuFile::open_hosted(path, |_| Ok(Hosted::InProcess))
+    }
+
+    /// Open, check and unpack `path`; `hosting` decides from the description where its
+    /// instances run (an isolated FMU's binary is only loaded by its hosts).
+    pub fn open_hosted(path: &Path, hosting: impl FnOnce(&ModelInfo) -> Result<Hosted, String>) -> Result<FmuFile, Error> {
         let mut archive = archive::Archive::open(path, "FMU")?;
         let xml = archive.read_text("modelDescription.xml")?;
         let info = parse_model_description(&xml).map_err(|e| err(path, e))?;
@@ -65,16 +89,17 @@ impl FmuFile {
             ));
         }
         let dir = archive.unpack("cosim-fmu")?;
-        let binary = ffi::Binary::load(&dir.path().join(&binary_entry)).map_err(|e| err(path, e))?;
-        match binary.version().as_deref() {
-            Some("2.0") => {}
-            other => return Err(err(path, format!("fmi2GetVersion returned {other:?}, expected \"2.0\""))),
-        }
-        match binary.types_platform().as_deref() {
-            Some("default") => {}
-            other => return Err(err(path, format!("fmi2GetTypesPlatform returned {other:?}, expected \"default\""))),
-        }
+        let so = dir.path().join(&binary_entry);
+        let binary = match hosting(&info).map_err(|e| err(path, e))? {
+            Hosted::InProcess => Loaded::Here(ffi::Binary::load_checked(&so).map_err(|e| err(path, e))?),
+            Hosted::Isolated { host, timeout } => Loaded::Elsewhere { binary: so, host, timeout },
+        };
         Ok(FmuFile { path: path.to_path_buf(), shown: path.to_path_buf(), info, binary, dir })
+    }
+
+    /// Do this FMU's instances run in host processes?
+    pub fn isolated(&self) -> bool {
+        matches!(self.binary, Loaded::Elsewhere { .. })
     }
 
     /// The folder the archive was unpacked into.
@@ -84,15 +109,26 @@ impl FmuFile {
 
     /// Create a Co-Simulation instance (the FMU checks the GUID of the description).
     pub fn instantiate(&self, instance_name: &str) -> Result<Slave<'_>, Error> {
-        let log = ffi::LogEnv::new(LogBook::new(instance_name));
         let resources = archive::file_uri(&self.dir.path().join("resources"));
-        match self.binary.instantiate(instance_name, &self.info.guid, &resources, log) {
-            Ok(comp) => Ok(Slave { file: self, name: instance_name.to_string(), comp }),
-            Err((e, log)) => {
-                let why = log.with(|b| b.take_last_error()).map(|m| format!(": {m}")).unwrap_or_default();
-                Err(Error::Call { file: self.shown.clone(), instance: instance_name.to_string(), call: e, status: None, time: None, detail: why })
-            }
-        }
+        let failed = |call: String, why: Option<String>| Error::Call {
+            file: self.shown.clone(),
+            instance: instance_name.to_string(),
+            call,
+            status: None,
+            time: None,
+            detail: why.map(|m| format!(": {m}")).unwrap_or_default(),
+        };
+        let comp = match &self.binary {
+            Loaded::Here(binary) => match binary.instantiate(instance_name, &self.info.guid, &resources, ffi::LogEnv::new(LogBook::new(instance_name))) {
+                Ok(comp) => Backend::Here(comp),
+                Err((e, log)) => return Err(failed(e, log.with(|b| b.take_last_error()))),
+            },
+            Loaded::Elsewhere { binary, host, timeout } => match remote::Proxy::spawn(host, binary, instance_name, &self.info.guid, &resources, *timeout) {
+                Ok(p) => Backend::Elsewhere(Box::new(p)),
+                Err((e, logged)) => return Err(failed(format!("fmi2Instantiate in the FMU's own process: {e}"), logged)),
+            },
+        };
+        Ok(Slave { file: self, name: instance_name.to_string(), comp, stepping: None })
     }
 }
 
@@ -110,21 +146,51 @@ pub enum StepEnd {
 pub struct Slave<'a> {
     pub file: &'a FmuFile,
     pub name: String,
-    comp: ffi::Component<'a>,
+    comp: Backend<'a>,
+    /// The step begun by [`Slave::start_step`]: (t, h).
+    stepping: Option<(f64, f64)>,
+}
+
+/// An instance in this process or in a host process: the same calls either way.
+#[allow(clippy::large_enum_variant)] // the in-process component is the hot path: kept inline
+enum Backend<'a> {
+    Here(ffi::Component<'a>),
+    Elsewhere(Box<remote::Proxy>),
+}
+
+/// Call the same method on either backend.
+macro_rules! on {
+    ($b:expr, $m:ident($($a:expr),*)) => {
+        match $b {
+            Backend::Here(c) => c.$m($($a),*),
+            Backend::Elsewhere(p) => p.$m($($a),*),
+        }
+    };
+}
+
+impl Backend<'_> {
+    fn take_last_error(&mut self) -> Option<String> {
+        match self {
+            Backend::Here(c) => c.log.with(|b| b.take_last_error()),
+            Backend::Elsewhere(p) => p.log.take_last_error(),
+        }
+    }
 }
 
 impl Slave<'_> {
-    /// The error for a call that did not succeed, with the instance's last logged error.
+    /// The error for a call that did not succeed, with the instance's last logged error; for an
+    /// isolated instance whose process is gone, why it is gone.
     fn failure(&mut self, call: &str, s: fmi2Status, t: f64, extra: &str) -> Error {
-        let why = self.comp.log.with(|b| b.take_last_error()).map(|m| format!(": {m}")).unwrap_or_default();
-        Error::Call {
-            file: self.file.shown.clone(),
-            instance: self.name.clone(),
-            call: call.to_string(),
-            status: Some(s),
-            time: t.is_finite().then_some(t),
-            detail: format!("{extra}{why}"),
-        }
+        let why = self.comp.take_last_error().map(|m| format!(": {m}")).unwrap_or_default();
+        let (call, status, detail) = match &mut self.comp {
+            Backend::Elsewhere(p) => match (p.lost().map(String::from), p.take_failed_call()) {
+                (Some(gone), _) => (call.to_string(), None, format!(": {gone}{why}")),
+                (None, Some(kept)) => (kept.to_string(), Some(s), format!("{extra}{why}")),
+                (None, None) => (call.to_string(), Some(s), format!("{extra}{why}")),
+            },
+            Backend::Here(_) => (call.to_string(), Some(s), format!("{extra}{why}")),
+        };
+        Error::Call { file: self.file.shown.clone(), instance: self.name.clone(), call, status, time: t.is_finite().then_some(t), detail }
     }
 
     fn check(&mut self, call: &str, s: fmi2Status, t: f64) -> Result<(), Error> {
@@ -135,31 +201,53 @@ impl Slave<'_> {
     }
 
     pub fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> Result<(), Error> {
-        let s = self.comp.setup_experiment(start, stop);
+        let s = on!(&mut self.comp, setup_experiment(start, stop));
         self.check("fmi2SetupExperiment", s, start)?;
-        let s = self.comp.enter_initialization_mode();
+        let s = on!(&mut self.comp, enter_initialization_mode());
         self.check("fmi2EnterInitializationMode", s, start)
     }
 
     pub fn exit_initialization(&mut self, t: f64) -> Result<(), Error> {
-        let s = self.comp.exit_initialization_mode();
+        let s = on!(&mut self.comp, exit_initialization_mode());
         self.check("fmi2ExitInitializationMode", s, t)
     }
 
     pub fn terminate(&mut self) -> Result<(), Error> {
-        let s = self.comp.terminate();
+        let s = on!(&mut self.comp, terminate());
         self.check("fmi2Terminate", s, f64::NAN)
     }
 
     pub fn reset(&mut self) -> Result<(), Error> {
-        let s = self.comp.reset();
+        let s = on!(&mut self.comp, reset());
         self.check("fmi2Reset", s, f64::NAN)
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<StepEnd, Error> {
-        match self.comp.do_step(t, h) {
+        self.start_step(t, h);
+        self.finish_step()
+    }
+
+    /// Begin `fmi2DoStep`: an isolated instance's host starts stepping at once (so that several
+    /// step in parallel); an instance in this process steps in [`Slave::finish_step`].
+    pub fn start_step(&mut self, t: f64, h: f64) {
+        if let Backend::Elsewhere(p) = &mut self.comp {
+            p.post_step(t, h);
+        }
+        self.stepping = Some((t, h));
+    }
+
+    /// End the step [`Slave::start_step`] began.
+    pub fn finish_step(&mut self) -> Result<StepEnd, Error> {
+        let Some((t, h)) = self.stepping.take() else {
+            return Err(self.failure("fmi2DoStep", fmi2Status::fmi2Error, f64::NAN, " (the master finished a step it had not started)"));
+        };
+        let status = match &mut self.comp {
+            Backend::Here(c) => c.do_step(t, h),
+            Backend::Elsewhere(p) => p.finish_step(),
+        };
+        match status {
             fmi2Status::fmi2OK | fmi2Status::fmi2Warning => Ok(StepEnd::Completed),
-            fmi2Status::fmi2Discard => match self.comp.terminated() {
+            fmi2Status::fmi2Discard => match on!(&mut self.comp, terminated()) {
                 (fmi2Status::fmi2OK | fmi2Status::fmi2Warning, true) => Ok(StepEnd::Terminated),
                 (s, _) => {
                     let extra = format!(" and fmi2GetBooleanStatus(fmi2Terminated) gave {} without asking to terminate", s.name());
@@ -174,32 +262,32 @@ impl Slave<'_> {
     }
 
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64], t: f64) -> Result<(), Error> {
-        let s = self.comp.get_real(vrs, out);
+        let s = on!(&mut self.comp, get_real(vrs, out));
         self.check("fmi2GetReal", s, t)
     }
 
     pub fn set_real(&mut self, vrs: &[u32], v: &[f64], t: f64) -> Result<(), Error> {
-        let s = self.comp.set_real(vrs, v);
+        let s = on!(&mut self.comp, set_real(vrs, v));
         self.check("fmi2SetReal", s, t)
     }
 
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32], t: f64) -> Result<(), Error> {
-        let s = self.comp.get_integer(vrs, out);
+        let s = on!(&mut self.comp, get_integer(vrs, out));
         self.check("fmi2GetInteger", s, t)
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], v: &[i32], t: f64) -> Result<(), Error> {
-        let s = self.comp.set_integer(vrs, v);
+        let s = on!(&mut self.comp, set_integer(vrs, v));
         self.check("fmi2SetInteger", s, t)
     }
 
     pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [i32], t: f64) -> Result<(), Error> {
-        let s = self.comp.get_boolean(vrs, out);
+        let s = on!(&mut self.comp, get_boolean(vrs, out));
         self.check("fmi2GetBoolean", s, t)
     }
 
     pub fn set_boolean(&mut self, vrs: &[u32], v: &[i32], t: f64) -> Result<(), Error> {
-        let s = self.comp.set_boolean(vrs, v);
+        let s = on!(&mut self.comp, set_boolean(vrs, v));
         self.check("fmi2SetBoolean", s, t)
     }
 }

@@ -233,7 +233,7 @@ pub fn import(path: &Path) -> Result<Imported, Error> {
     app.insert("stop".into(), toml::Value::Float(stop));
 
     // --- unpack and point the instances at their files
-    let dir = archive.unpack("ssp-")?;
+    let dir = archive.unpack("cosim-ssp")?;
     let mut fmu_list = Vec::new();
     for (name, source, values) in fmus {
         let mut t = toml::Table::new();
