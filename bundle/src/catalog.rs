@@ -28,6 +28,7 @@ pub fn all() -> Vec<Entry> {
         entry::<fmu_plant::motors_fmu::MotorsFmu>(),
         entry::<wind::fmu::DrydenWindFmu>(),
         entry::<signal::SignalFmu>(),
+        entry::<sensing::fmu::SensorsFmu>(),
         entry::<fmu_controllers::cascade_fmus::IbcFmu>(),
         entry::<fmu_controllers::cascade_fmus::SmcFmu>(),
         entry::<fmu_controllers::cascade_fmus::DsmcFmu>(),

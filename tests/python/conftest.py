@@ -8,7 +8,9 @@ EXPECTED_FMUS = ["quadrotor", "motors", "dryden_wind"]
 CONTROLLER_FMUS = ["ibc", "smc", "dsmc", "pid", "nmpc", "psmc", "qnmpc"]
 # the SSP export's stand-in for master-driven inputs
 SOURCE_FMUS = ["signal"]
-ALL_FMUS = EXPECTED_FMUS + CONTROLLER_FMUS + SOURCE_FMUS
+# simulated sensing
+SENSING_FMUS = ["sensors"]
+ALL_FMUS = EXPECTED_FMUS + CONTROLLER_FMUS + SOURCE_FMUS + SENSING_FMUS
 
 
 def fmu_dir() -> pathlib.Path:

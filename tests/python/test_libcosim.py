@@ -5,14 +5,14 @@ from libcosimpy.CosimSlave import CosimLocalSlave
 import fmpy
 import pytest
 
-from conftest import EXPECTED_FMUS, HOVER
+from conftest import EXPECTED_FMUS, HOVER, SENSING_FMUS
 
 
 def vrs(path):
     return {v.name: v.valueReference for v in fmpy.read_model_description(str(path)).modelVariables}
 
 
-@pytest.mark.parametrize("name", EXPECTED_FMUS)
+@pytest.mark.parametrize("name", EXPECTED_FMUS + SENSING_FMUS)
 def test_libcosim_loads_and_steps(fmus, name):
     path = fmus / f"{name}.fmu"
     ex = CosimExecution.from_step_size(step_size=10_000_000)  # 10 ms in ns
@@ -28,6 +28,10 @@ def test_libcosim_loads_and_steps(fmus, name):
     elif name == "motors":
         ex.real_initial_value(idx, v["T"], 4.765716)
         watch = [v["omega[1]"], v["T_real"]]
+    elif name == "sensors":
+        # at rest and level: the accelerometer reads +g on z, the gyroscope its bias and noise
+        ex.real_initial_value(idx, v["z"], 2.0)
+        watch = [v["acc_z"], v["gyro_x"], v["gyro_bias_x"], v["pos_z"]]
     else:
         ex.integer_initial_value(idx, v["airspeed_mode"], 1)
         ex.real_initial_value(idx, v["airspeed"], 10.0)
@@ -39,6 +43,10 @@ def test_libcosim_loads_and_steps(fmus, name):
         assert abs(values[0] - 1.0) < 1e-9 and abs(values[1]) < 1e-12, values
     elif name == "motors":
         assert abs(values[0] - HOVER) < 1e-9 and abs(values[1] - 4.765716) < 1e-12, values
+    elif name == "sensors":
+        assert abs(values[0] - 9.806) < 0.5, values  # g, the turn-on bias (20 mg) and noise
+        assert abs(values[1] - values[2]) < 0.02, values  # bias plus 2.4 mrad/s of noise per sample
+        assert abs(values[3] - 2.0) < 0.005, values  # 0.5 mm of pose noise
     else:
         # Default W20 = 7.7 m/s at 20 m: sigma_w = 0.77 m/s; the gust is live and bounded.
         assert values[0] == 10.0 and abs(values[2] - 0.77) < 1e-12, values
