@@ -89,3 +89,82 @@ fn the_gyroscope_in_the_loop_has_its_noise_and_its_bias() {
     assert!((noise / want - 1.0).abs() < 0.05, "gyroscope white noise {noise} rad/s per sample, configured {want}");
     assert!(b[0].abs() > 0.0 && b[0].abs() < 5.0 * 0.017453, "turn-on bias {}", b[0]);
 }
+
+/// `default-sensed` with `controller` for `stop` s and extra settings; its metrics and columns.
+fn fly_sensed(controller: &str, stop: f64, set: &[(&str, quadsim::scenario::Value)], out: &Path) -> quadsim::metrics::Metrics {
+    let scn = Scenario::load("default-sensed").unwrap().with_controller("ctrl", controller).unwrap();
+    let mut opts = RunOptions { fmu_dir: Some(packed_fmus()), out: Some(out.to_path_buf()), stop: Some(stop), ..Default::default() };
+    opts.set = set.iter().map(|(k, v)| (k.to_string(), v.clone())).collect();
+    quadsim::runner::execute(&scn, &opts, &[]).unwrap_or_else(|e| panic!("{controller}: {e}")).metrics
+}
+
+#[test]
+fn every_controller_flies_the_default_loop_on_measurements() {
+    // the datasheet noise (scale 1), no latency: every controller tracks the helix on the
+    // estimate (the measured PRMSE, 6 to 11 cm, against 6 to 10 cm on the truth)
+    let dir = tempfile::tempdir().unwrap();
+    for c in ["pid", "ibc", "smc", "dsmc", "nmpc", "psmc", "qnmpc"] {
+        let m = fly_sensed(c, 30.0, &[], &dir.path().join(c));
+        assert_eq!(m.status, quadsim::metrics::Status::Ok, "{c}: {:?}", m.status_reason);
+        assert_eq!(m.verdict, Some(quadsim::metrics::Verdict::Tracks), "{c}: {:?}", m.tracking);
+        assert!(m.prmse_cm.unwrap() < 15.0, "{c}: PRMSE {:?} cm", m.prmse_cm);
+    }
+}
+
+#[test]
+fn the_estimate_has_stated_errors_and_perfect_sensors_give_the_truth() {
+    let dir = tempfile::tempdir().unwrap();
+    let rmse_after_1s = |out: &Path, pairs: &[(&str, &str)]| {
+        let (names, rows) = read_csv(&out.join("results.csv")).unwrap();
+        let j = |n: &str| names.iter().position(|c| c == n).unwrap() + 1;
+        let late: Vec<&Vec<f64>> = rows.iter().filter(|r| r[0] >= 1.0).collect();
+        let sum: f64 = late.iter().map(|r| pairs.iter().map(|(a, b)| (r[j(a)] - r[j(b)]).powi(2)).sum::<f64>()).sum();
+        (sum / late.len() as f64).sqrt()
+    };
+    let pos = [("est.x", "plant.x"), ("est.y", "plant.y"), ("est.z", "plant.z")];
+    let vel = [("est.vx", "plant.vx"), ("est.vy", "plant.vy"), ("est.vz", "plant.vz")];
+    let att = [("est.phi", "plant.phi"), ("est.theta", "plant.theta"), ("est.psi", "plant.psi")];
+    // the datasheet noise: measured 0.69 mm, 3.8 cm/s, 1.5 mrad
+    let noisy = dir.path().join("noisy");
+    fly_sensed("pid", 30.0, &[], &noisy);
+    let (p, v, a) = (rmse_after_1s(&noisy, &pos), rmse_after_1s(&noisy, &vel), rmse_after_1s(&noisy, &att));
+    assert!(p < 2e-3 && v < 0.08 && a < 4e-3, "estimate RMSE after 1 s: {p} m, {v} m/s, {a} rad");
+    // perfect sensors: position and attitude are the truth; the velocity, which no sensor
+    // measures, is within 1e-4 m/s (measured 6e-5: the accelerometer's one-period delay and the
+    // thrust changing within a sample), and the loop flies within 1e-4 m of the loop on the
+    // truth (measured 7.7e-5 m)
+    let perfect = dir.path().join("perfect");
+    fly_sensed("pid", 30.0, &[("noise_scale", quadsim::scenario::Value::Float(0.0))], &perfect);
+    let (p, v, a) = (rmse_after_1s(&perfect, &pos), rmse_after_1s(&perfect, &vel), rmse_after_1s(&perfect, &att));
+    assert!(p < 1e-9 && a < 1e-9 && v < 1e-4, "perfect sensors: {p} m, {v} m/s, {a} rad");
+    let truth = dir.path().join("truth");
+    let scn = Scenario::load("default").unwrap();
+    run(&scn, &RunOptions { fmu_dir: Some(packed_fmus()), out: Some(truth.clone()), ..Default::default() }).unwrap();
+    let (na, ra) = read_csv(&perfect.join("results.csv")).unwrap();
+    let (nb, rb) = read_csv(&truth.join("results.csv")).unwrap();
+    let col = |names: &[String], n: &str| names.iter().position(|c| c == n).unwrap() + 1;
+    let worst = ra
+        .iter()
+        .zip(&rb)
+        .map(|(x, y)| ["plant.x", "plant.y", "plant.z"].iter().map(|n| (x[col(&na, n)] - y[col(&nb, n)]).powi(2)).sum::<f64>().sqrt())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-4, "the loop on perfect sensors is {worst} m from the loop on the truth");
+}
+
+#[test]
+fn an_estimator_that_loses_the_vehicle_fails_the_run_and_says_so() {
+    // the pose sensor 100 times noisier than the filter assumes: the innovation test rejects
+    // the measurements, and after max_rejections in a row the run fails with the reason
+    let dir = tempfile::tempdir().unwrap();
+    let scn = Scenario::load("default-sensed").unwrap();
+    let opts = RunOptions {
+        fmu_dir: Some(packed_fmus()),
+        out: Some(dir.path().to_path_buf()),
+        set: vec![("sens.pose_position_noise".into(), quadsim::scenario::Value::Float(0.05)), ("est.max_rejections".into(), quadsim::scenario::Value::Int(20))],
+        ..Default::default()
+    };
+    let m = quadsim::runner::execute(&scn, &opts, &[]).unwrap().metrics;
+    assert_eq!(m.status, quadsim::metrics::Status::Failed);
+    let why = m.status_reason.unwrap_or_default();
+    assert!(why.contains("instance 'est'") && why.contains("pose measurements in a row failed the innovation test"), "{why}");
+}

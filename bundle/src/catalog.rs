@@ -29,6 +29,7 @@ pub fn all() -> Vec<Entry> {
         entry::<wind::fmu::DrydenWindFmu>(),
         entry::<signal::SignalFmu>(),
         entry::<sensing::fmu::SensorsFmu>(),
+        entry::<sensing::estimator_fmu::EstimatorFmu>(),
         entry::<fmu_controllers::cascade_fmus::IbcFmu>(),
         entry::<fmu_controllers::cascade_fmus::SmcFmu>(),
         entry::<fmu_controllers::cascade_fmus::DsmcFmu>(),

@@ -336,6 +336,7 @@ impl Scenario {
 /// Built-in scenarios: (name, TOML text).
 pub const BUILTIN: &[(&str, &str)] = &[
     ("default", include_str!("../scenarios/default.toml")),
+    ("default-sensed", include_str!("../scenarios/default-sensed.toml")),
     ("hover", include_str!("../scenarios/hover.toml")),
     ("bench", include_str!("../scenarios/bench.toml")),
     ("ch3-nominal", include_str!("../scenarios/ch3-nominal.toml")),
@@ -355,7 +356,9 @@ pub const BUILTIN: &[(&str, &str)] = &[
 
 /// Bases the built-ins extend (not runnable alone): (name, TOML text).
 pub const BASES: &[(&str, &str)] = &[
+    ("loop-core", include_str!("../scenarios/base/loop-core.toml")),
     ("loop", include_str!("../scenarios/base/loop.toml")),
+    ("sensed", include_str!("../scenarios/base/sensed.toml")),
     ("rotor-speeds", include_str!("../scenarios/base/rotor-speeds.toml")),
     ("ideal-actuators", include_str!("../scenarios/base/ideal-actuators.toml")),
     ("wind", include_str!("../scenarios/base/wind.toml")),

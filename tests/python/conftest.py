@@ -9,7 +9,7 @@ CONTROLLER_FMUS = ["ibc", "smc", "dsmc", "pid", "nmpc", "psmc", "qnmpc"]
 # the SSP export's stand-in for master-driven inputs
 SOURCE_FMUS = ["signal"]
 # simulated sensing
-SENSING_FMUS = ["sensors"]
+SENSING_FMUS = ["sensors", "estimator"]
 ALL_FMUS = EXPECTED_FMUS + CONTROLLER_FMUS + SOURCE_FMUS + SENSING_FMUS
 
 

@@ -32,6 +32,10 @@ def test_libcosim_loads_and_steps(fmus, name):
         # at rest and level: the accelerometer reads +g on z, the gyroscope its bias and noise
         ex.real_initial_value(idx, v["z"], 2.0)
         watch = [v["acc_z"], v["gyro_x"], v["gyro_bias_x"], v["pos_z"]]
+    elif name == "estimator":
+        # perfect measurements of a vehicle at rest at z = 2 m: the estimate stays there
+        ex.real_initial_value(idx, v["pos_z"], 2.0)
+        watch = [v["z"], v["vz"], v["nis"]]
     else:
         ex.integer_initial_value(idx, v["airspeed_mode"], 1)
         ex.real_initial_value(idx, v["airspeed"], 10.0)
@@ -43,6 +47,8 @@ def test_libcosim_loads_and_steps(fmus, name):
         assert abs(values[0] - 1.0) < 1e-9 and abs(values[1]) < 1e-12, values
     elif name == "motors":
         assert abs(values[0] - HOVER) < 1e-9 and abs(values[1] - 4.765716) < 1e-12, values
+    elif name == "estimator":
+        assert abs(values[0] - 2.0) < 1e-6 and abs(values[1]) < 1e-6 and values[2] < 22.458, values
     elif name == "sensors":
         assert abs(values[0] - 9.806) < 0.5, values  # g, the turn-on bias (20 mg) and noise
         assert abs(values[1] - values[2]) < 0.02, values  # bias plus 2.4 mrad/s of noise per sample

@@ -1,0 +1,224 @@
+//! The `estimator` FMU: the error-state EKF of [`crate::ekf`] on the `sensors` FMU's outputs
+//! (connected by name), with outputs named like the plant's state (`x, ..., r`) so that any
+//! controller takes the estimate instead of the truth without a change (docs/MODEL.md §12).
+//!
+//! Timing, one sample `T` per communication step: at the communication point `t_k` the
+//! accelerometer reports the specific force of `t_(k-1)` (the sensors FMU samples it a period
+//! late), so the filter propagates from `t_(k-1)` to `t_k` with that force and the mean of the
+//! rates of `t_(k-1)` and `t_k`, and corrects with the pose measurement of `t_k` when `pose_count` says it is new.
+//! The outputs at `t_k` are that estimate, computed from the inputs of `t_k` (direct
+//! feedthrough); the step commits it. The first pose starts the filter (at rest, no bias). The
+//! body rates are the current gyroscope sample less the estimated bias.
+//!
+//! Tuning: the process noise is not the sensors' datasheet noise but what the filter must
+//! allow for besides it (the accelerometer's one-period delay, the thrust changing within a
+//! sample, the scale errors): PX4 EKF2's defaults. Matched to the datasheet noise the filter is
+//! overconfident in flight, rejects the pose and loses the vehicle within 3 s. The pose noise it
+//! assumes is the sensors' default times `noise_scale`.
+//!
+//! A filter that diverges or rejects more than `max_rejections` pose measurements in a row
+//! fails the step with an error that says so; `status` is 1 while measurements are being
+//! rejected.
+
+use fmi2_export::{Experiment, Model, ModelError, Values, Variable};
+use fmu_plant::rotation::{euler_from_quaternion, euler_rates};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::ekf::{Ekf, EkfSettings};
+
+pub mod vars {
+    use fmi2_export::Variable as V;
+    fmi2_export::variables! {
+        NOISE_SCALE = V::parameter("noise_scale", 1.0, "1", "Multiplies the pose noise the filter assumes (set it with the sensors' noise_scale); the IMU figures are the filter's tuning and stay").min(0.0),
+        SAMPLE_TIME = V::parameter("T", 0.01, "s", "Sample period: every communication step is T (a shorter last step to the stop time too)").min(0.0),
+        ACC_NOISE_PSD = V::parameter("acc_noise_psd", 0.1225, "m2/s3", "Process noise of the velocity: accelerometer noise density squared as the filter assumes it (PX4 EKF2_ACC_NOISE 0.35 m/s2/sqrt(Hz), covering what the model leaves out)").min(0.0),
+        ACC_WALK_PSD = V::parameter("acc_bias_walk_psd", 9.0e-6, "m2/s5", "Process noise of the accelerometer bias, density squared (PX4 EKF2_ACC_B_NOISE 3e-3)").min(0.0),
+        GYRO_NOISE_PSD = V::parameter("gyro_noise_psd", 2.25e-4, "rad2/s", "Process noise of the attitude: gyroscope noise density squared as the filter assumes it (PX4 EKF2_GYR_NOISE 0.015)").min(0.0),
+        GYRO_WALK_PSD = V::parameter("gyro_bias_walk_psd", 1.0e-6, "rad2/s3", "Process noise of the gyroscope bias, density squared (PX4 EKF2_GYR_B_NOISE 1e-3)").min(0.0),
+        POSE_POS_NOISE = V::parameter("pose_position_noise", 5.0e-4, "m", "Assumed pose position noise per axis, standard deviation").min(0.0),
+        POSE_ATT_NOISE = V::parameter("pose_attitude_noise", 1.745e-3, "rad", "Assumed pose attitude noise per axis, standard deviation").min(0.0),
+        VEL_SD = V::parameter("initial_velocity_sd", 1.0, "m/s", "Initial velocity uncertainty, standard deviation per axis").min(0.0),
+        ACC_BIAS_SD = V::parameter("initial_acc_bias_sd", 0.2, "m/s2", "Initial accelerometer bias uncertainty, standard deviation per axis").min(0.0),
+        GYRO_BIAS_SD = V::parameter("initial_gyro_bias_sd", 0.02, "rad/s", "Initial gyroscope bias uncertainty, standard deviation per axis").min(0.0),
+        MAX_REJECTIONS = V::parameter("max_rejections", 100.0, "", "Pose measurements in a row the innovation test may reject before the filter fails").integer().min(0.0),
+        ACC_X_IN = V::input("acc_x", 0.0, "m/s2", "Accelerometer: specific force x (body), the sensors' acc_x"),
+        ACC_Y_IN = V::input("acc_y", 0.0, "m/s2", "Accelerometer: specific force y (body)"),
+        ACC_Z_IN = V::input("acc_z", 9.806, "m/s2", "Accelerometer: specific force z (body)"),
+        GYRO_X_IN = V::input("gyro_x", 0.0, "rad/s", "Gyroscope: body rate about x"),
+        GYRO_Y_IN = V::input("gyro_y", 0.0, "rad/s", "Gyroscope: body rate about y"),
+        GYRO_Z_IN = V::input("gyro_z", 0.0, "rad/s", "Gyroscope: body rate about z"),
+        POS_X_IN = V::input("pos_x", 0.0, "m", "Pose sensor: position x"),
+        POS_Y_IN = V::input("pos_y", 0.0, "m", "Pose sensor: position y"),
+        POS_Z_IN = V::input("pos_z", 0.0, "m", "Pose sensor: position z"),
+        ATT_QW_IN = V::input("att_qw", 1.0, "1", "Pose sensor: attitude quaternion, scalar part"),
+        ATT_QX_IN = V::input("att_qx", 0.0, "1", "Pose sensor: attitude quaternion, x part"),
+        ATT_QY_IN = V::input("att_qy", 0.0, "1", "Pose sensor: attitude quaternion, y part"),
+        ATT_QZ_IN = V::input("att_qz", 0.0, "1", "Pose sensor: attitude quaternion, z part"),
+        POSE_COUNT_IN = V::input("pose_count", 0.0, "", "Pose sensor: measurements so far (a new one when it changes)").integer(),
+        X = V::output("x", "m", "Estimated position x (inertial)").feedthrough(),
+        Y = V::output("y", "m", "Estimated position y").feedthrough(),
+        Z = V::output("z", "m", "Estimated position z (up)").feedthrough(),
+        VX = V::output("vx", "m/s", "Estimated velocity x (inertial)").feedthrough(),
+        VY = V::output("vy", "m/s", "Estimated velocity y").feedthrough(),
+        VZ = V::output("vz", "m/s", "Estimated velocity z").feedthrough(),
+        QW = V::output("qw", "1", "Estimated attitude quaternion, scalar part (body to inertial)").feedthrough(),
+        QX = V::output("qx", "1", "Estimated attitude quaternion, x part").feedthrough(),
+        QY = V::output("qy", "1", "Estimated attitude quaternion, y part").feedthrough(),
+        QZ = V::output("qz", "1", "Estimated attitude quaternion, z part").feedthrough(),
+        PHI = V::output("phi", "rad", "Estimated roll (Z-Y-X Euler)").feedthrough(),
+        THETA = V::output("theta", "rad", "Estimated pitch").feedthrough(),
+        PSI = V::output("psi", "rad", "Estimated yaw").feedthrough(),
+        PHI_DOT = V::output("phi_dot", "rad/s", "Estimated roll rate (Euler)").feedthrough(),
+        THETA_DOT = V::output("theta_dot", "rad/s", "Estimated pitch rate (Euler)").feedthrough(),
+        PSI_DOT = V::output("psi_dot", "rad/s", "Estimated yaw rate (Euler)").feedthrough(),
+        P = V::output("p", "rad/s", "Estimated body rate about x (gyroscope less the estimated bias)").feedthrough(),
+        Q = V::output("q", "rad/s", "Estimated body rate about y").feedthrough(),
+        R = V::output("r", "rad/s", "Estimated body rate about z").feedthrough(),
+        ACC_BIAS_X = V::output("acc_bias_x", "m/s2", "Estimated accelerometer bias x").feedthrough(),
+        ACC_BIAS_Y = V::output("acc_bias_y", "m/s2", "Estimated accelerometer bias y").feedthrough(),
+        ACC_BIAS_Z = V::output("acc_bias_z", "m/s2", "Estimated accelerometer bias z").feedthrough(),
+        GYRO_BIAS_X = V::output("gyro_bias_x", "rad/s", "Estimated gyroscope bias x").feedthrough(),
+        GYRO_BIAS_Y = V::output("gyro_bias_y", "rad/s", "Estimated gyroscope bias y").feedthrough(),
+        GYRO_BIAS_Z = V::output("gyro_bias_z", "rad/s", "Estimated gyroscope bias z").feedthrough(),
+        VAR_X = V::output("var_x", "m2", "Covariance of the position error x").feedthrough(),
+        VAR_Y = V::output("var_y", "m2", "Covariance of the position error y").feedthrough(),
+        VAR_Z = V::output("var_z", "m2", "Covariance of the position error z").feedthrough(),
+        VAR_VX = V::output("var_vx", "m2/s2", "Covariance of the velocity error x").feedthrough(),
+        VAR_VY = V::output("var_vy", "m2/s2", "Covariance of the velocity error y").feedthrough(),
+        VAR_VZ = V::output("var_vz", "m2/s2", "Covariance of the velocity error z").feedthrough(),
+        VAR_AX = V::output("var_att_x", "rad2", "Covariance of the attitude error about body x").feedthrough(),
+        VAR_AY = V::output("var_att_y", "rad2", "Covariance of the attitude error about body y").feedthrough(),
+        VAR_AZ = V::output("var_att_z", "rad2", "Covariance of the attitude error about body z").feedthrough(),
+        VAR_BAX = V::output("var_acc_bias_x", "m2/s4", "Covariance of the accelerometer bias error x").feedthrough(),
+        VAR_BAY = V::output("var_acc_bias_y", "m2/s4", "Covariance of the accelerometer bias error y").feedthrough(),
+        VAR_BAZ = V::output("var_acc_bias_z", "m2/s4", "Covariance of the accelerometer bias error z").feedthrough(),
+        VAR_BGX = V::output("var_gyro_bias_x", "rad2/s2", "Covariance of the gyroscope bias error x").feedthrough(),
+        VAR_BGY = V::output("var_gyro_bias_y", "rad2/s2", "Covariance of the gyroscope bias error y").feedthrough(),
+        VAR_BGZ = V::output("var_gyro_bias_z", "rad2/s2", "Covariance of the gyroscope bias error z").feedthrough(),
+        NIS = V::output("nis", "1", "Normalised innovation squared of the last pose measurement (gate 22.46)").feedthrough(),
+        STATUS = V::output("status", "", "0: tracking; 1: the last pose measurement was rejected").integer().feedthrough(),
+    }
+}
+
+use vars::*;
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EstimatorFmu {
+    ekf: Ekf,
+    /// The gyroscope sample and the pose count of the last committed sample.
+    last_gyro: [f64; 3],
+    last_count: i32,
+    /// Samples committed.
+    samples: u64,
+    period: f64,
+    experiment: Experiment,
+}
+
+fn measured_pose(v: &Values) -> (Vector3<f64>, UnitQuaternion<f64>) {
+    let [w, x, y, z] = v.reals::<4>(ATT_QW_IN);
+    (Vector3::from(v.reals::<3>(POS_X_IN)), UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z)))
+}
+
+impl EstimatorFmu {
+    /// The filter at the current communication point from its inputs: propagated from the last
+    /// sample and corrected by a new pose measurement.
+    fn advanced(&self, v: &Values) -> Result<Ekf, String> {
+        let mut e = self.ekf.clone();
+        if self.samples == 0 {
+            return Ok(e);
+        }
+        // the rate over the sample: the mean of its two ends (both are known now)
+        let rate = (Vector3::from(self.last_gyro) + Vector3::from(v.reals::<3>(GYRO_X_IN))) * 0.5;
+        e.predict(&Vector3::from(v.reals::<3>(ACC_X_IN)), &rate, self.period);
+        if v.int(POSE_COUNT_IN) != self.last_count {
+            let (p, q) = measured_pose(v);
+            e.update(&p, &q)?;
+        }
+        e.check()?;
+        Ok(e)
+    }
+}
+
+impl Model for EstimatorFmu {
+    const IDENTIFIER: &'static str = "estimator";
+    const DESCRIPTION: &'static str =
+        "State estimator: an error-state EKF fusing the IMU with the pose sensor (position, velocity, attitude, rates, IMU biases), outputs named like the plant's state";
+    const VARIABLES: &'static [Variable] = VARIABLES;
+
+    fn new(v: &mut Values, experiment: &Experiment) -> Result<Self, ModelError> {
+        let period = v.real(SAMPLE_TIME);
+        if !(period.is_finite() && period > 0.0) {
+            return Err(ModelError::new(format!("'T' must be a positive number of seconds, got {period}")));
+        }
+        let k = v.real(NOISE_SCALE);
+        let settings = EkfSettings {
+            acc_noise_psd: v.real(ACC_NOISE_PSD),
+            gyro_noise_psd: v.real(GYRO_NOISE_PSD),
+            acc_walk_psd: v.real(ACC_WALK_PSD),
+            gyro_walk_psd: v.real(GYRO_WALK_PSD),
+            position_noise: k * v.real(POSE_POS_NOISE),
+            attitude_noise: k * v.real(POSE_ATT_NOISE),
+            velocity_sd: v.real(VEL_SD),
+            acc_bias_sd: v.real(ACC_BIAS_SD),
+            gyro_bias_sd: v.real(GYRO_BIAS_SD),
+            max_rejections: v.int(MAX_REJECTIONS).max(0) as u32,
+        };
+        let (p, q) = measured_pose(v);
+        Ok(EstimatorFmu {
+            ekf: Ekf::new(settings, p, q),
+            last_gyro: v.reals::<3>(GYRO_X_IN),
+            last_count: v.int(POSE_COUNT_IN),
+            samples: 0,
+            period,
+            experiment: *experiment,
+        })
+    }
+
+    fn restore(fresh: Self, stored: Self) -> Result<Self, ModelError> {
+        if stored.ekf.settings != fresh.ekf.settings {
+            return Err(ModelError::new("stored state: the filter has other settings"));
+        }
+        stored.ekf.check().map_err(|e| ModelError::new(format!("stored state: {e}")))?;
+        fmi2_export::all_finite("stored state: the gyroscope sample", &stored.last_gyro)?;
+        Ok(EstimatorFmu { period: fresh.period, experiment: fresh.experiment, ..stored })
+    }
+
+    fn outputs(&mut self, _t: f64, v: &mut Values) -> Result<(), ModelError> {
+        let e = self.advanced(v).map_err(ModelError::new)?;
+        let q = e.q.into_inner();
+        let rates = Vector3::from(v.reals::<3>(GYRO_X_IN)) - e.gyro_bias;
+        let euler = euler_from_quaternion(&q);
+        v.set_reals(X, e.p.as_slice());
+        v.set_reals(VX, e.v.as_slice());
+        v.set_reals(QW, &[q.w, q.i, q.j, q.k]);
+        v.set_reals(PHI, euler.as_slice());
+        v.set_reals(PHI_DOT, euler_rates(&euler, &rates).as_slice());
+        v.set_reals(P, rates.as_slice());
+        v.set_reals(ACC_BIAS_X, e.acc_bias.as_slice());
+        v.set_reals(GYRO_BIAS_X, e.gyro_bias.as_slice());
+        let diagonal: Vec<f64> = (0..15).map(|i| e.cov[(i, i)]).collect();
+        v.set_reals(VAR_X, &diagonal);
+        v.set_real(NIS, e.nis);
+        v.set_int(STATUS, (e.rejected > 0) as i32);
+        Ok(())
+    }
+
+    fn step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
+        if h < 1e-6 * self.period {
+            return Ok(());
+        }
+        if (h - self.period).abs() > 1e-9 * self.period && !(h < self.period && self.experiment.ends_at_stop(t, h)) {
+            return Err(ModelError::new(format!(
+                "communication step {h} s at t = {} s differs from the sample period 'T' = {} s (only the last step to the stop time may be shorter); set 'T' to the step",
+                fmi2_export::Time(t),
+                self.period
+            )));
+        }
+        self.ekf = self.advanced(v).map_err(|e| ModelError::new(format!("at t = {}: {e}", fmi2_export::Time(t))))?;
+        self.last_gyro = v.reals::<3>(GYRO_X_IN);
+        self.last_count = v.int(POSE_COUNT_IN);
+        self.samples += 1;
+        Ok(())
+    }
+}
