@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="estimator" guid="{f2663b5c-61ae-5bd9-8f66-6a60dab42ed3}" description="State estimator: an error-state EKF fusing the IMU with the pose sensor (position, velocity, attitude, rates, IMU biases), outputs named like the plant&apos;s state" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="estimator" guid="{faa9d8e6-37fd-5f71-a8a1-de94b86fde41}" description="State estimator: an error-state EKF fusing the IMU with the pose sensor (position, velocity, attitude, rates, IMU biases), outputs named like the plant&apos;s state" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="estimator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -75,318 +75,322 @@
       <Integer min="0" start="100"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="acc_x" valueReference="12" description="Accelerometer: specific force x (body), the sensors&apos; acc_x" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="pose_latency" valueReference="12" description="Samples T the pose measurements are late (the sensors&apos; pose_latency): the filter fuses each at its time and propagates the estimate to now (at most 1000)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="0"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="acc_y" valueReference="13" description="Accelerometer: specific force y (body)" causality="input" variability="continuous">
+    <ScalarVariable name="acc_x" valueReference="13" description="Accelerometer: specific force x (body), the sensors&apos; acc_x" causality="input" variability="continuous">
       <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="acc_z" valueReference="14" description="Accelerometer: specific force z (body)" causality="input" variability="continuous">
-      <Real unit="m/s2" start="9.806"/>
+    <ScalarVariable name="acc_y" valueReference="14" description="Accelerometer: specific force y (body)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="gyro_x" valueReference="15" description="Gyroscope: body rate about x" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="acc_z" valueReference="15" description="Accelerometer: specific force z (body)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="9.806"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="gyro_y" valueReference="16" description="Gyroscope: body rate about y" causality="input" variability="continuous">
+    <ScalarVariable name="gyro_x" valueReference="16" description="Gyroscope: body rate about x" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="gyro_z" valueReference="17" description="Gyroscope: body rate about z" causality="input" variability="continuous">
+    <ScalarVariable name="gyro_y" valueReference="17" description="Gyroscope: body rate about y" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="pos_x" valueReference="18" description="Pose sensor: position x" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="gyro_z" valueReference="18" description="Gyroscope: body rate about z" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="pos_y" valueReference="19" description="Pose sensor: position y" causality="input" variability="continuous">
+    <ScalarVariable name="pos_x" valueReference="19" description="Pose sensor: position x" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="pos_z" valueReference="20" description="Pose sensor: position z" causality="input" variability="continuous">
+    <ScalarVariable name="pos_y" valueReference="20" description="Pose sensor: position y" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="att_qw" valueReference="21" description="Pose sensor: attitude quaternion, scalar part" causality="input" variability="continuous">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="pos_z" valueReference="21" description="Pose sensor: position z" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="att_qx" valueReference="22" description="Pose sensor: attitude quaternion, x part" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="att_qw" valueReference="22" description="Pose sensor: attitude quaternion, scalar part" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="att_qy" valueReference="23" description="Pose sensor: attitude quaternion, y part" causality="input" variability="continuous">
+    <ScalarVariable name="att_qx" valueReference="23" description="Pose sensor: attitude quaternion, x part" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="att_qz" valueReference="24" description="Pose sensor: attitude quaternion, z part" causality="input" variability="continuous">
+    <ScalarVariable name="att_qy" valueReference="24" description="Pose sensor: attitude quaternion, y part" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="pose_count" valueReference="25" description="Pose sensor: measurements so far (a new one when it changes)" causality="input" variability="discrete">
-      <Integer start="0"/>
+    <ScalarVariable name="att_qz" valueReference="25" description="Pose sensor: attitude quaternion, z part" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="x" valueReference="26" description="Estimated position x (inertial)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="pose_count" valueReference="26" description="Pose sensor: measurements so far (a new one when it changes)" causality="input" variability="discrete">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="y" valueReference="27" description="Estimated position y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x" valueReference="27" description="Estimated position x (inertial)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="z" valueReference="28" description="Estimated position z (up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y" valueReference="28" description="Estimated position y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="vx" valueReference="29" description="Estimated velocity x (inertial)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="z" valueReference="29" description="Estimated position z (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="vy" valueReference="30" description="Estimated velocity y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vx" valueReference="30" description="Estimated velocity x (inertial)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="vz" valueReference="31" description="Estimated velocity z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vy" valueReference="31" description="Estimated velocity y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="qw" valueReference="32" description="Estimated attitude quaternion, scalar part (body to inertial)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="vz" valueReference="32" description="Estimated velocity z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="qx" valueReference="33" description="Estimated attitude quaternion, x part" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qw" valueReference="33" description="Estimated attitude quaternion, scalar part (body to inertial)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="qy" valueReference="34" description="Estimated attitude quaternion, y part" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qx" valueReference="34" description="Estimated attitude quaternion, x part" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="qz" valueReference="35" description="Estimated attitude quaternion, z part" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="qy" valueReference="35" description="Estimated attitude quaternion, y part" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="phi" valueReference="36" description="Estimated roll (Z-Y-X Euler)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="qz" valueReference="36" description="Estimated attitude quaternion, z part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="theta" valueReference="37" description="Estimated pitch" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi" valueReference="37" description="Estimated roll (Z-Y-X Euler)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="psi" valueReference="38" description="Estimated yaw" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta" valueReference="38" description="Estimated pitch" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="phi_dot" valueReference="39" description="Estimated roll rate (Euler)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="psi" valueReference="39" description="Estimated yaw" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="theta_dot" valueReference="40" description="Estimated pitch rate (Euler)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="phi_dot" valueReference="40" description="Estimated roll rate (Euler)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="psi_dot" valueReference="41" description="Estimated yaw rate (Euler)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta_dot" valueReference="41" description="Estimated pitch rate (Euler)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="p" valueReference="42" description="Estimated body rate about x (gyroscope less the estimated bias)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="psi_dot" valueReference="42" description="Estimated yaw rate (Euler)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="q" valueReference="43" description="Estimated body rate about y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="p" valueReference="43" description="Estimated body rate about x (gyroscope less the estimated bias)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="r" valueReference="44" description="Estimated body rate about z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="q" valueReference="44" description="Estimated body rate about y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="acc_bias_x" valueReference="45" description="Estimated accelerometer bias x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="r" valueReference="45" description="Estimated body rate about z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="acc_bias_y" valueReference="46" description="Estimated accelerometer bias y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_bias_x" valueReference="46" description="Estimated accelerometer bias x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="acc_bias_z" valueReference="47" description="Estimated accelerometer bias z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="acc_bias_y" valueReference="47" description="Estimated accelerometer bias y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="gyro_bias_x" valueReference="48" description="Estimated gyroscope bias x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="acc_bias_z" valueReference="48" description="Estimated accelerometer bias z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="gyro_bias_y" valueReference="49" description="Estimated gyroscope bias y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gyro_bias_x" valueReference="49" description="Estimated gyroscope bias x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="gyro_bias_z" valueReference="50" description="Estimated gyroscope bias z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gyro_bias_y" valueReference="50" description="Estimated gyroscope bias y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="var_x" valueReference="51" description="Covariance of the position error x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m2"/>
+    <ScalarVariable name="gyro_bias_z" valueReference="51" description="Estimated gyroscope bias z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="var_y" valueReference="52" description="Covariance of the position error y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="var_x" valueReference="52" description="Covariance of the position error x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="var_z" valueReference="53" description="Covariance of the position error z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="var_y" valueReference="53" description="Covariance of the position error y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="var_vx" valueReference="54" description="Covariance of the velocity error x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m2/s2"/>
+    <ScalarVariable name="var_z" valueReference="54" description="Covariance of the position error z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m2"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="var_vy" valueReference="55" description="Covariance of the velocity error y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="var_vx" valueReference="55" description="Covariance of the velocity error x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s2"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="var_vz" valueReference="56" description="Covariance of the velocity error z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="var_vy" valueReference="56" description="Covariance of the velocity error y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s2"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="var_att_x" valueReference="57" description="Covariance of the attitude error about body x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad2"/>
+    <ScalarVariable name="var_vz" valueReference="57" description="Covariance of the velocity error z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m2/s2"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="var_att_y" valueReference="58" description="Covariance of the attitude error about body y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="var_att_x" valueReference="58" description="Covariance of the attitude error about body x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad2"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="var_att_z" valueReference="59" description="Covariance of the attitude error about body z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="var_att_y" valueReference="59" description="Covariance of the attitude error about body y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad2"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="var_acc_bias_x" valueReference="60" description="Covariance of the accelerometer bias error x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m2/s4"/>
+    <ScalarVariable name="var_att_z" valueReference="60" description="Covariance of the attitude error about body z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad2"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="var_acc_bias_y" valueReference="61" description="Covariance of the accelerometer bias error y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="var_acc_bias_x" valueReference="61" description="Covariance of the accelerometer bias error x" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s4"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="var_acc_bias_z" valueReference="62" description="Covariance of the accelerometer bias error z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="var_acc_bias_y" valueReference="62" description="Covariance of the accelerometer bias error y" causality="output" variability="continuous" initial="calculated">
       <Real unit="m2/s4"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="var_gyro_bias_x" valueReference="63" description="Covariance of the gyroscope bias error x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad2/s2"/>
+    <ScalarVariable name="var_acc_bias_z" valueReference="63" description="Covariance of the accelerometer bias error z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m2/s4"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="var_gyro_bias_y" valueReference="64" description="Covariance of the gyroscope bias error y" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="var_gyro_bias_x" valueReference="64" description="Covariance of the gyroscope bias error x" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad2/s2"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="var_gyro_bias_z" valueReference="65" description="Covariance of the gyroscope bias error z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="var_gyro_bias_y" valueReference="65" description="Covariance of the gyroscope bias error y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad2/s2"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="nis" valueReference="66" description="Normalised innovation squared of the last pose measurement (gate 22.46)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="var_gyro_bias_z" valueReference="66" description="Covariance of the gyroscope bias error z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad2/s2"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="status" valueReference="67" description="0: tracking; 1: the last pose measurement was rejected" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="nis" valueReference="67" description="Normalised innovation squared of the last pose measurement (gate 22.46)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="status" valueReference="68" description="0: tracking; 1: the last pose measurement was rejected" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="27" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="28" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="29" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="30" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="31" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="32" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="33" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="34" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="35" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="36" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="37" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="38" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="39" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="40" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="41" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="42" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="43" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="44" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="45" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="46" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="47" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="48" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="49" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="50" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="51" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="52" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="53" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="54" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="55" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="56" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="57" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="58" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="59" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="60" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="61" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="62" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="63" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="64" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="65" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="66" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="67" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="68" dependencies="13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="28" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="29" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="30" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="31" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="32" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="33" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="34" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="35" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="36" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="37" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="38" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="39" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="40" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="41" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="42" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="43" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="44" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="45" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="46" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="47" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="48" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="49" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="50" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="51" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="52" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="53" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="54" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="55" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="56" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="57" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="58" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="59" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="60" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="61" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="62" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="63" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="64" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="65" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="66" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="67" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="68" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="69" dependencies="14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -168,3 +168,19 @@ fn an_estimator_that_loses_the_vehicle_fails_the_run_and_says_so() {
     let why = m.status_reason.unwrap_or_default();
     assert!(why.contains("instance 'est'") && why.contains("pose measurements in a row failed the innovation test"), "{why}");
 }
+
+#[test]
+fn a_late_pose_is_fused_at_its_time_and_ignoring_its_lateness_loses_the_vehicle() {
+    // 40 ms of motion-capture latency: the estimator that knows it (pose_latency on both, as a
+    // scenario's [parameters] sets it) flies PSMC as without latency; one that takes every
+    // pose as current rejects them and the run fails
+    let dir = tempfile::tempdir().unwrap();
+    let int = |n: i64| quadsim::scenario::Value::Int(n);
+    let known = fly_sensed("psmc", 30.0, &[("pose_latency", int(4))], &dir.path().join("known"));
+    assert_eq!(known.verdict, Some(quadsim::metrics::Verdict::Tracks), "{:?}", known.status_reason);
+    let on_time = fly_sensed("psmc", 30.0, &[], &dir.path().join("on-time"));
+    assert!((known.prmse_cm.unwrap() - on_time.prmse_cm.unwrap()).abs() < 0.5, "{:?} / {:?}", known.prmse_cm, on_time.prmse_cm);
+    let ignored = fly_sensed("psmc", 30.0, &[("sens.pose_latency", int(4))], &dir.path().join("ignored"));
+    assert_eq!(ignored.status, quadsim::metrics::Status::Failed);
+    assert!(ignored.status_reason.unwrap_or_default().contains("failed the innovation test"));
+}

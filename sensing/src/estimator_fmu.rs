@@ -16,9 +16,16 @@
 //! overconfident in flight, rejects the pose and loses the vehicle within 3 s. The pose noise it
 //! assumes is the sensors' default times `noise_scale`.
 //!
+//! Latency: with `pose_latency = L` the filter runs its updates on a delayed horizon `L`
+//! samples back (as PX4's EKF2 does), where each pose measurement belongs, and propagates
+//! that through the last `L` IMU inputs to the current estimate; `L` should be the sensors'
+//! (a scenario's `[parameters] pose_latency` sets both).
+//!
 //! A filter that diverges or rejects more than `max_rejections` pose measurements in a row
 //! fails the step with an error that says so; `status` is 1 while measurements are being
 //! rejected.
+
+use std::collections::VecDeque;
 
 use fmi2_export::{Experiment, Model, ModelError, Values, Variable};
 use fmu_plant::rotation::{euler_from_quaternion, euler_rates};
@@ -42,6 +49,7 @@ pub mod vars {
         ACC_BIAS_SD = V::parameter("initial_acc_bias_sd", 0.2, "m/s2", "Initial accelerometer bias uncertainty, standard deviation per axis").min(0.0),
         GYRO_BIAS_SD = V::parameter("initial_gyro_bias_sd", 0.02, "rad/s", "Initial gyroscope bias uncertainty, standard deviation per axis").min(0.0),
         MAX_REJECTIONS = V::parameter("max_rejections", 100.0, "", "Pose measurements in a row the innovation test may reject before the filter fails").integer().min(0.0),
+        POSE_LATENCY = V::parameter("pose_latency", 0.0, "", "Samples T the pose measurements are late (the sensors' pose_latency): the filter fuses each at its time and propagates the estimate to now (at most 1000)").integer().min(0.0),
         ACC_X_IN = V::input("acc_x", 0.0, "m/s2", "Accelerometer: specific force x (body), the sensors' acc_x"),
         ACC_Y_IN = V::input("acc_y", 0.0, "m/s2", "Accelerometer: specific force y (body)"),
         ACC_Z_IN = V::input("acc_z", 9.806, "m/s2", "Accelerometer: specific force z (body)"),
@@ -105,7 +113,11 @@ use vars::*;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EstimatorFmu {
-    ekf: Ekf,
+    /// The filter at the time the pose measurements are of (`latency` samples back: the
+    /// delayed horizon), and the IMU inputs of the samples since, oldest first.
+    lagged: Ekf,
+    imu: VecDeque<Imu>,
+    latency: usize,
     /// The gyroscope sample and the pose count of the last committed sample.
     last_gyro: [f64; 3],
     last_count: i32,
@@ -115,28 +127,48 @@ pub struct EstimatorFmu {
     experiment: Experiment,
 }
 
+/// The IMU input of one sample's propagation: the specific force and the mean rate.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+struct Imu {
+    force: [f64; 3],
+    rate: [f64; 3],
+}
+
+/// Samples of pose latency the filter may compensate.
+pub const MAX_LATENCY: usize = 1000;
+
 fn measured_pose(v: &Values) -> (Vector3<f64>, UnitQuaternion<f64>) {
     let [w, x, y, z] = v.reals::<4>(ATT_QW_IN);
     (Vector3::from(v.reals::<3>(POS_X_IN)), UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z)))
 }
 
 impl EstimatorFmu {
-    /// The filter at the current communication point from its inputs: propagated from the last
-    /// sample and corrected by a new pose measurement.
-    fn advanced(&self, v: &Values) -> Result<Ekf, String> {
-        let mut e = self.ekf.clone();
-        if self.samples == 0 {
-            return Ok(e);
+    /// The filter after the current communication point's inputs: (the delayed horizon, the IMU
+    /// inputs since, the estimate now). The horizon moves one sample and takes a new pose
+    /// measurement (which is of its time); the estimate is the horizon propagated through the
+    /// IMU inputs since.
+    fn advanced(&self, v: &Values) -> Result<(Ekf, VecDeque<Imu>, Ekf), String> {
+        let (mut lagged, mut imu) = (self.lagged.clone(), self.imu.clone());
+        if self.samples > 0 {
+            // the rate over the sample: the mean of its two ends (both are known now)
+            let rate = (Vector3::from(self.last_gyro) + Vector3::from(v.reals::<3>(GYRO_X_IN))) * 0.5;
+            imu.push_back(Imu { force: v.reals::<3>(ACC_X_IN), rate: rate.into() });
+            if imu.len() > self.latency {
+                let oldest = imu.pop_front().unwrap_or(Imu { force: [0.0; 3], rate: [0.0; 3] });
+                lagged.predict(&Vector3::from(oldest.force), &Vector3::from(oldest.rate), self.period);
+            }
+            if v.int(POSE_COUNT_IN) != self.last_count {
+                let (p, q) = measured_pose(v);
+                lagged.update(&p, &q)?;
+            }
         }
-        // the rate over the sample: the mean of its two ends (both are known now)
-        let rate = (Vector3::from(self.last_gyro) + Vector3::from(v.reals::<3>(GYRO_X_IN))) * 0.5;
-        e.predict(&Vector3::from(v.reals::<3>(ACC_X_IN)), &rate, self.period);
-        if v.int(POSE_COUNT_IN) != self.last_count {
-            let (p, q) = measured_pose(v);
-            e.update(&p, &q)?;
+        lagged.check()?;
+        let mut now = lagged.clone();
+        for i in &imu {
+            now.predict(&Vector3::from(i.force), &Vector3::from(i.rate), self.period);
         }
-        e.check()?;
-        Ok(e)
+        now.check()?;
+        Ok((lagged, imu, now))
     }
 }
 
@@ -164,9 +196,15 @@ impl Model for EstimatorFmu {
             gyro_bias_sd: v.real(GYRO_BIAS_SD),
             max_rejections: v.int(MAX_REJECTIONS).max(0) as u32,
         };
+        let latency = v.int(POSE_LATENCY).max(0) as usize;
+        if latency > MAX_LATENCY {
+            return Err(ModelError::new(format!("'pose_latency' of {latency} samples is more than the {MAX_LATENCY} the filter compensates")));
+        }
         let (p, q) = measured_pose(v);
         Ok(EstimatorFmu {
-            ekf: Ekf::new(settings, p, q),
+            lagged: Ekf::new(settings, p, q),
+            imu: VecDeque::new(),
+            latency,
             last_gyro: v.reals::<3>(GYRO_X_IN),
             last_count: v.int(POSE_COUNT_IN),
             samples: 0,
@@ -176,16 +214,18 @@ impl Model for EstimatorFmu {
     }
 
     fn restore(fresh: Self, stored: Self) -> Result<Self, ModelError> {
-        if stored.ekf.settings != fresh.ekf.settings {
+        if stored.lagged.settings != fresh.lagged.settings || stored.latency != fresh.latency || stored.imu.len() > fresh.latency {
             return Err(ModelError::new("stored state: the filter has other settings"));
         }
-        stored.ekf.check().map_err(|e| ModelError::new(format!("stored state: {e}")))?;
+        stored.lagged.check().map_err(|e| ModelError::new(format!("stored state: {e}")))?;
+        let inputs = stored.imu.iter().flat_map(|i| i.force.iter().chain(&i.rate));
+        fmi2_export::all_finite("stored state: the IMU inputs", inputs)?;
         fmi2_export::all_finite("stored state: the gyroscope sample", &stored.last_gyro)?;
         Ok(EstimatorFmu { period: fresh.period, experiment: fresh.experiment, ..stored })
     }
 
     fn outputs(&mut self, _t: f64, v: &mut Values) -> Result<(), ModelError> {
-        let e = self.advanced(v).map_err(ModelError::new)?;
+        let (_, _, e) = self.advanced(v).map_err(ModelError::new)?;
         let q = e.q.into_inner();
         let rates = Vector3::from(v.reals::<3>(GYRO_X_IN)) - e.gyro_bias;
         let euler = euler_from_quaternion(&q);
@@ -215,7 +255,9 @@ impl Model for EstimatorFmu {
                 self.period
             )));
         }
-        self.ekf = self.advanced(v).map_err(|e| ModelError::new(format!("at t = {}: {e}", fmi2_export::Time(t))))?;
+        let (lagged, imu, _) = self.advanced(v).map_err(|e| ModelError::new(format!("at t = {}: {e}", fmi2_export::Time(t))))?;
+        self.lagged = lagged;
+        self.imu = imu;
         self.last_gyro = v.reals::<3>(GYRO_X_IN);
         self.last_count = v.int(POSE_COUNT_IN);
         self.samples += 1;
