@@ -304,3 +304,11 @@ def test_the_bundle_s_loop_isolated_from_python_equals_it_in_process(fmus, tmp_p
     b = quadsim.run("default", stop=1.0, fmu_dir=fmus, out=tmp_path / "isolated", isolate=True)
     assert (tmp_path / "here" / "results.csv").read_bytes() == (tmp_path / "isolated" / "results.csv").read_bytes()
     assert a.metrics["prmse_cm"] == b.metrics["prmse_cm"]
+
+
+def test_the_loop_on_measurements_runs_and_sweeps_from_python(fmus, tmp_path):
+    # sensors and estimator FMUs through quadsim.run and the sweep machinery
+    r = quadsim.run("default-sensed", controller="psmc", stop=10.0, fmu_dir=fmus)
+    assert r.ok and r.verdict == "tracks", repr(r)
+    t = quadsim.sweep("default-sensed", seeds=range(2), controllers=["pid"], grid={"pose_latency": [0, 2]}, fmu_dir=fmus, stop=5.0, jobs=2)
+    assert len(t) == 4 and set(t.status) == {"ok"}, t

@@ -52,7 +52,7 @@ def schema(name):
     return etree.XMLSchema(etree.parse(str(XSD / name)))
 
 
-@pytest.mark.parametrize("scenario", ["default", "ch4-wind", "ch4-qnmpc"])
+@pytest.mark.parametrize("scenario", ["default", "ch4-wind", "ch4-qnmpc", "default-sensed"])
 def test_the_archive_validates_against_the_ssp_1_0_schemas(fmus, tmp_path, scenario):
     ssd_schema, ssv_schema = schema("SystemStructureDescription.xsd"), schema("SystemStructureParameterValues.xsd")
     with zipfile.ZipFile(export(fmus, tmp_path, scenario)) as z:
