@@ -151,12 +151,13 @@ fn docs_stay_under_five_megabytes_with_every_run_s_metrics_and_only_the_linked_p
     let bytes = size_of(&docs);
     assert!(bytes < 5_000_000, "docs/ holds {bytes} bytes; the budget is 5 MB (quadsim report keeps only the campaign's `figures` beside RESULTS.md)");
     // every run folder has its metrics (the test that the report is current reads them), and
-    // holds no plot the document does not link
+    // no folder (the sweeps' included) holds a plot the document does not link
     let results = std::fs::read_to_string(docs.join("RESULTS.md")).unwrap();
     let runs: Vec<PathBuf> = std::fs::read_dir(docs.join("results")).unwrap().map(|e| e.unwrap().path()).filter(|p| p.is_dir()).collect();
     assert!(runs.len() > 60, "{} run folders", runs.len());
-    for run in runs.iter().filter(|r| !r.ends_with("monte-carlo")) {
-        assert!(run.join("metrics.json").is_file(), "{}", run.display());
+    for run in &runs {
+        let sweep = run.ends_with("monte-carlo") || run.ends_with("sensing");
+        assert!(sweep || run.join("metrics.json").is_file(), "{}", run.display());
         for f in std::fs::read_dir(run).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|e| e == "svg")) {
             let link = format!("results/{}", f.strip_prefix(docs.join("results")).unwrap().display());
             assert!(results.contains(&format!("({link})")), "{} is not linked from docs/RESULTS.md", f.display());

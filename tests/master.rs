@@ -522,6 +522,8 @@ fn the_committed_results_document_is_current() {
         "zero error and zero torque are the trivial fixed point of the closed loop",
         "The NMPC is the worst of the three, as in the thesis, but it is not lost",
         "**degraded** (PRMSE 100.81 cm > 30 cm",
+        "## With realistic sensing",
+        "### ch4-sensed",
     ] {
         assert!(doc.contains(statement), "docs/RESULTS.md lacks: {statement}");
     }

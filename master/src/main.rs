@@ -119,7 +119,7 @@ enum Command {
         /// Every plot of every run (PLOTS/<run>/) and the Monte-Carlo tables (PLOTS/monte-carlo/).
         #[arg(long, default_value = "results/report")]
         plots: PathBuf,
-        /// Monte-Carlo seeds of ch4-wind and ch4-mismatch: `0..50` or `1,2,7`; `none` skips them.
+        /// Monte-Carlo seeds of ch4-wind and ch4-mismatch: `0..50` or `1,2,7`; `none` skips them and the sensing study.
         #[arg(long, default_value = "0..50")]
         seeds: String,
         /// Threads of the Monte-Carlo sweeps (default: all cores).

@@ -19,6 +19,8 @@
 //! - settling (every run with a position): the time from which the position error stays within
 //!   [`SETTLED_M`] and the tilt below [`UPRIGHT_DEG`] to the end (`null`: it does not), and the
 //!   final position error — the key figures of `recovery` and `hover`;
+//! - `estimate_rmse_m` (with `metrics.estimate`, an estimator's position): the RMS distance
+//!   between the estimated and the true position;
 //! - clearance (with `metrics.clearance`, the quaternion NMPC's `clearance` output): the smallest
 //!   clearance and when, against the instance's `eps` and its `n_obstacles`. A clearance below
 //!   zero is a collision and makes the run `lost`; below `eps` the safety margin is reported as
@@ -212,6 +214,8 @@ pub struct Metrics {
     pub failed_solves: Option<u64>,
     pub settling: Option<Settling>,
     pub clearance: Option<Clearance>,
+    /// RMS of the distance between the estimated and the true position (m), with an estimate.
+    pub estimate_rmse_m: Option<f64>,
     /// Per instance, `fmi2DoStep` alone.
     pub step_time: Vec<TimeStats>,
     /// Per instance, every FMI call of a communication step (gets, sets and `fmi2DoStep`): where
@@ -253,6 +257,7 @@ struct Index {
     saturation: Vec<usize>,
     failures: Option<usize>,
     clearance: Option<usize>,
+    estimate: Option<[usize; 3]>,
 }
 
 /// The running sums of one run.
@@ -291,6 +296,8 @@ pub struct Accumulator {
     final_error: f64,
     /// Smallest clearance and its time; the instance's eps and obstacle count.
     min_clearance: Option<(f64, f64)>,
+    /// Sum of the squared estimate errors over the samples.
+    estimate_e2: f64,
     eps: Option<f64>,
     obstacles: Option<u64>,
     spheres: Vec<([f64; 3], f64)>,
@@ -315,6 +322,7 @@ impl Accumulator {
             pos_ref: three(watch, &spec.position_ref),
             att: three(watch, &spec.attitude),
             att_ref: three(watch, &spec.attitude_ref),
+            estimate: three(watch, &spec.estimate),
             ..Index::default()
         };
         for n in &spec.inputs {
@@ -365,6 +373,7 @@ impl Accumulator {
             tilt_seen: false,
             final_error: f64::NAN,
             min_clearance: None,
+            estimate_e2: 0.0,
             eps: None,
             obstacles: None,
             spheres: Vec::new(),
@@ -462,6 +471,9 @@ impl Accumulator {
             } else {
                 self.settled_since = None;
             }
+        }
+        if let (Some(p), Some(e)) = (ix.pos, ix.estimate) {
+            self.estimate_e2 += (0..3).map(|a| (w[e[a]] - w[p[a]]).powi(2)).sum::<f64>();
         }
         if let (Some(a), Some(r)) = (ix.att, ix.att_ref) {
             let mut e2 = 0.0;
@@ -630,6 +642,7 @@ impl Accumulator {
                 spheres: self.spheres.clone(),
                 vehicle_d_m: self.vehicle_d,
             }),
+            estimate_rmse_m: (ix.pos.is_some() && ix.estimate.is_some()).then(|| mean(self.estimate_e2).sqrt()),
             step_time: o.step_times.iter().map(|s| TimeStats::of(&s.instance, &s.seconds)).collect(),
             call_time: o.step_times.iter().map(|s| TimeStats::of(&s.instance, &s.calls)).collect(),
             wall_seconds: o.wall_seconds,

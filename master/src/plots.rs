@@ -624,3 +624,40 @@ pub fn wind_psd(p: &bundle::wind_tools::Psd, out: &Path) -> Result<(), String> {
     root.present().map_err(|x| format!("{}: {x}", out.display()))?;
     Ok(())
 }
+
+/// Lines of points `(x, y)` with a legend (the report's PRMSE against noise, one line per
+/// latency); points whose `y` is not finite (no run ended ok there) are left out.
+pub fn lines(path: &Path, title: &str, x_label: &str, y_label: &str, series: &[(String, Vec<(f64, f64)>)]) -> Result<(), String> {
+    fonts();
+    let finite: Vec<(String, Vec<(f64, f64)>)> = series.iter().map(|(n, v)| (n.clone(), v.iter().copied().filter(|p| p.1.is_finite()).collect())).collect();
+    let xs: Vec<f64> = finite.iter().flat_map(|(_, v)| v.iter().map(|p| p.0)).collect();
+    let ys: Vec<f64> = finite.iter().flat_map(|(_, v)| v.iter().map(|p| p.1)).collect();
+    if ys.is_empty() {
+        return Ok(());
+    }
+    let (x0, x1) = range(&[&xs]);
+    let (y0, y1) = range(&[&ys]);
+    let root = SVGBackend::new(path, (640, 420)).into_drawing_area();
+    root.fill(&WHITE).map_err(e)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 16))
+        .margin(10)
+        .margin_right(30)
+        .x_label_area_size(40)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(e)?;
+    chart.configure_mesh().x_desc(x_label).y_desc(y_label).y_label_formatter(&|v| tick(v)).draw().map_err(e)?;
+    for (i, (name, pts)) in finite.iter().enumerate() {
+        let c = Palette99::pick(i).to_rgba();
+        chart
+            .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(2)))
+            .map_err(e)?
+            .label(name.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], c));
+        chart.draw_series(pts.iter().map(|p| Circle::new(*p, 3, c.filled()))).map_err(e)?;
+    }
+    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.8)).draw().map_err(e)?;
+    root.present().map_err(e)?;
+    Ok(())
+}

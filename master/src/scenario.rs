@@ -53,6 +53,9 @@ pub struct MetricsSpec {
     /// the summary reports its minimum against the instance's `eps`; below 0 is a collision.
     #[serde(default)]
     pub clearance: Option<String>,
+    /// An estimate of the position `[x, y, z]` (m; the estimator's), judged against `position`.
+    #[serde(default)]
+    pub estimate: Vec<String>,
 }
 
 /// When a run counts as a lost vehicle (MODEL.md §8; the scenario may change the defaults).
@@ -247,9 +250,13 @@ impl Scenario {
     fn check(&self) -> Result<(), String> {
         let names: std::collections::HashSet<&str> = self.fmu.iter().map(|f| f.name.as_str()).collect();
         let m = &self.metrics;
-        for (k, v, n) in
-            [("position", &m.position, 3), ("position_ref", &m.position_ref, 3), ("attitude", &m.attitude, 3), ("attitude_ref", &m.attitude_ref, 3)]
-        {
+        for (k, v, n) in [
+            ("position", &m.position, 3),
+            ("position_ref", &m.position_ref, 3),
+            ("attitude", &m.attitude, 3),
+            ("attitude_ref", &m.attitude_ref, 3),
+            ("estimate", &m.estimate, 3),
+        ] {
             if !v.is_empty() && v.len() != n {
                 return Err(format!("metrics.{k} needs {n} variables, got {}", v.len()));
             }
@@ -347,6 +354,7 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("ch3-compare-line", include_str!("../scenarios/ch3-compare-line.toml")),
     ("ch3-compare-line-on-reference", include_str!("../scenarios/ch3-compare-line-on-reference.toml")),
     ("ch4-nominal", include_str!("../scenarios/ch4-nominal.toml")),
+    ("ch4-sensed", include_str!("../scenarios/ch4-sensed.toml")),
     ("ch4-wind", include_str!("../scenarios/ch4-wind.toml")),
     ("ch4-mismatch", include_str!("../scenarios/ch4-mismatch.toml")),
     ("ch4-qnmpc", include_str!("../scenarios/ch4-qnmpc.toml")),

@@ -168,12 +168,13 @@ impl std::fmt::Display for Cell {
     }
 }
 
-const METRIC_COLUMNS: [&str; 18] = [
+const METRIC_COLUMNS: [&str; 19] = [
     "status",
     "verdict",
     "prmse_cm",
     "armse_deg",
     "max_position_error_m",
+    "estimate_rmse_m",
     "cse_T",
     "cse_tau_x",
     "cse_tau_y",
@@ -211,7 +212,7 @@ pub fn row(scenario: &str, r: &SweepRun, grid_keys: &[String]) -> Vec<Cell> {
         Ok(m) => {
             cells.push(m.verdict.map_or(Cell::Empty, |v| Cell::Text(v.name().to_string())));
             let four = |v: &Option<Vec<f64>>| (0..4).map(|i| real(v.as_ref().and_then(|v| v.get(i).copied()))).collect::<Vec<_>>();
-            cells.extend([real(m.prmse_cm), real(m.armse_deg), real(m.max_position_error_m)]);
+            cells.extend([real(m.prmse_cm), real(m.armse_deg), real(m.max_position_error_m), real(m.estimate_rmse_m)]);
             cells.extend(four(&m.cse));
             cells.extend(four(&m.cee));
             cells.push(m.limit_violations.as_ref().map_or(Cell::Empty, |v| Cell::Count(v.count)));

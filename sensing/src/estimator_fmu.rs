@@ -123,8 +123,7 @@ pub struct EstimatorFmu {
     last_count: i32,
     /// Samples committed.
     samples: u64,
-    period: f64,
-    experiment: Experiment,
+    sampling: crate::Sampling,
 }
 
 /// The IMU input of one sample's propagation: the specific force and the mean rate.
@@ -155,7 +154,7 @@ impl EstimatorFmu {
             imu.push_back(Imu { force: v.reals::<3>(ACC_X_IN), rate: rate.into() });
             if imu.len() > self.latency {
                 let oldest = imu.pop_front().unwrap_or(Imu { force: [0.0; 3], rate: [0.0; 3] });
-                lagged.predict(&Vector3::from(oldest.force), &Vector3::from(oldest.rate), self.period);
+                lagged.predict(&Vector3::from(oldest.force), &Vector3::from(oldest.rate), self.sampling.period);
             }
             if v.int(POSE_COUNT_IN) != self.last_count {
                 let (p, q) = measured_pose(v);
@@ -165,7 +164,7 @@ impl EstimatorFmu {
         lagged.check()?;
         let mut now = lagged.clone();
         for i in &imu {
-            now.predict(&Vector3::from(i.force), &Vector3::from(i.rate), self.period);
+            now.predict(&Vector3::from(i.force), &Vector3::from(i.rate), self.sampling.period);
         }
         now.check()?;
         Ok((lagged, imu, now))
@@ -179,10 +178,7 @@ impl Model for EstimatorFmu {
     const VARIABLES: &'static [Variable] = VARIABLES;
 
     fn new(v: &mut Values, experiment: &Experiment) -> Result<Self, ModelError> {
-        let period = v.real(SAMPLE_TIME);
-        if !(period.is_finite() && period > 0.0) {
-            return Err(ModelError::new(format!("'T' must be a positive number of seconds, got {period}")));
-        }
+        let sampling = crate::Sampling::new(v.real(SAMPLE_TIME), experiment)?;
         let k = v.real(NOISE_SCALE);
         let settings = EkfSettings {
             acc_noise_psd: v.real(ACC_NOISE_PSD),
@@ -208,8 +204,7 @@ impl Model for EstimatorFmu {
             last_gyro: v.reals::<3>(GYRO_X_IN),
             last_count: v.int(POSE_COUNT_IN),
             samples: 0,
-            period,
-            experiment: *experiment,
+            sampling,
         })
     }
 
@@ -221,7 +216,7 @@ impl Model for EstimatorFmu {
         let inputs = stored.imu.iter().flat_map(|i| i.force.iter().chain(&i.rate));
         fmi2_export::all_finite("stored state: the IMU inputs", inputs)?;
         fmi2_export::all_finite("stored state: the gyroscope sample", &stored.last_gyro)?;
-        Ok(EstimatorFmu { period: fresh.period, experiment: fresh.experiment, ..stored })
+        Ok(EstimatorFmu { sampling: fresh.sampling, ..stored })
     }
 
     fn outputs(&mut self, _t: f64, v: &mut Values) -> Result<(), ModelError> {
@@ -245,15 +240,8 @@ impl Model for EstimatorFmu {
     }
 
     fn step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
-        if h < 1e-6 * self.period {
+        if !self.sampling.samples(t, h)? {
             return Ok(());
-        }
-        if (h - self.period).abs() > 1e-9 * self.period && !(h < self.period && self.experiment.ends_at_stop(t, h)) {
-            return Err(ModelError::new(format!(
-                "communication step {h} s at t = {} s differs from the sample period 'T' = {} s (only the last step to the stop time may be shorter); set 'T' to the step",
-                fmi2_export::Time(t),
-                self.period
-            )));
         }
         let (lagged, imu, _) = self.advanced(v).map_err(|e| ModelError::new(format!("at t = {}: {e}", fmi2_export::Time(t))))?;
         self.lagged = lagged;

@@ -99,8 +99,7 @@ pub struct SensorsFmu {
     pose: PoseSensor,
     /// The accelerometer sample the outputs show (taken at the last step's start).
     acc_sample: [f64; 3],
-    period: f64,
-    experiment: Experiment,
+    sampling: crate::Sampling,
 }
 
 fn triad(v: &Values, name: &str, first: [u32; 6], scale: f64) -> Result<TriadSpec, ModelError> {
@@ -141,10 +140,8 @@ impl Model for SensorsFmu {
     const VARIABLES: &'static [Variable] = VARIABLES;
 
     fn new(v: &mut Values, experiment: &Experiment) -> Result<Self, ModelError> {
-        let period = v.real(SAMPLE_TIME);
-        if !(period.is_finite() && period > 0.0) {
-            return Err(ModelError::new(format!("'T' must be a positive number of seconds, got {period}")));
-        }
+        let sampling = crate::Sampling::new(v.real(SAMPLE_TIME), experiment)?;
+        let period = sampling.period;
         let k = v.real(NOISE_SCALE);
         let acc = triad(v, "acc", [ACC_NOISE_PSD, ACC_WALK_PSD, ACC_TURN_ON, ACC_SCALE, ACC_RANGE, ACC_LSB], k)?;
         let gyro = triad(v, "gyro", [GYRO_NOISE_PSD, GYRO_WALK_PSD, GYRO_TURN_ON, GYRO_SCALE, GYRO_RANGE, GYRO_LSB], k)?;
@@ -167,8 +164,7 @@ impl Model for SensorsFmu {
             gyro: Triad::new(gyro, period, rg),
             pose: PoseSensor::new(pose, rp),
             acc_sample: [0.0; 3],
-            period,
-            experiment: *experiment,
+            sampling,
         };
         m.acc_sample = m.acc.measure(specific_force(v));
         m.acc.advance();
@@ -180,7 +176,7 @@ impl Model for SensorsFmu {
         fresh.gyro.accepts(&stored.gyro).map_err(|e| ModelError::new(format!("stored state: gyroscope: {e}")))?;
         fresh.pose.accepts(&stored.pose).map_err(|e| ModelError::new(format!("stored state: {e}")))?;
         fmi2_export::all_finite("accelerometer sample", &stored.acc_sample)?;
-        Ok(SensorsFmu { period: fresh.period, experiment: fresh.experiment, ..stored })
+        Ok(SensorsFmu { sampling: fresh.sampling, ..stored })
     }
 
     fn outputs(&mut self, _t: f64, v: &mut Values) -> Result<(), ModelError> {
@@ -197,16 +193,8 @@ impl Model for SensorsFmu {
     }
 
     fn step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
-        let tol = 1e-9 * self.period;
-        if h < 1e-6 * self.period {
+        if !self.sampling.samples(t, h)? {
             return Ok(());
-        }
-        if (h - self.period).abs() > tol && !(h < self.period && self.experiment.ends_at_stop(t, h)) {
-            return Err(ModelError::new(format!(
-                "communication step {h} s at t = {} s differs from the sample period 'T' = {} s (only the last step to the stop time may be shorter); set 'T' to the step",
-                fmi2_export::Time(t),
-                self.period
-            )));
         }
         self.acc_sample = self.acc.measure(specific_force(v));
         self.acc.advance();

@@ -68,6 +68,9 @@ pub struct Row33 {
 pub struct Campaign {
     pub runs: Vec<RunBlock>,
     pub monte_carlo: Vec<MonteCarlo>,
+    /// Every controller on measurements over a grid of noise and latency.
+    #[serde(default)]
+    pub sensing: Option<super::sensing::Sensing>,
     pub thesis: Thesis,
 }
 
@@ -167,6 +170,13 @@ mod tests {
             assert!(s.controllers.contains(&case.controller), "{} does not list {}", case.scenario, case.controller);
         }
         assert_eq!(c.table_3_3().unwrap().len(), 6);
+        // the sensing study names sensed scenarios with every controller
+        let study = c.sensing.as_ref().expect("a [sensing] study");
+        for name in &study.scenarios {
+            let s = crate::scenario::Scenario::load(name).unwrap();
+            assert_eq!(s.controllers.len(), 7, "{name}");
+            assert!(s.fmu.iter().any(|f| f.name == "est"), "{name} has no estimator");
+        }
         assert_eq!(Campaign::thesis_gains("dsmc").unwrap().len(), 18);
     }
 }

@@ -3,7 +3,8 @@
 //! quaternion NMPC and recovery runs, Monte-Carlo sweeps) and write `DIR/RESULTS.md` with one
 //! folder per run in `DIR/results/` holding its `metrics.json` and the few plots the document
 //! links (the campaign's `figures`), small enough to commit; every plot of every run and the
-//! sweeps' tables go to `PLOTS/<run>/`.
+//! sweeps' tables go to `PLOTS/<run>/`. The sweeps (Monte Carlo, [`sensing`]) run unless the
+//! seeds are none.
 //!
 //! The report is three parts: the campaign as data ([`campaign`]), the runs and what is read off
 //! their series ([`Figures`]), and the rendering with the claims computed from the metrics
@@ -12,6 +13,7 @@
 
 pub mod campaign;
 mod render;
+pub mod sensing;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -208,7 +210,7 @@ pub struct McRow {
 }
 
 /// Median and 95th percentile of the finite values.
-fn spread(v: &[f64]) -> (f64, f64) {
+pub(crate) fn spread(v: &[f64]) -> (f64, f64) {
     let mut f: Vec<f64> = v.iter().copied().filter(|x| x.is_finite()).collect();
     f.sort_by(f64::total_cmp);
     if f.is_empty() {
@@ -273,7 +275,11 @@ pub fn report(fmu_dir: Option<&Path>, out: Folders<'_>, seeds: &[u64], jobs: usi
     let campaign = Campaign::load()?;
     let done = run_all(campaign.cases()?, fmu_dir, out, jobs);
     let mc = if seeds.is_empty() { Vec::new() } else { monte_carlo(&campaign, fmu_dir, out, seeds, jobs)? };
-    let md = render::document(&campaign, &done, &mc, seeds)?;
+    let sensed = match (&campaign.sensing, seeds.is_empty()) {
+        (Some(study), false) => sensing::run(study, fmu_dir, out, jobs)?,
+        _ => Vec::new(),
+    };
+    let md = render::document(&campaign, &done, &mc, seeds, &sensed)?;
     let path = out.document.join("RESULTS.md");
     std::fs::write(&path, md).map_err(|e| format!("{}: {e}", path.display()))?;
     let failed: Vec<String> = done.iter().filter(|d| d.result.is_err()).map(|d| d.case.dir_name()).collect();

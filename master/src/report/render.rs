@@ -5,6 +5,7 @@
 use std::fmt::Write as _;
 
 use super::campaign::{Campaign, Case};
+use super::sensing::{Point, Sensing};
 use super::{Done, Extra, Figures, McRow, RUNS};
 use crate::metrics::{percentile, Metrics, Status, Verdict};
 use crate::scenario::Scenario;
@@ -183,8 +184,80 @@ fn fixed_point_note(w: &mut String, done: &[Done], campaign: &Campaign) -> Resul
     Ok(())
 }
 
+/// One cell of the sensing table: PRMSE median / p95 and the runs that ended ok.
+fn sensing_cell(p: Option<&Point>) -> String {
+    match p {
+        Some(p) if p.ok == p.runs => format!("{} / {}", num(Some(p.prmse.0), 1), num(Some(p.prmse.1), 1)),
+        Some(p) if p.ok > 0 => format!("{} / {} (**{} of {} lost or failed**)", num(Some(p.prmse.0), 1), num(Some(p.prmse.1), 1), p.runs - p.ok, p.runs),
+        Some(p) => format!("**all {} lost or failed**", p.runs),
+        None => "–".into(),
+    }
+}
+
+/// What one controller's points say: graceful (every run ok, median and 95th percentile at
+/// most `grace` cm above those on perfect sensors), or from which point on runs are lost.
+fn sensing_verdict(mine: &[&Point], grace: f64) -> String {
+    let Some(perfect) = mine.iter().find(|p| p.noise == 0.0 && p.latency == 0) else { return "no run without noise".into() };
+    match mine.iter().filter(|p| p.ok < p.runs).min_by(|a, b| (a.noise + a.latency as f64).total_cmp(&(b.noise + b.latency as f64))) {
+        Some(p) => format!("**loses runs** from noise {} and {} ms on ({} of {} there)", p.noise, 10 * p.latency, p.runs - p.ok, p.runs),
+        None => {
+            let rise = mine.iter().map(|p| (p.prmse.0 - perfect.prmse.0).max(p.prmse.1 - perfect.prmse.1)).fold(0.0, f64::max);
+            if rise <= grace {
+                format!("degrades gracefully: every run ok, median and 95th percentile at most {rise:.1} cm above perfect sensors")
+            } else {
+                format!("every run ok, but up to {rise:.1} cm above perfect sensors")
+            }
+        }
+    }
+}
+
+fn sensing_section(w: &mut String, study: &Sensing, points: &[Point]) {
+    let _ = writeln!(w, "\n## With realistic sensing\n");
+    let _ = writeln!(
+        w,
+        "Every controller on measurements (docs/MODEL.md §12): a BMI088-class IMU and motion capture into the EKF estimator, the controller on the estimate, the metrics on the truth; the estimator is told the latency. Noise scales {} (multiples of the datasheet figures) and pose latencies {} ms, {} seeds per point (each draws the gusts and the sensor errors), with `quadsim sweep`. PRMSE median / 95th percentile in cm over the runs that ended ok; every run's row: `results/report/sensing/<scenario>.csv` after `quadsim report`.\n",
+        study.noise_scales.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", "),
+        study.latencies.iter().map(|l| format!("{}", 10 * l)).collect::<Vec<_>>().join(", "),
+        study.seeds
+    );
+    let last = study.latencies.iter().copied().max().unwrap_or(0);
+    for scenario in &study.scenarios {
+        let mine: Vec<&Point> = points.iter().filter(|p| &p.scenario == scenario).collect();
+        let mut controllers: Vec<&str> = Vec::new();
+        for p in &mine {
+            if !controllers.contains(&p.controller.as_str()) {
+                controllers.push(&p.controller);
+            }
+        }
+        let _ = writeln!(w, "### {scenario}\n");
+        let heads: Vec<String> = study
+            .noise_scales
+            .iter()
+            .map(|n| format!("noise {n}, 0 ms"))
+            .chain(study.noise_scales.iter().map(|n| format!("noise {n}, {} ms", 10 * last)))
+            .collect();
+        let _ = writeln!(w, "| controller | {} | estimate RMSE mm (noise 1, 0 ms) | verdict | figure |", heads.join(" | "));
+        let _ = writeln!(w, "|---|{}---|---|---|", "---|".repeat(heads.len()));
+        for c in &controllers {
+            let of = |n: f64, l: i64| mine.iter().copied().find(|p| p.controller == *c && p.noise == n && p.latency == l);
+            let cells: Vec<String> =
+                study.noise_scales.iter().map(|&n| sensing_cell(of(n, 0))).chain(study.noise_scales.iter().map(|&n| sensing_cell(of(n, last)))).collect();
+            let ctrl: Vec<&Point> = mine.iter().copied().filter(|p| p.controller == *c).collect();
+            let _ = writeln!(
+                w,
+                "| {} | {} | {} | {} | [PRMSE]({RUNS}/sensing/{scenario}-{c}.svg) |",
+                c.to_uppercase(),
+                cells.join(" | "),
+                num(of(1.0, 0).map(|p| 1e3 * p.estimate), 2),
+                sensing_verdict(&ctrl, 3.0)
+            );
+        }
+        let _ = writeln!(w);
+    }
+}
+
 /// The whole document.
-pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64]) -> Result<String, String> {
+pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64], sensed: &[Point]) -> Result<String, String> {
     let mut md = String::new();
     let w = &mut md;
     let vehicle = vehicle::Vehicle::default();
@@ -402,6 +475,11 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64])
                 num(Some(r.outside.1), 0)
             );
         }
+    }
+
+    // ---------------------------------------------------------------- sensing
+    if let Some(study) = campaign.sensing.as_ref().filter(|_| !sensed.is_empty()) {
+        sensing_section(w, study, sensed);
     }
 
     // ---------------------------------------------------------------- account
