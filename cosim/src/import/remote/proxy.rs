@@ -428,11 +428,6 @@ impl Proxy {
         status
     }
 
-    pub fn do_step(&mut self, t: f64, h: f64) -> fmi2Status {
-        self.post_step(t, h);
-        self.finish_step()
-    }
-
     /// `fmi2GetBooleanStatus(fmi2Terminated)`: (status of the call, the value).
     pub fn terminated(&mut self) -> (fmi2Status, bool) {
         if let Some((q, v)) = self.terminated.take() {
