@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sensors" guid="{884f2709-721d-513d-8ace-6f3227f3546e}" description="Simulated sensing: a BMI088-class IMU (specific force and body rates with white noise, bias random walk, turn-on bias, scale error, saturation, quantisation) and a motion-capture pose sensor (noise, rate, latency), seeded" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="sensors" guid="{661e6f5e-0286-5660-b83e-0faade0c12d1}" description="Simulated sensing: a BMI088-class IMU (specific force and body rates with white noise, bias random walk, turn-on bias, scale error, saturation, quantisation) and a motion-capture pose sensor (noise, rate, latency), seeded" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="sensors" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -13,6 +13,7 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="rad"><BaseUnit rad="1"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Errors: always logged, even with debug logging off"/>
@@ -22,7 +23,7 @@
   <DefaultExperiment startTime="0.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="seed" valueReference="0" description="Seed of the noise (xoshiro256++); the accelerometer, the gyroscope and the pose sensor draw from streams derived from it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seed" valueReference="0" description="Seed of the noise (xoshiro256++); the accelerometer, the gyroscope, the pose sensor and the position increment draw from streams derived from it" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" start="0"/>
     </ScalarVariable>
     <!-- index 2 -->
@@ -110,170 +111,218 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="qw" valueReference="22" description="True attitude quaternion, scalar part (body to inertial)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="vx" valueReference="22" description="True velocity x (inertial): the plant&apos;s vx" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="qx" valueReference="23" description="True attitude quaternion, x part" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="vy" valueReference="23" description="True velocity y (inertial)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="qy" valueReference="24" description="True attitude quaternion, y part" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="vz" valueReference="24" description="True velocity z (inertial, up)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="qz" valueReference="25" description="True attitude quaternion, z part" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="qw" valueReference="25" description="True attitude quaternion, scalar part (body to inertial)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="p" valueReference="26" description="True body rate about x" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="qx" valueReference="26" description="True attitude quaternion, x part" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="q" valueReference="27" description="True body rate about y" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="qy" valueReference="27" description="True attitude quaternion, y part" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="r" valueReference="28" description="True body rate about z" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="qz" valueReference="28" description="True attitude quaternion, z part" causality="input" variability="continuous">
+      <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="ax" valueReference="29" description="True acceleration x (inertial)" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="p" valueReference="29" description="True body rate about x" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="ay" valueReference="30" description="True acceleration y (inertial)" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="q" valueReference="30" description="True body rate about y" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="az" valueReference="31" description="True acceleration z (inertial, up)" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+    <ScalarVariable name="r" valueReference="31" description="True body rate about z" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="acc_x" valueReference="32" description="Accelerometer: specific force x (body), the step&apos;s start sampled" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="ax" valueReference="32" description="True acceleration x (inertial): the accelerometer&apos;s output before the first step" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="acc_y" valueReference="33" description="Accelerometer: specific force y (body)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="ay" valueReference="33" description="True acceleration y (inertial)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="acc_z" valueReference="34" description="Accelerometer: specific force z (body; +g at rest, level)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="az" valueReference="34" description="True acceleration z (inertial, up)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="gyro_x" valueReference="35" description="Gyroscope: body rate about x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="acc_x" valueReference="35" description="Accelerometer: mean specific force x over the last sample interval (body axes of its start)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="gyro_y" valueReference="36" description="Gyroscope: body rate about y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="acc_y" valueReference="36" description="Accelerometer: mean specific force y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="gyro_z" valueReference="37" description="Gyroscope: body rate about z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="acc_z" valueReference="37" description="Accelerometer: mean specific force z (+g at rest, level)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="pos_x" valueReference="38" description="Pose sensor: position x (inertial), held between measurements" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="gyro_x" valueReference="38" description="Gyroscope: body rate about x at the sample time" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="pos_y" valueReference="39" description="Pose sensor: position y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="gyro_y" valueReference="39" description="Gyroscope: body rate about y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="pos_z" valueReference="40" description="Pose sensor: position z (up)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="gyro_z" valueReference="40" description="Gyroscope: body rate about z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="att_qw" valueReference="41" description="Pose sensor: attitude quaternion, scalar part" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="delta_angle_x" valueReference="41" description="Gyroscope: delta angle x over the last sample interval (rotation vector, body axes of its start); 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="att_qx" valueReference="42" description="Pose sensor: attitude quaternion, x part" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="delta_angle_y" valueReference="42" description="Gyroscope: delta angle y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="att_qy" valueReference="43" description="Pose sensor: attitude quaternion, y part" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="delta_angle_z" valueReference="43" description="Gyroscope: delta angle z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="att_qz" valueReference="44" description="Pose sensor: attitude quaternion, z part" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="delta_position_x" valueReference="44" description="Accelerometer: position increment x over the last sample interval (double integral of the specific force, body axes of its start); 0 before the first step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="pose_count" valueReference="45" description="Pose measurements so far (a new one when it changes)" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="delta_position_y" valueReference="45" description="Accelerometer: position increment y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="acc_bias_x" valueReference="46" description="The accelerometer&apos;s true bias x (for judging an estimator)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="delta_position_z" valueReference="46" description="Accelerometer: position increment z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="acc_bias_y" valueReference="47" description="The accelerometer&apos;s true bias y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="pos_x" valueReference="47" description="Pose sensor: position x (inertial), held between measurements" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="acc_bias_z" valueReference="48" description="The accelerometer&apos;s true bias z" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="pos_y" valueReference="48" description="Pose sensor: position y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="gyro_bias_x" valueReference="49" description="The gyroscope&apos;s true bias x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="pos_z" valueReference="49" description="Pose sensor: position z (up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="gyro_bias_y" valueReference="50" description="The gyroscope&apos;s true bias y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="att_qw" valueReference="50" description="Pose sensor: attitude quaternion, scalar part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="gyro_bias_z" valueReference="51" description="The gyroscope&apos;s true bias z" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="att_qx" valueReference="51" description="Pose sensor: attitude quaternion, x part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="att_qy" valueReference="52" description="Pose sensor: attitude quaternion, y part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="att_qz" valueReference="53" description="Pose sensor: attitude quaternion, z part" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="pose_count" valueReference="54" description="Pose measurements so far (a new one when it changes)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="acc_bias_x" valueReference="55" description="The accelerometer&apos;s true bias x (for judging an estimator)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="acc_bias_y" valueReference="56" description="The accelerometer&apos;s true bias y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="acc_bias_z" valueReference="57" description="The accelerometer&apos;s true bias z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="gyro_bias_x" valueReference="58" description="The gyroscope&apos;s true bias x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="gyro_bias_y" valueReference="59" description="The gyroscope&apos;s true bias y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="gyro_bias_z" valueReference="60" description="The gyroscope&apos;s true bias z" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies="27 28 29"/>
-      <Unknown index="37" dependencies="27 28 29"/>
-      <Unknown index="38" dependencies="27 28 29"/>
-      <Unknown index="39" dependencies="20 21 22 23 24 25 26"/>
-      <Unknown index="40" dependencies="20 21 22 23 24 25 26"/>
-      <Unknown index="41" dependencies="20 21 22 23 24 25 26"/>
-      <Unknown index="42" dependencies="20 21 22 23 24 25 26"/>
-      <Unknown index="43" dependencies="20 21 22 23 24 25 26"/>
-      <Unknown index="44" dependencies="20 21 22 23 24 25 26"/>
-      <Unknown index="45" dependencies="20 21 22 23 24 25 26"/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
+      <Unknown index="36" dependencies="23 24 25 26 27 28 29"/>
+      <Unknown index="37" dependencies="23 24 25 26 27 28 29"/>
+      <Unknown index="38" dependencies="23 24 25 26 27 28 29"/>
+      <Unknown index="39" dependencies="30 31 32"/>
+      <Unknown index="40" dependencies="30 31 32"/>
+      <Unknown index="41" dependencies="30 31 32"/>
+      <Unknown index="42" dependencies="26 27 28 29"/>
+      <Unknown index="43" dependencies="26 27 28 29"/>
+      <Unknown index="44" dependencies="26 27 28 29"/>
+      <Unknown index="45" dependencies="20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="46" dependencies="20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="47" dependencies="20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="48" dependencies="20 21 22 26 27 28 29"/>
+      <Unknown index="49" dependencies="20 21 22 26 27 28 29"/>
+      <Unknown index="50" dependencies="20 21 22 26 27 28 29"/>
+      <Unknown index="51" dependencies="20 21 22 26 27 28 29"/>
+      <Unknown index="52" dependencies="20 21 22 26 27 28 29"/>
+      <Unknown index="53" dependencies="20 21 22 26 27 28 29"/>
+      <Unknown index="54" dependencies="20 21 22 26 27 28 29"/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 23 24 25 26 30 31 32"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 23 24 25 26 30 31 32"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 23 24 25 26 30 31 32"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 27 28 29"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 27 28 29"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 27 28 29"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 23 24 25 26 27 28 29 33 34 35"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 23 24 25 26 27 28 29 33 34 35"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 23 24 25 26 27 28 29 33 34 35"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 30 31 32"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 30 31 32"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 30 31 32"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 26 27 28 29"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 26 27 28 29"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 26 27 28 29"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 26 27 28 29"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 26 27 28 29"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 26 27 28 29"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 26 27 28 29"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 26 27 28 29"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 26 27 28 29"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 26 27 28 29"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

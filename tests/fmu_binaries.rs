@@ -4,7 +4,7 @@
 use fmi2_export::types::fmi2Status;
 const OK: fmi2Status = fmi2Status::fmi2OK;
 const ERROR: fmi2Status = fmi2Status::fmi2Error;
-use fmi2_export::{abi::FUNCTION_NAMES, xml};
+use fmi2_export::xml;
 use fmu_plant::motors_fmu::{vars as mv, MotorsFmu};
 use fmu_plant::quadrotor_fmu::{vars as qv, QuadrotorFmu};
 use integration_tests::Fmu;
@@ -34,11 +34,8 @@ const WATCH: [u32; 7] = [qv::X, qv::Y, qv::Z, qv::QW, qv::QX, qv::P, qv::R];
 #[test]
 fn all_34_functions_are_exported_with_the_standard_answers() {
     for fmu in [plant(), motors()] {
-        for name in FUNCTION_NAMES {
-            assert!(fmu.has(name), "{} lacks {name}", fmu.identifier);
-        }
-        let tp: libloading::Symbol<unsafe extern "C" fn() -> *const std::os::raw::c_char> = fmu.sym("fmi2GetTypesPlatform");
-        let v: libloading::Symbol<unsafe extern "C" fn() -> *const std::os::raw::c_char> = fmu.sym("fmi2GetVersion");
+        // `Fmu::load` resolved all 34 (the master's loader refuses a binary that lacks one)
+        let (tp, v) = (fmu.api().get_types_platform, fmu.api().get_version);
         unsafe {
             assert_eq!(std::ffi::CStr::from_ptr(tp()).to_str().unwrap(), "default");
             assert_eq!(std::ffi::CStr::from_ptr(v()).to_str().unwrap(), "2.0");
@@ -242,9 +239,7 @@ fn wind_guard_warning_at_initialization_reaches_the_master() {
     let fmu = Fmu::load("dryden_wind", xml::guid::<DrydenWindFmu>());
     let i = fmu.instantiate("w", &fmu.guid);
     // Warnings are logged only with debug logging on (errors always are).
-    let logging: libloading::Symbol<
-        unsafe extern "C" fn(fmi2_export::types::fmi2Component, i32, usize, *const *const std::os::raw::c_char) -> fmi2_export::types::fmi2Status,
-    > = fmu.sym("fmi2SetDebugLogging");
+    let logging = fmu.api().set_debug_logging;
     assert_eq!(unsafe { logging(i.c, 1, 0, std::ptr::null()) }, OK);
     assert_eq!(i.setup(0.0), OK);
     // V_c = V_min = 10 m/s with T = 30 ms: pi V T / (4 b) = 0.33 > 0.25.

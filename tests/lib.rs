@@ -1,17 +1,21 @@
-//! Helpers for the cross-crate tests: load a built FMU library with libloading and call its
-//! FMI 2.0 functions as a master would.
+//! Helpers for the cross-crate tests: load a built FMU library with the master's own loader
+//! (`cosim::import::Binary`, every function resolved at load) and call its FMI 2.0 functions
+//! as a master would.
 //!
 //! The libraries come from `cargo build --release` (the README's test command builds them
 //! first); `QUADSIM_LIB_DIR` overrides where they are looked for.
 #![allow(clippy::missing_safety_doc)]
+// The FMU-state handles the helpers pass on are the FMU's own opaque tokens: the FMU, not the
+// helper, dereferences them (and checks them, which is what some tests exercise).
+#![allow(clippy::not_unsafe_ptr_arg_deref)]
 
 use std::ffi::{c_void, CStr, CString};
 use std::os::raw::{c_char, c_int};
 use std::path::PathBuf;
 use std::sync::Mutex;
 
+use cosim::import::{Api, Binary};
 use fmi2_export::types::*;
-use libloading::{Library, Symbol};
 
 /// A logger with its arguments declared: what our FMUs pass after the format (always `"%s"`,
 /// then the message).
@@ -50,7 +54,7 @@ unsafe extern "C" fn record(env: *mut c_void, _name: fmi2String, status: c_int, 
 }
 
 pub struct Fmu {
-    lib: Library,
+    binary: Binary,
     pub identifier: String,
     pub guid: String,
 }
@@ -63,21 +67,17 @@ pub struct Instance<'a> {
 }
 
 impl Fmu {
+    /// Load `lib<identifier>.so`; a binary that lacks one of the 34 functions is refused here.
     pub fn load(identifier: &str, guid: String) -> Fmu {
         let path = lib_dir().join(format!("lib{identifier}.so"));
         assert!(path.exists(), "{} is missing: run `cargo build --release` first (the README's test command does)", path.display());
-        // SAFETY: loading our own FMU library; its initialisers are Rust's.
-        let lib = unsafe { Library::new(&path) }.expect("dlopen");
-        Fmu { lib, identifier: identifier.into(), guid }
+        let binary = Binary::load(&path).unwrap_or_else(|e| panic!("{e}"));
+        Fmu { binary, identifier: identifier.into(), guid }
     }
 
-    pub fn sym<T>(&self, name: &str) -> Symbol<'_, T> {
-        // SAFETY: the caller names the FMI 2.0 signature of `name`.
-        unsafe { self.lib.get(name.as_bytes()) }.unwrap_or_else(|e| panic!("{name}: {e}"))
-    }
-
-    pub fn has(&self, name: &str) -> bool {
-        unsafe { self.lib.get::<*const c_void>(name.as_bytes()) }.is_ok()
+    /// The 34 functions, to call with arguments of the test's choosing.
+    pub fn api(&self) -> &Api {
+        self.binary.api()
     }
 
     pub fn instantiate(&self, name: &str, guid: &str) -> Instance<'_> {
@@ -88,13 +88,10 @@ impl Fmu {
     pub fn instantiate_bytes(&self, name: &[u8], guid: &str) -> Instance<'_> {
         let log: Box<LogBook> = Box::default();
         let callbacks = callbacks(record, &*log as *const LogBook as *mut c_void);
-        let f: Symbol<
-            unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component,
-        > = self.sym("fmi2Instantiate");
         let n = CString::new(name.to_vec()).unwrap();
         let g = CString::new(guid).unwrap();
         let res = CString::new("file:///tmp/resources").unwrap();
-        let c = unsafe { f(n.as_ptr(), FMI2_COSIMULATION, g.as_ptr(), res.as_ptr(), &*callbacks, 0, 0) };
+        let c = unsafe { (self.api().instantiate)(n.as_ptr(), FMI2_COSIMULATION, g.as_ptr(), res.as_ptr(), &*callbacks, 0, 0) };
         Instance { fmu: self, c, log, _callbacks: callbacks }
     }
 }
@@ -106,25 +103,24 @@ impl Instance<'_> {
     pub fn formats_are_percent_s(&self) -> bool {
         self.log.lock().unwrap().iter().all(|m| m.2 == "%s")
     }
-    fn call0(&self, name: &str) -> fmi2Status {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component) -> fmi2Status> = self.fmu.sym(name);
+    fn call0(&self, f: unsafe extern "C" fn(fmi2Component) -> fmi2Status) -> fmi2Status {
         unsafe { f(self.c) }
     }
     pub fn setup(&self, t0: f64) -> fmi2Status {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2Boolean, f64, f64, fmi2Boolean, f64) -> fmi2Status> = self.fmu.sym("fmi2SetupExperiment");
+        let f = self.fmu.api().setup_experiment;
         unsafe { f(self.c, 0, 0.0, t0, 0, 0.0) }
     }
     pub fn enter_init(&self) -> fmi2Status {
-        self.call0("fmi2EnterInitializationMode")
+        self.call0(self.fmu.api().enter_initialization_mode)
     }
     pub fn exit_init(&self) -> fmi2Status {
-        self.call0("fmi2ExitInitializationMode")
+        self.call0(self.fmu.api().exit_initialization_mode)
     }
     pub fn terminate(&self) -> fmi2Status {
-        self.call0("fmi2Terminate")
+        self.call0(self.fmu.api().terminate)
     }
     pub fn reset(&self) -> fmi2Status {
-        self.call0("fmi2Reset")
+        self.call0(self.fmu.api().reset)
     }
     pub fn initialize(&self, reals: &[(u32, f64)]) {
         assert_eq!(self.setup(0.0), fmi2Status::fmi2OK);
@@ -133,13 +129,13 @@ impl Instance<'_> {
         assert_eq!(self.exit_init(), fmi2Status::fmi2OK, "{:?}", self.messages());
     }
     pub fn set_reals(&self, reals: &[(u32, f64)]) -> fmi2Status {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, *const u32, usize, *const f64) -> fmi2Status> = self.fmu.sym("fmi2SetReal");
+        let f = self.fmu.api().set_real;
         let vr: Vec<u32> = reals.iter().map(|r| r.0).collect();
         let v: Vec<f64> = reals.iter().map(|r| r.1).collect();
         unsafe { f(self.c, vr.as_ptr(), vr.len(), v.as_ptr()) }
     }
     pub fn get_reals(&self, vr: &[u32]) -> Result<Vec<f64>, fmi2Status> {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut f64) -> fmi2Status> = self.fmu.sym("fmi2GetReal");
+        let f = self.fmu.api().get_real;
         let mut v = vec![0.0; vr.len()];
         match unsafe { f(self.c, vr.as_ptr(), vr.len(), v.as_mut_ptr()) } {
             fmi2Status::fmi2OK => Ok(v),
@@ -147,27 +143,27 @@ impl Instance<'_> {
         }
     }
     pub fn do_step(&self, t: f64, h: f64) -> fmi2Status {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, f64, f64, fmi2Boolean) -> fmi2Status> = self.fmu.sym("fmi2DoStep");
+        let f = self.fmu.api().do_step;
         unsafe { f(self.c, t, h, 1) }
     }
     pub fn get_state(&self) -> fmi2FMUstate {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status> = self.fmu.sym("fmi2GetFMUstate");
+        let f = self.fmu.api().get_fmu_state;
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         assert_eq!(unsafe { f(self.c, &mut s) }, fmi2Status::fmi2OK);
         s
     }
     pub fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status> = self.fmu.sym("fmi2SetFMUstate");
+        let f = self.fmu.api().set_fmu_state;
         unsafe { f(self.c, s) }
     }
     pub fn free_state(&self, mut s: fmi2FMUstate) {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status> = self.fmu.sym("fmi2FreeFMUstate");
+        let f = self.fmu.api().free_fmu_state;
         assert_eq!(unsafe { f(self.c, &mut s) }, fmi2Status::fmi2OK);
         assert!(s.is_null());
     }
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
-        let size_f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status> = self.fmu.sym("fmi2SerializedFMUstateSize");
-        let ser: Symbol<unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut c_char, usize) -> fmi2Status> = self.fmu.sym("fmi2SerializeFMUstate");
+        let size_f = self.fmu.api().serialized_fmu_state_size;
+        let ser = self.fmu.api().serialize_fmu_state;
         let mut n = 0;
         assert_eq!(unsafe { size_f(self.c, s, &mut n) }, fmi2Status::fmi2OK);
         let mut buf = vec![0u8; n];
@@ -175,28 +171,28 @@ impl Instance<'_> {
         buf
     }
     pub fn setup_with_stop(&self, t0: f64, stop: f64) -> fmi2Status {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2Boolean, f64, f64, fmi2Boolean, f64) -> fmi2Status> = self.fmu.sym("fmi2SetupExperiment");
+        let f = self.fmu.api().setup_experiment;
         unsafe { f(self.c, 0, 0.0, t0, 1, stop) }
     }
     /// `fmi2GetBooleanStatus(fmi2Terminated)`.
     pub fn terminated_status(&self) -> fmi2Status {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status> = self.fmu.sym("fmi2GetBooleanStatus");
+        let f = self.fmu.api().get_boolean_status;
         let mut v = 0;
         unsafe { f(self.c, FMI2_TERMINATED, &mut v) }
     }
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`.
     pub fn last_time_status(&self) -> fmi2Status {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut f64) -> fmi2Status> = self.fmu.sym("fmi2GetRealStatus");
+        let f = self.fmu.api().get_real_status;
         let mut v = 0.0;
         unsafe { f(self.c, FMI2_LAST_SUCCESSFUL_TIME, &mut v) }
     }
     /// `fmi2GetString` with no variables.
     pub fn get_no_strings(&self) -> fmi2Status {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, *const u32, usize, *mut fmi2String) -> fmi2Status> = self.fmu.sym("fmi2GetString");
+        let f = self.fmu.api().get_string;
         unsafe { f(self.c, std::ptr::null(), 0, std::ptr::null_mut()) }
     }
     pub fn deserialize(&self, bytes: &[u8]) -> Result<fmi2FMUstate, fmi2Status> {
-        let f: Symbol<unsafe extern "C" fn(fmi2Component, *const c_char, usize, *mut fmi2FMUstate) -> fmi2Status> = self.fmu.sym("fmi2DeSerializeFMUstate");
+        let f = self.fmu.api().deserialize_fmu_state;
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         match unsafe { f(self.c, bytes.as_ptr() as *const c_char, bytes.len(), &mut s) } {
             fmi2Status::fmi2OK => Ok(s),
@@ -208,7 +204,7 @@ impl Instance<'_> {
 impl Drop for Instance<'_> {
     fn drop(&mut self) {
         if !self.c.is_null() {
-            let f: Symbol<unsafe extern "C" fn(fmi2Component)> = self.fmu.sym("fmi2FreeInstance");
+            let f = self.fmu.api().free_instance;
             unsafe { f(self.c) };
         }
     }

@@ -148,7 +148,7 @@ fn every_plot_of_a_run_has_its_title_and_labelled_axes() {
     scn.stop = 2.0;
     let o = RunOptions { fmu_dir: Some(packed_fmus()), out: Some(dir.path().to_path_buf()), ..Default::default() };
     let run = execute(&scn, &o, &[]).unwrap();
-    let title = quadsim::plots::run_title(&scn, None);
+    let title = quadsim::runner::run_title(&scn, None);
     assert_eq!(title, "ch4-qnmpc with qnmpc");
     let written = quadsim::plots::study_plots(&run, &scn.metrics, &title, dir.path()).unwrap();
     let names: Vec<String> = written.iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();

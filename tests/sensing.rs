@@ -1,6 +1,6 @@
 //! The sensors FMU in the default loop, read from its outputs as a user would: the pose
 //! sensor's noise and latency, the IMU's gyroscope against the plant's rates, the
-//! accelerometer's one-period delay, and perfect sensors at `noise_scale = 0`.
+//! IMU's increments against the plant's kinematics, and perfect sensors at `noise_scale = 0`.
 
 use std::path::Path;
 
@@ -8,25 +8,58 @@ use integration_tests::packed_fmus;
 use quadsim::results::read_csv;
 use quadsim::scenario::Scenario;
 use quadsim::sim::{run, RunOptions};
+use sensing::strapdown::{Increment, Kinematics};
 
 /// The default loop for `stop` s with a sensors instance on the plant's state.
 fn sensed(sensors: &str, stop: f64) -> Scenario {
     let text = format!(
         "name = 'sensed'\nextends = ['default']\nstop = {stop}\n[[fmu]]\nname = 'sens'\npath = 'sensors.fmu'\nparameters = {{ {sensors} }}\n\
-         [[connection]]\nfrom = 'plant'\nto = 'sens'\nvariables = ['x', 'y', 'z', 'qw', 'qx', 'qy', 'qz', 'p', 'q', 'r', 'ax', 'ay', 'az']\n"
+         [[connection]]\nfrom = 'plant'\nto = 'sens'\nvariables = ['x', 'y', 'z', 'vx', 'vy', 'vz', 'qw', 'qx', 'qy', 'qz', 'p', 'q', 'r', 'ax', 'ay', 'az']\n"
     );
     Scenario::parse(&text, "sensed", Path::new("fmus")).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// The recorded columns by name.
-fn columns(scn: &Scenario, out: &Path) -> impl Fn(&str) -> Vec<f64> {
-    let opts = RunOptions { fmu_dir: Some(packed_fmus()), out: Some(out.to_path_buf()), ..Default::default() };
+/// The recorded columns by name (`time` too) of `scn` run with `opts`' order into `out`.
+fn columns_of(scn: &Scenario, out: &Path, order: Option<quadsim::scenario::Order>) -> impl Fn(&str) -> Vec<f64> {
+    let opts = RunOptions { fmu_dir: Some(packed_fmus()), out: Some(out.to_path_buf()), order, ..Default::default() };
     run(scn, &opts).unwrap_or_else(|e| panic!("{e}"));
     let (names, rows) = read_csv(&out.join("results.csv")).unwrap();
     move |name: &str| {
+        if name == "time" {
+            return rows.iter().map(|r| r[0]).collect();
+        }
         let j = names.iter().position(|n| n == name).unwrap_or_else(|| panic!("no column {name}")) + 1;
         rows.iter().map(|r| r[j]).collect()
     }
+}
+
+fn columns(scn: &Scenario, out: &Path) -> impl Fn(&str) -> Vec<f64> {
+    columns_of(scn, out, None)
+}
+
+/// Per recorded sample: the plant's kinematics, and the IMU's report with the interval since
+/// the sample before.
+fn truth_and_imu(col: &dyn Fn(&str) -> Vec<f64>) -> (Vec<Kinematics>, Vec<Increment>) {
+    let v3 = |name: &str| -> Vec<nalgebra::Vector3<f64>> {
+        let [x, y, z] = ["x", "y", "z"].map(|a| col(&name.replace('#', a)));
+        (0..x.len()).map(|k| nalgebra::Vector3::new(x[k], y[k], z[k])).collect()
+    };
+    let (p, v, force, angle, dpos) = (v3("plant.#"), v3("plant.v#"), v3("sens.acc_#"), v3("sens.delta_angle_#"), v3("sens.delta_position_#"));
+    let [qw, qx, qy, qz] = ["qw", "qx", "qy", "qz"].map(|a| col(&format!("plant.{a}")));
+    let t = col("time");
+    let truth = (0..t.len())
+        .map(|k| {
+            let attitude = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(qw[k], qx[k], qy[k], qz[k]));
+            Kinematics { position: p[k], velocity: v[k], attitude }
+        })
+        .collect();
+    let imu = (0..t.len()).map(|k| Increment { force: force[k], angle: angle[k], position: dpos[k], dt: t[k] - t[k.max(1) - 1] }).collect();
+    (truth, imu)
+}
+
+/// How far `a` is from `b`: position (m), velocity (m/s), attitude (rad).
+fn apart(a: &Kinematics, b: &Kinematics) -> [f64; 3] {
+    [(a.position - b.position).norm(), (a.velocity - b.velocity).norm(), a.attitude.angle_to(&b.attitude)]
 }
 
 fn rms(v: impl Iterator<Item = f64>) -> f64 {
@@ -51,7 +84,7 @@ fn the_pose_sensor_has_its_configured_noise_and_latency_as_its_output_shows() {
 }
 
 #[test]
-fn perfect_sensors_read_the_truth_and_the_accelerometer_a_period_late() {
+fn perfect_sensors_read_the_truth_and_the_imu_integrates_it_over_each_interval() {
     let dir = tempfile::tempdir().unwrap();
     let scn = sensed("noise_scale = 0, acc_resolution = 0, gyro_resolution = 0", 5.0);
     let col = columns(&scn, dir.path());
@@ -62,19 +95,32 @@ fn perfect_sensors_read_the_truth_and_the_accelerometer_a_period_late() {
         let worst = a.iter().zip(&b).map(|(u, v)| (u - v).abs()).fold(0.0, f64::max);
         assert!(worst < 1e-12, "{measured} differs from {truth} by {worst}");
     }
-    // the specific force of the step's start: at rest-like hover +g on body z; the sample at
-    // t_k is the truth of t_(k-1)
-    let (qw, qx, qy, qz) = (col("plant.qw"), col("plant.qx"), col("plant.qy"), col("plant.qz"));
-    let (ax, ay, az) = (col("plant.ax"), col("plant.ay"), col("plant.az"));
-    let (fx, fy, fz) = (col("sens.acc_x"), col("sens.acc_y"), col("sens.acc_z"));
-    for k in 1..qw.len() {
-        let j = k - 1;
-        let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(qw[j], qx[j], qy[j], qz[j]));
-        let f = q.inverse() * nalgebra::Vector3::new(ax[j], ay[j], az[j] + vehicle::GRAVITY);
-        let d = (f - nalgebra::Vector3::new(fx[k], fy[k], fz[k])).norm();
-        assert!(d < 1e-9, "sample {k}: the accelerometer is {d} m/s2 from the specific force of the step before");
+    // the increments of each interval take the recorded truth at its start to the truth at its
+    // end (strapdown propagation, sensing::strapdown), and at t0 the accelerometer reads the
+    // specific force of t0
+    let (truth, imu) = truth_and_imu(&col);
+    for k in 1..truth.len() {
+        let [dp, dv, da] = apart(&imu[k].propagate(&truth[k - 1]), &truth[k]);
+        assert!(dp < 1e-12 && dv < 1e-12 && da < 1e-12, "interval {k}: the increments end {dp} m, {dv} m/s, {da} rad from the truth");
     }
+    let a0 = nalgebra::Vector3::new(col("plant.ax")[0], col("plant.ay")[0], col("plant.az")[0] + vehicle::GRAVITY);
+    assert!((truth[0].attitude.inverse() * a0 - imu[0].force).norm() < 1e-12, "the accelerometer at t0");
     assert_eq!(col("sens.acc_bias_x").iter().fold(0.0f64, |a, b| a.max(b.abs())), 0.0);
+}
+
+#[test]
+fn under_jacobi_stepping_the_imu_reports_the_interval_that_ended_a_step_before() {
+    // a Jacobi master reads the outputs before it sets the new inputs: the IMU's report at t_k
+    // is then the interval from t_(k-2) to t_(k-1), consistent, not an empty one
+    let dir = tempfile::tempdir().unwrap();
+    let scn = sensed("noise_scale = 0, acc_resolution = 0, gyro_resolution = 0", 2.0);
+    let col = columns_of(&scn, dir.path(), Some(quadsim::scenario::Order::Jacobi));
+    let (truth, imu) = truth_and_imu(&col);
+    for k in 3..truth.len() {
+        let report = Increment { dt: imu[k - 1].dt, ..imu[k] };
+        let [dp, dv, da] = apart(&report.propagate(&truth[k - 2]), &truth[k - 1]);
+        assert!(dp < 1e-12 && dv < 1e-12 && da < 1e-12, "sample {k}: {dp} m, {dv} m/s, {da} rad from the truth a step before");
+    }
 }
 
 #[test]
@@ -124,19 +170,20 @@ fn the_estimate_has_stated_errors_and_perfect_sensors_give_the_truth() {
     let pos = [("est.x", "plant.x"), ("est.y", "plant.y"), ("est.z", "plant.z")];
     let vel = [("est.vx", "plant.vx"), ("est.vy", "plant.vy"), ("est.vz", "plant.vz")];
     let att = [("est.phi", "plant.phi"), ("est.theta", "plant.theta"), ("est.psi", "plant.psi")];
-    // the datasheet noise: measured 0.69 mm, 3.8 cm/s, 1.5 mrad
+    // the datasheet noise: measured 0.68 mm, 3.8 cm/s, 1.9 mrad
     let noisy = dir.path().join("noisy");
     fly_sensed("pid", 30.0, &[], &noisy);
     let (p, v, a) = (rmse_after_1s(&noisy, &pos), rmse_after_1s(&noisy, &vel), rmse_after_1s(&noisy, &att));
     assert!(p < 2e-3 && v < 0.08 && a < 4e-3, "estimate RMSE after 1 s: {p} m, {v} m/s, {a} rad");
-    // perfect sensors: position and attitude are the truth; the velocity, which no sensor
-    // measures, is within 1e-4 m/s (measured 6e-5: the accelerometer's one-period delay and the
-    // thrust changing within a sample), and the loop flies within 1e-4 m of the loop on the
-    // truth (measured 7.7e-5 m)
+    // perfect sensors (every random figure and the quantisation zero): the IMU's increments
+    // propagate the estimate exactly, so it is the truth (measured 1e-14) and the loop flies as
+    // the loop on the truth (measured 1e-14 m)
     let perfect = dir.path().join("perfect");
-    fly_sensed("pid", 30.0, &[("noise_scale", quadsim::scenario::Value::Float(0.0))], &perfect);
+    let zero = quadsim::scenario::Value::Float(0.0);
+    let every_figure_zero = [("noise_scale", zero.clone()), ("acc_resolution", zero.clone()), ("gyro_resolution", zero)];
+    fly_sensed("pid", 30.0, &every_figure_zero, &perfect);
     let (p, v, a) = (rmse_after_1s(&perfect, &pos), rmse_after_1s(&perfect, &vel), rmse_after_1s(&perfect, &att));
-    assert!(p < 1e-9 && a < 1e-9 && v < 1e-4, "perfect sensors: {p} m, {v} m/s, {a} rad");
+    assert!(p < 1e-9 && a < 1e-9 && v < 1e-9, "perfect sensors: {p} m, {v} m/s, {a} rad");
     let truth = dir.path().join("truth");
     let scn = Scenario::load("default").unwrap();
     run(&scn, &RunOptions { fmu_dir: Some(packed_fmus()), out: Some(truth.clone()), ..Default::default() }).unwrap();
@@ -148,7 +195,7 @@ fn the_estimate_has_stated_errors_and_perfect_sensors_give_the_truth() {
         .zip(&rb)
         .map(|(x, y)| ["plant.x", "plant.y", "plant.z"].iter().map(|n| (x[col(&na, n)] - y[col(&nb, n)]).powi(2)).sum::<f64>().sqrt())
         .fold(0.0, f64::max);
-    assert!(worst < 1e-4, "the loop on perfect sensors is {worst} m from the loop on the truth");
+    assert!(worst < 1e-6, "the loop on perfect sensors is {worst} m from the loop on the truth");
 }
 
 #[test]

@@ -9,7 +9,6 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
-use crate::sim::Column;
 use crate::Error;
 
 pub const FLUSH_ROWS: u64 = 100;
@@ -38,6 +37,16 @@ fn cell(name: &str) -> String {
     } else {
         name.to_string()
     }
+}
+
+/// One recorded column of `results.csv`: its name, unit and description, and the bus slot the
+/// master records it from.
+#[derive(Clone, Debug)]
+pub struct Column {
+    pub name: String,
+    pub unit: Option<String>,
+    pub description: Option<String>,
+    pub(crate) slot: usize,
 }
 
 pub struct CsvWriter {

@@ -25,6 +25,7 @@ use std::time::{Duration, Instant};
 
 use crate::grid::Grid;
 use crate::import::{Causality, FmuFile, Slave, StepEnd, VarType};
+pub use crate::results::Column;
 use crate::results::CsvWriter;
 use crate::scenario::{split_name, Order, Scenario, Value};
 use crate::schedule::{self, Dir, Op, VarId};
@@ -72,15 +73,6 @@ impl Watch {
     pub fn optional(name: &str) -> Watch {
         Watch { name: name.to_string(), required: false }
     }
-}
-
-/// One recorded column of `results.csv`.
-#[derive(Clone, Debug)]
-pub struct Column {
-    pub name: String,
-    pub unit: Option<String>,
-    pub description: Option<String>,
-    slot: usize,
 }
 
 /// Per-instance wall time per communication step: of `fmi2DoStep`, and of every FMI call of the

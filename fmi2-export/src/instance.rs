@@ -9,7 +9,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::model::{Experiment, Model};
+use crate::model::{time_tolerance, Experiment, Model};
 use crate::types::fmi2Status;
 use crate::values::Values;
 use crate::variables::{Causality, Kind, Variable};
@@ -58,14 +58,6 @@ impl<M: Model> Core<M> {
 pub type LogFn = Box<dyn FnMut(fmi2Status, &str, &str)>;
 
 const SERIAL_MAGIC: &[u8; 8] = b"FMI2XST2";
-
-/// The tolerance on times a master passes (the communication point, the stop time): an
-/// absolute 1e-9 s plus four ulps of the time, so that `0.0099999999999999985` is 0.01 but a
-/// 0.5 s mismatch at t = 1e9 is not accepted (a relative tolerance would).
-pub fn time_tolerance(t: f64) -> f64 {
-    let ulp = f64::from_bits(t.abs().to_bits() + 1) - t.abs();
-    1e-9 + 4.0 * ulp
-}
 
 /// bincode's options for the FMU state: fixed-width integers (as `bincode::serialize`), a
 /// size limit of the buffer's length (a corrupted length field cannot make it allocate

@@ -25,6 +25,14 @@ impl std::fmt::Display for ModelError {
 
 impl std::error::Error for ModelError {}
 
+/// The tolerance on times a master passes (the communication point, the stop time): an
+/// absolute 1e-9 s plus four ulps of the time, so that `0.0099999999999999985` is 0.01 but a
+/// 0.5 s mismatch at t = 1e9 is not accepted (a relative tolerance would).
+pub fn time_tolerance(t: f64) -> f64 {
+    let ulp = f64::from_bits(t.abs().to_bits() + 1) - t.abs();
+    1e-9 + 4.0 * ulp
+}
+
 /// The experiment of `fmi2SetupExperiment`: start time and, if the master gave one, stop time (s).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Experiment {
@@ -36,7 +44,7 @@ impl Experiment {
     /// Does a step from `t` by `h` end at the stop time (the last, possibly shorter, step a
     /// master takes to meet it)?
     pub fn ends_at_stop(&self, t: f64, h: f64) -> bool {
-        self.stop.is_some_and(|s| (t + h - s).abs() <= crate::instance::time_tolerance(s))
+        self.stop.is_some_and(|s| (t + h - s).abs() <= time_tolerance(s))
     }
 }
 

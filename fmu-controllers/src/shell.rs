@@ -222,7 +222,7 @@ impl<D: Declaration> ControllerFmu<D> {
     /// period, or ending on the sample grid `start + k period`?
     fn no_sample(&self, t: f64, h: f64) -> bool {
         let k = ((t + h - self.experiment.start) / self.period).round();
-        let on_grid = (self.experiment.start + k * self.period - (t + h)).abs() <= fmi2_export::instance::time_tolerance(t + h);
+        let on_grid = (self.experiment.start + k * self.period - (t + h)).abs() <= fmi2_export::time_tolerance(t + h);
         h <= 1e-6 * self.period || on_grid
     }
 }

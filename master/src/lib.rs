@@ -16,6 +16,7 @@ pub mod bench;
 pub mod bench_mpc;
 pub mod inspect;
 pub mod metrics;
+pub mod obstacles;
 pub mod plots;
 pub mod report;
 pub mod runner;

@@ -387,7 +387,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 }
             }
             if !no_plots {
-                let title = plots::run_title(&scn, controller.as_deref());
+                let title = runner::run_title(&scn, controller.as_deref());
                 for p in plots::study_plots(&r, &scn.metrics, &title, &out)? {
                     if !run.quiet {
                         say!("  plot {}", p.display());
@@ -610,7 +610,11 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
             let path = out.join(format!("wind_psd_{}.svg", wind.mode));
             let psd = bundle::wind_tools::psd(&wind.case()?, runs, seconds)?;
-            plots::wind_psd(&psd, &path)?;
+            let title = format!("{:?} mode", psd.mode);
+            let [mu, mv, mw] = &psd.measured;
+            let [au, av, aw] = &psd.analytic;
+            let figure = plots::PsdFigure { title: &title, f: &psd.f, f_max: psd.f_max, measured: [mu, mv, mw], analytic: [au, av, aw] };
+            plots::wind_psd(&figure, &path)?;
             for (i, lo, db, tol) in psd.errors {
                 say!("{} band from {lo:.4} Hz: {db:+.3} dB (tolerance {tol} dB)", ["u", "v", "w"][i]);
             }

@@ -394,7 +394,7 @@ impl Accumulator {
             let instance = c.split('.').next().unwrap_or_default();
             self.eps = plan.parameter(&format!("{instance}.eps"));
             self.obstacles = plan.parameter(&format!("{instance}.n_obstacles")).map(|n| n as u64);
-            if let Some((spheres, radius, _)) = crate::plots::obstacles_from(plan.parameters(), instance) {
+            if let Some((spheres, radius, _)) = crate::obstacles::obstacles_from(plan.parameters(), instance) {
                 self.spheres = spheres.iter().map(|s| (s.centre, 2.0 * s.radius)).collect();
                 self.vehicle_d = Some(2.0 * radius);
             }

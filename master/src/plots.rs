@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use crate::obstacles::{obstacles_from, Sphere};
 use crate::scenario::MetricsSpec;
 use crate::series::Series;
 
@@ -284,15 +285,6 @@ pub fn run_plots(o: &Series, m: &MetricsSpec, limits: Option<(&[f64], &[f64])>, 
     Ok(written)
 }
 
-/// A sphere in the obstacle plots: centre (m), radius of the obstacle (m) and of its safety
-/// sphere (obstacle radius plus eps, m), which the vehicle's body (the swept tube) must not enter.
-#[derive(Clone, Copy, Debug)]
-pub struct Sphere {
-    pub centre: [f64; 3],
-    pub radius: f64,
-    pub safety: f64,
-}
-
 fn ring(c: [f64; 2], r: f64) -> Vec<(f64, f64)> {
     (0..=32)
         .map(|k| {
@@ -532,41 +524,6 @@ pub fn box_plot(path: &Path, title: &str, unit: &str, groups: &[(String, Vec<f64
     Ok(())
 }
 
-/// The obstacles of a controller instance, from the parameters it ran with
-/// (`n_obstacles`, `obstacle_x[i]`, ..., `obstacle_d[i]`, `eps`, `vehicle_d`): the spheres, the
-/// vehicle's radius and eps. `None` when it has no obstacles.
-pub fn obstacles_from(parameters: &std::collections::BTreeMap<String, f64>, instance: &str) -> Option<(Vec<Sphere>, f64, f64)> {
-    let p = |n: &str| parameters.get(&format!("{instance}.{n}")).copied();
-    let n = p("n_obstacles")? as usize;
-    let eps = p("eps")?;
-    let d_q = p("vehicle_d")?;
-    let spheres: Vec<Sphere> = (1..=n)
-        .filter_map(|i| {
-            let d = p(&format!("obstacle_d[{i}]"))?;
-            Some(Sphere {
-                centre: [p(&format!("obstacle_x[{i}]"))?, p(&format!("obstacle_y[{i}]"))?, p(&format!("obstacle_z[{i}]"))?],
-                radius: d / 2.0,
-                safety: d / 2.0 + eps,
-            })
-        })
-        .collect();
-    (!spheres.is_empty()).then_some((spheres, d_q / 2.0, eps))
-}
-
-/// The title of a run's figures: the scenario and the controller (`--controller`, else the
-/// FMU of the instance `ctrl`, when the scenario has one).
-pub fn run_title(scn: &crate::scenario::Scenario, controller: Option<&str>) -> String {
-    let from_file = || scn.fmu.iter().find(|f| f.name == "ctrl").and_then(|f| Path::new(&f.path).file_stem().map(|s| s.to_string_lossy().into_owned()));
-    match controller.map(str::to_string).or_else(from_file) {
-        Some(c) => format!("{} with {c}", scn.name),
-        None => scn.name.clone(),
-    }
-}
-
-/// The columns the obstacle plots read (kept in a run's series when the controller has them).
-pub const OBSTACLE_COLUMNS: [&str; 9] =
-    ["ctrl.clearance", "ctrl.qe_w", "ctrl.qe_x", "ctrl.qe_y", "ctrl.qe_z", "motors.omega[1]", "motors.omega[2]", "motors.omega[3]", "motors.omega[4]"];
-
 /// Every plot of a run: [`run_plots`], and the obstacle plots when the controller `ctrl` flew
 /// with obstacles (their spheres from its parameters, not from any library).
 pub fn study_plots(run: &crate::runner::Run, m: &MetricsSpec, title: &str, out: &Path) -> Result<Vec<PathBuf>, String> {
@@ -585,20 +542,32 @@ pub fn study_plots(run: &crate::runner::Run, m: &MetricsSpec, title: &str, out: 
     Ok(written)
 }
 
+/// Measured power spectral densities of three axes against their analytic shapes.
+pub struct PsdFigure<'a> {
+    /// What the spectra are of (a panel's caption is the axis and this).
+    pub title: &'a str,
+    /// Frequencies (Hz), the first (0 Hz) left out of the log axis; the highest shown.
+    pub f: &'a [f64],
+    pub f_max: f64,
+    /// Per axis u, v, w: the measured and the analytic PSD at `f`.
+    pub measured: [&'a [f64]; 3],
+    pub analytic: [&'a [f64]; 3],
+}
+
 /// The wind PSD figure (`quadsim wind-psd`): per axis u, v, w the ensemble Welch PSD against
-/// the analytic shape of the mode, log-log.
-pub fn wind_psd(p: &bundle::wind_tools::Psd, out: &Path) -> Result<(), String> {
+/// the analytic shape, log-log.
+pub fn wind_psd(p: &PsdFigure, out: &Path) -> Result<(), String> {
     fonts();
     let root = SVGBackend::new(out, (1200, 420)).into_drawing_area();
     root.fill(&WHITE).map_err(e)?;
     let panels = root.split_evenly((1, 3));
     for (i, area) in panels.iter().enumerate() {
-        let pts: Vec<(f64, f64)> = p.f.iter().zip(&p.measured[i]).skip(1).filter(|(_, v)| **v > 0.0).map(|(a, b)| (*a, *b)).collect();
-        let ana: Vec<(f64, f64)> = p.f.iter().zip(&p.analytic[i]).skip(1).map(|(a, b)| (*a, *b)).collect();
+        let pts: Vec<(f64, f64)> = p.f.iter().zip(p.measured[i]).skip(1).filter(|(_, v)| **v > 0.0).map(|(a, b)| (*a, *b)).collect();
+        let ana: Vec<(f64, f64)> = p.f.iter().zip(p.analytic[i]).skip(1).map(|(a, b)| (*a, *b)).collect();
         let ymax = pts.iter().chain(&ana).map(|q| q.1).fold(0.0, f64::max) * 3.0;
         let ymin = ana.last().map(|q| q.1).unwrap_or(1e-12).min(ymax * 1e-9) / 3.0;
         let mut chart = ChartBuilder::on(area)
-            .caption(format!("{} ({:?} mode)", ["u", "v", "w"][i], p.mode), ("sans-serif", 18))
+            .caption(format!("{} ({})", ["u", "v", "w"][i], p.title), ("sans-serif", 18))
             .margin(10)
             .margin_right(30)
             .x_label_area_size(36)

@@ -31,7 +31,7 @@ pub fn execute(scn: &Scenario, opts: &RunOptions, keep: &[String]) -> Result<Run
     let split = watch.len();
     let mut names = metric_names(scn);
     let required = names.len();
-    for k in keep.iter().cloned().chain(crate::plots::OBSTACLE_COLUMNS.iter().map(|s| s.to_string())) {
+    for k in keep.iter().cloned().chain(crate::obstacles::OBSTACLE_COLUMNS.iter().map(|s| s.to_string())) {
         if !names.contains(&k) {
             names.push(k);
         }
@@ -180,7 +180,7 @@ impl Provenance<'_> {
             "scenario": self.scenario,
             "scenario_name": scn.name,
             "controller": self.controller.map(String::from).or_else(|| scn.controller()),
-            "title": crate::plots::run_title(scn, self.controller),
+            "title": run_title(scn, self.controller),
             "seed": self.seed.unwrap_or(scn.seed),
             "set": self.set,
             "stop": self.stop.unwrap_or(scn.stop),
@@ -192,6 +192,17 @@ impl Provenance<'_> {
             "started_utc": utc(started),
             "command": std::env::args().collect::<Vec<_>>(),
         })
+    }
+}
+
+/// The title of a run's figures: the scenario and the controller (`--controller`, else the
+/// FMU of the instance `ctrl`, when the scenario has one).
+pub fn run_title(scn: &crate::scenario::Scenario, controller: Option<&str>) -> String {
+    let from_file =
+        || scn.fmu.iter().find(|f| f.name == "ctrl").and_then(|f| std::path::Path::new(&f.path).file_stem().map(|s| s.to_string_lossy().into_owned()));
+    match controller.map(str::to_string).or_else(from_file) {
+        Some(c) => format!("{} with {c}", scn.name),
+        None => scn.name.clone(),
     }
 }
 

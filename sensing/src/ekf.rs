@@ -4,11 +4,15 @@
 //! `δx = [δp, δv, δθ, δb_a, δb_g]` (attitude error in body axes, `q_true = q ⊗ exp(δθ)`) carry
 //! the covariance, and a pose measurement corrects them.
 //!
-//! **Propagation** over one sample `dt` with the specific force `f_m` and the rate `ω_m`
-//! (bias-corrected: `f = f_m - b_a`, `ω = ω_m - b_g`), `a = R f - g e_z`:
-//! `p += v dt + a dt²/2`, `v += a dt`, `q = q ⊗ exp(ω dt)`, and `P = Φ P Φ' + Q` with
-//! `Φ = I + F dt`, `F`: `δp' = δv`, `δv' = -R [f]× δθ - R δb_a`, `δθ' = -[ω]× δθ - δb_g`,
-//! `δb' = 0`; `Q = diag(0, N_a² dt, N_g² dt, K_a² dt, K_g² dt)` from the IMU's densities.
+//! **Propagation** over one sample interval `dt` with the IMU's report of it (body axes of the
+//! interval's start, [`crate::strapdown`]): the mean specific force `f̄_m`, the delta angle
+//! `Δθ_m`, the position increment `Δr_m`, bias-corrected as `f = f̄_m - b_a`,
+//! `θ = Δθ_m - b_g dt`, `Δr = Δr_m - b_a dt²/2`:
+//! `p += v dt + R Δr - g e_z dt²/2`, `v += (R f - g e_z) dt`, `q = q ⊗ exp(θ)` (exact for
+//! exact increments), and `P = Φ P Φ' + Q` with `Φ`: `δp += δv dt - R [Δr]× δθ - R δb_a dt²/2`,
+//! `δv += -R [f]× δθ dt - R δb_a dt`, `δθ = exp(θ)' δθ - δb_g dt`, `δb` kept; `Q` the
+//! integrated white noise of the IMU's densities: velocity `N_a² dt` (with `N_a² dt³/3` on
+//! position and `N_a² dt²/2` between them), attitude `N_g² dt`, biases `K² dt`.
 //!
 //! **Update** with a pose `(p_m, q_m)`: innovation `y = [p_m - p, log(q⁻¹ ⊗ q_m)]`,
 //! `H = [I 0 0 0 0; 0 0 I 0 0]`, `S = H P H' + R`; the normalised innovation squared
@@ -20,6 +24,8 @@
 
 use nalgebra::{Matrix3, SMatrix, SVector, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
+
+use crate::strapdown::Increment;
 
 pub type Cov = SMatrix<f64, 15, 15>;
 
@@ -98,30 +104,46 @@ impl Ekf {
         Ekf { settings, p, v: Vector3::zeros(), q, acc_bias: Vector3::zeros(), gyro_bias: Vector3::zeros(), cov, nis: 0.0, rejected: 0 }
     }
 
-    /// Propagate over `dt` with the specific force `f_m` (m/s², body) and the rate `w_m`.
-    pub fn predict(&mut self, f_m: &Vector3<f64>, w_m: &Vector3<f64>, dt: f64) {
-        let f = f_m - self.acc_bias;
-        let w = w_m - self.gyro_bias;
+    /// Propagate over the interval the IMU report `imu` covers.
+    pub fn predict(&mut self, imu: &Increment) {
+        let dt = imu.dt;
+        let f = imu.force - self.acc_bias;
+        let theta = imu.angle - self.gyro_bias * dt;
+        let dr = imu.position - self.acc_bias * (0.5 * dt * dt);
         let r = self.q.to_rotation_matrix().into_inner();
-        let a = r * f - Vector3::new(0.0, 0.0, vehicle::GRAVITY);
-        self.p += self.v * dt + a * (0.5 * dt * dt);
-        self.v += a * dt;
-        self.q *= UnitQuaternion::from_scaled_axis(w * dt);
+        let g = Vector3::new(0.0, 0.0, vehicle::GRAVITY);
+        self.p += self.v * dt + r * dr - g * (0.5 * dt * dt);
+        self.v += (r * f - g) * dt;
+        let turn = UnitQuaternion::from_scaled_axis(theta);
+        self.q *= turn;
         let mut phi = Cov::identity();
         let block = |m: &mut Cov, row: usize, col: usize, b: &Matrix3<f64>| m.fixed_view_mut::<3, 3>(row, col).copy_from(b);
         block(&mut phi, POS, VEL, &(Matrix3::identity() * dt));
+        block(&mut phi, POS, ATT, &(-r * skew(&dr)));
+        block(&mut phi, POS, ACC_BIAS, &(-r * (0.5 * dt * dt)));
         block(&mut phi, VEL, ATT, &(-r * skew(&f) * dt));
         block(&mut phi, VEL, ACC_BIAS, &(-r * dt));
-        block(&mut phi, ATT, ATT, &(Matrix3::identity() - skew(&w) * dt));
+        block(&mut phi, ATT, ATT, &turn.to_rotation_matrix().into_inner().transpose());
         block(&mut phi, ATT, GYRO_BIAS, &(-Matrix3::identity() * dt));
+        self.cov = phi * self.cov * phi.transpose() + self.process_noise(dt);
+    }
+
+    /// The process noise of one interval: the IMU's white noise and bias walks integrated.
+    fn process_noise(&self, dt: f64) -> Cov {
         let s = &self.settings;
         let mut q = Cov::zeros();
-        for (at, psd) in [(VEL, s.acc_noise_psd), (ATT, s.gyro_noise_psd), (ACC_BIAS, s.acc_walk_psd), (GYRO_BIAS, s.gyro_walk_psd)] {
+        let acc = s.acc_noise_psd.max(FLOOR_PSD);
+        for i in 0..3 {
+            q[(POS + i, POS + i)] = acc * dt * dt * dt / 3.0;
+            q[(POS + i, VEL + i)] = acc * dt * dt / 2.0;
+            q[(VEL + i, POS + i)] = acc * dt * dt / 2.0;
+        }
+        for (at, psd) in [(VEL, acc), (ATT, s.gyro_noise_psd), (ACC_BIAS, s.acc_walk_psd), (GYRO_BIAS, s.gyro_walk_psd)] {
             for i in 0..3 {
                 q[(at + i, at + i)] = psd.max(FLOOR_PSD) * dt;
             }
         }
-        self.cov = phi * self.cov * phi.transpose() + q;
+        q
     }
 
     /// Correct with a measured pose; `Err` when the filter has failed.
@@ -182,6 +204,11 @@ mod tests {
     use rand_xoshiro::rand_core::SeedableRng;
     use rand_xoshiro::Xoshiro256PlusPlus;
 
+    /// The report of an interval with a constant specific force and rate along the same axis.
+    fn steady(f: Vector3<f64>, w: Vector3<f64>, dt: f64) -> Increment {
+        Increment { force: f, angle: w * dt, position: f * (0.5 * dt * dt), dt }
+    }
+
     pub fn settings() -> EkfSettings {
         EkfSettings {
             acc_noise_psd: 2.945e-6,
@@ -204,7 +231,7 @@ mod tests {
         let mut e = Ekf::new(settings(), Vector3::zeros(), UnitQuaternion::identity());
         let f = Vector3::new(0.0, 0.0, vehicle::GRAVITY) + ba;
         for _ in 0..3000 {
-            e.predict(&f, &bg, 0.01);
+            e.predict(&steady(f, bg, 0.01));
             e.update(&Vector3::zeros(), &UnitQuaternion::identity()).unwrap();
         }
         assert!((e.gyro_bias - bg).norm() < 1e-4, "gyro bias {:?}", e.gyro_bias);
@@ -217,17 +244,17 @@ mod tests {
         let mut e = Ekf::new(EkfSettings { max_rejections: 3, ..settings() }, Vector3::zeros(), UnitQuaternion::identity());
         let f = Vector3::new(0.0, 0.0, vehicle::GRAVITY);
         for _ in 0..50 {
-            e.predict(&f, &Vector3::zeros(), 0.01);
+            e.predict(&steady(f, Vector3::zeros(), 0.01));
             e.update(&Vector3::zeros(), &UnitQuaternion::identity()).unwrap();
         }
         let far = Vector3::new(5.0, 0.0, 0.0);
         for k in 0..3 {
-            e.predict(&f, &Vector3::zeros(), 0.01);
+            e.predict(&steady(f, Vector3::zeros(), 0.01));
             e.update(&far, &UnitQuaternion::identity()).unwrap();
             assert_eq!(e.rejected, k + 1);
             assert!(e.p.norm() < 1e-2, "a rejected measurement moved the estimate");
         }
-        e.predict(&f, &Vector3::zeros(), 0.01);
+        e.predict(&steady(f, Vector3::zeros(), 0.01));
         let err = e.update(&far, &UnitQuaternion::identity()).unwrap_err();
         assert!(err.contains("4 pose measurements in a row failed the innovation test"), "{err}");
     }
@@ -249,9 +276,13 @@ mod tests {
             let noisy = |x: Vector3<f64>, sd: f64, n: &mut dyn FnMut() -> f64| x + Vector3::new(n(), n(), n()) * sd;
             let mut e = Ekf::new(s, p, q);
             for _ in 0..2000 {
+                // the IMU's report: white noise of the densities over the interval, and the
+                // scrolling part's own (what of the double integral the single one leaves)
                 let fm = noisy(f_true, (s.acc_noise_psd / dt).sqrt(), &mut n);
                 let wm = noisy(w_true, (s.gyro_noise_psd / dt).sqrt(), &mut n);
-                e.predict(&fm, &wm, dt);
+                let mut imu = steady(fm, wm, dt);
+                imu.position = noisy(imu.position, (s.acc_noise_psd * dt * dt * dt / 12.0).sqrt(), &mut n);
+                e.predict(&imu);
                 q *= UnitQuaternion::from_scaled_axis(w_true * dt);
                 p += v * dt;
                 let pm = noisy(p, s.position_noise, &mut n);

@@ -3,16 +3,16 @@
 //! controller takes the estimate instead of the truth without a change (docs/MODEL.md §12).
 //!
 //! Timing, one sample `T` per communication step: at the communication point `t_k` the
-//! accelerometer reports the specific force of `t_(k-1)` (the sensors FMU samples it a period
-//! late), so the filter propagates from `t_(k-1)` to `t_k` with that force and the mean of the
-//! rates of `t_(k-1)` and `t_k`, and corrects with the pose measurement of `t_k` when `pose_count` says it is new.
-//! The outputs at `t_k` are that estimate, computed from the inputs of `t_k` (direct
-//! feedthrough); the step commits it. The first pose starts the filter (at rest, no bias). The
-//! body rates are the current gyroscope sample less the estimated bias.
+//! sensors report the interval since `t_(k-1)` (mean specific force, delta angle, position
+//! increment: [`crate::strapdown`]); the filter propagates with them from `t_(k-1)` to `t_k`
+//! and corrects with the pose measurement of `t_k` when `pose_count` says it is new. The
+//! outputs at `t_k` are that estimate, computed from the inputs of `t_k` (direct feedthrough);
+//! the step commits it. The first pose starts the filter (at rest, no bias). The body rates
+//! are the gyroscope's rate at `t_k` less the estimated bias.
 //!
 //! Tuning: the process noise is not the sensors' datasheet noise but what the filter must
-//! allow for besides it (the accelerometer's one-period delay, the thrust changing within a
-//! sample, the scale errors): PX4 EKF2's defaults. Matched to the datasheet noise the filter is
+//! allow for besides it (the scale errors, which it does not estimate, and a vehicle that turns
+//! and accelerates): PX4 EKF2's defaults. Matched to the datasheet noise the filter is
 //! overconfident in flight, rejects the pose and loses the vehicle within 3 s. The pose noise it
 //! assumes is the sensors' default times `noise_scale`.
 //!
@@ -33,6 +33,7 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::ekf::{Ekf, EkfSettings};
+use crate::strapdown::Increment;
 
 pub mod vars {
     use fmi2_export::Variable as V;
@@ -50,12 +51,18 @@ pub mod vars {
         GYRO_BIAS_SD = V::parameter("initial_gyro_bias_sd", 0.02, "rad/s", "Initial gyroscope bias uncertainty, standard deviation per axis").min(0.0),
         MAX_REJECTIONS = V::parameter("max_rejections", 100.0, "", "Pose measurements in a row the innovation test may reject before the filter fails").integer().min(0.0),
         POSE_LATENCY = V::parameter("pose_latency", 0.0, "", "Samples T the pose measurements are late (the sensors' pose_latency): the filter fuses each at its time and propagates the estimate to now (at most 1000)").integer().min(0.0),
-        ACC_X_IN = V::input("acc_x", 0.0, "m/s2", "Accelerometer: specific force x (body), the sensors' acc_x"),
-        ACC_Y_IN = V::input("acc_y", 0.0, "m/s2", "Accelerometer: specific force y (body)"),
-        ACC_Z_IN = V::input("acc_z", 9.806, "m/s2", "Accelerometer: specific force z (body)"),
-        GYRO_X_IN = V::input("gyro_x", 0.0, "rad/s", "Gyroscope: body rate about x"),
+        ACC_X_IN = V::input("acc_x", 0.0, "m/s2", "Accelerometer: mean specific force x over the sample interval (body), the sensors' acc_x"),
+        ACC_Y_IN = V::input("acc_y", 0.0, "m/s2", "Accelerometer: mean specific force y (body)"),
+        ACC_Z_IN = V::input("acc_z", vehicle::GRAVITY, "m/s2", "Accelerometer: mean specific force z (body; the start values are a vehicle at rest, level, at T = 0.01 s)"),
+        GYRO_X_IN = V::input("gyro_x", 0.0, "rad/s", "Gyroscope: body rate about x at the sample time"),
         GYRO_Y_IN = V::input("gyro_y", 0.0, "rad/s", "Gyroscope: body rate about y"),
         GYRO_Z_IN = V::input("gyro_z", 0.0, "rad/s", "Gyroscope: body rate about z"),
+        ANGLE_X_IN = V::input("delta_angle_x", 0.0, "rad", "Gyroscope: delta angle x over the sample interval (body axes of its start)"),
+        ANGLE_Y_IN = V::input("delta_angle_y", 0.0, "rad", "Gyroscope: delta angle y"),
+        ANGLE_Z_IN = V::input("delta_angle_z", 0.0, "rad", "Gyroscope: delta angle z"),
+        DPOS_X_IN = V::input("delta_position_x", 0.0, "m", "Accelerometer: position increment x over the sample interval (body axes of its start)"),
+        DPOS_Y_IN = V::input("delta_position_y", 0.0, "m", "Accelerometer: position increment y"),
+        DPOS_Z_IN = V::input("delta_position_z", vehicle::GRAVITY * 0.01 * 0.01 / 2.0, "m", "Accelerometer: position increment z"),
         POS_X_IN = V::input("pos_x", 0.0, "m", "Pose sensor: position x"),
         POS_Y_IN = V::input("pos_y", 0.0, "m", "Pose sensor: position y"),
         POS_Z_IN = V::input("pos_z", 0.0, "m", "Pose sensor: position z"),
@@ -114,27 +121,30 @@ use vars::*;
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EstimatorFmu {
     /// The filter at the time the pose measurements are of (`latency` samples back: the
-    /// delayed horizon), and the IMU inputs of the samples since, oldest first.
+    /// delayed horizon), and the IMU reports of the samples since, oldest first.
     lagged: Ekf,
-    imu: VecDeque<Imu>,
+    imu: VecDeque<Increment>,
     latency: usize,
-    /// The gyroscope sample and the pose count of the last committed sample.
-    last_gyro: [f64; 3],
+    /// The pose count of the last committed sample and the interval from it to the next.
     last_count: i32,
+    interval: f64,
     /// Samples committed.
     samples: u64,
     sampling: crate::Sampling,
 }
 
-/// The IMU input of one sample's propagation: the specific force and the mean rate.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-struct Imu {
-    force: [f64; 3],
-    rate: [f64; 3],
-}
-
 /// Samples of pose latency the filter may compensate.
 pub const MAX_LATENCY: usize = 1000;
+
+/// The sensors' report of the interval `dt` that ends now.
+fn increment(v: &Values, dt: f64) -> Increment {
+    Increment {
+        force: Vector3::from(v.reals::<3>(ACC_X_IN)),
+        angle: Vector3::from(v.reals::<3>(ANGLE_X_IN)),
+        position: Vector3::from(v.reals::<3>(DPOS_X_IN)),
+        dt,
+    }
+}
 
 fn measured_pose(v: &Values) -> (Vector3<f64>, UnitQuaternion<f64>) {
     let [w, x, y, z] = v.reals::<4>(ATT_QW_IN);
@@ -146,15 +156,14 @@ impl EstimatorFmu {
     /// inputs since, the estimate now). The horizon moves one sample and takes a new pose
     /// measurement (which is of its time); the estimate is the horizon propagated through the
     /// IMU inputs since.
-    fn advanced(&self, v: &Values) -> Result<(Ekf, VecDeque<Imu>, Ekf), String> {
+    fn advanced(&self, v: &Values) -> Result<(Ekf, VecDeque<Increment>, Ekf), String> {
         let (mut lagged, mut imu) = (self.lagged.clone(), self.imu.clone());
         if self.samples > 0 {
-            // the rate over the sample: the mean of its two ends (both are known now)
-            let rate = (Vector3::from(self.last_gyro) + Vector3::from(v.reals::<3>(GYRO_X_IN))) * 0.5;
-            imu.push_back(Imu { force: v.reals::<3>(ACC_X_IN), rate: rate.into() });
+            imu.push_back(increment(v, self.interval));
             if imu.len() > self.latency {
-                let oldest = imu.pop_front().unwrap_or(Imu { force: [0.0; 3], rate: [0.0; 3] });
-                lagged.predict(&Vector3::from(oldest.force), &Vector3::from(oldest.rate), self.sampling.period);
+                if let Some(oldest) = imu.pop_front() {
+                    lagged.predict(&oldest);
+                }
             }
             if v.int(POSE_COUNT_IN) != self.last_count {
                 let (p, q) = measured_pose(v);
@@ -164,7 +173,7 @@ impl EstimatorFmu {
         lagged.check()?;
         let mut now = lagged.clone();
         for i in &imu {
-            now.predict(&Vector3::from(i.force), &Vector3::from(i.rate), self.sampling.period);
+            now.predict(i);
         }
         now.check()?;
         Ok((lagged, imu, now))
@@ -201,8 +210,8 @@ impl Model for EstimatorFmu {
             lagged: Ekf::new(settings, p, q),
             imu: VecDeque::new(),
             latency,
-            last_gyro: v.reals::<3>(GYRO_X_IN),
             last_count: v.int(POSE_COUNT_IN),
+            interval: sampling.period,
             samples: 0,
             sampling,
         })
@@ -213,9 +222,8 @@ impl Model for EstimatorFmu {
             return Err(ModelError::new("stored state: the filter has other settings"));
         }
         stored.lagged.check().map_err(|e| ModelError::new(format!("stored state: {e}")))?;
-        let inputs = stored.imu.iter().flat_map(|i| i.force.iter().chain(&i.rate));
-        fmi2_export::all_finite("stored state: the IMU inputs", inputs)?;
-        fmi2_export::all_finite("stored state: the gyroscope sample", &stored.last_gyro)?;
+        let inputs = stored.imu.iter().flat_map(|i| i.force.iter().chain(i.angle.iter()).chain(i.position.iter()).chain([&i.dt]));
+        fmi2_export::all_finite("stored state: the IMU inputs", inputs.chain([&stored.interval]))?;
         Ok(EstimatorFmu { sampling: fresh.sampling, ..stored })
     }
 
@@ -243,11 +251,11 @@ impl Model for EstimatorFmu {
         if !self.sampling.samples(t, h)? {
             return Ok(());
         }
-        let (lagged, imu, _) = self.advanced(v).map_err(|e| ModelError::new(format!("at t = {}: {e}", fmi2_export::Time(t))))?;
+        let (lagged, imu, _) = self.advanced(v).map_err(ModelError::new)?;
         self.lagged = lagged;
         self.imu = imu;
-        self.last_gyro = v.reals::<3>(GYRO_X_IN);
         self.last_count = v.int(POSE_COUNT_IN);
+        self.interval = h;
         self.samples += 1;
         Ok(())
     }

@@ -13,15 +13,24 @@
 //! `noise_scale` multiplies every random error figure (the densities, the turn-on biases, the
 //! scale errors and the pose noise).
 //!
-//! Timing: the gyroscope and the pose sensor sample the inputs of the communication point they
-//! are read at (direct feedthrough). The accelerometer reports, at `t + T`, the specific force
-//! of the step's start `t`: the plant's acceleration depends on the thrust, which depends on
-//! the controller's command, which depends on the sensors — sampling it a step late (as a real
-//! IMU's output filter delays it) is what keeps that loop from being algebraic. At
-//! initialisation it reports the specific force of `t0`.
+//! Timing: at each communication point `t_k` the IMU reports the interval since the last
+//! sample `t_(k-1)` as a strapdown IMU does ([`crate::strapdown`]): the mean specific force, the
+//! delta angle and the position increment, integrated exactly from the true kinematics at the
+//! interval's ends (the plant's position, velocity and attitude), and the gyroscope's rate at
+//! `t_k`. The accelerometer and the delta angle carry the triads' errors of the sample (the
+//! delta angle as `T` times the mean rate measured with the gyroscope's draw), the position
+//! increment the accelerometer's errors through `f̄ T²/2` plus, for its scrolling part, the
+//! scale error and its own white noise (`N² T³ / 12`: what of the double integral of white
+//! noise its single integral does not explain). The pose sensor samples `t_k`. Every output at
+//! `t_k` depends on the plant's state at `t_k` only, which depends on no input of the plant at
+//! `t_k`: a Gauss–Seidel master resolves the loop without an algebraic loop. Before the first
+//! step the accelerometer reports the specific force of `t0` (from the plant's acceleration)
+//! and the increments are zero. A Jacobi master reads the outputs before it sets the new
+//! inputs: while the inputs are those of the last sample, the IMU reports the interval that
+//! ended there (a step late, as every link of a Jacobi loop is), not an empty one.
 //!
 //! Steps: `T` per step (a shorter last step to the stop time samples too; a step below a
-//! millionth of `T` holds every output).
+//! millionth of `T` takes no sample).
 
 use fmi2_export::{Experiment, Model, ModelError, Values, Variable};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
@@ -29,13 +38,16 @@ use rand_xoshiro::rand_core::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
+use rand_distr::{Distribution, StandardNormal};
+
 use crate::imu::{Triad, TriadSpec};
 use crate::pose::{Pose, PoseSensor, PoseSpec};
+use crate::strapdown::{Increment, Kinematics};
 
 pub mod vars {
     use fmi2_export::Variable as V;
     fmi2_export::variables! {
-        SEED = V::parameter("seed", 0.0, "", "Seed of the noise (xoshiro256++); the accelerometer, the gyroscope and the pose sensor draw from streams derived from it").integer().min(0.0),
+        SEED = V::parameter("seed", 0.0, "", "Seed of the noise (xoshiro256++); the accelerometer, the gyroscope, the pose sensor and the position increment draw from streams derived from it").integer().min(0.0),
         NOISE_SCALE = V::parameter("noise_scale", 1.0, "1", "Multiplies every random error figure (noise densities, turn-on biases, scale errors, pose noise); 0: perfect sensors").min(0.0),
         SAMPLE_TIME = V::parameter("T", 0.01, "s", "Sample period of the IMU and the loop: every communication step is T (a shorter last step to the stop time too)").min(0.0),
         ACC_NOISE_PSD = V::parameter("acc_noise_psd", 2.945e-6, "m2/s3", "Accelerometer white noise, density squared: N^2 with N = 1.716e-3 m/s2/sqrt(Hz) (BMI088: 175 ug/sqrt(Hz))").min(0.0),
@@ -57,6 +69,9 @@ pub mod vars {
         X = V::input("x", 0.0, "m", "True position x (inertial): the plant's x"),
         Y = V::input("y", 0.0, "m", "True position y (inertial)"),
         Z = V::input("z", 0.0, "m", "True position z (inertial, up)"),
+        VX = V::input("vx", 0.0, "m/s", "True velocity x (inertial): the plant's vx"),
+        VY = V::input("vy", 0.0, "m/s", "True velocity y (inertial)"),
+        VZ = V::input("vz", 0.0, "m/s", "True velocity z (inertial, up)"),
         QW = V::input("qw", 1.0, "1", "True attitude quaternion, scalar part (body to inertial)"),
         QX = V::input("qx", 0.0, "1", "True attitude quaternion, x part"),
         QY = V::input("qy", 0.0, "1", "True attitude quaternion, y part"),
@@ -64,15 +79,21 @@ pub mod vars {
         P = V::input("p", 0.0, "rad/s", "True body rate about x"),
         Q = V::input("q", 0.0, "rad/s", "True body rate about y"),
         R = V::input("r", 0.0, "rad/s", "True body rate about z"),
-        AX = V::input("ax", 0.0, "m/s2", "True acceleration x (inertial)"),
+        AX = V::input("ax", 0.0, "m/s2", "True acceleration x (inertial): the accelerometer's output before the first step"),
         AY = V::input("ay", 0.0, "m/s2", "True acceleration y (inertial)"),
         AZ = V::input("az", 0.0, "m/s2", "True acceleration z (inertial, up)"),
-        ACC_X = V::output("acc_x", "m/s2", "Accelerometer: specific force x (body), the step's start sampled").initially_depends_on(&[QW, QX, QY, QZ, AX, AY, AZ]),
-        ACC_Y = V::output("acc_y", "m/s2", "Accelerometer: specific force y (body)").initially_depends_on(&[QW, QX, QY, QZ, AX, AY, AZ]),
-        ACC_Z = V::output("acc_z", "m/s2", "Accelerometer: specific force z (body; +g at rest, level)").initially_depends_on(&[QW, QX, QY, QZ, AX, AY, AZ]),
-        GYRO_X = V::output("gyro_x", "rad/s", "Gyroscope: body rate about x").depends_on(&[P, Q, R]),
+        ACC_X = V::output("acc_x", "m/s2", "Accelerometer: mean specific force x over the last sample interval (body axes of its start)").depends_on(&[VX, VY, VZ, QW, QX, QY, QZ]).initially_depends_on(&[AX, AY, AZ]),
+        ACC_Y = V::output("acc_y", "m/s2", "Accelerometer: mean specific force y").depends_on(&[VX, VY, VZ, QW, QX, QY, QZ]).initially_depends_on(&[AX, AY, AZ]),
+        ACC_Z = V::output("acc_z", "m/s2", "Accelerometer: mean specific force z (+g at rest, level)").depends_on(&[VX, VY, VZ, QW, QX, QY, QZ]).initially_depends_on(&[AX, AY, AZ]),
+        GYRO_X = V::output("gyro_x", "rad/s", "Gyroscope: body rate about x at the sample time").depends_on(&[P, Q, R]),
         GYRO_Y = V::output("gyro_y", "rad/s", "Gyroscope: body rate about y").depends_on(&[P, Q, R]),
         GYRO_Z = V::output("gyro_z", "rad/s", "Gyroscope: body rate about z").depends_on(&[P, Q, R]),
+        ANGLE_X = V::output("delta_angle_x", "rad", "Gyroscope: delta angle x over the last sample interval (rotation vector, body axes of its start); 0 before the first step").depends_on(&[QW, QX, QY, QZ]),
+        ANGLE_Y = V::output("delta_angle_y", "rad", "Gyroscope: delta angle y").depends_on(&[QW, QX, QY, QZ]),
+        ANGLE_Z = V::output("delta_angle_z", "rad", "Gyroscope: delta angle z").depends_on(&[QW, QX, QY, QZ]),
+        DPOS_X = V::output("delta_position_x", "m", "Accelerometer: position increment x over the last sample interval (double integral of the specific force, body axes of its start); 0 before the first step").depends_on(&[X, Y, Z, VX, VY, VZ, QW, QX, QY, QZ]),
+        DPOS_Y = V::output("delta_position_y", "m", "Accelerometer: position increment y").depends_on(&[X, Y, Z, VX, VY, VZ, QW, QX, QY, QZ]),
+        DPOS_Z = V::output("delta_position_z", "m", "Accelerometer: position increment z").depends_on(&[X, Y, Z, VX, VY, VZ, QW, QX, QY, QZ]),
         POS_X = V::output("pos_x", "m", "Pose sensor: position x (inertial), held between measurements").depends_on(&[X, Y, Z, QW, QX, QY, QZ]),
         POS_Y = V::output("pos_y", "m", "Pose sensor: position y").depends_on(&[X, Y, Z, QW, QX, QY, QZ]),
         POS_Z = V::output("pos_z", "m", "Pose sensor: position z (up)").depends_on(&[X, Y, Z, QW, QX, QY, QZ]),
@@ -97,8 +118,13 @@ pub struct SensorsFmu {
     acc: Triad,
     gyro: Triad,
     pose: PoseSensor,
-    /// The accelerometer sample the outputs show (taken at the last step's start).
-    acc_sample: [f64; 3],
+    /// The white noise of the position increment's scrolling part (m), drawn ahead, and its
+    /// stream.
+    scrolling_noise: [f64; 3],
+    scrolling_rng: Xoshiro256PlusPlus,
+    /// The true kinematics of the last two samples with the interval that followed each,
+    /// newest last; `None` before the steps that took them.
+    samples: [Option<(Kinematics, f64)>; 2],
     sampling: crate::Sampling,
 }
 
@@ -113,23 +139,65 @@ fn pose_of(v: &Values) -> Pose {
     Pose { position: v.reals::<3>(X), attitude: v.reals::<4>(QW) }
 }
 
-/// The specific force in body axes (m/s²) from the inputs: R' (a + g e_z).
-fn specific_force(v: &Values) -> [f64; 3] {
+/// The specific force in body axes (m/s²) from the inputs' acceleration: R' (a + g e_z).
+fn specific_force(v: &Values) -> Vector3<f64> {
+    attitude_of(v).inverse() * (Vector3::from(v.reals::<3>(AX)) + Vector3::new(0.0, 0.0, vehicle::GRAVITY))
+}
+
+fn attitude_of(v: &Values) -> UnitQuaternion<f64> {
     let [w, x, y, z] = v.reals::<4>(QW);
-    let q = UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z));
-    let a = Vector3::from(v.reals::<3>(AX)) + Vector3::new(0.0, 0.0, vehicle::GRAVITY);
-    (q.inverse() * a).into()
+    UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z))
+}
+
+fn kinematics_of(v: &Values) -> Kinematics {
+    Kinematics { position: Vector3::from(v.reals::<3>(X)), velocity: Vector3::from(v.reals::<3>(VX)), attitude: attitude_of(v) }
 }
 
 impl SensorsFmu {
-    /// Streams per sensor, one seed.
-    fn streams(seed: u64) -> [Xoshiro256PlusPlus; 3] {
+    /// Streams per error source, one seed.
+    fn streams(seed: u64) -> [Xoshiro256PlusPlus; 4] {
         let mut base = Xoshiro256PlusPlus::seed_from_u64(seed);
         std::array::from_fn(|_| {
             let r = base.clone();
             base.jump();
             r
         })
+    }
+
+    fn draw_scrolling_noise(&mut self) {
+        let dt = self.sampling.period;
+        let sd = self.acc.spec().noise_density * (dt * dt * dt / 12.0).sqrt();
+        for n in &mut self.scrolling_noise {
+            let w: f64 = StandardNormal.sample(&mut self.scrolling_rng);
+            *n = sd * w;
+        }
+    }
+
+    /// The IMU's report of the interval that ends at the inputs' time (see the module doc).
+    fn measured(&self, v: &Values) -> Increment {
+        let Some((start, end, dt)) = self.interval(v) else {
+            let force = Vector3::from(self.acc.measure(specific_force(v).into()));
+            return Increment { force, angle: Vector3::zeros(), position: Vector3::zeros(), dt: 0.0 };
+        };
+        let truth = Increment::between(&start, &end, dt);
+        let force = Vector3::from(self.acc.measure(truth.force.into()));
+        let angle = Vector3::from(self.gyro.measure((truth.angle / dt).into())) * dt;
+        let scale = Vector3::from(self.acc.scale_errors()).add_scalar(1.0);
+        let scrolling = truth.scrolling().component_mul(&scale) + Vector3::from(self.scrolling_noise);
+        Increment { force, angle, position: force * (0.5 * dt * dt) + scrolling, dt }
+    }
+
+    /// The interval to report, `(start, end, length)`: from the last sample to the inputs now,
+    /// or, when the inputs are still those of the last sample (a Jacobi master reads outputs
+    /// before it sets the new inputs), the interval that ended at it. `None` before the first
+    /// step, and at the first while the inputs are still those of the start.
+    fn interval(&self, v: &Values) -> Option<(Kinematics, Kinematics, f64)> {
+        let (last, dt) = self.samples[1]?;
+        let now = kinematics_of(v);
+        if now != last {
+            return Some((last, now, dt));
+        }
+        self.samples[0].map(|(before, dt_before)| (before, last, dt_before))
     }
 }
 
@@ -158,16 +226,17 @@ impl Model for SensorsFmu {
         .scaled(k)
         .validated()
         .map_err(ModelError::new)?;
-        let [ra, rg, rp] = Self::streams(v.int(SEED) as u64);
+        let [ra, rg, rp, rs] = Self::streams(v.int(SEED) as u64);
         let mut m = SensorsFmu {
             acc: Triad::new(acc, period, ra),
             gyro: Triad::new(gyro, period, rg),
             pose: PoseSensor::new(pose, rp),
-            acc_sample: [0.0; 3],
+            scrolling_noise: [0.0; 3],
+            scrolling_rng: rs,
+            samples: [None, None],
             sampling,
         };
-        m.acc_sample = m.acc.measure(specific_force(v));
-        m.acc.advance();
+        m.draw_scrolling_noise();
         Ok(m)
     }
 
@@ -175,14 +244,20 @@ impl Model for SensorsFmu {
         fresh.acc.accepts(&stored.acc).map_err(|e| ModelError::new(format!("stored state: accelerometer: {e}")))?;
         fresh.gyro.accepts(&stored.gyro).map_err(|e| ModelError::new(format!("stored state: gyroscope: {e}")))?;
         fresh.pose.accepts(&stored.pose).map_err(|e| ModelError::new(format!("stored state: {e}")))?;
-        fmi2_export::all_finite("accelerometer sample", &stored.acc_sample)?;
+        fmi2_export::all_finite("stored state: the position increment's noise", &stored.scrolling_noise)?;
+        for (k, dt) in stored.samples.iter().flatten() {
+            let values = k.position.iter().chain(k.velocity.iter()).chain(k.attitude.coords.iter()).chain([dt]);
+            fmi2_export::all_finite("stored state: the last samples' kinematics", values)?;
+        }
         Ok(SensorsFmu { sampling: fresh.sampling, ..stored })
     }
 
     fn outputs(&mut self, _t: f64, v: &mut Values) -> Result<(), ModelError> {
-        v.set_reals(ACC_X, &self.acc_sample);
-        let rates = self.gyro.measure(v.reals::<3>(P));
-        v.set_reals(GYRO_X, &rates);
+        let imu = self.measured(v);
+        v.set_reals(ACC_X, imu.force.as_slice());
+        v.set_reals(ANGLE_X, imu.angle.as_slice());
+        v.set_reals(DPOS_X, imu.position.as_slice());
+        v.set_reals(GYRO_X, &self.gyro.measure(v.reals::<3>(P)));
         let (m, count) = self.pose.output(pose_of(v));
         v.set_reals(POS_X, &m.position);
         v.set_reals(ATT_QW, &m.attitude);
@@ -196,9 +271,10 @@ impl Model for SensorsFmu {
         if !self.sampling.samples(t, h)? {
             return Ok(());
         }
-        self.acc_sample = self.acc.measure(specific_force(v));
+        self.samples = [self.samples[1], Some((kinematics_of(v), h))];
         self.acc.advance();
         self.gyro.advance();
+        self.draw_scrolling_noise();
         self.pose.advance(pose_of(v));
         Ok(())
     }

@@ -10,10 +10,10 @@
 //! - `s ~ N(0, S²)`, drawn at turn-on: the scale-factor error;
 //! - saturation at `±range` and rounding to the resolution (one LSB of the converter).
 //!
-//! The sample is the truth at the sample time (a point sample, not the mean over the period:
-//! at the loop rate of 100 Hz the difference is below the noise of every part we model; it is
-//! documented in docs/MODEL.md). Every draw comes from the triad's own seeded stream, so a run
-//! is deterministic per seed and the whole triad is its state.
+//! `x_k` is whatever the caller samples: a rate at the sample time or a mean over the interval
+//! (the sensors FMU measures both with the same draw, docs/MODEL.md §12). Every draw comes from
+//! the triad's own seeded stream, so a run is deterministic per seed and the whole triad is its
+//! state.
 
 use rand_distr::{Distribution, StandardNormal};
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -125,6 +125,11 @@ impl Triad {
     /// The current bias (unit): what an estimator should find.
     pub fn bias(&self) -> [f64; 3] {
         self.bias
+    }
+
+    /// The error figures.
+    pub fn spec(&self) -> &TriadSpec {
+        &self.spec
     }
 
     /// The scale-factor errors drawn at turn-on (1).

@@ -21,7 +21,7 @@ use std::os::raw::{c_char, c_int};
 use std::time::{Duration, Instant};
 
 use fmi2_sys::*;
-use quadsim::import::{Causality, ModelInfo, VarType};
+use quadsim::import::{Api, Binary, Causality, ModelInfo, VarType};
 
 /// splitmix64: small, seedable, good enough to draw calls.
 struct Rng(u64);
@@ -45,99 +45,14 @@ impl Rng {
     }
 }
 
-/// The resolved functions (the fuzzer calls every one of them).
-struct Api {
-    _lib: libloading::Library,
-    get_types_platform: fmi2GetTypesPlatformTYPE,
-    get_version: fmi2GetVersionTYPE,
-    set_debug_logging: fmi2SetDebugLoggingTYPE,
-    instantiate: fmi2InstantiateTYPE,
-    free_instance: fmi2FreeInstanceTYPE,
-    setup_experiment: fmi2SetupExperimentTYPE,
-    enter_initialization_mode: fmi2EnterInitializationModeTYPE,
-    exit_initialization_mode: fmi2ExitInitializationModeTYPE,
-    terminate: fmi2TerminateTYPE,
-    reset: fmi2ResetTYPE,
-    get_real: fmi2GetRealTYPE,
-    get_integer: fmi2GetIntegerTYPE,
-    get_boolean: fmi2GetBooleanTYPE,
-    get_string: fmi2GetStringTYPE,
-    set_real: fmi2SetRealTYPE,
-    set_integer: fmi2SetIntegerTYPE,
-    set_boolean: fmi2SetBooleanTYPE,
-    set_string: fmi2SetStringTYPE,
-    get_fmu_state: fmi2GetFMUstateTYPE,
-    set_fmu_state: fmi2SetFMUstateTYPE,
-    free_fmu_state: fmi2FreeFMUstateTYPE,
-    serialized_size: fmi2SerializedFMUstateSizeTYPE,
-    serialize: fmi2SerializeFMUstateTYPE,
-    deserialize: fmi2DeSerializeFMUstateTYPE,
-    directional: fmi2GetDirectionalDerivativeTYPE,
-    set_input_derivatives: fmi2SetRealInputDerivativesTYPE,
-    get_output_derivatives: fmi2GetRealOutputDerivativesTYPE,
-    do_step: fmi2DoStepTYPE,
-    cancel_step: fmi2CancelStepTYPE,
-    get_status: fmi2GetStatusTYPE,
-    get_real_status: fmi2GetRealStatusTYPE,
-    get_integer_status: fmi2GetIntegerStatusTYPE,
-    get_boolean_status: fmi2GetBooleanStatusTYPE,
-    get_string_status: fmi2GetStringStatusTYPE,
-}
-
-macro_rules! sym {
-    ($lib:expr, $name:literal) => {
-        // SAFETY: typed with the FMI 2.0 signature of the name (fmi2-sys); the library stays
-        // loaded in `Api`.
-        *unsafe { $lib.get(concat!($name, "\0").as_bytes()) }.unwrap_or_else(|e| panic!("{}: {e}", $name))
-    };
-}
-
-impl Api {
-    fn load(id: &str) -> Api {
-        let dir = std::env::var_os("QUADSIM_LIB_DIR")
-            .map(std::path::PathBuf::from)
-            .unwrap_or_else(|| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/release"));
-        let path = dir.join(format!("lib{id}.so"));
-        // SAFETY: our own FMU library.
-        let lib = unsafe { libloading::Library::new(&path) }.unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        Api {
-            get_types_platform: sym!(lib, "fmi2GetTypesPlatform"),
-            get_version: sym!(lib, "fmi2GetVersion"),
-            set_debug_logging: sym!(lib, "fmi2SetDebugLogging"),
-            instantiate: sym!(lib, "fmi2Instantiate"),
-            free_instance: sym!(lib, "fmi2FreeInstance"),
-            setup_experiment: sym!(lib, "fmi2SetupExperiment"),
-            enter_initialization_mode: sym!(lib, "fmi2EnterInitializationMode"),
-            exit_initialization_mode: sym!(lib, "fmi2ExitInitializationMode"),
-            terminate: sym!(lib, "fmi2Terminate"),
-            reset: sym!(lib, "fmi2Reset"),
-            get_real: sym!(lib, "fmi2GetReal"),
-            get_integer: sym!(lib, "fmi2GetInteger"),
-            get_boolean: sym!(lib, "fmi2GetBoolean"),
-            get_string: sym!(lib, "fmi2GetString"),
-            set_real: sym!(lib, "fmi2SetReal"),
-            set_integer: sym!(lib, "fmi2SetInteger"),
-            set_boolean: sym!(lib, "fmi2SetBoolean"),
-            set_string: sym!(lib, "fmi2SetString"),
-            get_fmu_state: sym!(lib, "fmi2GetFMUstate"),
-            set_fmu_state: sym!(lib, "fmi2SetFMUstate"),
-            free_fmu_state: sym!(lib, "fmi2FreeFMUstate"),
-            serialized_size: sym!(lib, "fmi2SerializedFMUstateSize"),
-            serialize: sym!(lib, "fmi2SerializeFMUstate"),
-            deserialize: sym!(lib, "fmi2DeSerializeFMUstate"),
-            directional: sym!(lib, "fmi2GetDirectionalDerivative"),
-            set_input_derivatives: sym!(lib, "fmi2SetRealInputDerivatives"),
-            get_output_derivatives: sym!(lib, "fmi2GetRealOutputDerivatives"),
-            do_step: sym!(lib, "fmi2DoStep"),
-            cancel_step: sym!(lib, "fmi2CancelStep"),
-            get_status: sym!(lib, "fmi2GetStatus"),
-            get_real_status: sym!(lib, "fmi2GetRealStatus"),
-            get_integer_status: sym!(lib, "fmi2GetIntegerStatus"),
-            get_boolean_status: sym!(lib, "fmi2GetBooleanStatus"),
-            get_string_status: sym!(lib, "fmi2GetStringStatus"),
-            _lib: lib,
-        }
-    }
+/// The FMU's library, loaded and its 34 functions resolved by the master's own loader
+/// (`cosim::import::Binary`); the fuzzer calls them through [`Binary::api`].
+fn load(id: &str) -> Binary {
+    let dir = std::env::var_os("QUADSIM_LIB_DIR")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/release"));
+    let path = dir.join(format!("lib{id}.so"));
+    Binary::load(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
 /// A logger for the FMU: records nothing, accepts anything (the C-variadic call passes the
@@ -447,13 +362,13 @@ impl Fuzz<'_> {
                 let (state, known) = self.states[self.rng.below(self.states.len())];
                 let mut size = 0usize;
                 // SAFETY: a state of this instance; an out pointer.
-                let s = unsafe { (api.serialized_size)(c, state, &mut size) };
+                let s = unsafe { (api.serialized_fmu_state_size)(c, state, &mut size) };
                 if ok_if!("fmi2SerializedFMUstateSize", s, true) && size < (64 << 20) {
                     let wrong = self.rng.chance(0.1);
                     let n = if wrong { size + 1 } else { size };
                     let mut buf = vec![0u8; n];
                     // SAFETY: a buffer of `n` bytes.
-                    let s = unsafe { (api.serialize)(c, state, buf.as_mut_ptr() as *mut fmi2Byte, n) };
+                    let s = unsafe { (api.serialize_fmu_state)(c, state, buf.as_mut_ptr() as *mut fmi2Byte, n) };
                     if ok_if!("fmi2SerializeFMUstate", s, !wrong) {
                         self.bytes.push((buf, known));
                     }
@@ -476,7 +391,7 @@ impl Fuzz<'_> {
                 }
                 let mut state: fmi2FMUstate = std::ptr::null_mut();
                 // SAFETY: a buffer of its length; an out pointer.
-                let s = unsafe { (api.deserialize)(c, buf.as_ptr() as *const fmi2Byte, buf.len(), &mut state) };
+                let s = unsafe { (api.deserialize_fmu_state)(c, buf.as_ptr() as *const fmi2Byte, buf.len(), &mut state) };
                 if ok_if!("fmi2DeSerializeFMUstate", s, !corrupt) && !state.is_null() {
                     self.states.push((state, known));
                 }
@@ -497,9 +412,9 @@ impl Fuzz<'_> {
                 let mut out = [0.0f64; 1];
                 // SAFETY: empty arrays and one out value.
                 let s = match self.rng.below(4) {
-                    0 => unsafe { (api.directional)(c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), out.as_mut_ptr()) },
-                    1 => unsafe { (api.set_input_derivatives)(c, std::ptr::null(), 0, std::ptr::null(), std::ptr::null()) },
-                    2 => unsafe { (api.get_output_derivatives)(c, std::ptr::null(), 0, std::ptr::null(), out.as_mut_ptr()) },
+                    0 => unsafe { (api.get_directional_derivative)(c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), out.as_mut_ptr()) },
+                    1 => unsafe { (api.set_real_input_derivatives)(c, std::ptr::null(), 0, std::ptr::null(), std::ptr::null()) },
+                    2 => unsafe { (api.get_real_output_derivatives)(c, std::ptr::null(), 0, std::ptr::null(), out.as_mut_ptr()) },
                     _ => unsafe { (api.cancel_step)(c) },
                 };
                 ok_if!("an unsupported function", s, false);
@@ -559,14 +474,15 @@ fn model_info(id: &str) -> ModelInfo {
 }
 
 fn child(id: &str, seed: u64, sequences: u64) -> i32 {
-    let api = Api::load(id);
+    let binary = load(id);
+    let api = binary.api();
     let info = model_info(id);
     let callbacks = integration_tests::callbacks(logger, std::ptr::null_mut());
     let mut total = 0u64;
     for k in 0..sequences {
         let s = seed.wrapping_add(k);
         let mut f = Fuzz {
-            api: &api,
+            api,
             info: &info,
             guid: CString::new(info.guid.clone()).unwrap(),
             rng: Rng(s),

@@ -312,3 +312,18 @@ def test_the_loop_on_measurements_runs_and_sweeps_from_python(fmus, tmp_path):
     assert r.ok and r.verdict == "tracks", repr(r)
     t = quadsim.sweep("default-sensed", seeds=range(2), controllers=["pid"], grid={"pose_latency": [0, 2]}, fmu_dir=fmus, stop=5.0, jobs=2)
     assert len(t) == 4 and set(t.status) == {"ok"}, t
+
+
+def test_the_loop_on_measurements_sweeps_on_dask_as_on_the_process_pool(fmus):
+    from dask.distributed import Client, LocalCluster
+
+    args = dict(seeds=range(2), controllers=["pid"], grid={"noise_scale": [0.0, 1.0]}, fmu_dir=fmus, stop=3.0, progress=False)
+    local = quadsim.sweep("default-sensed", jobs=2, **args)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, Client(cluster) as client:
+        on_dask = quadsim.sweep("default-sensed", client=client, ship_fmus=True, **args)
+    assert len(on_dask) == 4 and set(on_dask.status) == {"ok"}, on_dask
+    assert_same_rows(on_dask, local)
+    # the grid reached the sensors: perfect sensors give the truth (the estimate's RMSE of
+    # quantisation only, below 1 mm), the datasheet noise an estimate off by more
+    perfect, noisy = on_dask[on_dask.noise_scale == 0.0], on_dask[on_dask.noise_scale == 1.0]
+    assert (perfect.estimate_rmse_m < 1e-3).all() and (noisy.estimate_rmse_m > perfect.estimate_rmse_m.max()).all(), on_dask

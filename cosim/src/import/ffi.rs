@@ -25,10 +25,10 @@ use crate::logging::LogBook;
 macro_rules! api {
     ($($field:ident: $ty:ident = $name:literal),+ $(,)?) => {
         /// The 34 resolved functions (all are resolved at load, so that a binary missing one is
-        /// refused there; the master calls a subset).
+        /// refused there; the master calls a subset). Test harnesses and the call-sequence
+        /// fuzzer call them directly through [`Binary::api`], with arguments of their choosing.
         #[derive(Clone, Copy)]
-        #[allow(dead_code)]
-        struct Api { $($field: $ty),+ }
+        pub struct Api { $(pub $field: $ty),+ }
 
         impl Api {
             /// Resolve every function; the first missing one is named in the error.
@@ -186,6 +186,12 @@ impl Binary {
         // SAFETY: a function of the FMI 2.0 signature `const char* f(void)`; the string it
         // returns is static in the FMU (NULL handled).
         unsafe { text(f()) }
+    }
+
+    /// The raw functions, for callers that drive the FMU themselves (calling them is unsafe:
+    /// the caller keeps the FMI 2.0 contracts).
+    pub fn api(&self) -> &Api {
+        &self.api
     }
 
     pub fn version(&self) -> Option<String> {

@@ -30,6 +30,7 @@ pub mod remote;
 use std::path::{Path, PathBuf};
 
 pub use description::{parse_model_description, Causality, ModelInfo, VarInfo, VarType};
+pub use ffi::{Api, Binary};
 use fmi2_sys::fmi2Status;
 
 use crate::logging::LogBook;
