@@ -1,7 +1,8 @@
 //! The call-sequence fuzzer (`tests/fuzz/main.rs`) for a bounded time in every test run: every
 //! built FMU gets random call sequences with hostile arguments and corrupted states, each batch
 //! in a child process with a memory limit; a crash, a hang or a forbidden fmi2OK fails the test
-//! with the seed to replay. `FUZZ_SECONDS` sets the budget (default 60 s over the ten FMUs).
+//! with the seed to replay. `FUZZ_SECONDS` sets the budget (default 60 s over every FMU of the
+//! catalog).
 
 #[test]
 fn random_call_sequences_never_crash_hang_or_get_a_forbidden_ok() {
