@@ -354,6 +354,385 @@ impl Progress {
     }
 }
 
+/// A connection: (output, input).
+type Link = (VarId, VarId);
+
+/// The run's stop time and its number of steps: finite, after the start, a whole number of
+/// steps from it.
+fn time_grid(scn: &Scenario, opts: &RunOptions) -> Result<(f64, u64), Error> {
+    let stop = opts.stop.unwrap_or(scn.stop);
+    if !(stop.is_finite() && stop > scn.start) {
+        return Err(format!(
+            "stop time {stop} s (the scenario's `stop` or --stop) must be finite and after the start {} s: a run of no steps has nothing to simulate",
+            scn.start
+        )
+        .into());
+    }
+    let steps_f = ((stop - scn.start) / scn.step).round();
+    if !(steps_f <= crate::scenario::MAX_STEPS) || (scn.start + steps_f * scn.step - stop).abs() > 1e-6 * scn.step + 8.0 * f64::EPSILON * stop.abs() {
+        return Err(format!("stop time {stop} s is not a whole number of steps of {} s from {} s (or too many of them)", scn.step, scn.start).into());
+    }
+    Ok((stop, steps_f as u64))
+}
+
+/// Import every FMU file once (an instance's `--replace` first); the instances and the file
+/// each runs.
+fn import_files(scn: &Scenario, opts: &RunOptions) -> Result<(Vec<FmuFile>, Vec<InstanceOf>), Error> {
+    let paths: Vec<PathBuf> = scn
+        .fmu
+        .iter()
+        .map(|spec| opts.replace.iter().find(|(i, _)| *i == spec.name).map(|(_, p)| p.clone()).unwrap_or_else(|| scn.fmu_path(spec, opts.fmu_dir.as_deref())))
+        .collect();
+    let mut unique: Vec<PathBuf> = Vec::new();
+    for p in &paths {
+        if !unique.contains(p) {
+            unique.push(p.clone());
+        }
+    }
+    let files: Vec<FmuFile> = unique
+        .iter()
+        .map(|p| {
+            let shown = scn.shown_path(p);
+            // an instance's own choice; two instances of one file that disagree isolate it
+            let choices = scn.fmu.iter().zip(&paths).filter(|(_, q)| *q == p).filter_map(|(spec, _)| spec.isolate);
+            let choice = choices.fold(None, |a: Option<bool>, c| Some(a.unwrap_or(false) || c));
+            let mut f = FmuFile::open_hosted(p, |info| opts.hosting.hosted(choice, info, scn.call_timeout)).map_err(|e| e.shown_as(p, &shown))?;
+            f.shown = shown;
+            Ok(f)
+        })
+        .collect::<Result<_, Error>>()?;
+    let instances =
+        scn.fmu.iter().zip(&paths).map(|(spec, p)| InstanceOf { name: spec.name.clone(), file: unique.iter().position(|u| u == p).unwrap_or(0) }).collect();
+    Ok((files, instances))
+}
+
+/// The imported instances as [`Plan::compile`] wires them: names to variables, and each part of
+/// the plan from the scenario.
+struct Wiring<'a> {
+    files: &'a [FmuFile],
+    instances: &'a [InstanceOf],
+    index: HashMap<&'a str, usize>,
+}
+
+impl<'a> Wiring<'a> {
+    fn new(files: &'a [FmuFile], instances: &'a [InstanceOf]) -> Wiring<'a> {
+        let index = instances.iter().enumerate().map(|(i, f)| (f.name.as_str(), i)).collect();
+        Wiring { files, instances, index }
+    }
+
+    fn file(&self, instance: usize) -> &'a FmuFile {
+        &self.files[self.instances[instance].file]
+    }
+
+    fn info(&self, v: VarId) -> &'a crate::import::VarInfo {
+        &self.file(v.0).info.variables[v.1]
+    }
+
+    fn name_of(&self, v: VarId) -> String {
+        format!("{}.{}", self.instances[v.0].name, self.info(v).name)
+    }
+
+    /// `instance.variable` to its id, or an error naming what does not exist (with a hint).
+    fn resolve(&self, full: &str) -> Result<VarId, String> {
+        let (inst, var) = split_name(full)?;
+        let &s =
+            self.index.get(inst).ok_or_else(|| format!("'{full}': no instance named '{inst}'{}", crate::suggest::hint(inst, self.index.keys().copied())))?;
+        let f = self.file(s);
+        let v = f.info.index(var).ok_or_else(|| {
+            format!(
+                "'{full}': FMU {} ({}) has no variable '{var}'{}",
+                f.info.identifier,
+                f.shown.display(),
+                crate::suggest::closest(var, f.info.variables.iter().map(|v| v.name.as_str())).map(|c| format!("; did you mean '{c}'?")).unwrap_or_default()
+            )
+        })?;
+        Ok((s, v))
+    }
+
+    fn is_parameter(&self, id: VarId) -> bool {
+        self.info(id).causality == Causality::Parameter && self.info(id).variability != "constant"
+    }
+
+    /// `name` on every instance that has a parameter of that name (a scenario-wide setting).
+    fn everywhere(&self, name: &str, v: &Value, origin: &str, out: &mut Vec<(String, Value)>) -> Result<(), String> {
+        let before = out.len();
+        for inst in self.instances {
+            if self.files[inst.file].info.variable(name).is_some_and(|x| x.causality == Causality::Parameter) {
+                out.push((format!("{}.{name}", inst.name), v.clone()));
+            }
+        }
+        if out.len() > before {
+            Ok(())
+        } else {
+            Err(format!("{origin} '{name}': no instance has a parameter of that name"))
+        }
+    }
+
+    /// The values to set, in order (the last wins): scenario-wide, per instance, the run's
+    /// seed, then `--set`.
+    fn assignments(&self, scn: &Scenario, opts: &RunOptions) -> Result<Vec<(String, Value)>, Error> {
+        let mut out: Vec<(String, Value)> = Vec::new();
+        for (k, v) in &scn.parameters {
+            self.everywhere(k, v, "[parameters]", &mut out)?;
+        }
+        for spec in &scn.fmu {
+            // set where the instance's FMU has them (an instance whose FMU was swapped keeps
+            // the parameters the two FMUs share), then its own
+            for (k, v) in spec.parameters_if_present.iter().filter(|(k, _)| self.has_settable(&spec.name, k)) {
+                out.push((format!("{}.{k}", spec.name), v.clone()));
+            }
+            for (k, v) in &spec.parameters {
+                out.push((format!("{}.{k}", spec.name), v.clone()));
+            }
+        }
+        if let Some(seed) = opts.seed {
+            // the run's seed also seeds every FMU that has an Integer parameter named `seed`
+            for inst in self.instances {
+                if self.files[inst.file].info.variable("seed").is_some_and(|v| v.causality == Causality::Parameter && v.ty == VarType::Integer) {
+                    let s = i64::try_from(seed % (i32::MAX as u64)).unwrap_or(0);
+                    out.push((format!("{}.seed", inst.name), Value::Int(s)));
+                }
+            }
+        }
+        for (k, v) in &opts.set {
+            if k.contains('.') {
+                out.push((k.clone(), v.clone()));
+            } else {
+                self.everywhere(k, v, "--set", &mut out)?;
+            }
+        }
+        Ok(out)
+    }
+
+    /// Does `instance`'s FMU have a parameter or an input named `name`?
+    fn has_settable(&self, instance: &str, name: &str) -> bool {
+        let file = self.instances.iter().find(|i| i.name == instance).map(|i| &self.files[i.file]);
+        file.is_some_and(|f| f.info.variable(name).is_some_and(|x| x.causality == Causality::Parameter || x.causality == Causality::Input))
+    }
+
+    /// `parameters_if_present` the instance's FMU does not have (not set).
+    fn skipped_parameters(&self, scn: &Scenario) -> Vec<String> {
+        let mut skipped = Vec::new();
+        for spec in &scn.fmu {
+            skipped.extend(spec.parameters_if_present.keys().filter(|k| !self.has_settable(&spec.name, k)).map(|k| format!("{}.{k}", spec.name)));
+        }
+        skipped
+    }
+
+    /// The assignments checked against the declarations (causality, variability, type, range),
+    /// one per variable, in the order of their last assignment.
+    fn parameters(&self, assignments: &[(String, Value)]) -> Result<Vec<ParameterSet>, Error> {
+        let mut parameters: Vec<ParameterSet> = Vec::new();
+        for (full, v) in assignments {
+            let id = self.resolve(full)?;
+            let vi = self.info(id);
+            if !matches!(vi.causality, Causality::Parameter | Causality::Input) {
+                return Err(
+                    format!("'{full}' is {} variable; only parameters and inputs can be set before the run", crate::suggest::a(vi.causality.name())).into()
+                );
+            }
+            if vi.variability == "constant" {
+                return Err(format!("'{full}' is a constant and cannot be set").into());
+            }
+            if vi.ty == VarType::String {
+                return Err(format!("'{full}' is a String variable; this master does not set strings").into());
+            }
+            let x = value_of(full, v, vi.ty)?;
+            if vi.min.is_some_and(|lo| x < lo) || vi.max.is_some_and(|hi| x > hi) {
+                return Err(format!(
+                    "'{full}' = {v} is outside its declared range [{}, {}]",
+                    vi.min.map_or("-inf".into(), |m| m.to_string()),
+                    vi.max.map_or("inf".into(), |m| m.to_string())
+                )
+                .into());
+            }
+            parameters.retain(|p| p.var != id);
+            parameters.push(ParameterSet { var: id, value: x });
+        }
+        Ok(parameters)
+    }
+
+    /// Every parameter of every instance with the value it will run with: the one set, else
+    /// its start value.
+    fn parameter_values(&self, parameters: &[ParameterSet]) -> BTreeMap<String, f64> {
+        let mut values = BTreeMap::new();
+        for (s, inst) in self.instances.iter().enumerate() {
+            for (v, vi) in self.files[inst.file].info.variables.iter().enumerate() {
+                if !(self.is_parameter((s, v)) && vi.ty != VarType::String) {
+                    continue;
+                }
+                let start = vi.start.as_deref().and_then(|x| {
+                    if vi.ty == VarType::Boolean {
+                        Some(f64::from(u8::from(x == "true" || x == "1")))
+                    } else {
+                        x.trim().parse().ok()
+                    }
+                });
+                if let Some(x) = parameters.iter().find(|p| p.var == (s, v)).map(|p| p.value).or(start) {
+                    values.insert(self.name_of((s, v)), x);
+                }
+            }
+        }
+        values
+    }
+
+    /// The connections, checked (an output to an input, same type, same unit, no strings): the
+    /// sets they make and the links (output, input).
+    fn connections(&self, scn: &Scenario, slots: &mut Slots) -> Result<(Vec<Set>, Vec<Link>), Error> {
+        let (mut sets, mut links) = (Vec::new(), Vec::new());
+        for (from_name, to_name) in scn.connections()? {
+            let (from, to) = (self.resolve(&from_name)?, self.resolve(&to_name)?);
+            links.push((from, to));
+            let (fi, ti) = (self.info(from), self.info(to));
+            let what = |problem: String| -> Error { format!("connection {from_name} -> {to_name}: {problem}").into() };
+            if fi.causality != Causality::Output {
+                return Err(what(format!("'{from_name}' is {}, not an output", crate::suggest::a(fi.causality.name()))));
+            }
+            if ti.causality != Causality::Input {
+                return Err(what(format!("'{to_name}' is {}, not an input", crate::suggest::a(ti.causality.name()))));
+            }
+            if fi.ty != ti.ty {
+                return Err(what(format!("type mismatch ({} -> {})", fi.ty.name(), ti.ty.name())));
+            }
+            if fi.ty == VarType::String {
+                return Err(what("String connections are not supported".into()));
+            }
+            if let (Some(uf), Some(ut)) = (&fi.unit, &ti.unit) {
+                if uf != ut {
+                    return Err(what(format!("unit mismatch ({uf} -> {ut})")));
+                }
+            }
+            let (slot, gi) = slots.get(from, fi.ty);
+            sets.push(Set { var: to, slot, ty: ti.ty, from: Some(gi) });
+        }
+        Ok((sets, links))
+    }
+
+    /// The `[[input]]` signals: the inputs they drive (each a fresh slot and a set).
+    fn signals(&self, scn: &Scenario, seed: u64, slots: &mut Slots, sets: &mut Vec<Set>) -> Result<Vec<Driven>, Error> {
+        let mut draws = Draws::new(seed);
+        let mut driven = Vec::new();
+        for i in &scn.input {
+            let to = self.resolve(&i.to)?;
+            let ti = self.info(to);
+            if ti.causality != Causality::Input {
+                return Err(format!(
+                    "[[input]] '{}' is {}, not an input (set parameters under [fmu.parameters])",
+                    i.to,
+                    crate::suggest::a(ti.causality.name())
+                )
+                .into());
+            }
+            if ti.ty == VarType::String {
+                return Err(format!("[[input]] '{}': String inputs are not supported", i.to).into());
+            }
+            let spec = i.signal()?;
+            let parts: Vec<Source> = spec
+                .parts()
+                .iter()
+                .map(|s| Source::build(s, &scn.base_dir, &mut draws))
+                .collect::<Result<_, _>>()
+                .map_err(|e| format!("[[input]] '{}': {e}", i.to))?;
+            let slot = slots.fresh();
+            driven.push(Driven { var: to, slot, parts });
+            sets.push(Set { var: to, slot, ty: ti.ty, from: None });
+        }
+        Ok(driven)
+    }
+
+    /// The recorded variables (the scenario's list, default every output; each once, where it
+    /// first appears) and the String outputs left out.
+    fn recorded(&self, scn: &Scenario, opts: &RunOptions) -> Result<(Vec<VarId>, Vec<String>), Error> {
+        let (mut record, mut skipped_strings) = (Vec::new(), Vec::new());
+        let mut all_outputs = |s: usize, record: &mut Vec<VarId>| {
+            for (v, vi) in self.file(s).info.variables.iter().enumerate().filter(|(_, vi)| vi.causality == Causality::Output) {
+                if vi.ty == VarType::String {
+                    skipped_strings.push(self.name_of((s, v)));
+                } else {
+                    record.push((s, v));
+                }
+            }
+        };
+        if opts.minimal_record {
+            return Ok((record, skipped_strings));
+        }
+        if scn.record.is_empty() {
+            for s in 0..self.instances.len() {
+                all_outputs(s, &mut record);
+            }
+        } else {
+            for r in &scn.record {
+                if let Some(inst) = r.strip_suffix(".*") {
+                    let &s = self.index.get(inst).ok_or_else(|| format!("record '{r}': no instance named '{inst}'"))?;
+                    all_outputs(s, &mut record);
+                } else {
+                    let id = self.resolve(r)?;
+                    if self.info(id).ty == VarType::String {
+                        return Err(format!("record '{}': String variables cannot be recorded (results.csv holds numbers)", self.name_of(id)).into());
+                    }
+                    record.push(id);
+                }
+            }
+        }
+        let mut seen = std::collections::HashSet::new();
+        record.retain(|id| seen.insert(*id));
+        Ok((record, skipped_strings))
+    }
+
+    /// The bus slot a recorded or watched variable is read from: an input set from the bus is
+    /// read from its slot; another variable is read (a get).
+    fn slot_of(&self, id: VarId, sets: &[Set], slots: &mut Slots) -> usize {
+        match sets.iter().find(|s| s.var == id) {
+            Some(set) => set.slot,
+            None => slots.get(id, self.info(id).ty).0,
+        }
+    }
+
+    /// The slots of the watched variables (`None`: optional and not in the FMUs).
+    fn watched(&self, watch: &[Watch], sets: &[Set], slots: &mut Slots) -> Result<Vec<Option<usize>>, Error> {
+        let mut watched = Vec::with_capacity(watch.len());
+        for w in watch {
+            match self.resolve(&w.name) {
+                Ok(id) if self.info(id).ty != VarType::String => watched.push(Some(self.slot_of(id, sets, slots))),
+                Ok(_) => return Err(format!("'{}' is a String variable and cannot be watched", w.name).into()),
+                Err(_) if !w.required => watched.push(None),
+                Err(e) => return Err(format!("metrics: {e}").into()),
+            }
+        }
+        Ok(watched)
+    }
+
+    fn columns(&self, record: &[VarId], sets: &[Set], slots: &mut Slots) -> Vec<Column> {
+        record
+            .iter()
+            .map(|&id| {
+                let vi = self.info(id);
+                Column { name: self.name_of(id), unit: vi.unit.clone(), description: vi.description.clone(), slot: self.slot_of(id, sets, slots) }
+            })
+            .collect()
+    }
+
+    /// The order of the gets and sets of a communication point ([`schedule::build`]).
+    fn schedule(&self, slots: &Slots, sets: &[Set], order: Order) -> Result<Vec<Op>, String> {
+        let gets: Vec<(VarId, usize, VarType)> = slots.gets.iter().map(|g| (g.var, g.slot, g.ty)).collect();
+        let set_tuples: Vec<(VarId, usize, VarType, Option<usize>)> = sets.iter().map(|s| (s.var, s.slot, s.ty, s.from)).collect();
+        let set_index: HashMap<VarId, usize> = sets.iter().enumerate().map(|(i, s)| (s.var, i)).collect();
+        let feedthrough = |g: usize| -> Vec<usize> {
+            let (s, v) = slots.gets[g].var;
+            let fi = &self.file(s).info;
+            if fi.variables[v].causality == Causality::Output {
+                fi.feedthrough_inputs(v).into_iter().filter_map(|i| set_index.get(&(s, i)).copied()).collect()
+            } else {
+                sets.iter().enumerate().filter(|(_, x)| x.var.0 == s).map(|(i, _)| i).collect()
+            }
+        };
+        let name_of = |v: VarId| self.name_of(v);
+        let vr_of = |v: VarId| self.info(v).vr;
+        let graph = schedule::Graph { gets, sets: set_tuples, feedthrough: &feedthrough, name: &name_of, vr: &vr_of };
+        schedule::build(&graph, order)
+    }
+}
+
 /// An instance of the plan: its name and which file it runs.
 pub(crate) struct InstanceOf {
     pub(crate) name: String,
@@ -395,299 +774,19 @@ impl Plan {
     pub fn compile(scn: &Scenario, opts: &RunOptions, watch: &[Watch]) -> Result<Plan, Error> {
         let order = opts.order.unwrap_or(scn.order);
         let seed = opts.seed.unwrap_or(scn.seed);
-        let stop = opts.stop.unwrap_or(scn.stop);
-        if !(stop.is_finite() && stop > scn.start) {
-            return Err(format!(
-                "stop time {stop} s (the scenario's `stop` or --stop) must be finite and after the start {} s: a run of no steps has nothing to simulate",
-                scn.start
-            )
-            .into());
-        }
-        let steps_f = ((stop - scn.start) / scn.step).round();
-        if !(steps_f <= crate::scenario::MAX_STEPS) || (scn.start + steps_f * scn.step - stop).abs() > 1e-6 * scn.step + 8.0 * f64::EPSILON * stop.abs() {
-            return Err(format!("stop time {stop} s is not a whole number of steps of {} s from {} s (or too many of them)", scn.step, scn.start).into());
-        }
-
-        // --- import (each file once)
-        let mut paths: Vec<PathBuf> = Vec::new();
-        for spec in &scn.fmu {
-            let p = opts.replace.iter().find(|(i, _)| *i == spec.name).map(|(_, p)| p.clone()).unwrap_or_else(|| scn.fmu_path(spec, opts.fmu_dir.as_deref()));
-            paths.push(p);
-        }
-        let mut unique: Vec<PathBuf> = Vec::new();
-        for p in &paths {
-            if !unique.contains(p) {
-                unique.push(p.clone());
-            }
-        }
-        let files: Vec<FmuFile> = unique
-            .iter()
-            .map(|p| {
-                let shown = scn.shown_path(p);
-                // an instance's own choice; two instances of one file that disagree isolate it
-                let choices = scn.fmu.iter().zip(&paths).filter(|(_, q)| *q == p).filter_map(|(spec, _)| spec.isolate);
-                let choice = choices.fold(None, |a: Option<bool>, c| Some(a.unwrap_or(false) || c));
-                let mut f = FmuFile::open_hosted(p, |info| opts.hosting.hosted(choice, info, scn.call_timeout)).map_err(|e| e.shown_as(p, &shown))?;
-                f.shown = shown;
-                Ok(f)
-            })
-            .collect::<Result<_, Error>>()?;
-        let instances: Vec<InstanceOf> =
-            scn.fmu.iter().zip(&paths).map(|(spec, p)| InstanceOf { name: spec.name.clone(), file: unique.iter().position(|u| u == p).unwrap_or(0) }).collect();
-        let info = |v: VarId| &files[instances[v.0].file].info.variables[v.1];
-        let name_of = |v: VarId| format!("{}.{}", instances[v.0].name, info(v).name);
-        let index: HashMap<&str, usize> = instances.iter().enumerate().map(|(i, f)| (f.name.as_str(), i)).collect();
-        let resolve = |full: &str| -> Result<VarId, String> {
-            let (inst, var) = split_name(full)?;
-            let &s = index.get(inst).ok_or_else(|| format!("'{full}': no instance named '{inst}'{}", crate::suggest::hint(inst, index.keys().copied())))?;
-            let f = &files[instances[s].file];
-            let v = f.info.index(var).ok_or_else(|| {
-                format!(
-                    "'{full}': FMU {} ({}) has no variable '{var}'{}",
-                    f.info.identifier,
-                    f.shown.display(),
-                    crate::suggest::closest(var, f.info.variables.iter().map(|v| v.name.as_str()))
-                        .map(|c| format!("; did you mean '{c}'?"))
-                        .unwrap_or_default()
-                )
-            })?;
-            Ok((s, v))
-        };
-        let is_parameter = |id: VarId| info(id).causality == Causality::Parameter && info(id).variability != "constant";
-
-        // --- parameters: scenario-wide, per instance, the run's seed, then --set (last wins)
-        let mut assignments: Vec<(String, Value)> = Vec::new();
-        let global = |name: &str, v: &Value, origin: &str, out: &mut Vec<(String, Value)>| -> Result<(), String> {
-            let mut found = false;
-            for inst in &instances {
-                let f = &files[inst.file];
-                if f.info.variable(name).is_some_and(|x| x.causality == Causality::Parameter) {
-                    out.push((format!("{}.{name}", inst.name), v.clone()));
-                    found = true;
-                }
-            }
-            if found {
-                Ok(())
-            } else {
-                Err(format!("{origin} '{name}': no instance has a parameter of that name"))
-            }
-        };
-        for (k, v) in &scn.parameters {
-            global(k, v, "[parameters]", &mut assignments)?;
-        }
-        let mut skipped_parameters = Vec::new();
-        for spec in &scn.fmu {
-            // set where the instance's FMU has them (an instance whose FMU was swapped keeps
-            // the parameters the two FMUs share), then its own
-            let file = instances.iter().find(|i| i.name == spec.name).map(|i| &files[i.file]);
-            for (k, v) in &spec.parameters_if_present {
-                if file.is_some_and(|f| f.info.variable(k).is_some_and(|x| x.causality == Causality::Parameter || x.causality == Causality::Input)) {
-                    assignments.push((format!("{}.{k}", spec.name), v.clone()));
-                } else {
-                    skipped_parameters.push(format!("{}.{k}", spec.name));
-                }
-            }
-            for (k, v) in &spec.parameters {
-                assignments.push((format!("{}.{k}", spec.name), v.clone()));
-            }
-        }
-        if let Some(seed) = opts.seed {
-            // the run's seed also seeds every FMU that has an Integer parameter named `seed`
-            for inst in &instances {
-                if files[inst.file].info.variable("seed").is_some_and(|v| v.causality == Causality::Parameter && v.ty == VarType::Integer) {
-                    let s = i64::try_from(seed % (i32::MAX as u64)).unwrap_or(0);
-                    assignments.push((format!("{}.seed", inst.name), Value::Int(s)));
-                }
-            }
-        }
-        for (k, v) in &opts.set {
-            if k.contains('.') {
-                assignments.push((k.clone(), v.clone()));
-            } else {
-                global(k, v, "--set", &mut assignments)?;
-            }
-        }
-        let mut parameters: Vec<ParameterSet> = Vec::new();
-        for (full, v) in &assignments {
-            let id = resolve(full)?;
-            let vi = info(id);
-            if !matches!(vi.causality, Causality::Parameter | Causality::Input) {
-                return Err(
-                    format!("'{full}' is {} variable; only parameters and inputs can be set before the run", crate::suggest::a(vi.causality.name())).into()
-                );
-            }
-            if vi.variability == "constant" {
-                return Err(format!("'{full}' is a constant and cannot be set").into());
-            }
-            if vi.ty == VarType::String {
-                return Err(format!("'{full}' is a String variable; this master does not set strings").into());
-            }
-            let x = value_of(full, v, vi.ty)?;
-            if vi.min.is_some_and(|lo| x < lo) || vi.max.is_some_and(|hi| x > hi) {
-                return Err(format!(
-                    "'{full}' = {v} is outside its declared range [{}, {}]",
-                    vi.min.map_or("-inf".into(), |m| m.to_string()),
-                    vi.max.map_or("inf".into(), |m| m.to_string())
-                )
-                .into());
-            }
-            parameters.retain(|p| p.var != id);
-            parameters.push(ParameterSet { var: id, value: x });
-        }
-        let mut parameter_values = BTreeMap::new();
-        for (s, inst) in instances.iter().enumerate() {
-            for (v, vi) in files[inst.file].info.variables.iter().enumerate() {
-                if is_parameter((s, v)) && vi.ty != VarType::String {
-                    let start = vi.start.as_deref().and_then(|x| {
-                        if vi.ty == VarType::Boolean {
-                            Some(f64::from(u8::from(x == "true" || x == "1")))
-                        } else {
-                            x.trim().parse().ok()
-                        }
-                    });
-                    if let Some(x) = parameters.iter().find(|p| p.var == (s, v)).map(|p| p.value).or(start) {
-                        parameter_values.insert(name_of((s, v)), x);
-                    }
-                }
-            }
-        }
-
-        // --- connections and signals
+        let (stop, steps) = time_grid(scn, opts)?;
+        let (files, instances) = import_files(scn, opts)?;
+        let w = Wiring::new(&files, &instances);
+        let parameters = w.parameters(&w.assignments(scn, opts)?)?;
+        let parameter_values = w.parameter_values(&parameters);
         let mut slots = Slots::default();
-        let mut sets: Vec<Set> = Vec::new();
-        let mut links = Vec::new();
-        for (from_name, to_name) in scn.connections()? {
-            let from = resolve(&from_name)?;
-            let to = resolve(&to_name)?;
-            links.push((from, to));
-            let (fi, ti) = (info(from), info(to));
-            if fi.causality != Causality::Output {
-                return Err(format!("connection {from_name} -> {to_name}: '{from_name}' is {}, not an output", crate::suggest::a(fi.causality.name())).into());
-            }
-            if ti.causality != Causality::Input {
-                return Err(format!("connection {from_name} -> {to_name}: '{to_name}' is {}, not an input", crate::suggest::a(ti.causality.name())).into());
-            }
-            if fi.ty != ti.ty {
-                return Err(format!("connection {from_name} -> {to_name}: type mismatch ({} -> {})", fi.ty.name(), ti.ty.name()).into());
-            }
-            if fi.ty == VarType::String {
-                return Err(format!("connection {from_name} -> {to_name}: String connections are not supported").into());
-            }
-            if let (Some(uf), Some(ut)) = (&fi.unit, &ti.unit) {
-                if uf != ut {
-                    return Err(format!("connection {from_name} -> {to_name}: unit mismatch ({uf} -> {ut})").into());
-                }
-            }
-            let (slot, gi) = slots.get(from, fi.ty);
-            sets.push(Set { var: to, slot, ty: ti.ty, from: Some(gi) });
-        }
-        let mut draws = Draws::new(seed);
-        let mut driven = Vec::new();
-        for i in &scn.input {
-            let to = resolve(&i.to)?;
-            let ti = info(to);
-            if ti.causality != Causality::Input {
-                return Err(format!(
-                    "[[input]] '{}' is {}, not an input (set parameters under [fmu.parameters])",
-                    i.to,
-                    crate::suggest::a(ti.causality.name())
-                )
-                .into());
-            }
-            if ti.ty == VarType::String {
-                return Err(format!("[[input]] '{}': String inputs are not supported", i.to).into());
-            }
-            let spec = i.signal()?;
-            let parts: Vec<Source> = spec
-                .parts()
-                .iter()
-                .map(|s| Source::build(s, &scn.base_dir, &mut draws))
-                .collect::<Result<_, _>>()
-                .map_err(|e| format!("[[input]] '{}': {e}", i.to))?;
-            let slot = slots.fresh();
-            driven.push(Driven { var: to, slot, parts });
-            sets.push(Set { var: to, slot, ty: ti.ty, from: None });
-        }
-
-        // --- recorded variables: the scenario's list (default every output), and the watched
-        let mut record: Vec<VarId> = Vec::new();
-        let mut skipped_strings = Vec::new();
-        let mut all_outputs = |s: usize, record: &mut Vec<VarId>| {
-            for (v, vi) in files[instances[s].file].info.variables.iter().enumerate() {
-                if vi.causality == Causality::Output {
-                    if vi.ty == VarType::String {
-                        skipped_strings.push(name_of((s, v)));
-                    } else {
-                        record.push((s, v));
-                    }
-                }
-            }
-        };
-        if !opts.minimal_record {
-            if scn.record.is_empty() {
-                for s in 0..instances.len() {
-                    all_outputs(s, &mut record);
-                }
-            } else {
-                for r in &scn.record {
-                    if let Some(inst) = r.strip_suffix(".*") {
-                        let &s = index.get(inst).ok_or_else(|| format!("record '{r}': no instance named '{inst}'"))?;
-                        all_outputs(s, &mut record);
-                    } else {
-                        let id = resolve(r)?;
-                        if info(id).ty == VarType::String {
-                            return Err(format!("record '{}': String variables cannot be recorded (results.csv holds numbers)", name_of(id)).into());
-                        }
-                        record.push(id);
-                    }
-                }
-            }
-        }
-        // a watched or recorded input that is set from the bus is read from its slot; other
-        // variables are read
-        let slot_of = |id: VarId, slots: &mut Slots| -> usize {
-            match sets.iter().find(|s| s.var == id) {
-                Some(set) => set.slot,
-                None => slots.get(id, info(id).ty).0,
-            }
-        };
-        let mut watched = Vec::with_capacity(watch.len());
-        for w in watch {
-            match resolve(&w.name) {
-                Ok(id) if info(id).ty != VarType::String => watched.push(Some(slot_of(id, &mut slots))),
-                Ok(_) => return Err(format!("'{}' is a String variable and cannot be watched", w.name).into()),
-                Err(_) if !w.required => watched.push(None),
-                Err(e) => return Err(format!("metrics: {e}").into()),
-            }
-        }
-        // a variable named twice (`plant.x` and `plant.*`) is one column, where it first appears
-        let mut seen = std::collections::HashSet::new();
-        record.retain(|id| seen.insert(*id));
-        let columns: Vec<Column> = record
-            .iter()
-            .map(|&id| {
-                let vi = info(id);
-                Column { name: name_of(id), unit: vi.unit.clone(), description: vi.description.clone(), slot: slot_of(id, &mut slots) }
-            })
-            .collect();
-
-        // --- schedule
-        let gets: Vec<(VarId, usize, VarType)> = slots.gets.iter().map(|g| (g.var, g.slot, g.ty)).collect();
-        let set_tuples: Vec<(VarId, usize, VarType, Option<usize>)> = sets.iter().map(|s| (s.var, s.slot, s.ty, s.from)).collect();
-        let set_index: HashMap<VarId, usize> = sets.iter().enumerate().map(|(i, s)| (s.var, i)).collect();
-        let feedthrough = |g: usize| -> Vec<usize> {
-            let (s, v) = slots.gets[g].var;
-            let fi = &files[instances[s].file].info;
-            if fi.variables[v].causality == Causality::Output {
-                fi.feedthrough_inputs(v).into_iter().filter_map(|i| set_index.get(&(s, i)).copied()).collect()
-            } else {
-                sets.iter().enumerate().filter(|(_, x)| x.var.0 == s).map(|(i, _)| i).collect()
-            }
-        };
-        let vr_of = |v: VarId| info(v).vr;
-        let graph = schedule::Graph { gets, sets: set_tuples, feedthrough: &feedthrough, name: &name_of, vr: &vr_of };
-        let ops = schedule::build(&graph, order).map_err(|e| format!("scenario '{}': {e}", scn.name))?;
-        let bus_len = slots.n;
+        let (mut sets, links) = w.connections(scn, &mut slots)?;
+        let driven = w.signals(scn, seed, &mut slots, &mut sets)?;
+        let (record, skipped_strings) = w.recorded(scn, opts)?;
+        let watched = w.watched(watch, &sets, &mut slots)?;
+        let columns = w.columns(&record, &sets, &mut slots);
+        let ops = w.schedule(&slots, &sets, order).map_err(|e| format!("scenario '{}': {e}", scn.name))?;
+        let skipped_parameters = w.skipped_parameters(scn);
         Ok(Plan {
             scenario: scn.name.clone(),
             files,
@@ -697,7 +796,7 @@ impl Plan {
             parameter_values,
             ops,
             driven,
-            bus_len,
+            bus_len: slots.n,
             columns,
             watched,
             skipped_strings,
@@ -705,7 +804,7 @@ impl Plan {
             start: scn.start,
             stop,
             step: scn.step,
-            steps: steps_f as u64,
+            steps,
             notes: scn.notes.clone(),
         })
     }

@@ -356,106 +356,11 @@ fn load(scenario: &str, controller: Option<&str>) -> Result<Scenario, String> {
 fn run(cli: Cli) -> Result<ExitCode, String> {
     match cli.command {
         Command::Run { scenario, run, out, no_plots, controller, allow_loss } => {
-            logging::init(run.quiet);
-            let started = std::time::SystemTime::now();
-            let scn = load(&scenario, controller.as_deref())?;
-            let out = out.unwrap_or_else(|| {
-                let name = match &controller {
-                    Some(c) => format!("{}-{c}", scn.name),
-                    None => scn.name.clone(),
-                };
-                PathBuf::from("results").join(name)
-            });
-            let mut opts = run.options()?;
-            opts.fmu_dir = runner::locate_fmus(&scn, run.fmu_dir.as_deref())?;
-            opts.out = Some(out.clone());
-            let prov = runner::Provenance {
-                scenario: &scenario,
-                controller: controller.as_deref(),
-                seed: run.seed,
-                set: &run.set,
-                stop: run.stop,
-                jacobi: run.jacobi,
-                fmu_dir: opts.fmu_dir.as_deref(),
-                started,
-            };
-            let (r, m) = runner::run_and_record(&scn, &opts, &prov)?;
-            if !run.quiet {
-                emit(&m.summary());
-                for w in &r.outcome.warnings {
-                    eprintln!("quadsim: warning: {w}");
-                }
-            }
-            if !no_plots {
-                let title = runner::run_title(&scn, controller.as_deref());
-                for p in plots::study_plots(&r, &scn.metrics, &title, &out)? {
-                    if !run.quiet {
-                        say!("  plot {}", p.display());
-                    }
-                }
-            }
-            if !run.quiet {
-                say!("wrote {} and {}", out.join("results.csv").display(), out.join("metrics.json").display());
-            }
-            if let Some(e) = &r.outcome.error {
-                return Err(e.to_string());
-            }
-            Ok(match m.status {
-                Status::Ok => ExitCode::SUCCESS,
-                _ if allow_loss => ExitCode::SUCCESS,
-                Status::Lost => {
-                    eprintln!("quadsim: the vehicle was lost: {}", m.status_reason.unwrap_or_default());
-                    ExitCode::from(runner::EXIT_LOST)
-                }
-                Status::Failed => {
-                    eprintln!("quadsim: {}", m.status_reason.unwrap_or_default());
-                    ExitCode::from(runner::EXIT_SOLVER)
-                }
-            })
+            run_scenario(&scenario, &run, out, no_plots, controller.as_deref(), allow_loss)
         }
         Command::Sweep { scenario, run, seeds, controllers, controller_instance, grid, jobs, out } => {
-            logging::init(true);
-            let scn = Scenario::load(&scenario)?;
-            let seeds = quadsim::sweep::parse_seeds(&seeds)?;
-            let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
-            let t0 = std::time::Instant::now();
-            let mut opts = run.options()?;
-            let probe = match controllers.first() {
-                Some(c) => scn.with_controller(&controller_instance, c)?,
-                None => scn.clone(),
-            };
-            opts.fmu_dir = runner::locate_fmus(&probe, run.fmu_dir.as_deref())?;
-            let grid = grid.iter().map(|g| quadsim::sweep::parse_grid(g)).collect::<Result<Vec<_>, _>>()?;
-            let cases = quadsim::sweep::cases(&controllers, &grid, &seeds)?;
-            let runs = quadsim::sweep::sweep(&scn, &opts, &cases, &controller_instance, jobs)?;
-            quadsim::sweep::write_table(&out, &scn.name, &runs)?;
-            let count = |st: Status| runs.iter().filter(|r| r.status() == st).count();
-            let (lost, failed) = (count(Status::Lost), count(Status::Failed));
-            let degraded = runs.iter().filter(|r| r.result.as_ref().is_ok_and(|m| m.verdict == Some(quadsim::metrics::Verdict::Degraded))).count();
-            if !run.quiet {
-                say!(
-                    "{} runs: {} ok ({degraded} of them degraded: outside the scenario's tracking bounds), {lost} lost, {failed} failed, in {:.2} s on {jobs} threads; wrote {}",
-                    runs.len(),
-                    count(Status::Ok),
-                    t0.elapsed().as_secs_f64(),
-                    out.display()
-                );
-            }
-            for r in runs.iter().filter(|r| r.status() != Status::Ok) {
-                let set: Vec<String> = r.case.set.iter().map(|(k, v)| format!(" {k}={v}")).collect();
-                eprintln!(
-                    "  seed {} {}{}: {}: {}",
-                    r.seed(),
-                    r.controller().unwrap_or_default(),
-                    set.concat(),
-                    r.status().name(),
-                    r.reason().unwrap_or_default()
-                );
-            }
-            if lost + failed > 0 {
-                return Err(format!("{} of {} runs did not end ok ({lost} lost, {failed} failed); the table has every row", lost + failed, runs.len()));
-            }
-            Ok(ExitCode::SUCCESS)
+            let what = SweepCases { seeds: &seeds, controllers: &controllers, controller_instance: &controller_instance, grid: &grid };
+            run_sweep(&scenario, &run, what, jobs, &out)
         }
         Command::Report { fmu_dir, out, plots, seeds, jobs } => {
             logging::init(true);
@@ -466,40 +371,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             say!("wrote {} in {:.1} s", path.display(), t0.elapsed().as_secs_f64());
             Ok(ExitCode::SUCCESS)
         }
-        Command::ExportSsp { scenario, out, run, controller } => {
-            logging::init(run.quiet);
-            let scn = load(&scenario, controller.as_deref())?;
-            let mut opts = run.options()?;
-            opts.fmu_dir = runner::locate_fmus(&scn, run.fmu_dir.as_deref())?;
-            let plan = sim::Plan::compile(&scn, &opts, &[])?;
-            // the signal FMU sits next to the scenario's FMUs
-            let signal = scn.fmu.first().and_then(|f| scn.fmu_path(f, opts.fmu_dir.as_deref()).parent().map(|d| d.join("signal.fmu"))).filter(|p| p.is_file());
-            let application: toml::Table = toml::from_str(&scn.source).unwrap_or_default();
-            let e = cosim::ssp::export(
-                &plan,
-                &cosim::ssp::ExportOptions {
-                    scenario: &scn.system,
-                    order: opts.order.unwrap_or(scn.order),
-                    seed: opts.seed.unwrap_or(scn.seed),
-                    signal_fmu: signal.as_deref(),
-                    application,
-                    tool: concat!("quadsim ", env!("CARGO_PKG_VERSION")),
-                },
-                &out,
-            )?;
-            if !run.quiet {
-                say!(
-                    "wrote {}: {} components, {} connections, {} parameter values{}{}",
-                    out.display(),
-                    e.components,
-                    e.connections,
-                    e.parameters,
-                    if e.constant_inputs.is_empty() { String::new() } else { format!("; constant inputs as start values: {}", e.constant_inputs.join(", ")) },
-                    if e.signal_inputs.is_empty() { String::new() } else { format!("; inputs driven by signal FMUs: {}", e.signal_inputs.join(", ")) }
-                );
-            }
-            Ok(ExitCode::SUCCESS)
-        }
+        Command::ExportSsp { scenario, out, run, controller } => export_ssp(&scenario, &out, &run, controller.as_deref()),
         Command::BenchMpc { fmu_dir, python, seconds, json, repeat } => {
             logging::init(true);
             emit(&quadsim::bench_mpc::bench_mpc(fmu_dir.as_deref(), python.as_deref(), seconds, json.as_deref(), repeat)?);
@@ -526,40 +398,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
             Ok(ExitCode::SUCCESS)
         }
-        Command::Validate { fmu } => {
-            let mut bad = 0;
-            let hosting = cosim::import::remote::Hosting { host: Some(cosim::import::remote::Host::this_executable()?), ..Default::default() };
-            for f in &fmu {
-                let mut problems = quadsim::inspect::structural_problems(f, &hosting);
-                let fmpy = quadsim::inspect::fmpy_problems(f);
-                let fmpy_note = match fmpy {
-                    None => "fmpy not installed: its checks were skipped".to_string(),
-                    Some(Ok(p)) => {
-                        let n = p.len();
-                        problems.extend(p.into_iter().map(|x| format!("fmpy: {x}")));
-                        format!("fmpy validate_fmu: {n} problem(s)")
-                    }
-                    Some(Err(e)) => {
-                        problems.push(e);
-                        "fmpy validate_fmu did not run".to_string()
-                    }
-                };
-                if problems.is_empty() {
-                    say!("{}: ok ({fmpy_note})", f.display());
-                } else {
-                    bad += 1;
-                    say!("{}: {} problem(s) ({fmpy_note})", f.display(), problems.len());
-                    for p in problems {
-                        say!("  - {p}");
-                    }
-                }
-            }
-            if bad > 0 {
-                Err(format!("{bad} of {} FMU(s) have problems", fmu.len()))
-            } else {
-                Ok(ExitCode::SUCCESS)
-            }
-        }
+        Command::Validate { fmu } => validate(&fmu),
         Command::Info { fmu } => {
             logging::init(false);
             let f = quadsim::import::FmuFile::open(&fmu)?;
@@ -606,22 +445,204 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         }
         Command::FmuHost { channel } => cosim::import::remote::serve(&channel).map(|_| ExitCode::SUCCESS),
         Command::WindSeries { wind, seconds, out } => bundle::wind_tools::write_series(&wind.case()?, seconds, &out).map(|_| ExitCode::SUCCESS),
-        Command::WindPsd { wind, runs, seconds, out } => {
-            std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-            let path = out.join(format!("wind_psd_{}.svg", wind.mode));
-            let psd = bundle::wind_tools::psd(&wind.case()?, runs, seconds)?;
-            let title = format!("{:?} mode", psd.mode);
-            let [mu, mv, mw] = &psd.measured;
-            let [au, av, aw] = &psd.analytic;
-            let figure = plots::PsdFigure { title: &title, f: &psd.f, f_max: psd.f_max, measured: [mu, mv, mw], analytic: [au, av, aw] };
-            plots::wind_psd(&figure, &path)?;
-            for (i, lo, db, tol) in psd.errors {
-                say!("{} band from {lo:.4} Hz: {db:+.3} dB (tolerance {tol} dB)", ["u", "v", "w"][i]);
-            }
-            say!("wrote {}", path.display());
-            Ok(ExitCode::SUCCESS)
+        Command::WindPsd { wind, runs, seconds, out } => wind_psd(&wind, runs, seconds, &out),
+    }
+}
+
+/// `quadsim run`: one run, its summary, plots and exit code.
+fn run_scenario(scenario: &str, run: &RunArgs, out: Option<PathBuf>, no_plots: bool, controller: Option<&str>, allow_loss: bool) -> Result<ExitCode, String> {
+    logging::init(run.quiet);
+    let started = std::time::SystemTime::now();
+    let scn = load(scenario, controller)?;
+    let out = out.unwrap_or_else(|| {
+        let name = match controller {
+            Some(c) => format!("{}-{c}", scn.name),
+            None => scn.name.clone(),
+        };
+        PathBuf::from("results").join(name)
+    });
+    let mut opts = run.options()?;
+    opts.fmu_dir = runner::locate_fmus(&scn, run.fmu_dir.as_deref())?;
+    opts.out = Some(out.clone());
+    let prov = runner::Provenance {
+        scenario,
+        controller,
+        seed: run.seed,
+        set: &run.set,
+        stop: run.stop,
+        jacobi: run.jacobi,
+        fmu_dir: opts.fmu_dir.as_deref(),
+        started,
+    };
+    let (r, m) = runner::run_and_record(&scn, &opts, &prov)?;
+    if !run.quiet {
+        emit(&m.summary());
+        for w in &r.outcome.warnings {
+            eprintln!("quadsim: warning: {w}");
         }
     }
+    if !no_plots {
+        let title = runner::run_title(&scn, controller);
+        for p in plots::study_plots(&r, &scn.metrics, &title, &out)? {
+            if !run.quiet {
+                say!("  plot {}", p.display());
+            }
+        }
+    }
+    if !run.quiet {
+        say!("wrote {} and {}", out.join("results.csv").display(), out.join("metrics.json").display());
+    }
+    if let Some(e) = &r.outcome.error {
+        return Err(e.to_string());
+    }
+    Ok(match m.status {
+        Status::Ok => ExitCode::SUCCESS,
+        _ if allow_loss => ExitCode::SUCCESS,
+        Status::Lost => {
+            eprintln!("quadsim: the vehicle was lost: {}", m.status_reason.unwrap_or_default());
+            ExitCode::from(runner::EXIT_LOST)
+        }
+        Status::Failed => {
+            eprintln!("quadsim: {}", m.status_reason.unwrap_or_default());
+            ExitCode::from(runner::EXIT_SOLVER)
+        }
+    })
+}
+
+/// What a sweep runs: the seeds, the controllers on which instance, the grid.
+struct SweepCases<'a> {
+    seeds: &'a str,
+    controllers: &'a [String],
+    controller_instance: &'a str,
+    grid: &'a [String],
+}
+
+/// `quadsim sweep`: the cases on a pool, the table, a count, and an error when a run did not end ok.
+fn run_sweep(scenario: &str, run: &RunArgs, what: SweepCases<'_>, jobs: Option<usize>, out: &std::path::Path) -> Result<ExitCode, String> {
+    logging::init(true);
+    let scn = Scenario::load(scenario)?;
+    let seeds = quadsim::sweep::parse_seeds(what.seeds)?;
+    let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let t0 = std::time::Instant::now();
+    let mut opts = run.options()?;
+    let probe = match what.controllers.first() {
+        Some(c) => scn.with_controller(what.controller_instance, c)?,
+        None => scn.clone(),
+    };
+    opts.fmu_dir = runner::locate_fmus(&probe, run.fmu_dir.as_deref())?;
+    let grid = what.grid.iter().map(|g| quadsim::sweep::parse_grid(g)).collect::<Result<Vec<_>, _>>()?;
+    let cases = quadsim::sweep::cases(what.controllers, &grid, &seeds)?;
+    let runs = quadsim::sweep::sweep(&scn, &opts, &cases, what.controller_instance, jobs)?;
+    quadsim::sweep::write_table(out, &scn.name, &runs)?;
+    let count = |st: Status| runs.iter().filter(|r| r.status() == st).count();
+    let (lost, failed) = (count(Status::Lost), count(Status::Failed));
+    let degraded = runs.iter().filter(|r| r.result.as_ref().is_ok_and(|m| m.verdict == Some(quadsim::metrics::Verdict::Degraded))).count();
+    if !run.quiet {
+        say!(
+            "{} runs: {} ok ({degraded} of them degraded: outside the scenario's tracking bounds), {lost} lost, {failed} failed, in {:.2} s on {jobs} threads; wrote {}",
+            runs.len(),
+            count(Status::Ok),
+            t0.elapsed().as_secs_f64(),
+            out.display()
+        );
+    }
+    for r in runs.iter().filter(|r| r.status() != Status::Ok) {
+        let set: Vec<String> = r.case.set.iter().map(|(k, v)| format!(" {k}={v}")).collect();
+        eprintln!("  seed {} {}{}: {}: {}", r.seed(), r.controller().unwrap_or_default(), set.concat(), r.status().name(), r.reason().unwrap_or_default());
+    }
+    if lost + failed > 0 {
+        return Err(format!("{} of {} runs did not end ok ({lost} lost, {failed} failed); the table has every row", lost + failed, runs.len()));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `quadsim export-ssp`: the compiled scenario as an SSP archive.
+fn export_ssp(scenario: &str, out: &std::path::Path, run: &RunArgs, controller: Option<&str>) -> Result<ExitCode, String> {
+    logging::init(run.quiet);
+    let scn = load(scenario, controller)?;
+    let mut opts = run.options()?;
+    opts.fmu_dir = runner::locate_fmus(&scn, run.fmu_dir.as_deref())?;
+    let plan = sim::Plan::compile(&scn, &opts, &[])?;
+    // the signal FMU sits next to the scenario's FMUs
+    let signal = scn.fmu.first().and_then(|f| scn.fmu_path(f, opts.fmu_dir.as_deref()).parent().map(|d| d.join("signal.fmu"))).filter(|p| p.is_file());
+    let application: toml::Table = toml::from_str(&scn.source).unwrap_or_default();
+    let e = cosim::ssp::export(
+        &plan,
+        &cosim::ssp::ExportOptions {
+            scenario: &scn.system,
+            order: opts.order.unwrap_or(scn.order),
+            seed: opts.seed.unwrap_or(scn.seed),
+            signal_fmu: signal.as_deref(),
+            application,
+            tool: concat!("quadsim ", env!("CARGO_PKG_VERSION")),
+        },
+        out,
+    )?;
+    if !run.quiet {
+        say!(
+            "wrote {}: {} components, {} connections, {} parameter values{}{}",
+            out.display(),
+            e.components,
+            e.connections,
+            e.parameters,
+            if e.constant_inputs.is_empty() { String::new() } else { format!("; constant inputs as start values: {}", e.constant_inputs.join(", ")) },
+            if e.signal_inputs.is_empty() { String::new() } else { format!("; inputs driven by signal FMUs: {}", e.signal_inputs.join(", ")) }
+        );
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `quadsim validate`: our structural checks and fmpy's on each FMU.
+fn validate(fmu: &[PathBuf]) -> Result<ExitCode, String> {
+    let mut bad = 0;
+    let hosting = cosim::import::remote::Hosting { host: Some(cosim::import::remote::Host::this_executable()?), ..Default::default() };
+    for f in fmu {
+        let mut problems = quadsim::inspect::structural_problems(f, &hosting);
+        let fmpy = quadsim::inspect::fmpy_problems(f);
+        let fmpy_note = match fmpy {
+            None => "fmpy not installed: its checks were skipped".to_string(),
+            Some(Ok(p)) => {
+                let n = p.len();
+                problems.extend(p.into_iter().map(|x| format!("fmpy: {x}")));
+                format!("fmpy validate_fmu: {n} problem(s)")
+            }
+            Some(Err(e)) => {
+                problems.push(e);
+                "fmpy validate_fmu did not run".to_string()
+            }
+        };
+        if problems.is_empty() {
+            say!("{}: ok ({fmpy_note})", f.display());
+        } else {
+            bad += 1;
+            say!("{}: {} problem(s) ({fmpy_note})", f.display(), problems.len());
+            for p in problems {
+                say!("  - {p}");
+            }
+        }
+    }
+    if bad > 0 {
+        Err(format!("{bad} of {} FMU(s) have problems", fmu.len()))
+    } else {
+        Ok(ExitCode::SUCCESS)
+    }
+}
+
+/// `quadsim wind-psd`: the wind's measured PSD against the analytic one, a figure and the band errors.
+fn wind_psd(wind: &WindArgs, runs: u64, seconds: f64, out: &std::path::Path) -> Result<ExitCode, String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let path = out.join(format!("wind_psd_{}.svg", wind.mode));
+    let psd = bundle::wind_tools::psd(&wind.case()?, runs, seconds)?;
+    let title = format!("{:?} mode", psd.mode);
+    let [mu, mv, mw] = &psd.measured;
+    let [au, av, aw] = &psd.analytic;
+    let figure = plots::PsdFigure { title: &title, f: &psd.f, f_max: psd.f_max, measured: [mu, mv, mw], analytic: [au, av, aw] };
+    plots::wind_psd(&figure, &path)?;
+    for (i, lo, db, tol) in psd.errors {
+        say!("{} band from {lo:.4} Hz: {db:+.3} dB (tolerance {tol} dB)", ["u", "v", "w"][i]);
+    }
+    say!("wrote {}", path.display());
+    Ok(ExitCode::SUCCESS)
 }
 
 /// A merged scenario as a file that runs on its own: its bases are merged in, so the `extends`

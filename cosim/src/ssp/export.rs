@@ -130,150 +130,236 @@ fn signal_terms(input: &str, parts: &[Source]) -> Result<Vec<(String, f64)>, Str
 /// Write `plan` as an SSP archive at `out` (module docs of [`super`]).
 pub fn export(plan: &Plan, opts: &ExportOptions<'_>, out: &Path) -> Result<Exported, Error> {
     let fail = |m: String| Error::Scenario(format!("export to {}: {m}", out.display()));
-    let scn = opts.scenario;
-    // --- files: the plan's, then the signal FMU if needed
-    let mut files: Vec<(PathBuf, ModelInfo)> = plan.files.iter().map(|f| (f.path.clone(), f.info.clone())).collect();
-    let var = |files: &[(PathBuf, ModelInfo)], file: usize, v: usize| files[file].1.variables[v].clone();
+    let mut sys = System::of(plan);
+    let (constant_inputs, signal_inputs) = sys.drive_inputs(plan, opts, &fail)?;
+    let resource = sys.resources();
+    let docs = sys.ssd(plan, opts, &resource).map_err(fail)?;
+    write_archive(out, &docs, &sys.files, &resource).map_err(fail)?;
+    Ok(Exported { components: sys.comps.len(), connections: sys.links.len(), parameters: docs.parameters, constant_inputs, signal_inputs })
+}
 
-    let mut comps: Vec<Component> =
-        plan.instances.iter().map(|i| Component { name: i.name.clone(), file: i.file, values: Vec::new(), driven_inputs: BTreeSet::new() }).collect();
-    for p in &plan.parameters {
-        let vi = var(&files, plan.instances[p.var.0].file, p.var.1);
-        comps[p.var.0].values.push((vi.name, vi.ty, p.value));
-    }
-    let mut links: Vec<((usize, String), (usize, String))> = Vec::new();
-    for &(from, to) in &plan.links {
-        let f = var(&files, plan.instances[from.0].file, from.1).name;
-        let t = var(&files, plan.instances[to.0].file, to.1).name;
-        comps[to.0].driven_inputs.insert(t.clone());
-        links.push(((from.0, f), (to.0, t)));
-    }
+/// The text files of an archive: the SSD, the SSV files (name, text), and the number of
+/// parameter values in them.
+struct Documents {
+    ssd: String,
+    ssv_files: Vec<(String, String)>,
+    parameters: usize,
+}
 
-    // --- the master-driven inputs
-    let mut constant_inputs = Vec::new();
-    let mut signal_inputs = Vec::new();
-    let mut names: BTreeSet<String> = comps.iter().map(|c| c.name.clone()).collect();
-    for d in &plan.driven {
-        let inst = d.var.0;
-        let vi = var(&files, plan.instances[inst].file, d.var.1);
-        let full = format!("{}.{}", comps[inst].name, vi.name);
-        if d.parts.iter().all(|p| matches!(p, Source::Constant(_))) {
-            let v: f64 = d.parts.iter().map(|p| p.value(plan.start)).sum();
-            comps[inst].values.push((vi.name.clone(), vi.ty, v));
-            constant_inputs.push(full);
-            continue;
-        }
-        let terms = signal_terms(&full, &d.parts).map_err(fail)?;
-        let path = opts.signal_fmu.ok_or_else(|| {
-            fail(format!("[[input]] '{full}' is time-varying and needs the signal FMU (signal.fmu next to the other FMUs; `quadsim pack` builds it)"))
-        })?;
-        let file = match files.iter().position(|(p, _)| p == path) {
-            Some(i) => i,
-            None => {
-                let f = crate::import::FmuFile::open(path)?;
-                if f.info.identifier != "signal" || f.info.variable("y").is_none() {
-                    return Err(fail(format!("{} is not the signal FMU (model identifier '{}')", path.display(), f.info.identifier)));
-                }
-                files.push((path.to_path_buf(), f.info.clone()));
-                files.len() - 1
-            }
+/// The FMU files, components and connections an SSD describes.
+struct System {
+    files: Vec<(PathBuf, ModelInfo)>,
+    comps: Vec<Component>,
+    /// ((component, output), (component, input)).
+    links: Vec<((usize, String), (usize, String))>,
+}
+
+impl System {
+    /// The plan's instances with the values they are set, and its connections.
+    fn of(plan: &Plan) -> System {
+        let files: Vec<(PathBuf, ModelInfo)> = plan.files.iter().map(|f| (f.path.clone(), f.info.clone())).collect();
+        let mut sys = System {
+            comps: plan
+                .instances
+                .iter()
+                .map(|i| Component { name: i.name.clone(), file: i.file, values: Vec::new(), driven_inputs: BTreeSet::new() })
+                .collect(),
+            files,
+            links: Vec::new(),
         };
-        let mut name = format!("sig_{}_{}", comps[inst].name, vi.name.replace(['[', ']', '.', ','], "_"));
-        while names.contains(&name) {
-            name.push('_');
+        for p in &plan.parameters {
+            let vi = sys.var(plan, p.var);
+            sys.comps[p.var.0].values.push((vi.name, vi.ty, p.value));
         }
-        names.insert(name.clone());
-        let values = terms.into_iter().map(|(n, x)| (n, VarType::Real, x)).collect();
-        comps[inst].driven_inputs.insert(vi.name.clone());
-        links.push(((comps.len(), "y".into()), (inst, vi.name.clone())));
-        comps.push(Component { name, file, values, driven_inputs: BTreeSet::new() });
-        signal_inputs.push(full);
+        for &(from, to) in &plan.links {
+            let (f, t) = (sys.var(plan, from).name, sys.var(plan, to).name);
+            sys.comps[to.0].driven_inputs.insert(t.clone());
+            sys.links.push(((from.0, f), (to.0, t)));
+        }
+        sys
     }
 
-    // --- resources: each FMU file once, each component's values
-    let mut taken = BTreeSet::new();
-    let mut resource: Vec<String> = Vec::new();
-    for (p, info) in &files {
-        let fname = p.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| info.identifier.clone());
-        resource.push(format!("resources/{}.fmu", stem(&fname, &mut taken)));
+    fn var(&self, plan: &Plan, (instance, v): (usize, usize)) -> crate::import::VarInfo {
+        self.files[plan.instances[instance].file].1.variables[v].clone()
     }
-    let mut ssv_taken = BTreeSet::new();
 
-    // --- the SSD
-    let mut ssd = String::new();
-    let w = &mut ssd;
-    let _ = writeln!(w, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>");
-    let _ = writeln!(
-        w,
-        "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\" version=\"1.0\" name=\"{}\" generationTool=\"{}\">",
-        esc(&scn.name),
-        esc(opts.tool)
-    );
-    let desc = if scn.description.is_empty() { String::new() } else { format!(" description=\"{}\"", esc(&scn.description)) };
-    let _ = writeln!(w, "  <ssd:System name=\"{}\"{desc}>", esc(&scn.name));
-    let _ = writeln!(w, "    <ssd:Elements>");
-    let mut ssv_files: Vec<(String, String)> = Vec::new();
-    let mut units_used: BTreeSet<String> = BTreeSet::new();
-    let mut parameters = 0;
-    for c in &comps {
-        let info = &files[c.file].1;
-        let _ = writeln!(w, "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"{}\">", esc(&c.name), resource[c.file]);
-        let _ = writeln!(w, "        <ssd:Connectors>");
-        for v in &info.variables {
-            let kind = match v.causality {
-                Causality::Output => "output",
-                Causality::Input if c.driven_inputs.contains(&v.name) => "input",
-                _ => continue,
-            };
-            if let Some(u) = v.unit.as_deref().filter(|u| !u.is_empty()) {
-                units_used.insert(u.to_string());
+    /// The master-driven inputs: a constant becomes the input's start value, a time-varying
+    /// signal an added `signal` FMU instance connected to it. Returns (constant, signal-driven).
+    fn drive_inputs(&mut self, plan: &Plan, opts: &ExportOptions<'_>, fail: &dyn Fn(String) -> Error) -> Result<(Vec<String>, Vec<String>), Error> {
+        let (mut constant_inputs, mut signal_inputs) = (Vec::new(), Vec::new());
+        let mut names: BTreeSet<String> = self.comps.iter().map(|c| c.name.clone()).collect();
+        for d in &plan.driven {
+            let inst = d.var.0;
+            let vi = self.var(plan, d.var);
+            let full = format!("{}.{}", self.comps[inst].name, vi.name);
+            if d.parts.iter().all(|p| matches!(p, Source::Constant(_))) {
+                let v: f64 = d.parts.iter().map(|p| p.value(plan.start)).sum();
+                self.comps[inst].values.push((vi.name.clone(), vi.ty, v));
+                constant_inputs.push(full);
+                continue;
             }
-            let _ = writeln!(w, "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{}</ssd:Connector>", esc(&v.name), type_element(v.ty, v.unit.as_deref()));
+            let terms = signal_terms(&full, &d.parts).map_err(fail)?;
+            let path = opts.signal_fmu.ok_or_else(|| {
+                fail(format!("[[input]] '{full}' is time-varying and needs the signal FMU (signal.fmu next to the other FMUs; `quadsim pack` builds it)"))
+            })?;
+            let file = self.signal_file(path, fail)?;
+            let mut name = format!("sig_{}_{}", self.comps[inst].name, vi.name.replace(['[', ']', '.', ','], "_"));
+            while names.contains(&name) {
+                name.push('_');
+            }
+            names.insert(name.clone());
+            let values = terms.into_iter().map(|(n, x)| (n, VarType::Real, x)).collect();
+            self.comps[inst].driven_inputs.insert(vi.name.clone());
+            self.links.push(((self.comps.len(), "y".into()), (inst, vi.name.clone())));
+            self.comps.push(Component { name, file, values, driven_inputs: BTreeSet::new() });
+            signal_inputs.push(full);
         }
-        let _ = writeln!(w, "        </ssd:Connectors>");
-        if !c.values.is_empty() {
-            // later assignments win (the run's order): keep the last value of each name
-            let mut last: BTreeMap<&str, usize> = BTreeMap::new();
-            for (i, (n, _, _)) in c.values.iter().enumerate() {
-                last.insert(n, i);
-            }
-            let mut body = String::new();
-            for (i, (n, ty, x)) in c.values.iter().enumerate() {
-                if last[n.as_str()] != i {
-                    continue;
-                }
-                let (t, text) = typed(*ty, *x);
-                let unit = info.variable(n).and_then(|v| v.unit.clone()).filter(|u| !u.is_empty() && *ty == VarType::Real);
-                let unit = unit.map(|u| format!(" unit=\"{}\"", esc(&u))).unwrap_or_default();
-                let _ = writeln!(body, "    <ssv:Parameter name=\"{}\"><ssv:{t} value=\"{text}\"{unit}/></ssv:Parameter>", esc(n));
-                parameters += 1;
-            }
-            let file = format!("resources/{}.ssv", stem(&c.name, &mut ssv_taken));
-            let set = format!(
-                "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{}\">\n  <ssv:Parameters>\n{body}  </ssv:Parameters>\n</ssv:ParameterSet>\n",
-                esc(&c.name)
-            );
-            let _ = writeln!(w, "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding type=\"application/x-ssp-parameter-set\" source=\"{file}\"/>\n        </ssd:ParameterBindings>");
-            ssv_files.push((file, set));
-        }
-        let _ = writeln!(w, "      </ssd:Component>");
+        Ok((constant_inputs, signal_inputs))
     }
-    let _ = writeln!(w, "    </ssd:Elements>");
-    if !links.is_empty() {
+
+    /// The index of the signal FMU among the files (added the first time, checked to be it).
+    fn signal_file(&mut self, path: &Path, fail: &dyn Fn(String) -> Error) -> Result<usize, Error> {
+        if let Some(i) = self.files.iter().position(|(p, _)| p == path) {
+            return Ok(i);
+        }
+        let f = crate::import::FmuFile::open(path)?;
+        if f.info.identifier != "signal" || f.info.variable("y").is_none() {
+            return Err(fail(format!("{} is not the signal FMU (model identifier '{}')", path.display(), f.info.identifier)));
+        }
+        self.files.push((path.to_path_buf(), f.info.clone()));
+        Ok(self.files.len() - 1)
+    }
+
+    /// Each FMU file's place in the archive, once.
+    fn resources(&self) -> Vec<String> {
+        let mut taken = BTreeSet::new();
+        let stem_of = |(p, info): &(PathBuf, ModelInfo)| p.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_else(|| info.identifier.clone());
+        self.files.iter().map(|f| format!("resources/{}.fmu", stem(&stem_of(f), &mut taken))).collect()
+    }
+
+    /// The SSD, the SSV files and the number of parameter values in them.
+    fn ssd(&self, plan: &Plan, opts: &ExportOptions<'_>, resource: &[String]) -> Result<Documents, String> {
+        let scn = opts.scenario;
+        let mut ssd = String::new();
+        let w = &mut ssd;
+        let _ = writeln!(w, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>");
+        let _ = writeln!(
+            w,
+            "<ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\" version=\"1.0\" name=\"{}\" generationTool=\"{}\">",
+            esc(&scn.name),
+            esc(opts.tool)
+        );
+        let desc = if scn.description.is_empty() { String::new() } else { format!(" description=\"{}\"", esc(&scn.description)) };
+        let _ = writeln!(w, "  <ssd:System name=\"{}\"{desc}>", esc(&scn.name));
+        let _ = writeln!(w, "    <ssd:Elements>");
+        let (mut ssv_files, mut units_used, mut parameters, mut ssv_taken) = (Vec::new(), BTreeSet::new(), 0, BTreeSet::new());
+        for c in &self.comps {
+            let info = &self.files[c.file].1;
+            let _ = writeln!(w, "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"{}\">", esc(&c.name), resource[c.file]);
+            connectors(w, c, info, &mut units_used);
+            if !c.values.is_empty() {
+                let (body, n) = parameter_values(c, info);
+                parameters += n;
+                let file = format!("resources/{}.ssv", stem(&c.name, &mut ssv_taken));
+                let set = format!(
+                    "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{}\">\n  <ssv:Parameters>\n{body}  </ssv:Parameters>\n</ssv:ParameterSet>\n",
+                    esc(&c.name)
+                );
+                let _ = writeln!(w, "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding type=\"application/x-ssp-parameter-set\" source=\"{file}\"/>\n        </ssd:ParameterBindings>");
+                ssv_files.push((file, set));
+            }
+            let _ = writeln!(w, "      </ssd:Component>");
+        }
+        let _ = writeln!(w, "    </ssd:Elements>");
+        self.connections(w);
+        annotations(w, plan, opts)?;
+        let _ = writeln!(w, "  </ssd:System>");
+        self.units(w, &units_used);
+        let _ = writeln!(
+            w,
+            "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\">\n    <ssd:Annotations>\n      <ssc:Annotation type=\"{OSP_ANNOTATION}\"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{}\"/></osp:Algorithm></ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>",
+            real(plan.start),
+            real(plan.stop),
+            real(plan.step)
+        );
+        let _ = writeln!(w, "</ssd:SystemStructureDescription>");
+        Ok(Documents { ssd, ssv_files, parameters })
+    }
+
+    fn connections(&self, w: &mut String) {
+        if self.links.is_empty() {
+            return;
+        }
         let _ = writeln!(w, "    <ssd:Connections>");
-        for ((a, av), (b, bv)) in &links {
+        for ((a, av), (b, bv)) in &self.links {
             let _ = writeln!(
                 w,
                 "      <ssd:Connection startElement=\"{}\" startConnector=\"{}\" endElement=\"{}\" endConnector=\"{}\"/>",
-                esc(&comps[*a].name),
+                esc(&self.comps[*a].name),
                 esc(av),
-                esc(&comps[*b].name),
+                esc(&self.comps[*b].name),
                 esc(bv)
             );
         }
         let _ = writeln!(w, "    </ssd:Connections>");
     }
-    // --- our annotation: what the SSD has no place for
+
+    /// The units the connectors use, with their base units from the FMUs.
+    fn units(&self, w: &mut String, used: &BTreeSet<String>) {
+        if used.is_empty() {
+            return;
+        }
+        let _ = writeln!(w, "  <ssd:Units>");
+        for u in used {
+            let base = self.files.iter().find_map(|(_, i)| i.base_units.get(u)).cloned().unwrap_or_default();
+            let attrs: String = base.iter().map(|(k, v)| format!(" {}=\"{}\"", esc(k), esc(v))).collect();
+            let _ = writeln!(w, "    <ssc:Unit name=\"{}\"><ssc:BaseUnit{attrs}/></ssc:Unit>", esc(u));
+        }
+        let _ = writeln!(w, "  </ssd:Units>");
+    }
+}
+
+/// A component's connectors: every output, and the inputs something drives.
+fn connectors(w: &mut String, c: &Component, info: &ModelInfo, units_used: &mut BTreeSet<String>) {
+    let _ = writeln!(w, "        <ssd:Connectors>");
+    for v in &info.variables {
+        let kind = match v.causality {
+            Causality::Output => "output",
+            Causality::Input if c.driven_inputs.contains(&v.name) => "input",
+            _ => continue,
+        };
+        if let Some(u) = v.unit.as_deref().filter(|u| !u.is_empty()) {
+            units_used.insert(u.to_string());
+        }
+        let _ = writeln!(w, "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{}</ssd:Connector>", esc(&v.name), type_element(v.ty, v.unit.as_deref()));
+    }
+    let _ = writeln!(w, "        </ssd:Connectors>");
+}
+
+/// A component's SSV parameters (the last value of each name: later assignments win, the run's
+/// order) and how many.
+fn parameter_values(c: &Component, info: &ModelInfo) -> (String, usize) {
+    let mut last: BTreeMap<&str, usize> = BTreeMap::new();
+    for (i, (n, _, _)) in c.values.iter().enumerate() {
+        last.insert(n, i);
+    }
+    let (mut body, mut count) = (String::new(), 0);
+    for (i, (n, ty, x)) in c.values.iter().enumerate() {
+        if last[n.as_str()] != i {
+            continue;
+        }
+        let (t, text) = typed(*ty, *x);
+        let unit = info.variable(n).and_then(|v| v.unit.clone()).filter(|u| !u.is_empty() && *ty == VarType::Real);
+        let unit = unit.map(|u| format!(" unit=\"{}\"", esc(&u))).unwrap_or_default();
+        let _ = writeln!(body, "    <ssv:Parameter name=\"{}\"><ssv:{t} value=\"{text}\"{unit}/></ssv:Parameter>", esc(n));
+        count += 1;
+    }
+    (body, count)
+}
+
+/// The system's annotations: OMSimulator's step, and ours with what the SSD has no place for.
+fn annotations(w: &mut String, plan: &Plan, opts: &ExportOptions<'_>) -> Result<(), String> {
+    let scn = opts.scenario;
     let mut app = opts.application.clone();
     for k in STRUCTURAL_KEYS {
         app.remove(*k);
@@ -285,51 +371,36 @@ pub fn export(plan: &Plan, opts: &ExportOptions<'_>, out: &Path) -> Result<Expor
     if !scn.description.is_empty() {
         app.insert("description".into(), toml::Value::String(scn.description.clone()));
     }
-    let toml_text = toml::to_string(&app).map_err(|e| fail(format!("annotation: {e}")))?;
+    let toml_text = toml::to_string(&app).map_err(|e| format!("annotation: {e}"))?;
     let _ = writeln!(
         w,
         "    <ssd:Annotations>\n      <ssc:Annotation type=\"{OMS_ANNOTATION}\"><oms:Annotations xmlns:oms=\"{OMS_NAMESPACE}\"><oms:SimulationInformation><oms:FixedStepMaster description=\"oms-ma\" stepSize=\"{}\"/></oms:SimulationInformation></oms:Annotations></ssc:Annotation>\n      <ssc:Annotation type=\"{ANNOTATION}\"><qs:Scenario xmlns:qs=\"urn:quadsim:ssp:scenario:1\" format=\"toml\">{}</qs:Scenario></ssc:Annotation>\n    </ssd:Annotations>",
         real(plan.step),
         esc(&toml_text)
     );
-    let _ = writeln!(w, "  </ssd:System>");
-    if !units_used.is_empty() {
-        let _ = writeln!(w, "  <ssd:Units>");
-        for u in &units_used {
-            let base = files.iter().find_map(|(_, i)| i.base_units.get(u)).cloned().unwrap_or_default();
-            let attrs: String = base.iter().map(|(k, v)| format!(" {}=\"{}\"", esc(k), esc(v))).collect();
-            let _ = writeln!(w, "    <ssc:Unit name=\"{}\"><ssc:BaseUnit{attrs}/></ssc:Unit>", esc(u));
-        }
-        let _ = writeln!(w, "  </ssd:Units>");
-    }
-    let _ = writeln!(
-        w,
-        "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\">\n    <ssd:Annotations>\n      <ssc:Annotation type=\"{OSP_ANNOTATION}\"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{}\"/></osp:Algorithm></ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>",
-        real(plan.start),
-        real(plan.stop),
-        real(plan.step)
-    );
-    let _ = writeln!(w, "</ssd:SystemStructureDescription>");
+    Ok(())
+}
 
-    // --- the archive (written to a temporary name, then moved: no half-written .ssp)
+/// The archive, written to a temporary name and then moved (no half-written .ssp): the SSD,
+/// the SSV files, the FMUs stored (they are zip archives already).
+fn write_archive(out: &Path, docs: &Documents, files: &[(PathBuf, ModelInfo)], resource: &[String]) -> Result<(), String> {
     let dir = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(|e| fail(e.to_string()))?;
-    let tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| fail(e.to_string()))?;
+    std::fs::create_dir_all(dir).map_err(|e| e.to_string())?;
+    let tmp = tempfile::NamedTempFile::new_in(dir).map_err(|e| e.to_string())?;
     {
         let mut zip = zip::ZipWriter::new(tmp.as_file());
         let o = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-        let io = |e: std::io::Error| fail(e.to_string());
-        let ze = |e: zip::result::ZipError| fail(e.to_string());
+        let io = |e: std::io::Error| e.to_string();
+        let ze = |e: zip::result::ZipError| e.to_string();
         zip.start_file(SSD, o).map_err(ze)?;
-        zip.write_all(ssd.as_bytes()).map_err(io)?;
-        for (name, text) in &ssv_files {
+        zip.write_all(docs.ssd.as_bytes()).map_err(io)?;
+        for (name, text) in &docs.ssv_files {
             zip.start_file(name.as_str(), o).map_err(ze)?;
             zip.write_all(text.as_bytes()).map_err(io)?;
         }
-        // FMUs are zip archives already: store them
         let stored = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
-        for ((p, _), name) in files.iter().zip(&resource) {
-            let bytes = std::fs::read(p).map_err(|e| fail(format!("{}: {e}", p.display())))?;
+        for ((p, _), name) in files.iter().zip(resource) {
+            let bytes = std::fs::read(p).map_err(|e| format!("{}: {e}", p.display()))?;
             zip.start_file(name.as_str(), stored).map_err(ze)?;
             zip.write_all(&bytes).map_err(io)?;
         }
@@ -339,8 +410,8 @@ pub fn export(plan: &Plan, opts: &ExportOptions<'_>, out: &Path) -> Result<Expor
     #[cfg(unix)]
     {
         use std::os::unix::fs::PermissionsExt;
-        std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o644)).map_err(|e| fail(e.to_string()))?;
+        std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o644)).map_err(|e| e.to_string())?;
     }
-    tmp.persist(out).map_err(|e| fail(e.to_string()))?;
-    Ok(Exported { components: comps.len(), connections: links.len(), parameters, constant_inputs, signal_inputs })
+    tmp.persist(out).map_err(|e| e.to_string())?;
+    Ok(())
 }
