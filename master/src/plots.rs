@@ -315,36 +315,110 @@ pub fn obstacle_plots(
     out: &Path,
 ) -> Result<Vec<PathBuf>, String> {
     fonts();
-    let t = &o.time;
-    let mut written = Vec::new();
-    if t.len() < 2 {
-        return Ok(written);
+    if o.time.len() < 2 {
+        return Ok(Vec::new());
     }
-    let p: Vec<Vec<f64>> = pos.iter().map(|n| column(o, n, 1.0)).collect();
-    let r: Vec<Vec<f64>> = reference.iter().map(|n| column(o, n, 1.0)).collect();
-    if p.iter().any(|v| v.len() != t.len()) {
-        return Err(format!("plot: the position columns {pos:?} were not recorded"));
+    let scene = Scene::of(o, pos, reference, spheres, vehicle_radius)?;
+    let mut written = vec![scene.in_3d(title, &out.join("obstacles_3d.svg"))?];
+    for (file, a, b, view) in [("obstacles_top.svg", 0, 1, "top view"), ("obstacles_side.svg", 1, 2, "side view")] {
+        written.push(scene.view(title, &out.join(file), (a, b), view)?);
     }
-    let k = stride(t.len());
-    let span = |i: usize| {
-        let mut v: Vec<&[f64]> = vec![&p[i]];
-        if r[i].len() == t.len() {
-            v.push(&r[i]);
-        }
-        let (mut lo, mut hi) = range(&v);
-        for s in spheres {
-            lo = lo.min(s.centre[i] - s.safety);
-            hi = hi.max(s.centre[i] + s.safety);
-        }
-        (lo - vehicle_radius, hi + vehicle_radius)
-    };
-    let (xr, yr, zr) = (span(0), span(1), span(2));
-    // 3D
-    let path = out.join("obstacles_3d.svg");
+    let path = out.join("clearance.svg");
     {
-        let root = SVGBackend::new(&path, (900, 800)).into_drawing_area();
+        let root = SVGBackend::new(&path, (1000, 300)).into_drawing_area();
+        root.fill(&WHITE).map_err(e)?;
+        let c: Vec<f64> = column(o, clearance, 1.0).into_iter().map(|v| v.min(1.0)).collect();
+        panel(
+            &root,
+            &o.time,
+            &format!("{title}: clearance |xi - c_i| - (d_q + d_i)/2 (capped at 1 m) against eps"),
+            "m",
+            &[("clearance", c, BLUE, false)],
+            &[eps],
+        )?;
+        root.present().map_err(e)?;
+    }
+    written.push(path);
+    let q_title = format!("{title}: error quaternion q_d* x q (sign-fixed)");
+    written.push(four_lines(o, out, "quaternion_error.svg", &q_title, "1", ["q_e0", "q_e1", "q_e2", "q_e3"], qe, &[])?);
+    let w_title = format!("{title}: rotor speeds and their limits [0, w_max]");
+    written.push(four_lines(o, out, "rotor_speeds.svg", &w_title, "rad/s", ["w1", "w2", "w3", "w4"], rotors, &[0.0, w_max])?);
+    Ok(written)
+}
+
+/// A run's path among obstacles as the obstacle figures draw it: the positions and the
+/// reference (per axis), the sample stride, the spheres, the vehicle's radius and the axes'
+/// ranges (everything and the vehicle's body inside).
+struct Scene<'a> {
+    t: &'a [f64],
+    p: Vec<Vec<f64>>,
+    r: Vec<Vec<f64>>,
+    k: usize,
+    spheres: &'a [Sphere],
+    radius: f64,
+    ranges: [(f64, f64); 3],
+}
+
+impl<'a> Scene<'a> {
+    fn of(o: &'a Series, pos: &[String; 3], reference: &[String; 3], spheres: &'a [Sphere], radius: f64) -> Result<Scene<'a>, String> {
+        let t = &o.time;
+        let p: Vec<Vec<f64>> = pos.iter().map(|n| column(o, n, 1.0)).collect();
+        let r: Vec<Vec<f64>> = reference.iter().map(|n| column(o, n, 1.0)).collect();
+        if p.iter().any(|v| v.len() != t.len()) {
+            return Err(format!("plot: the position columns {pos:?} were not recorded"));
+        }
+        let span = |i: usize| {
+            let mut v: Vec<&[f64]> = vec![&p[i]];
+            if r[i].len() == t.len() {
+                v.push(&r[i]);
+            }
+            let (mut lo, mut hi) = range(&v);
+            for s in spheres {
+                lo = lo.min(s.centre[i] - s.safety);
+                hi = hi.max(s.centre[i] + s.safety);
+            }
+            (lo - radius, hi + radius)
+        };
+        let ranges = [span(0), span(1), span(2)];
+        Ok(Scene { t, k: stride(t.len()), p, r, spheres, radius, ranges })
+    }
+
+    fn has_reference(&self) -> bool {
+        self.r[0].len() == self.t.len()
+    }
+
+    /// The tube the vehicle's body sweeps: a ring of its radius across the path every few
+    /// samples, in the 3D chart's (x, z, y) order.
+    fn tube(&self) -> Vec<Vec<(f64, f64, f64)>> {
+        let (p, k) = (&self.p, self.k);
+        let mut rings = Vec::new();
+        for i in (k..self.t.len()).step_by(k * 4) {
+            let d = [p[0][i] - p[0][i - k], p[1][i] - p[1][i - k], p[2][i] - p[2][i - k]];
+            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+            if n < 1e-9 {
+                continue;
+            }
+            let d = [d[0] / n, d[1] / n, d[2] / n];
+            // two unit vectors across the direction
+            let a = if d[2].abs() < 0.9 { [d[1], -d[0], 0.0] } else { [0.0, d[2], -d[1]] };
+            let na = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+            let a = [a[0] / na, a[1] / na, a[2] / na];
+            let b = [d[1] * a[2] - d[2] * a[1], d[2] * a[0] - d[0] * a[2], d[0] * a[1] - d[1] * a[0]];
+            let pts = ring([0.0, 0.0], self.radius).into_iter().map(|(u, v)| {
+                let q = [p[0][i] + u * a[0] + v * b[0], p[1][i] + u * a[1] + v * b[1], p[2][i] + u * a[2] + v * b[2]];
+                (q[0], q[2], q[1])
+            });
+            rings.push(pts.collect());
+        }
+        rings
+    }
+
+    /// The 3D figure: the spheres (obstacle and eps), the tube, the path and the reference.
+    fn in_3d(&self, title: &str, path: &Path) -> Result<PathBuf, String> {
+        let [xr, yr, zr] = self.ranges;
+        let root = SVGBackend::new(path, (900, 800)).into_drawing_area();
         let mut chart = chart_3d(&root, &format!("{title}: trajectory, obstacles and the swept tube"), xr, yr, zr)?;
-        for s in spheres {
+        for s in self.spheres {
             let c = s.centre;
             for (rad, colour) in [(s.radius, RED.mix(1.0)), (s.safety, RED.mix(0.35))] {
                 for plane in 0..3 {
@@ -357,110 +431,60 @@ pub fn obstacle_plots(
                 }
             }
         }
-        // the tube: a ring of the vehicle's radius across the path every few samples
-        for i in (k..t.len()).step_by(k * 4) {
-            let d = [p[0][i] - p[0][i - k], p[1][i] - p[1][i - k], p[2][i] - p[2][i - k]];
-            let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
-            if n < 1e-9 {
-                continue;
-            }
-            let d = [d[0] / n, d[1] / n, d[2] / n];
-            // two unit vectors across the direction
-            let a = if d[2].abs() < 0.9 { [d[1], -d[0], 0.0] } else { [0.0, d[2], -d[1]] };
-            let na = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-            let a = [a[0] / na, a[1] / na, a[2] / na];
-            let b = [d[1] * a[2] - d[2] * a[1], d[2] * a[0] - d[0] * a[2], d[0] * a[1] - d[1] * a[0]];
-            let pts = ring([0.0, 0.0], vehicle_radius).into_iter().map(|(u, v)| {
-                let q = [p[0][i] + u * a[0] + v * b[0], p[1][i] + u * a[1] + v * b[1], p[2][i] + u * a[2] + v * b[2]];
-                (q[0], q[2], q[1])
-            });
+        for pts in self.tube() {
             chart.draw_series(LineSeries::new(pts, RGBColor(128, 80, 200).mix(0.4).stroke_width(1))).map_err(e)?;
         }
-        let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(k).map(|j| (v[0][j], v[2][j], v[1][j])).collect::<Vec<_>>();
+        let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(self.k).map(|j| (v[0][j], v[2][j], v[1][j])).collect::<Vec<_>>();
         chart
-            .draw_series(LineSeries::new(pts(&p), BLUE.stroke_width(2)))
+            .draw_series(LineSeries::new(pts(&self.p), BLUE.stroke_width(2)))
             .map_err(e)?
             .label("vehicle")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
-        if let Some(&first) = pts(&p).first() {
+        if let Some(&first) = pts(&self.p).first() {
             mark_start(&mut chart, first)?;
         }
-        if r[0].len() == t.len() {
+        if self.has_reference() {
             chart
-                .draw_series(LineSeries::new(pts(&r), BLACK.stroke_width(1)))
+                .draw_series(LineSeries::new(pts(&self.r), BLACK.stroke_width(1)))
                 .map_err(e)?
                 .label("reference")
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
         }
         chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE).border_style(BLACK).draw().map_err(e)?;
         root.present().map_err(e)?;
+        Ok(path.to_path_buf())
     }
-    written.push(path);
-    // top view (x, y) and side view (y, z)
-    for (file, a, b, view) in [("obstacles_top.svg", 0, 1, "top view"), ("obstacles_side.svg", 1, 2, "side view")] {
-        let path = out.join(file);
+
+    /// A plane view over the axes `(a, b)`: the swept band, the obstacles and their eps
+    /// circles, the path and the reference.
+    fn view(&self, title: &str, path: &Path, (a, b): (usize, usize), view: &str) -> Result<PathBuf, String> {
+        let (p, r, k) = (&self.p, &self.r, self.k);
         let names = ["x (m)", "y (m)", "z (m)"];
-        let ranges = [xr, yr, zr];
-        {
-            let root = SVGBackend::new(&path, (900, 700)).into_drawing_area();
-            root.fill(&WHITE).map_err(e)?;
-            let mut chart = ChartBuilder::on(&root)
-                .caption(format!("{title}: {view}: obstacles (red), their eps circles, the swept band (purple)"), ("sans-serif", 16))
-                .margin(10)
-                .margin_right(30)
-                .x_label_area_size(36)
-                .y_label_area_size(56)
-                .build_cartesian_2d(ranges[a].0..ranges[a].1, ranges[b].0..ranges[b].1)
-                .map_err(e)?;
-            chart.configure_mesh().x_desc(names[a]).y_desc(names[b]).x_label_formatter(&tick).y_label_formatter(&tick).draw().map_err(e)?;
-            for i in (0..t.len()).step_by(k) {
-                chart
-                    .draw_series(std::iter::once(Polygon::new(ring([p[a][i], p[b][i]], vehicle_radius), RGBColor(128, 80, 200).mix(0.04).filled())))
-                    .map_err(e)?;
-            }
-            for s in spheres {
-                chart.draw_series(std::iter::once(Polygon::new(ring([s.centre[a], s.centre[b]], s.radius), RED.mix(0.8).filled()))).map_err(e)?;
-                chart.draw_series(LineSeries::new(ring([s.centre[a], s.centre[b]], s.safety), RED.stroke_width(1))).map_err(e)?;
-            }
-            chart.draw_series(LineSeries::new((0..t.len()).step_by(k).map(|j| (p[a][j], p[b][j])), BLUE.stroke_width(2))).map_err(e)?;
-            if r[0].len() == t.len() {
-                chart.draw_series(LineSeries::new((0..t.len()).step_by(k).map(|j| (r[a][j], r[b][j])), BLACK.stroke_width(1))).map_err(e)?;
-            }
-            root.present().map_err(e)?;
-        }
-        written.push(path);
-    }
-    // clearance, error quaternion, rotor speeds
-    let path = out.join("clearance.svg");
-    {
-        let root = SVGBackend::new(&path, (1000, 300)).into_drawing_area();
+        let root = SVGBackend::new(path, (900, 700)).into_drawing_area();
         root.fill(&WHITE).map_err(e)?;
-        let c: Vec<f64> = column(o, clearance, 1.0).into_iter().map(|v| v.min(1.0)).collect();
-        panel(&root, t, &format!("{title}: clearance |xi - c_i| - (d_q + d_i)/2 (capped at 1 m) against eps"), "m", &[("clearance", c, BLUE, false)], &[eps])?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(format!("{title}: {view}: obstacles (red), their eps circles, the swept band (purple)"), ("sans-serif", 16))
+            .margin(10)
+            .margin_right(30)
+            .x_label_area_size(36)
+            .y_label_area_size(56)
+            .build_cartesian_2d(self.ranges[a].0..self.ranges[a].1, self.ranges[b].0..self.ranges[b].1)
+            .map_err(e)?;
+        chart.configure_mesh().x_desc(names[a]).y_desc(names[b]).x_label_formatter(&tick).y_label_formatter(&tick).draw().map_err(e)?;
+        for i in (0..self.t.len()).step_by(k) {
+            chart.draw_series(std::iter::once(Polygon::new(ring([p[a][i], p[b][i]], self.radius), RGBColor(128, 80, 200).mix(0.04).filled()))).map_err(e)?;
+        }
+        for s in self.spheres {
+            chart.draw_series(std::iter::once(Polygon::new(ring([s.centre[a], s.centre[b]], s.radius), RED.mix(0.8).filled()))).map_err(e)?;
+            chart.draw_series(LineSeries::new(ring([s.centre[a], s.centre[b]], s.safety), RED.stroke_width(1))).map_err(e)?;
+        }
+        chart.draw_series(LineSeries::new((0..self.t.len()).step_by(k).map(|j| (p[a][j], p[b][j])), BLUE.stroke_width(2))).map_err(e)?;
+        if self.has_reference() {
+            chart.draw_series(LineSeries::new((0..self.t.len()).step_by(k).map(|j| (r[a][j], r[b][j])), BLACK.stroke_width(1))).map_err(e)?;
+        }
         root.present().map_err(e)?;
+        Ok(path.to_path_buf())
     }
-    written.push(path);
-    written.push(four_lines(
-        o,
-        out,
-        "quaternion_error.svg",
-        &format!("{title}: error quaternion q_d* x q (sign-fixed)"),
-        "1",
-        ["q_e0", "q_e1", "q_e2", "q_e3"],
-        qe,
-        &[],
-    )?);
-    written.push(four_lines(
-        o,
-        out,
-        "rotor_speeds.svg",
-        &format!("{title}: rotor speeds and their limits [0, w_max]"),
-        "rad/s",
-        ["w1", "w2", "w3", "w4"],
-        rotors,
-        &[0.0, w_max],
-    )?);
-    Ok(written)
 }
 
 /// One panel with four series over time.

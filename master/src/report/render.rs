@@ -261,6 +261,28 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64],
     let mut md = String::new();
     let w = &mut md;
     let vehicle = vehicle::Vehicle::default();
+    preamble(w, &vehicle);
+    scenarios(w, done)?;
+    gains(w, done);
+    chapter_3(w, campaign, done, &vehicle);
+    table_3_3(w, campaign, done)?;
+    fixed_point_note(w, done, campaign)?;
+    chapter_4(w, done);
+    mismatch(w, done, &vehicle);
+    yaw_coupling(w, done);
+    qnmpc_section(w, done);
+    computation_time(w, done);
+    monte_carlo(w, mc, seeds);
+    if let Some(study) = campaign.sensing.as_ref().filter(|_| !sensed.is_empty()) {
+        sensing_section(w, study, sensed);
+    }
+    let _ = writeln!(w, "\n## Where we agree with the thesis and where not\n");
+    account(w, done, mc, &vehicle);
+    Ok(md)
+}
+
+/// The title, where the document comes from, and what the metrics and verdicts mean.
+fn preamble(w: &mut String, vehicle: &vehicle::Vehicle) {
     let (_, box_hi) = vehicle.wrench_box();
     let _ = writeln!(w, "# Results: the thesis' experiments\n");
     let _ = writeln!(
@@ -276,8 +298,10 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64],
         w,
         "**Verdicts** are computed from each run's metrics: **lost** when the position error stays above the scenario's threshold (1 m) for its duration (2 s unless the scenario says otherwise) or the tilt exceeds 90°; **failed** when the run stopped with an error or the controller's solver failed (its figures are those of the samples before, marked partial); otherwise **tracks** when the PRMSE and the largest position error after the initial transient are within the scenario's tracking bounds (`[tracking]`, listed with the scenarios below; by default PRMSE <= 30 cm and peak error <= 0.5 m after 5 s), and **degraded**, with the bound it broke, when they are not. The share of samples over the limits is added when there are any.\n"
     );
+}
 
-    // ---------------------------------------------------------------- scenarios
+/// The scenarios of the runs, each once: what it is, how it deviates, its tracking bounds.
+fn scenarios(w: &mut String, done: &[Done]) -> Result<(), String> {
     let _ = writeln!(w, "## The scenarios and how they deviate from the thesis\n");
     let _ = writeln!(w, "| scenario | what it is | deviations from MODEL.md §9 / the thesis | tracking bounds |");
     let _ = writeln!(w, "|---|---|---|---|");
@@ -297,8 +321,11 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64],
             s.tracking.describe()
         );
     }
+    Ok(())
+}
 
-    // ---------------------------------------------------------------- gains
+/// The thesis' gains against ours.
+fn gains(w: &mut String, done: &[Done]) {
     let _ = writeln!(w, "\n## Gains: the thesis' against ours\n");
     let _ = writeln!(w, "The thesis' gains (`fmu-controllers/thesis_gains.toml`: IBC Table 3.1, SMC §3.4.3, DSMC Table 4.1) against the FMUs' defaults (pole placement with the attitude loop 5 to 10 times faster than the position loop; `docs/CONTROLLERS.md`), in the scenarios as written (ideal actuators).\n");
     let _ = writeln!(w, "| scenario | controller | thesis gains | PRMSE cm | ARMSE deg | our gains | PRMSE cm | ARMSE deg |");
@@ -309,8 +336,11 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64],
         let ((tp, ta), (op, oa)) = (pm("thesis-gains"), pm(""));
         let _ = writeln!(w, "| {s} | {} | {} | {tp} | {ta} | {} | {op} | {oa} |", c.to_uppercase(), verdict(th), verdict(ours));
     }
+}
 
-    // ---------------------------------------------------------------- ch3
+/// ch3-nominal, Table 3.2 and the NMPC under the torque steps.
+fn chapter_3(w: &mut String, campaign: &Campaign, done: &[Done], vehicle: &vehicle::Vehicle) {
+    let (_, box_hi) = vehicle.wrench_box();
     let _ = writeln!(w, "\n## ch3-nominal (thesis §3.3.1, §3.4.3): helix from the thesis' initial state\n");
     table_runs(w, done, "ch3-nominal", &[("ibc", ""), ("smc", ""), ("nmpc", ""), ("pid", "")]);
 
@@ -361,7 +391,10 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64],
         nmpc("ch3-robust-spiral"),
         nmpc("ch3-robust-line-inside")
     );
+}
 
+/// Table 3.3: the line without and with disturbances, the thesis' rows against ours.
+fn table_3_3(w: &mut String, campaign: &Campaign, done: &[Done]) -> Result<(), String> {
     let _ = writeln!(w, "\n## Table 3.3 (ch3-compare): the line without and with disturbances\n");
     let _ = writeln!(w, "\"Without, from rest\" is `ch3-compare-line` (20 s, from rest at the origin, 1.73 m from the setpoint); \"without, on the reference\" is `ch3-compare-line-on-reference` (the start the thesis' millimetre figures imply, MODEL.md erratum 21); \"with\" is `ch3-robust-line` (60 s; the thesis took its disturbed case from its ref. [124], not specified further, so the disturbed CSE are not comparable). CSE and CEE for T / tau_x / tau_y / tau_z. Time: the thesis' computation time per step; ours is the whole co-simulation step (four FMUs and the master), an upper bound on the controller's.\n");
     let _ = writeln!(w, "| case | controller | verdict | CSE | CEE | time ms | PRMSE cm | ARMSE deg |");
@@ -402,18 +435,11 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64],
             }
         }
     }
+    Ok(())
+}
 
-    fixed_point_note(w, done, campaign)?;
-
-    // ---------------------------------------------------------------- chapter 4, like for like
-    chapter_4(w, done);
-    mismatch(w, done, &vehicle);
-    yaw_coupling(w, done);
-
-    // ---------------------------------------------------------------- quaternion NMPC
-    qnmpc_section(w, done);
-
-    // ---------------------------------------------------------------- computation time
+/// The predictive controllers' time per control step.
+fn computation_time(w: &mut String, done: &[Done]) {
     let _ = writeln!(w, "\n## Computation time of the predictive controllers\n");
     let _ = writeln!(
         w,
@@ -442,8 +468,10 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64],
             p(100.0)
         );
     }
+}
 
-    // ---------------------------------------------------------------- Monte Carlo
+/// The Monte-Carlo table (nothing without sweeps).
+fn monte_carlo(w: &mut String, mc: &[McRow], seeds: &[u64]) {
     if !mc.is_empty() {
         let _ = writeln!(w, "\n## Monte-Carlo robustness over {} seeds\n", seeds.len());
         let _ = writeln!(
@@ -476,16 +504,6 @@ pub fn document(campaign: &Campaign, done: &[Done], mc: &[McRow], seeds: &[u64],
             );
         }
     }
-
-    // ---------------------------------------------------------------- sensing
-    if let Some(study) = campaign.sensing.as_ref().filter(|_| !sensed.is_empty()) {
-        sensing_section(w, study, sensed);
-    }
-
-    // ---------------------------------------------------------------- account
-    let _ = writeln!(w, "\n## Where we agree with the thesis and where not\n");
-    account(w, done, mc, &vehicle);
-    Ok(md)
 }
 
 /// The three actuator settings of the chapter-4 comparison: (variant, label).
