@@ -998,30 +998,9 @@ impl Plan {
             if n == self.steps || terminated.is_some() {
                 break;
             }
-            // isolated instances step in parallel: every step is begun, then each is finished
-            // (for an isolated one its time is the wait for its answer)
-            for s in slaves.iter_mut() {
-                s.start_step(t, h);
-            }
-            for (k, s) in slaves.iter_mut().enumerate() {
-                let t0 = Instant::now();
-                let r = s.finish_step();
-                let dt = t0.elapsed().as_secs_f64();
-                step_times[k].seconds.add(dt);
-                step_times[k].calls.add(spent[k] + dt);
-                call_seconds += dt;
-                match r {
-                    Ok(StepEnd::Completed) => {}
-                    Ok(StepEnd::Terminated) => {
-                        terminated.get_or_insert(Terminated { instance: s.name.clone(), time: grid.time(n + 1) });
-                    }
-                    Err(e) => {
-                        error = Some(e);
-                        break;
-                    }
-                }
-            }
-            if error.is_some() {
+            let times = StepClocks { step_times: &mut step_times, spent: &spent, call_seconds: &mut call_seconds };
+            if let Err(e) = step_all(&mut slaves, (t, h, grid.time(n + 1)), times, &mut terminated) {
+                error = Some(e);
                 break;
             }
             completed += 1;
@@ -1029,15 +1008,7 @@ impl Plan {
         }
         let loop_seconds = loop_start.elapsed().as_secs_f64();
         progress.finish();
-        let flushed = csv.as_mut().map_or(Ok(()), |w| w.flush());
-        if let (None, Err(e)) = (&error, flushed) {
-            error = Some(e);
-        }
-        if let Some(w) = &csv {
-            if let Some(e) = error.take() {
-                error = Some(Error::Kept { error: Box::new(e), rows: w.rows(), results: w.path().to_path_buf() });
-            }
-        }
+        let error = kept(error, csv.as_mut());
         let mut warnings = self.notes.clone();
         if error.is_none() {
             for s in slaves.iter_mut() {
@@ -1063,6 +1034,47 @@ impl Plan {
             error,
         })
     }
+}
+
+/// Where the step loop counts time: per instance, and in FMU calls altogether.
+struct StepClocks<'a> {
+    step_times: &'a mut [StepTimes],
+    /// Time in each instance's calls of the communication point before the step.
+    spent: &'a [f64],
+    call_seconds: &'a mut f64,
+}
+
+/// One communication step of every instance from `t` by `h` (ending at `next`): isolated
+/// instances step in parallel, every step begun, then each finished (for an isolated one its
+/// time is the wait for its answer). The first to terminate is noted; an error ends the step.
+fn step_all(slaves: &mut [Slave], (t, h, next): (f64, f64, f64), clocks: StepClocks<'_>, terminated: &mut Option<Terminated>) -> Result<(), Error> {
+    for s in slaves.iter_mut() {
+        s.start_step(t, h);
+    }
+    for (k, s) in slaves.iter_mut().enumerate() {
+        let t0 = Instant::now();
+        let r = s.finish_step();
+        let dt = t0.elapsed().as_secs_f64();
+        clocks.step_times[k].seconds.add(dt);
+        clocks.step_times[k].calls.add(clocks.spent[k] + dt);
+        *clocks.call_seconds += dt;
+        if let StepEnd::Terminated = r? {
+            terminated.get_or_insert(Terminated { instance: s.name.clone(), time: next });
+        }
+    }
+    Ok(())
+}
+
+/// The run's error after the results are flushed (a failed flush is the error when there was
+/// none), with the rows kept in the results file.
+fn kept(error: Option<Error>, csv: Option<&mut CsvWriter>) -> Option<Error> {
+    let Some(w) = csv else { return error };
+    let flushed = w.flush();
+    let error = match (error, flushed) {
+        (None, Err(e)) => Some(e),
+        (e, _) => e,
+    };
+    error.map(|e| Error::Kept { error: Box::new(e), rows: w.rows(), results: w.path().to_path_buf() })
 }
 
 /// Compile and run `scn` with no observer; a failure during the loop is an `Err` too.

@@ -176,6 +176,21 @@ fn write_document<M: Model>(guid: &str) -> String {
         r#"  <CoSimulation modelIdentifier="{id}" needsExecutionTool="false" canHandleVariableCommunicationStepSize="{}" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>"#,
         M::VARIABLE_STEP
     );
+    unit_definitions(&mut x, vars);
+    let _ = writeln!(x, "  <LogCategories>");
+    for (name, desc) in LOG_CATEGORIES {
+        let _ = writeln!(x, r#"    <Category name="{name}" description="{desc}"/>"#);
+    }
+    let _ = writeln!(x, "  </LogCategories>");
+    let _ = writeln!(x, r#"  <DefaultExperiment startTime="0.0" stepSize="{}"/>"#, format_real(DEFAULT_STEP_SIZE));
+    model_variables(&mut x, vars);
+    model_structure(&mut x, vars);
+    let _ = writeln!(x, "</fmiModelDescription>");
+    x
+}
+
+/// `UnitDefinitions`: every unit of a Real, in order of first use, with its SI base units.
+fn unit_definitions(x: &mut String, vars: &[Variable]) {
     // Units, in order of first use.
     let mut units: Vec<&str> = Vec::new();
     for v in vars.iter().filter(|v| v.kind == Kind::Real && !v.unit.is_empty()) {
@@ -197,12 +212,10 @@ fn write_document<M: Model>(guid: &str) -> String {
         }
         let _ = writeln!(x, "  </UnitDefinitions>");
     }
-    let _ = writeln!(x, "  <LogCategories>");
-    for (name, desc) in LOG_CATEGORIES {
-        let _ = writeln!(x, r#"    <Category name="{name}" description="{desc}"/>"#);
-    }
-    let _ = writeln!(x, "  </LogCategories>");
-    let _ = writeln!(x, r#"  <DefaultExperiment startTime="0.0" stepSize="{}"/>"#, format_real(DEFAULT_STEP_SIZE));
+}
+
+/// `ModelVariables`: each variable with its index comment.
+fn model_variables(x: &mut String, vars: &[Variable]) {
     let _ = writeln!(x, "  <ModelVariables>");
     for (i, v) in vars.iter().enumerate() {
         let _ = writeln!(x, "    <!-- index {} -->", i + 1);
@@ -219,46 +232,56 @@ fn write_document<M: Model>(guid: &str) -> String {
             causality(v.causality),
             variability(v.variability),
         );
-        let has_start = v.causality != Causality::Output;
-        let elem = match v.kind {
-            Kind::Real => {
-                let mut s = if v.unit.is_empty() { "<Real".to_string() } else { format!(r#"<Real unit="{}""#, escape(v.unit)) };
-                if let Some(lo) = v.min {
-                    let _ = write!(s, r#" min="{}""#, format_real(lo));
-                }
-                if let Some(hi) = v.max {
-                    let _ = write!(s, r#" max="{}""#, format_real(hi));
-                }
-                if has_start {
-                    let _ = write!(s, r#" start="{}""#, format_real(v.start));
-                }
-                s + "/>"
-            }
-            Kind::Integer => {
-                let mut s = String::from("<Integer");
-                if let Some(lo) = v.min {
-                    let _ = write!(s, r#" min="{}""#, lo as i64);
-                }
-                if let Some(hi) = v.max {
-                    let _ = write!(s, r#" max="{}""#, hi as i64);
-                }
-                if has_start {
-                    let _ = write!(s, r#" start="{}""#, v.start as i64);
-                }
-                s + "/>"
-            }
-            Kind::Boolean => {
-                if has_start {
-                    format!(r#"<Boolean start="{}"/>"#, v.start != 0.0)
-                } else {
-                    "<Boolean/>".to_string()
-                }
-            }
-        };
+        let elem = type_element(v);
         let _ = writeln!(x, "      {elem}");
         let _ = writeln!(x, "    </ScalarVariable>");
     }
     let _ = writeln!(x, "  </ModelVariables>");
+}
+
+/// The type element of a variable: unit, range and (except for outputs) start.
+fn type_element(v: &Variable) -> String {
+    let has_start = v.causality != Causality::Output;
+    match v.kind {
+        Kind::Real => {
+            let mut s = if v.unit.is_empty() { "<Real".to_string() } else { format!(r#"<Real unit="{}""#, escape(v.unit)) };
+            if let Some(lo) = v.min {
+                let _ = write!(s, r#" min="{}""#, format_real(lo));
+            }
+            if let Some(hi) = v.max {
+                let _ = write!(s, r#" max="{}""#, format_real(hi));
+            }
+            if has_start {
+                let _ = write!(s, r#" start="{}""#, format_real(v.start));
+            }
+            s + "/>"
+        }
+        Kind::Integer => {
+            let mut s = String::from("<Integer");
+            if let Some(lo) = v.min {
+                let _ = write!(s, r#" min="{}""#, lo as i64);
+            }
+            if let Some(hi) = v.max {
+                let _ = write!(s, r#" max="{}""#, hi as i64);
+            }
+            if has_start {
+                let _ = write!(s, r#" start="{}""#, v.start as i64);
+            }
+            s + "/>"
+        }
+        Kind::Boolean => {
+            if has_start {
+                format!(r#"<Boolean start="{}"/>"#, v.start != 0.0)
+            } else {
+                "<Boolean/>".to_string()
+            }
+        }
+    }
+}
+
+/// `ModelStructure`: every output with its direct dependencies, and the initial unknowns with
+/// theirs.
+fn model_structure(x: &mut String, vars: &[Variable]) {
     let _ = writeln!(x, "  <ModelStructure>");
     let outputs: Vec<(usize, &Variable)> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
     let inputs: Vec<usize> = vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Input).map(|(i, _)| i + 1).collect();
@@ -300,8 +323,6 @@ fn write_document<M: Model>(guid: &str) -> String {
         let _ = writeln!(x, "    </InitialUnknowns>");
     }
     let _ = writeln!(x, "  </ModelStructure>");
-    let _ = writeln!(x, "</fmiModelDescription>");
-    x
 }
 
 /// A Markdown table of the variables (for the README / docs).

@@ -150,114 +150,173 @@ fn num<T: std::str::FromStr>(m: &HashMap<String, String>, key: &str, what: &str)
 /// and the difference between an absent `dependencies` attribute (depends on every input) and an
 /// empty one (depends on none), which the master needs.
 pub fn parse_model_description(xml: &str) -> Result<ModelInfo, String> {
-    use quick_xml::events::Event;
-    let mut reader = quick_xml::Reader::from_str(xml);
-    let mut root: Option<HashMap<String, String>> = None;
-    let mut cs: Option<HashMap<String, String>> = None;
-    let mut default_step = None;
-    let mut units = Vec::new();
-    let mut base_units = HashMap::new();
-    let mut variables: Vec<VarInfo> = Vec::new();
-    let mut current: Option<HashMap<String, String>> = None;
-    let mut in_outputs = false;
-    let mut outputs: Vec<(usize, Option<Vec<usize>>)> = Vec::new();
-    loop {
-        let ev = reader.read_event().map_err(|e| format!("modelDescription.xml is not well-formed XML: {e}"))?;
-        let (e, empty) = match &ev {
-            Event::Start(e) => (e, false),
-            Event::Empty(e) => (e, true),
-            Event::End(e) => {
-                match e.name().0 {
-                    "Outputs" => in_outputs = false,
-                    "ScalarVariable" => {
-                        if let Some(sv) = current.take() {
-                            return Err(format!("ScalarVariable '{}' has no type element", sv.get("name").cloned().unwrap_or_default()));
-                        }
-                    }
-                    _ => {}
-                }
-                continue;
-            }
-            Event::Eof => break,
-            _ => continue,
-        };
-        match e.name().0 {
-            "fmiModelDescription" => root = Some(attrs(e)?),
-            "CoSimulation" => cs = Some(attrs(e)?),
-            "DefaultExperiment" => default_step = num::<f64>(&attrs(e)?, "stepSize", "DefaultExperiment")?,
-            "Unit" => {
-                if let Some(n) = attrs(e)?.get("name") {
-                    units.push(n.clone());
-                }
-            }
-            "BaseUnit" if !units.is_empty() => {
-                let mut a: Vec<(String, String)> = attrs(e)?.into_iter().collect();
-                a.sort();
-                base_units.insert(units[units.len() - 1].clone(), a);
-            }
-            "Outputs" if !empty => in_outputs = true,
-            "ScalarVariable" => current = Some(attrs(e)?),
-            "Real" | "Integer" | "Boolean" | "String" | "Enumeration" if current.is_some() => {
-                let sv = current.take().unwrap();
-                let name = sv.get("name").cloned().ok_or("a ScalarVariable has no name")?;
-                let what = format!("variable '{name}'");
-                let vr = num::<u32>(&sv, "valueReference", &what)?.ok_or(format!("{what} has no valueReference"))?;
-                let causality = match sv.get("causality") {
-                    None => Causality::Local,
-                    Some(c) => Causality::parse(c).ok_or(format!("{what}: unknown causality '{c}'"))?,
-                };
-                let ty = match e.name().0 {
-                    "Real" => VarType::Real,
-                    "Integer" => VarType::Integer,
-                    "Boolean" => VarType::Boolean,
-                    "String" => VarType::String,
-                    _ => VarType::Enumeration,
-                };
-                let t = attrs(e)?;
-                variables.push(VarInfo {
-                    name,
-                    vr,
-                    causality,
-                    variability: sv.get("variability").cloned().unwrap_or_else(|| "continuous".into()),
-                    ty,
-                    unit: t.get("unit").cloned(),
-                    start: t.get("start").cloned(),
-                    description: sv.get("description").cloned(),
-                    min: num(&t, "min", &what)?,
-                    max: num(&t, "max", &what)?,
-                });
-            }
-            "Unknown" if in_outputs => {
-                let a = attrs(e)?;
-                let index = num::<usize>(&a, "index", "ModelStructure")?.ok_or("ModelStructure: <Unknown> without index")?;
-                let deps = match a.get("dependencies") {
-                    None => None,
-                    Some(v) => Some(
-                        v.split_whitespace()
-                            .map(str::parse)
-                            .collect::<Result<Vec<usize>, _>>()
-                            .map_err(|_| format!("ModelStructure: bad dependencies list '{v}'"))?,
-                    ),
-                };
-                outputs.push((index, deps));
-            }
-            _ => {}
-        }
-    }
-    let root = root.ok_or("no <fmiModelDescription> element")?;
+    let found = Found::read(xml)?;
+    let root = found.root.ok_or("no <fmiModelDescription> element")?;
     let fmi_version = root.get("fmiVersion").cloned().unwrap_or_default();
     if fmi_version != "2.0" {
         return Err(format!("fmiVersion is \"{fmi_version}\", expected \"2.0\" (this master imports FMI 2.0 only)"));
     }
-    let cs = cs.ok_or("the FMU has no <CoSimulation> element (Model Exchange only?)")?;
+    let cs = found.cs.ok_or("the FMU has no <CoSimulation> element (Model Exchange only?)")?;
     let identifier = cs.get("modelIdentifier").cloned().ok_or("<CoSimulation> has no modelIdentifier")?;
+    let by_name = names(&found.variables)?;
+    let (structure_outputs, output_dependencies) = structure(found.outputs, found.variables.len())?;
+    Ok(ModelInfo {
+        model_name: root.get("modelName").cloned().unwrap_or_default(),
+        identifier,
+        guid: root.get("guid").cloned().ok_or("<fmiModelDescription> has no guid")?,
+        fmi_version,
+        description: root.get("description").cloned(),
+        generation_tool: root.get("generationTool").cloned(),
+        default_step: found.default_step,
+        can_get_set_state: cs.get("canGetAndSetFMUstate").map(|v| v == "true").unwrap_or(false),
+        variables: found.variables,
+        units: found.units,
+        base_units: found.base_units,
+        by_name,
+        output_dependencies,
+        structure_outputs,
+    })
+}
+
+/// An output of ModelStructure/Outputs as declared: its index (1-based) and dependencies.
+type DeclaredOutput = (usize, Option<Vec<usize>>);
+
+/// What [`parse_model_description`] reads from the elements, before it checks the whole.
+#[derive(Default)]
+struct Found {
+    root: Option<HashMap<String, String>>,
+    cs: Option<HashMap<String, String>>,
+    default_step: Option<f64>,
+    units: Vec<String>,
+    base_units: HashMap<String, Vec<(String, String)>>,
+    variables: Vec<VarInfo>,
+    outputs: Vec<DeclaredOutput>,
+}
+
+impl Found {
+    /// One pass over the XML events.
+    fn read(xml: &str) -> Result<Found, String> {
+        use quick_xml::events::Event;
+        let mut reader = quick_xml::Reader::from_str(xml);
+        let mut found = Found::default();
+        let mut current: Option<HashMap<String, String>> = None;
+        let mut in_outputs = false;
+        loop {
+            let ev = reader.read_event().map_err(|e| format!("modelDescription.xml is not well-formed XML: {e}"))?;
+            let (e, empty) = match &ev {
+                Event::Start(e) => (e, false),
+                Event::Empty(e) => (e, true),
+                Event::End(e) => {
+                    match e.name().0 {
+                        "Outputs" => in_outputs = false,
+                        "ScalarVariable" => {
+                            if let Some(sv) = current.take() {
+                                return Err(format!("ScalarVariable '{}' has no type element", sv.get("name").cloned().unwrap_or_default()));
+                            }
+                        }
+                        _ => {}
+                    }
+                    continue;
+                }
+                Event::Eof => break,
+                _ => continue,
+            };
+            match e.name().0 {
+                "Outputs" if !empty => in_outputs = true,
+                "ScalarVariable" => current = Some(attrs(e)?),
+                "Real" | "Integer" | "Boolean" | "String" | "Enumeration" if current.is_some() => {
+                    let sv = current.take().unwrap_or_default();
+                    found.variables.push(scalar_variable(&sv, e)?);
+                }
+                "Unknown" if in_outputs => found.outputs.push(unknown(e)?),
+                _ => found.element(e)?,
+            }
+        }
+        Ok(found)
+    }
+
+    /// The elements outside the variables and the outputs.
+    fn element(&mut self, e: &quick_xml::events::BytesStart<'_>) -> Result<(), String> {
+        match e.name().0 {
+            "fmiModelDescription" => self.root = Some(attrs(e)?),
+            "CoSimulation" => self.cs = Some(attrs(e)?),
+            "DefaultExperiment" => self.default_step = num::<f64>(&attrs(e)?, "stepSize", "DefaultExperiment")?,
+            "Unit" => {
+                if let Some(n) = attrs(e)?.get("name") {
+                    self.units.push(n.clone());
+                }
+            }
+            "BaseUnit" if !self.units.is_empty() => {
+                let mut a: Vec<(String, String)> = attrs(e)?.into_iter().collect();
+                a.sort();
+                self.base_units.insert(self.units[self.units.len() - 1].clone(), a);
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+}
+
+/// A ScalarVariable (its attributes `sv`) and its type element `e`.
+fn scalar_variable(sv: &HashMap<String, String>, e: &quick_xml::events::BytesStart<'_>) -> Result<VarInfo, String> {
+    let name = sv.get("name").cloned().ok_or("a ScalarVariable has no name")?;
+    let what = format!("variable '{name}'");
+    let vr = num::<u32>(sv, "valueReference", &what)?.ok_or(format!("{what} has no valueReference"))?;
+    let causality = match sv.get("causality") {
+        None => Causality::Local,
+        Some(c) => Causality::parse(c).ok_or(format!("{what}: unknown causality '{c}'"))?,
+    };
+    let ty = match e.name().0 {
+        "Real" => VarType::Real,
+        "Integer" => VarType::Integer,
+        "Boolean" => VarType::Boolean,
+        "String" => VarType::String,
+        _ => VarType::Enumeration,
+    };
+    let t = attrs(e)?;
+    Ok(VarInfo {
+        name,
+        vr,
+        causality,
+        variability: sv.get("variability").cloned().unwrap_or_else(|| "continuous".into()),
+        ty,
+        unit: t.get("unit").cloned(),
+        start: t.get("start").cloned(),
+        description: sv.get("description").cloned(),
+        min: num(&t, "min", &what)?,
+        max: num(&t, "max", &what)?,
+    })
+}
+
+/// An `<Unknown>` of ModelStructure/Outputs.
+fn unknown(e: &quick_xml::events::BytesStart<'_>) -> Result<DeclaredOutput, String> {
+    let a = attrs(e)?;
+    let index = num::<usize>(&a, "index", "ModelStructure")?.ok_or("ModelStructure: <Unknown> without index")?;
+    let deps = match a.get("dependencies") {
+        None => None,
+        Some(v) => {
+            Some(v.split_whitespace().map(str::parse).collect::<Result<Vec<usize>, _>>().map_err(|_| format!("ModelStructure: bad dependencies list '{v}'"))?)
+        }
+    };
+    Ok((index, deps))
+}
+
+/// Variable names to indices; a name declared twice is refused.
+fn names(variables: &[VarInfo]) -> Result<HashMap<String, usize>, String> {
     let mut by_name = HashMap::new();
     for (i, v) in variables.iter().enumerate() {
         if by_name.insert(v.name.clone(), i).is_some() {
             return Err(format!("variable name '{}' is declared twice", v.name));
         }
     }
-    let n = variables.len();
+    Ok(by_name)
+}
+
+/// ModelStructure's outputs (0-based) and each one's dependencies (`None`: undeclared).
+type Structure = (Vec<usize>, HashMap<usize, Option<Vec<usize>>>);
+
+/// ModelStructure's outputs, checked against the `n` variables.
+fn structure(outputs: Vec<DeclaredOutput>, n: usize) -> Result<Structure, String> {
     let mut output_dependencies = HashMap::new();
     let mut structure_outputs = Vec::new();
     for (index, deps) in outputs {
@@ -276,20 +335,5 @@ pub fn parse_model_description(xml: &str) -> Result<ModelInfo, String> {
         structure_outputs.push(index - 1);
         output_dependencies.insert(index - 1, deps);
     }
-    Ok(ModelInfo {
-        model_name: root.get("modelName").cloned().unwrap_or_default(),
-        identifier,
-        guid: root.get("guid").cloned().ok_or("<fmiModelDescription> has no guid")?,
-        fmi_version,
-        description: root.get("description").cloned(),
-        generation_tool: root.get("generationTool").cloned(),
-        default_step,
-        can_get_set_state: cs.get("canGetAndSetFMUstate").map(|v| v == "true").unwrap_or(false),
-        variables,
-        units,
-        base_units,
-        by_name,
-        output_dependencies,
-        structure_outputs,
-    })
+    Ok((structure_outputs, output_dependencies))
 }

@@ -721,8 +721,25 @@ fn qnmpc_section(w: &mut String, done: &[Done]) {
 
 /// Claims of the thesis (MODEL.md §9's expected shape), each judged from the numbers.
 fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
-    let ok = |s: &str, c: &str, var: &str| met(done, s, c, var).is_some_and(|m| m.status == Status::Ok);
-    // 1. disturbance rejection in chapter 3
+    claim_smc_rejects_best(w, done);
+    claim_nmpc_limits_and_energy(w, done);
+    claim_dsmc_limits(w, done);
+    wind_claim(w, done);
+    claim_psmc_like_dsmc(w, done);
+    claim_obstacles(w, done);
+    claim_mismatch(w, done, v);
+    monte_carlo_summary(w, mc);
+    let _ = writeln!(w, "- **Wind intensity.** The thesis does not state its wind; we use W20 = 7.7 m/s at 6 m (the FMU's light preset) with a realistic drag K_ft = 0.2 N/(m/s) on plant and design model (the thesis' K_ft makes 5 m/s of wind a 3 mN force). This explains part of any difference in the disturbed cases.");
+}
+
+/// Did run (scenario, controller, variant) end ok?
+fn ended_ok(done: &[Done], s: &str, c: &str, var: &str) -> bool {
+    met(done, s, c, var).is_some_and(|m| m.status == Status::Ok)
+}
+
+/// "SMC rejects disturbances best": the best PRMSE of IBC, SMC and NMPC per chapter-3 robust run.
+fn claim_smc_rejects_best(w: &mut String, done: &[Done]) {
+    let ok = |s: &str, c: &str, var: &str| ended_ok(done, s, c, var);
     let mut best = Vec::new();
     let mut smc_best = 0;
     for s in ["ch3-robust-line", "ch3-robust-helix", "ch3-robust-spiral", "ch3-robust-line-inside"] {
@@ -739,7 +756,11 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
         if smc_best == best.len() && !best.is_empty() { "Confirmed." } else if smc_best > 0 { "Partly confirmed." } else { "Not confirmed with our gains." },
         best.join("; ")
     );
-    // 2. NMPC's limits and energy
+}
+
+/// "NMPC has the lowest control energy and keeps all limits".
+fn claim_nmpc_limits_and_energy(w: &mut String, done: &[Done]) {
+    let ok = |s: &str, c: &str, var: &str| ended_ok(done, s, c, var);
     let own_set_violations: u64 = ["ch3-nominal", "ch3-compare-line", "ch4-nominal", "ch4-wind", "ch4-mismatch"]
         .iter()
         .flat_map(|s| ["nmpc", "psmc"].map(|c| met(done, s, c, "")))
@@ -783,7 +804,11 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
         effort.join("; "),
         if nmpc_lowest == effort.len() { "confirmed" } else { "not confirmed" }
     );
-    // 3. DSMC
+}
+
+/// "DSMC tracks well but exceeds limits, and with saturation can lose the trajectory under wind".
+fn claim_dsmc_limits(w: &mut String, done: &[Done]) {
+    let ok = |s: &str, c: &str, var: &str| ended_ok(done, s, c, var);
     let dsmc_box: Vec<String> = ["ch4-nominal", "ch4-wind", "ch4-mismatch"]
         .iter()
         .filter_map(|s| met(done, s, "dsmc", "").map(|m| format!("{s} {}", m.limit_violations.as_ref().map_or(0, |x| x.count))))
@@ -799,8 +824,11 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
         sat_verdicts.join("; "),
         if wind_lost { "DSMC loses the square as the thesis says" } else { "DSMC keeps the square: not confirmed under wind" }
     );
-    wind_claim(w, done);
-    // 4. PSMC against DSMC, like for like
+}
+
+/// "PSMC tracks like DSMC while staying inside the limits", like for like.
+fn claim_psmc_like_dsmc(w: &mut String, done: &[Done]) {
+    let ok = |s: &str, c: &str, var: &str| ended_ok(done, s, c, var);
     let pair = |s: &str, var: &str| {
         format!(
             "{s}: PSMC {} ({} cm), DSMC {} ({} cm)",
@@ -820,7 +848,12 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
         pair("ch4-mismatch", ""),
         if psmc_ok_rotor { "PSMC keeps the rotor limits and tracks where the rotors can hold the reference" } else { "PSMC does not track every feasible scenario within the rotor limits" }
     );
-    // 5. obstacles
+}
+
+/// "The quaternion NMPC avoids all obstacles with the required clearance", with and without
+/// our back-off.
+fn claim_obstacles(w: &mut String, done: &[Done]) {
+    let ok = |s: &str, c: &str, var: &str| ended_ok(done, s, c, var);
     let clear = |s: &str| fig(done, s, "qnmpc", "").and_then(|f| f.extra.min_clearance);
     let (c1, c2) = (clear("ch4-qnmpc"), clear("ch4-qnmpc-nominal"));
     let kept = c1.is_some_and(|c| c >= 0.05) && c2.is_some_and(|c| c >= 0.05) && ok("ch4-qnmpc", "qnmpc", "") && ok("ch4-qnmpc-nominal", "qnmpc", "");
@@ -840,7 +873,11 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
         num(c1, 4),
         num(c2, 4)
     );
-    // 6. the mismatch bias
+}
+
+/// ch4-mismatch's input bias against the rotor set.
+fn claim_mismatch(w: &mut String, done: &[Done], v: &vehicle::Vehicle) {
+    let ok = |s: &str, c: &str, var: &str| ended_ok(done, s, c, var);
     let need = vehicle::Wrench::new(vehicle::MASS * vehicle::GRAVITY - 2.0, -0.5, -0.5, -0.05);
     let lost: Vec<String> = ["dsmc", "nmpc", "psmc", "pid"].iter().filter(|c| !ok("ch4-mismatch", c, "rotor-set")).map(|c| c.to_uppercase()).collect();
     let _ = writeln!(
@@ -850,6 +887,10 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
         if lost.is_empty() { "no controller is lost".to_string() } else { format!("{} lose the helix", lost.join(", ")) },
         lost.len()
     );
+}
+
+/// One line of the Monte-Carlo results (nothing without sweeps).
+fn monte_carlo_summary(w: &mut String, mc: &[McRow]) {
     if !mc.is_empty() {
         let parts: Vec<String> = mc
             .iter()
@@ -867,5 +908,4 @@ fn account(w: &mut String, done: &[Done], mc: &[McRow], v: &vehicle::Vehicle) {
             .collect();
         let _ = writeln!(w, "- **Over the Monte-Carlo seeds.** {}.", parts.join("; "));
     }
-    let _ = writeln!(w, "- **Wind intensity.** The thesis does not state its wind; we use W20 = 7.7 m/s at 6 m (the FMU's light preset) with a realistic drag K_ft = 0.2 N/(m/s) on plant and design model (the thesis' K_ft makes 5 m/s of wind a 3 mN force). This explains part of any difference in the disturbed cases.");
 }
