@@ -45,6 +45,26 @@ fn guids_are_unique_and_every_output_is_in_model_structure() {
 }
 
 #[test]
+fn the_master_reads_back_what_the_export_layer_declares() {
+    // one vocabulary both ways (fmi2_sys::schema): every variable of every FMU as cosim's
+    // import reads the written XML is the declared one
+    for e in bundle::catalog::all() {
+        let info = quadsim::import::parse_model_description(&(e.model_description)()).unwrap_or_else(|err| panic!("{}: {err}", e.identifier));
+        assert_eq!(info.variables.len(), e.variables.len(), "{}", e.identifier);
+        for (vr, (read, declared)) in info.variables.iter().zip(e.variables).enumerate() {
+            let what = format!("{}.{}", e.identifier, declared.name);
+            assert_eq!((read.name.as_str(), read.vr as usize), (declared.name, vr), "{what}");
+            assert_eq!((read.causality, read.variability), (declared.causality, declared.variability), "{what}");
+            assert_eq!((read.min, read.max), (declared.min, declared.max), "{what}");
+            if declared.kind == fmi2_export::Kind::Real && !declared.unit.is_empty() {
+                assert_eq!(read.unit.as_deref(), Some(declared.unit), "{what}");
+            }
+            assert_eq!(read.description.as_deref(), Some(declared.description), "{what}");
+        }
+    }
+}
+
+#[test]
 fn every_fmu_takes_the_vehicle_defaults_from_the_one_description() {
     // parameter name -> the vehicle description's value; every FMU that has the parameter
     // starts from it (read from the committed XML, as any tool would)

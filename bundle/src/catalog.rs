@@ -10,6 +10,8 @@ pub struct Entry {
     pub model_description: fn() -> String,
     pub documentation_html: fn() -> String,
     pub markdown_table: fn() -> String,
+    /// The declaration the XML is written from.
+    pub variables: &'static [fmi2_export::Variable],
 }
 
 fn entry<M: Model>() -> Entry {
@@ -19,6 +21,7 @@ fn entry<M: Model>() -> Entry {
         model_description: xml::model_description::<M>,
         documentation_html: xml::documentation_html::<M>,
         markdown_table: xml::markdown_table::<M>,
+        variables: M::VARIABLES,
     }
 }
 

@@ -24,7 +24,7 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use crate::grid::Grid;
-use crate::import::{Causality, FmuFile, Slave, StepEnd, VarType};
+use crate::import::{Causality, FmuFile, Slave, StepEnd, VarType, Variability};
 pub use crate::results::Column;
 use crate::results::CsvWriter;
 use crate::scenario::{split_name, Order, Scenario, Value};
@@ -450,7 +450,7 @@ impl<'a> Wiring<'a> {
     }
 
     fn is_parameter(&self, id: VarId) -> bool {
-        self.info(id).causality == Causality::Parameter && self.info(id).variability != "constant"
+        self.info(id).causality == Causality::Parameter && self.info(id).variability != Variability::Constant
     }
 
     /// `name` on every instance that has a parameter of that name (a scenario-wide setting).
@@ -528,10 +528,10 @@ impl<'a> Wiring<'a> {
             let vi = self.info(id);
             if !matches!(vi.causality, Causality::Parameter | Causality::Input) {
                 return Err(
-                    format!("'{full}' is {} variable; only parameters and inputs can be set before the run", crate::suggest::a(vi.causality.name())).into()
+                    format!("'{full}' is {} variable; only parameters and inputs can be set before the run", crate::suggest::a(vi.causality.as_str())).into()
                 );
             }
-            if vi.variability == "constant" {
+            if vi.variability == Variability::Constant {
                 return Err(format!("'{full}' is a constant and cannot be set").into());
             }
             if vi.ty == VarType::String {
@@ -586,10 +586,10 @@ impl<'a> Wiring<'a> {
             let (fi, ti) = (self.info(from), self.info(to));
             let what = |problem: String| -> Error { format!("connection {from_name} -> {to_name}: {problem}").into() };
             if fi.causality != Causality::Output {
-                return Err(what(format!("'{from_name}' is {}, not an output", crate::suggest::a(fi.causality.name()))));
+                return Err(what(format!("'{from_name}' is {}, not an output", crate::suggest::a(fi.causality.as_str()))));
             }
             if ti.causality != Causality::Input {
-                return Err(what(format!("'{to_name}' is {}, not an input", crate::suggest::a(ti.causality.name()))));
+                return Err(what(format!("'{to_name}' is {}, not an input", crate::suggest::a(ti.causality.as_str()))));
             }
             if fi.ty != ti.ty {
                 return Err(what(format!("type mismatch ({} -> {})", fi.ty.name(), ti.ty.name())));
@@ -619,7 +619,7 @@ impl<'a> Wiring<'a> {
                 return Err(format!(
                     "[[input]] '{}' is {}, not an input (set parameters under [fmu.parameters])",
                     i.to,
-                    crate::suggest::a(ti.causality.name())
+                    crate::suggest::a(ti.causality.as_str())
                 )
                 .into());
             }

@@ -12,24 +12,10 @@ pub enum Kind {
     Boolean,
 }
 
-/// FMI 2.0 causality (only those an FMU of this project uses).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    Input,
-    Output,
-}
-
-/// FMI 2.0 variability.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    /// Set before initialization ends, constant afterwards.
-    Fixed,
-    /// May be changed between steps.
-    Tunable,
-    Discrete,
-    Continuous,
-}
+/// Causality and variability are the shared vocabulary of modelDescription.xml; a declaration
+/// here is a parameter, an input or an output ([`Variable::parameter`], [`Variable::input`],
+/// [`Variable::output`]), fixed, tunable, discrete or continuous.
+pub use fmi2_sys::schema::{Causality, Variability};
 
 /// Which inputs an output depends on directly (feedthrough), for `ModelStructure`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -9,6 +9,7 @@ use std::fmt::Write;
 
 use crate::model::Model;
 use crate::variables::{Causality, Dependencies, Kind, Variability, Variable};
+use fmi2_sys::schema::Initial;
 
 /// Log categories the layer understands in `fmi2SetDebugLogging`.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -85,23 +86,6 @@ pub fn format_real(x: f64) -> String {
     format!("{x:?}")
 }
 
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-    }
-}
-
-fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
-}
-
 /// Problems in a declaration that would make an invalid or misleading modelDescription.
 pub fn check_declaration(vars: &[Variable]) -> Vec<String> {
     let mut problems = Vec::new();
@@ -111,6 +95,14 @@ pub fn check_declaration(vars: &[Variable]) -> Vec<String> {
         }
         if v.description.trim().is_empty() {
             problems.push(format!("'{}' has no description", v.name));
+        }
+        if !matches!(v.causality, Causality::Parameter | Causality::Input | Causality::Output) || v.variability == Variability::Constant {
+            problems.push(format!(
+                "'{}' is {} and {}: this layer exports parameters, inputs and outputs that are not constants",
+                v.name,
+                v.causality.as_str(),
+                v.variability.as_str()
+            ));
         }
         // a Real without a unit ("") is one whose unit is its connection's (a generic source)
         if v.kind == Kind::Real && !v.unit.is_empty() && base_unit(v.unit).is_none() {
@@ -220,17 +212,18 @@ fn model_variables(x: &mut String, vars: &[Variable]) {
     for (i, v) in vars.iter().enumerate() {
         let _ = writeln!(x, "    <!-- index {} -->", i + 1);
         let initial = match v.causality {
-            Causality::Parameter => r#" initial="exact""#,
-            Causality::Input => "",
-            Causality::Output => r#" initial="calculated""#,
+            Causality::Parameter => Some(Initial::Exact),
+            Causality::Output => Some(Initial::Calculated),
+            _ => None,
         };
+        let initial = initial.map(|i| format!(r#" initial="{}""#, i.as_str())).unwrap_or_default();
         let _ = writeln!(
             x,
             r#"    <ScalarVariable name="{}" valueReference="{i}" description="{}" causality="{}" variability="{}"{initial}>"#,
             escape(v.name),
             escape(v.description),
-            causality(v.causality),
-            variability(v.variability),
+            v.causality.as_str(),
+            v.variability.as_str(),
         );
         let elem = type_element(v);
         let _ = writeln!(x, "      {elem}");
@@ -351,7 +344,7 @@ pub fn markdown_table<M: Model>() -> String {
         };
         let causality = match (v.causality, v.variability) {
             (Causality::Parameter, Variability::Tunable) => "parameter (tunable)",
-            (c, _) => causality(c),
+            (c, _) => c.as_str(),
         };
         let _ = writeln!(s, "| `{}` | {} | {} | {} | {} | {} | {} |", v.name, causality, kind, v.unit, start, range, v.description.replace('|', "\\|"));
     }
@@ -366,7 +359,7 @@ pub fn documentation_html<M: Model>() -> String {
             rows,
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             escape(v.name),
-            causality(v.causality),
+            v.causality.as_str(),
             escape(v.unit),
             if v.causality == Causality::Output { String::new() } else { format_real(v.start) },
             escape(v.description)

@@ -6,10 +6,14 @@
 //!   each stamped function against the `*TYPE` alias here at compile time);
 //! - the master's import resolves the 34 [`FUNCTION_NAMES`] with these types.
 //!
+//! [`schema`] is the vocabulary of `modelDescription.xml` both sides share.
+//!
 //! A status crossing the ABI is a plain C `int` ([`fmi2Status`] is a transparent newtype with
 //! the standard's values as constants), so an FMU that returns 42 is an unknown status the
 //! importer can report, not undefined behaviour.
 #![allow(non_camel_case_types, non_upper_case_globals)]
+
+pub mod schema;
 
 use std::os::raw::{c_char, c_int, c_uint, c_void};
 

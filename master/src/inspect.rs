@@ -37,7 +37,7 @@ pub fn info_text(info: &ModelInfo) -> String {
         s.push_str(&format!(
             "{:<22} {:<12} {:<8} {:<12} {:<12} {}\n",
             v.name,
-            v.causality.name(),
+            v.causality.as_str(),
             v.ty.name(),
             v.unit.as_deref().unwrap_or("-"),
             v.start.as_deref().unwrap_or("-"),
@@ -84,7 +84,7 @@ pub fn structural_problems(path: &Path, hosting: &cosim::import::remote::Hosting
             p.push(format!("value reference {} of '{}' is used by another {} variable", v.vr, v.name, ty.name()));
         }
         if matches!(v.causality, Causality::Input | Causality::Parameter) && v.start.is_none() {
-            p.push(format!("{} '{}' has no start value", v.causality.name(), v.name));
+            p.push(format!("{} '{}' has no start value", v.causality.as_str(), v.name));
         }
     }
     crate::logging::init(true);

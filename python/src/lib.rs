@@ -64,7 +64,7 @@ fn check_variable(scn: &Scenario, name: &str, inst: &str, var: &str) -> Result<(
         Some(v) => Err(format!(
             "parameter '{name}': '{var}' of FMU {} is {} variable, not a parameter or an input",
             info.identifier,
-            cosim::suggest::a(v.causality.name())
+            cosim::suggest::a(v.causality.as_str())
         )),
         None => Err(format!(
             "parameter '{name}': FMU {} ({}) has no variable '{var}'{}",

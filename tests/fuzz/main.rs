@@ -307,7 +307,7 @@ impl Fuzz<'_> {
                     None => false,
                     Some(v) => {
                         let settable = matches!(v.causality, Causality::Input)
-                            || (matches!(v.causality, Causality::Parameter) && (!only_step || v.variability == "tunable"));
+                            || (matches!(v.causality, Causality::Parameter) && (!only_step || v.variability == quadsim::import::Variability::Tunable));
                         let value_ok = match ty {
                             VarType::Real => reals[i].is_finite() && v.min.is_none_or(|lo| reals[i] >= lo) && v.max.is_none_or(|hi| reals[i] <= hi),
                             VarType::Boolean => true,

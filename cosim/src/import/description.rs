@@ -33,7 +33,7 @@ pub struct VarInfo {
     pub vr: u32,
     pub causality: Causality,
     /// As declared (`continuous` when absent).
-    pub variability: String,
+    pub variability: Variability,
     pub ty: VarType,
     pub unit: Option<String>,
     pub start: Option<String>,
@@ -91,41 +91,9 @@ impl ModelInfo {
     }
 }
 
-/// Causality of a scalar variable (FMI 2.0 §2.2.7).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-impl Causality {
-    fn parse(s: &str) -> Option<Causality> {
-        Some(match s {
-            "parameter" => Causality::Parameter,
-            "calculatedParameter" => Causality::CalculatedParameter,
-            "input" => Causality::Input,
-            "output" => Causality::Output,
-            "local" => Causality::Local,
-            "independent" => Causality::Independent,
-            _ => return None,
-        })
-    }
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-            Causality::Independent => "independent",
-        }
-    }
-}
+/// Causality and variability: the vocabulary of modelDescription.xml the export layer writes
+/// with (FMI 2.0 §2.2.7).
+pub use fmi2_sys::schema::{Causality, Variability};
 
 fn attrs(e: &quick_xml::events::BytesStart<'_>) -> Result<HashMap<String, String>, String> {
     let mut m = HashMap::new();
@@ -278,7 +246,10 @@ fn scalar_variable(sv: &HashMap<String, String>, e: &quick_xml::events::BytesSta
         name,
         vr,
         causality,
-        variability: sv.get("variability").cloned().unwrap_or_else(|| "continuous".into()),
+        variability: match sv.get("variability") {
+            None => Variability::Continuous,
+            Some(v) => Variability::parse(v).ok_or(format!("{what}: unknown variability '{v}'"))?,
+        },
         ty,
         unit: t.get("unit").cloned(),
         start: t.get("start").cloned(),

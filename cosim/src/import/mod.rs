@@ -29,7 +29,7 @@ pub mod remote;
 
 use std::path::{Path, PathBuf};
 
-pub use description::{parse_model_description, Causality, ModelInfo, VarInfo, VarType};
+pub use description::{parse_model_description, Causality, ModelInfo, VarInfo, VarType, Variability};
 pub use ffi::{Api, Binary};
 use fmi2_sys::fmi2Status;
 
