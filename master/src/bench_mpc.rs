@@ -11,10 +11,8 @@
 //! `R` runs ([`best_of`]): the runs are deterministic (the same QPs, checked step by step
 //! through the iteration counts), so the minimum removes what the host added and keeps what the
 //! step costs. Each timed run follows a quarter second of arithmetic ([`warm_up`]). A single
-//! run's times are that plus the host's noise: on this shared 2-core host whole runs go at
-//! half speed at random (the same ch4-qnmpc run eight times back to back: p99 0.69-1.09 ms; the
-//! fastest of three runs per step 0.68-0.71 ms, of eight 0.675 ms), so every run's own p99 is
-//! in the table too.
+//! run's times are that plus the host's noise (docs/PERFORMANCE.md, "Why the fastest of
+//! several runs"), so every run's own p99 is in the table too.
 //!
 //! The quality comparison runs both on the thesis' Euler model as the plant (`plant.model = 1`)
 //! for `quality_seconds`, NMPC with the general state set (inactive on this run), so that the
@@ -82,10 +80,8 @@ pub const SOLVERS: [(i64, &str); 2] = [(0, "riccati"), (1, "clarabel")];
 /// How long the core works before each timed run ([`warm_up`]).
 const WARM_UP: std::time::Duration = std::time::Duration::from_millis(250);
 
-/// Busy arithmetic for `d`: this host runs a core that comes back from idle at up to half speed
-/// for a few hundred milliseconds (measured: the Euler-plant NMPC row after 2 s idle at 74-78
-/// us per QP iteration in two runs of three, right after 1 s of arithmetic at 39 us in three of
-/// three), so that no timed run starts on a slow core.
+/// Busy arithmetic for `d`: a core that comes back from idle can run at half speed for a few
+/// hundred milliseconds (docs/PERFORMANCE.md), so that no timed run starts on a slow core.
 pub fn warm_up(d: std::time::Duration) {
     let start = std::time::Instant::now();
     let mut x = 1.0f64;

@@ -27,10 +27,9 @@
 //!
 //! Why tight tolerances: at a run's `qp_tol` the QPs are flat in some inputs (the thrust of the
 //! last stages moves the objective by 1e-12 relative for 2e-4 N), so two correct solvers can
-//! stop far apart there; at 1e-12 the barrier's remaining pull still left plans up to 3.4e-6
-//! apart, at 1e-13 none beyond 6e-7 (measured on closed-loop flights, `riccati_tests`). PSMC's
-//! QPs do not solve below about 1e-11 (its weights up to 71² against `R` entries of 1e-4): the
-//! ladder reaches 1e-10.
+//! stop far apart there, and only at 1e-13 does the barrier's remaining pull leave the plans
+//! close (docs/PERFORMANCE.md, "The QP solver's rules"). PSMC's QPs do not solve below about
+//! 1e-11 (its weights up to 71² against `R` entries of 1e-4): the ladder reaches 1e-10.
 //!
 //! A check copies the QP, builds Clarabel's solver and solves up to ten times, and the judge
 //! factorises a dense matrix of several hundred rows: a verification mode that allocates, off

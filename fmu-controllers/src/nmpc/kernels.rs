@@ -1,19 +1,16 @@
 //! Fixed-size kernels of the Riccati recursion ([`super::riccati`]) and of the RK4 Jacobians
 //! ([`super::integrate`]), written as column updates
 //! (`out[:, c] += a[:, k] b[k, c]`): the inner loop runs down a contiguous column, and the
-//! compiler unrolls and vectorises it for our sizes (12 or 13 states, 4 inputs). nalgebra's
-//! generic products of fixed-size matrices and index lists of `Vec`s measured 1.2–1.5x and
-//! 5x slower here. Every output entry is summed in the order of `k`, so a result does not
-//! depend on the vector width the compiler chose.
+//! compiler unrolls and vectorises it for our sizes (12 or 13 states, 4 inputs), where
+//! nalgebra's generic products are slower (docs/PERFORMANCE.md, "The QP solver's rules").
+//! Every output entry is summed in the order of `k`, so a result does not depend on the vector
+//! width the compiler chose.
 //!
 //! **AVX2.** The QP solve ([`super::riccati::Riccati::solve`]) and the RK4 step
 //! ([`super::integrate::rk4`]) are compiled twice, for the x86-64 baseline (SSE2, two-wide)
 //! and with AVX2 (four-wide), everything they call per iteration inlined into both
 //! (`#[inline(always)]`), and run as the latter on a CPU that has it (`std`'s run-time
-//! detection). Measured on closed-loop QPs of all three controllers, in the same process: the
-//! QPs 16-19% faster, the RK4 step 35% (0.84 against 0.54 us for the Euler model, 1.13 against
-//! 0.76 us for the quaternion one); AVX-512 on top measured slower than AVX2 alone (0.91
-//! against 0.82 of the baseline's QP time). FMA is not enabled: a fused multiply-add rounds
+//! detection). FMA is not enabled: a fused multiply-add rounds
 //! once where the baseline rounds twice, so with it the same run would differ between machines.
 //! Without it every operation and its rounding is the baseline's, the compiler does not
 //! reassociate floating-point sums, and both versions give the same result bit for bit (the
@@ -47,7 +44,7 @@ fn column_updates<const R: usize, const K: usize, const C: usize, I: IntoIterato
 
 /// `a b`. Two columns are built at once: each column's sums are chains of dependent
 /// additions, and two independent chains keep the adders busy (every entry is still summed in
-/// the order of `k`; measured 45 against 55 ns for `P B` with nx = 13).
+/// the order of `k`).
 #[inline(always)]
 pub fn mul<const R: usize, const K: usize, const C: usize>(a: &SMatrix<f64, R, K>, b: &SMatrix<f64, K, C>) -> SMatrix<f64, R, C> {
     let (a, b) = (&a.data.0, &b.data.0);

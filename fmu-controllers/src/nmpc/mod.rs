@@ -121,16 +121,12 @@ pub struct NmpcSettings {
 }
 
 /// The Riccati solver's warm-start complementarity ([`riccati::Settings::mu0`]) for the
-/// tracking cost: 1e-6. Measured against the solver's default 1e-4 with the FMUs' defaults, in
-/// QP iterations per step: the default loop (wind, real motors) 1.27 against 2.21, the
-/// bench-mpc line and helix 1.36 and 1.24 against 1.54 and 1.31. The transients are the same
-/// (their warm starts are dropped).
+/// tracking cost: 1e-6, the fewest QP iterations per step with the FMUs' defaults
+/// (docs/PERFORMANCE.md, "The QP solver's rules").
 pub const WARM_MU0_TRACKING: f64 = 1e-6;
 
-/// The same for the sliding cost (PSMC): 1e-5. Its default loop needs 6.31 iterations per step
-/// at 1e-5, 6.71 at 1e-4 and 8.35 at 1e-6 (its terminal band is often violated at the start,
-/// and a start nearer the boundary is dropped more often); the bench-mpc rows are the same at
-/// all three (1.2–1.5).
+/// The same for the sliding cost (PSMC): 1e-5 (its terminal band is often violated at the
+/// start, and a start nearer the boundary is dropped more often).
 pub const WARM_MU0_SLIDING: f64 = 1e-5;
 
 /// Figures of the last solve.

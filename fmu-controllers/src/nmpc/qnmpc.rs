@@ -47,9 +47,8 @@ use crate::attitude::{limited_thrust_and_attitude, TiltLimit};
 use crate::controller::{Command, CommandCache, InputLimits, Resume, SolveOnce, State};
 use crate::trajectory::Trajectory;
 
-/// The Riccati solver's warm-start complementarity ([`super::riccati::Settings::mu0`]): 1e-6.
-/// Measured in ch4-qnmpc against the solver's default 1e-4: 4.67 against 5.20 QP iterations
-/// per step, the median step 2 against 3 (1e-5: 5.21 and 2).
+/// The Riccati solver's warm-start complementarity ([`super::riccati::Settings::mu0`]): 1e-6,
+/// the fewest QP iterations on ch4-qnmpc (docs/PERFORMANCE.md, "The QP solver's rules").
 pub const WARM_MU0: f64 = 1e-6;
 
 /// A spherical obstacle.

@@ -41,37 +41,21 @@
 //!
 //! **Start.** From the linearisation point's inputs (in real-time iteration the previous
 //! solution shifted, which the FMU state holds), centred on a small complementarity `mu0`
-//! (1e-4 by default; the controllers set their own: 1e-6 for the tracking NMPC and the
-//! quaternion NMPC, 1e-5 for PSMC, measured in their scenarios). When one of its first two
+//! (1e-4 by default; each controller sets its own, its `WARM_MU0`). When one of its first two
 //! predictor steps is shorter than `restart_step` the start was too far from the central path
 //! (a transient, a new reference, a row becoming active): the iteration starts again from the
 //! same inputs centred on `mu0_retry` (1e-1), and after a short first step from there from the
 //! cold start (slacks and multipliers of order one); each start it dropped counts as an
 //! iteration. The second step is checked too because a row that becomes active can let the
-//! first one through and stop the next: passing an obstacle, the quaternion NMPC's first
-//! predictor step went 0.06 of the way, its second 0.001, and the complementarity rose from
-//! 1e-6 to 2e-2 before 16 more iterations; restarted, it ends in about 6 (measured on whole
-//! scenario runs, QP iterations per step at p99 / max: ch4-qnmpc 13 / 19 against 17 / 20, the
-//! NMPC on the Euler plant 9 / 18 against 14 / 29, on the line 8 / 9 against 9 / 14; means
-//! 3.62 against 3.85, 1.95 and 1.25 unchanged; `mu0_retry` 1e-2 gave 15 / 19 on ch4-qnmpc).
-//! A warm start whose complementarity is already above `restart_mu` (10) times `mu0` is
-//! dropped for the second one before its first iteration: a soft row the shifted plan violates
-//! starts with its multiplier near the penalty, and such a start's predictor step was short
-//! almost always (the quaternion NMPC's QPs on the figure eight: 413 of 425 starts above
-//! 10 `mu0` restarted, 176 of 1776 below). That saves the iteration the check costs
-//! (closed-loop QPs of 22 s, `restart_mu` 10 against never, in one process: iterations PSMC
-//! 2039 against 2162, the quaternion NMPC 7528 against 7951, its QPs of 10 iterations or more
-//! 213 against 225 ms and its slowest QP 0.78 against 0.89 ms; 100 and 1000 measured within
-//! 1% of 10; the tracking NMPC's starts are centred and unchanged).
-//! The warm start also takes the multipliers of the plan's QP ([`Riccati::set_prior`]; the
-//! plan keeps them and shifts them with itself): a side that was active starts at
-//! `max(v, mu0 / lambda_prior)` with the multiplier `mu0 / s`, i.e. near its old multiplier, and
-//! a soft row's violated side likewise. Without them an active rotor row started with the
-//! multiplier `sqrt(mu0)` where it needs hundreds, and its first steps were short (measured on
-//! closed-loop QPs: 1166 against 1245 iterations for NMPC, 1562 against 2225 for PSMC, 1576
-//! against 1959 for the quaternion NMPC; the default loop's PSMC 4.5 against 6.3 per step).
-//! Nothing else of an earlier solve is kept in the solver, and the plan with its multipliers
-//! is the FMU state, so a restored FMU state solves alike, bit for bit.
+//! first one through and stop the next. A warm start whose complementarity is already above
+//! `restart_mu` (10) times `mu0` is dropped for the second one before its first iteration: a
+//! soft row the shifted plan violates starts with its multiplier near the penalty, and such a
+//! start's predictor step is short almost always. The warm start also takes the multipliers of
+//! the plan's QP ([`Riccati::set_prior`]; the plan keeps them and shifts them with itself): a
+//! side that was active starts at `max(v, mu0 / lambda_prior)` with the multiplier `mu0 / s`,
+//! i.e. near its old multiplier, and a soft row's violated side likewise. Nothing else of an
+//! earlier solve is kept in the solver, and the plan with its multipliers is the FMU state, so
+//! a restored FMU state solves alike, bit for bit.
 //!
 //! **Step.** The corrector's step keeps every slack and multiplier at least 1% of its value
 //! (fraction to the boundary 0.99), and its target complementarity `sigma mu` is at least a
@@ -79,11 +63,10 @@
 //! stalls). A longer trial step, to the fraction `1 - 1e-8`, is kept when it ends the solve,
 //! else the iteration goes on from the 0.99 step (the point before the trial is restored
 //! exactly): near the solution the inactive multipliers then reach zero in one step instead
-//! of a hundredth per step. From the warm start a steady NMPC or PSMC QP ends after one
-//! iteration (three with `mu0` = 1e-2 and no trial step, measured on the bench-mpc scenarios;
-//! eight from the cold start). A longer step on every iteration instead (the
-//! fraction `max(0.99, 1 - mu)` throughout), it let poorly centred iterates creep to the
-//! boundary and stall: a PSMC transient reached the iteration limit.
+//! of a hundredth per step, and a steady QP ends after one iteration from the warm start.
+//!
+//! What each of these rules buys, measured, and what was tried instead: docs/PERFORMANCE.md,
+//! "The QP solver's rules".
 //!
 //! **Ending.** Solved when the primal residual `max |v(w) - s|` and the dual residual (the
 //! inputs' stationarity with the costates of the dynamics) are below `tol` (relative to the
@@ -107,9 +90,7 @@ pub const NU: usize = 4;
 const TARGET_FLOOR: f64 = 0.1;
 
 /// The trial step's fraction to the boundary: every slack and multiplier stays positive, and
-/// the primal and dual residuals, linear in the step, shrink by nearly the full step (at the
-/// fraction `1 - mu` a steady PSMC QP still needed two iterations, 2.0 against 1.2 per step on
-/// the helix).
+/// the primal and dual residuals, linear in the step, shrink by nearly the full step.
 const TRIAL_FRACTION: f64 = 1.0 - 1e-8;
 
 /// The smallest complementarity tolerance `mu_ratio` makes (unless `tol` itself is smaller): the
@@ -142,8 +123,7 @@ pub struct Settings {
     /// Tolerance of "almost solved" (default 1e-5).
     pub tol_inaccurate: f64,
     /// The complementarity of the warm start (default 1e-4; slacks at least `sqrt(mu0)`):
-    /// on a steady flight one iteration with the trial step reaches the tolerance from it
-    /// (from 1e-2, three with the 0.99 steps alone; measured on the bench-mpc scenarios). The
+    /// on a steady flight one iteration with the trial step reaches the tolerance from it. The
     /// controllers choose theirs through [`super::ocp::Layout::warm_mu0`].
     pub mu0: f64,
     /// The complementarity of the second warm start, tried when one of the first one's
@@ -163,10 +143,8 @@ pub struct Settings {
     /// (see the module's docs).
     pub restart_mu: f64,
     /// Solved needs the complementarity below `mu_ratio tol` (default 0.03; not below 1e-8
-    /// unless `tol` is, see `MU_FLOOR`): the barrier's
-    /// pull on weakly penalised inputs (the late stages' thrust) is about `mu / (s H_uu)`, and
-    /// ending at `mu = tol` moved the 85° recovery's closed loop by 5% in PRMSE (at 0.1 by
-    /// 1.7%, at 0.05 and 0.03 by less than 1e-6 relative; 3.1 against 2.7 iterations there).
+    /// unless `tol` is, see `MU_FLOOR`): the barrier's pull on weakly penalised inputs (the
+    /// late stages' thrust) is about `mu / (s H_uu)`, which must not move the closed loop.
     pub mu_ratio: f64,
     /// Try the longer step to the fraction `1 - 1e-8` of the boundary, kept when it ends the
     /// solve (default true; see the module's docs). Without it the iteration is the same
