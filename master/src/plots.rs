@@ -179,6 +179,35 @@ pub(crate) fn chart_3d<'a, B: DrawingBackend>(
 }
 
 /// The start of a path: a filled circle in the legend as "start".
+/// The vehicle's path (`label`, every `k`-th sample), its start and the reference, per axis
+/// x, y, z, in a 3D chart, and the legend.
+fn paths_3d<'a, B: DrawingBackend + 'a>(
+    chart: &mut Chart3d<'a, B>,
+    label: &str,
+    path: &[Vec<f64>],
+    reference: Option<&[Vec<f64>]>,
+    k: usize,
+) -> Result<(), String> {
+    let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(k).map(|j| (v[0][j], v[2][j], v[1][j])).collect::<Vec<_>>();
+    chart
+        .draw_series(LineSeries::new(pts(path), BLUE.stroke_width(2)))
+        .map_err(e)?
+        .label(label)
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
+    if let Some(&first) = pts(path).first() {
+        mark_start(chart, first)?;
+    }
+    if let Some(r) = reference {
+        chart
+            .draw_series(LineSeries::new(pts(r), BLACK.stroke_width(1)))
+            .map_err(e)?
+            .label("reference")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
+    }
+    chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE).border_style(BLACK).draw().map_err(e)?;
+    Ok(())
+}
+
 fn mark_start<B: DrawingBackend>(chart: &mut Chart3d<'_, B>, at: (f64, f64, f64)) -> Result<(), String> {
     chart
         .draw_series(std::iter::once(Circle::new(at, 5, GREEN.filled())))
@@ -261,23 +290,8 @@ pub fn run_plots(o: &Series, m: &MetricsSpec, limits: Option<(&[f64], &[f64])>, 
             let (xr, yr, zr) = (range(&all[0]), range(&all[1]), range(&all[2]));
             let root = SVGBackend::new(&path, (900, 800)).into_drawing_area();
             let mut chart = chart_3d(&root, &format!("{title}: trajectory"), xr, yr, zr)?;
-            let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(stride(v[0].len())).map(|k| (v[0][k], v[2][k], v[1][k])).collect::<Vec<_>>();
-            chart
-                .draw_series(LineSeries::new(pts(&p), BLUE.stroke_width(2)))
-                .map_err(e)?
-                .label("vehicle (x, y, z)")
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
-            if let Some(&first) = pts(&p).first() {
-                mark_start(&mut chart, first)?;
-            }
-            if r.len() == 3 {
-                chart
-                    .draw_series(LineSeries::new(pts(&r), BLACK.stroke_width(1)))
-                    .map_err(e)?
-                    .label("reference")
-                    .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
-            }
-            chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE).border_style(BLACK).draw().map_err(e)?;
+            let k = stride(p[0].len());
+            paths_3d(&mut chart, "vehicle (x, y, z)", &p, (r.len() == 3).then_some(&r[..]), k)?;
             root.present().map_err(e)?;
         }
         written.push(path);
@@ -434,23 +448,7 @@ impl<'a> Scene<'a> {
         for pts in self.tube() {
             chart.draw_series(LineSeries::new(pts, RGBColor(128, 80, 200).mix(0.4).stroke_width(1))).map_err(e)?;
         }
-        let pts = |v: &[Vec<f64>]| (0..v[0].len()).step_by(self.k).map(|j| (v[0][j], v[2][j], v[1][j])).collect::<Vec<_>>();
-        chart
-            .draw_series(LineSeries::new(pts(&self.p), BLUE.stroke_width(2)))
-            .map_err(e)?
-            .label("vehicle")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLUE));
-        if let Some(&first) = pts(&self.p).first() {
-            mark_start(&mut chart, first)?;
-        }
-        if self.has_reference() {
-            chart
-                .draw_series(LineSeries::new(pts(&self.r), BLACK.stroke_width(1)))
-                .map_err(e)?
-                .label("reference")
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 15, y)], BLACK));
-        }
-        chart.configure_series_labels().position(SeriesLabelPosition::UpperLeft).background_style(WHITE).border_style(BLACK).draw().map_err(e)?;
+        paths_3d(&mut chart, "vehicle", &self.p, self.has_reference().then_some(&self.r[..]), self.k)?;
         root.present().map_err(e)?;
         Ok(path.to_path_buf())
     }
