@@ -208,25 +208,35 @@ mod tests {
             .collect()
     }
 
-    #[test]
-    fn the_allan_deviation_shows_the_noise_density_at_one_second_and_the_bias_walk_later() {
-        // the BMI088's gyroscope density and our bias walk, at 100 Hz, twelve hours (the three
-        // axes pooled for the walk, whose long clusters are few)
-        let spec = TriadSpec { noise_density: 2.44e-4, bias_walk: 2.0e-5, turn_on_bias: 0.01, scale_error: 0.0, range: 40.0, resolution: 0.0 };
+    /// Twelve hours of a static triad at 100 Hz: the Allan deviation of each axis at tau = 1 s
+    /// and, the three axes pooled (the long clusters are few), at 100 s, within 10 % of what
+    /// the configured density `N` and walk `K` give.
+    fn allan_matches(spec: TriadSpec, name: &str, seed: u64) {
         let dt = 0.01;
-        let series = static_series(spec, dt, 12.0 * 3600.0, 7);
+        let series = static_series(spec, dt, 12.0 * 3600.0, seed);
         let axis = |i: usize| series.iter().map(|y| y[i]).collect::<Vec<f64>>();
         for i in 0..3 {
             // at tau = 1 s: sqrt(N^2 + K^2/3) (the walk adds 0.2 % here)
             let want = (spec.noise_density.powi(2) + spec.bias_walk.powi(2) / 3.0).sqrt();
             let got = allan_deviation(&axis(i), dt, 100);
-            assert!((got / want - 1.0).abs() < 0.10, "axis {i}: Allan deviation at 1 s {got:e}, configured {want:e}");
+            assert!((got / want - 1.0).abs() < 0.10, "{name} axis {i}: Allan deviation at 1 s {got:e}, configured {want:e}");
         }
-        // at tau = 100 s the walk dominates: K sqrt(tau/3) (N/sqrt(tau) adds 2 %)
+        // at tau = 100 s the walk dominates: K sqrt(tau/3)
         let tau = 100.0;
         let want = (spec.noise_density.powi(2) / tau + spec.bias_walk.powi(2) * tau / 3.0).sqrt();
         let pooled = ((0..3).map(|i| allan_deviation(&axis(i), dt, (tau / dt) as usize).powi(2)).sum::<f64>() / 3.0).sqrt();
-        assert!((pooled / want - 1.0).abs() < 0.10, "Allan deviation at {tau} s {pooled:e}, configured walk gives {want:e}");
+        assert!((pooled / want - 1.0).abs() < 0.10, "{name}: Allan deviation at {tau} s {pooled:e}, configured walk gives {want:e}");
+    }
+
+    #[test]
+    fn the_allan_deviation_shows_the_noise_density_at_one_second_and_the_bias_walk_later() {
+        // the sensors FMU's default figures (the BMI088's densities and our bias walks)
+        let gyro =
+            TriadSpec { noise_density: 5.97e-8f64.sqrt(), bias_walk: 4.0e-10f64.sqrt(), turn_on_bias: 0.01, scale_error: 0.0, range: 40.0, resolution: 0.0 };
+        let acc =
+            TriadSpec { noise_density: 2.945e-6f64.sqrt(), bias_walk: 1.0e-8f64.sqrt(), turn_on_bias: 0.2, scale_error: 0.0, range: 240.0, resolution: 0.0 };
+        allan_matches(gyro, "gyroscope", 7);
+        allan_matches(acc, "accelerometer", 8);
     }
 
     #[test]
