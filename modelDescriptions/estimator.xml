@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="estimator" guid="{8696bb0c-1e41-5fef-ba48-b749b2a7a4f6}" description="State estimator: an error-state EKF fusing the IMU with the pose sensor (position, velocity, attitude, rates, IMU biases), outputs named like the plant&apos;s state" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="estimator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="estimator" guid="{b16b7c7e-245a-57ed-b102-f7af7702931b}" description="State estimator: an error-state EKF fusing the IMU with the pose sensor (position, velocity, attitude, rates, IMU biases), outputs named like the plant&apos;s state" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="estimator" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -31,7 +31,7 @@
       <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="T" valueReference="1" description="Sample period: every communication step is T (a shorter last step to the stop time too)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T" valueReference="1" description="Sample period: every communication step is T (a shorter last step to the stop time samples; a sliver or a step back onto the sample grid does not)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 3 -->

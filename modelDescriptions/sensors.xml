@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="sensors" guid="{72cfba5c-53a0-5bba-8695-574deb911981}" description="Simulated sensing: a BMI088-class IMU (specific force and body rates with white noise, bias random walk, turn-on bias, scale error, saturation, quantisation) and a motion-capture pose sensor (noise, rate, latency), seeded" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="sensors" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="sensors" guid="{7ac0601d-b576-5872-9fca-949719bec3f0}" description="Simulated sensing: a BMI088-class IMU (specific force and body rates with white noise, bias random walk, turn-on bias, scale error, saturation, quantisation) and a motion-capture pose sensor (noise, rate, latency), seeded" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="sensors" needsExecutionTool="false" canHandleVariableCommunicationStepSize="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
@@ -31,7 +31,7 @@
       <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="T" valueReference="2" description="Sample period of the IMU and the loop: every communication step is T (a shorter last step to the stop time too)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T" valueReference="2" description="Sample period of the IMU and the loop: every communication step is T (a shorter last step to the stop time samples; a sliver or a step back onto the sample grid does not)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 4 -->

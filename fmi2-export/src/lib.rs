@@ -29,7 +29,7 @@ pub mod xml;
 #[doc(hidden)]
 pub use fmi2_sys::Time;
 pub use instance::{Fail, Instance, Phase};
-pub use model::{all_finite, finite, positive, time_tolerance, Experiment, Model, ModelError};
+pub use model::{all_finite, finite, positive, time_tolerance, Experiment, Model, ModelError, Sampled, Sampling};
 pub use paste;
 pub use values::Values;
 pub use variables::{Causality, Dependencies, Kind, Variability, Variable};

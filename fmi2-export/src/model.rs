@@ -48,6 +48,55 @@ impl Experiment {
     }
 }
 
+/// What a communication step is to a model that samples at a fixed period ([`Sampling::step`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sampled {
+    /// The model takes a sample (advances its state by the step).
+    Sample,
+    /// The step is no sample: the model's outputs hold and its state does not move.
+    Hold,
+}
+
+/// The steps a model that samples every `period` from the experiment's start accepts, one rule
+/// for every such model (the controllers, the sensors, the estimator).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Sampling {
+    pub period: f64,
+    pub experiment: Experiment,
+}
+
+impl Sampling {
+    /// The period from the parameter `parameter` (named in the error): a positive number of
+    /// seconds.
+    pub fn new(period: f64, experiment: &Experiment, parameter: &str) -> Result<Sampling, ModelError> {
+        if !(period.is_finite() && period > 0.0) {
+            return Err(ModelError::new(format!("'{parameter}' must be a positive number of seconds, got {period}")));
+        }
+        Ok(Sampling { period, experiment: *experiment })
+    }
+
+    /// The step from `t` by `h`: a step of the period (to 1e-9 relative) or the master's
+    /// shorter last step to the stop time samples; a shorter step that ends on the sample grid
+    /// `start + k period` or lasts under a millionth of the period holds (OMSimulator, set up
+    /// with no stop time, ends with a step of about 1e-13 s); any other is an error that names
+    /// the period's parameter `parameter`.
+    pub fn step(&self, t: f64, h: f64, parameter: &str) -> Result<Sampled, ModelError> {
+        let period = self.period;
+        if (h - period).abs() <= 1e-9 * period || (h < period && self.experiment.ends_at_stop(t, h)) {
+            return Ok(Sampled::Sample);
+        }
+        let k = ((t + h - self.experiment.start) / period).round();
+        let on_grid = (self.experiment.start + k * period - (t + h)).abs() <= time_tolerance(t + h);
+        if h < period && (h <= 1e-6 * period || on_grid) {
+            return Ok(Sampled::Hold);
+        }
+        Err(ModelError::new(format!(
+            "communication step {h} s at t = {} s differs from the sample period '{parameter}' = {period} s (only the last step to the stop time, a step back onto the sample grid or one below a millionth of the period may be shorter); set '{parameter}' to the step",
+            crate::Time(t)
+        )))
+    }
+}
+
 /// A co-simulation model: its declaration plus its physics.
 ///
 /// Lifecycle as the export layer drives it:

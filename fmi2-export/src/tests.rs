@@ -345,3 +345,18 @@ fn the_model_steps_from_its_outputs_time_and_the_instance_follows_the_master() {
     }
     assert!(differed > 100, "{differed} of 1000 steps had the instance's time differ from the master's");
 }
+
+#[test]
+fn a_sampled_model_takes_its_period_the_last_step_and_holds_over_slivers_and_steps_back_onto_its_grid() {
+    use crate::{Experiment, Sampled, Sampling};
+    let s = Sampling::new(0.01, &Experiment { start: 0.0, stop: Some(1.005) }, "T").unwrap();
+    assert_eq!(s.step(0.5, 0.009_999_999_999_999_998, "T").unwrap(), Sampled::Sample);
+    assert_eq!(s.step(1.0, 0.005, "T").unwrap(), Sampled::Sample, "the shorter last step to the stop time");
+    assert_eq!(s.step(0.5, 1e-13, "T").unwrap(), Sampled::Hold, "a sliver");
+    assert_eq!(s.step(0.503, 0.007, "T").unwrap(), Sampled::Hold, "back onto the grid at 0.51");
+    let e = s.step(0.5, 0.02, "T").unwrap_err().0;
+    assert!(e.contains("communication step 0.02 s at t = 0.5 s") && e.contains("set 'T' to the step"), "{e}");
+    assert!(s.step(0.5, 0.004, "T").is_err(), "shorter, off the grid, not the last");
+    let e = Sampling::new(0.0, &Experiment { start: 0.0, stop: None }, "h").unwrap_err().0;
+    assert!(e.contains("'h' must be a positive number of seconds"), "{e}");
+}

@@ -25,7 +25,7 @@ use nalgebra::{Vector3, Vector4};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 
-use fmi2_export::{all_finite, Experiment, Model, ModelError, Values, Variable};
+use fmi2_export::{all_finite, Experiment, Model, ModelError, Sampled, Sampling, Values, Variable};
 
 use crate::attitude::TiltLimit;
 use crate::controller::{Command, Controller, DesignModel, InputLimits, InputSet, Resume, State};
@@ -147,8 +147,7 @@ pub trait Declaration: Clone + Serialize + DeserializeOwned + 'static {
 pub struct ControllerFmu<D: Declaration> {
     controller: D::C,
     trajectory: Trajectory,
-    period: f64,
-    experiment: Experiment,
+    sampling: Sampling,
     delay: bool,
     /// With `delay`: the command to output until the next step.
     held: Option<Command>,
@@ -217,16 +216,6 @@ fn write_command(c: &Command, v: &mut Values) {
     v.set_reals(PHI_D, c.desired.as_slice());
 }
 
-impl<D: Declaration> ControllerFmu<D> {
-    /// Is a step from `t` by `h` (shorter than the period) no sample: below a millionth of the
-    /// period, or ending on the sample grid `start + k period`?
-    fn no_sample(&self, t: f64, h: f64) -> bool {
-        let k = ((t + h - self.experiment.start) / self.period).round();
-        let on_grid = (self.experiment.start + k * self.period - (t + h)).abs() <= fmi2_export::time_tolerance(t + h);
-        h <= 1e-6 * self.period || on_grid
-    }
-}
-
 impl<D: Declaration> Model for ControllerFmu<D> {
     const IDENTIFIER: &'static str = D::IDENTIFIER;
     const DESCRIPTION: &'static str = D::DESCRIPTION;
@@ -239,7 +228,14 @@ impl<D: Declaration> Model for ControllerFmu<D> {
         let s = settings(v)?;
         let shape = Shape::from_index(v.int(TRAJECTORY) as i64).ok_or_else(|| ModelError::new(format!("'trajectory' = {} is not 0..5", v.int(TRAJECTORY))))?;
         let trajectory = Trajectory { shape, t_offset: v.real(T_OFFSET), scale: v.real(SCALE) };
-        Ok(ControllerFmu { controller: D::build(v, s)?, trajectory, period: s.h, experiment: *experiment, delay: v.bool(DELAY), held: None, holding: false })
+        Ok(ControllerFmu {
+            controller: D::build(v, s)?,
+            trajectory,
+            sampling: Sampling::new(s.h, experiment, "h")?,
+            delay: v.bool(DELAY),
+            held: None,
+            holding: false,
+        })
     }
 
     fn outputs(&mut self, t: f64, v: &mut Values) -> Result<(), ModelError> {
@@ -269,21 +265,12 @@ impl<D: Declaration> Model for ControllerFmu<D> {
     }
 
     fn step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
-        let period = (h - self.period).abs() <= 1e-9 * self.period;
-        let last = h < self.period && self.experiment.ends_at_stop(t, h);
-        if !(period || last) {
-            if h < self.period && self.no_sample(t, h) {
-                // the outputs of the sample at t (computed now if the master did not read
-                // them) hold over a step that is no sample
-                self.outputs(t, v)?;
-                self.holding = true;
-                return Ok(());
-            }
-            return Err(ModelError::new(format!(
-                "communication step {h} s at t = {} s differs from the controller period 'h' = {} s (only the last step to the stop time, a step back onto the sample grid or one below a millionth of the period may be shorter); set 'h' to the step",
-                fmi2_export::Time(t),
-                self.period
-            )));
+        if self.sampling.step(t, h, "h")? == Sampled::Hold {
+            // the outputs of the sample at t (computed now if the master did not read them)
+            // hold over a step that is no sample
+            self.outputs(t, v)?;
+            self.holding = true;
+            return Ok(());
         }
         self.holding = false;
         let x = state(v);

@@ -25,7 +25,7 @@
 use nalgebra::{Matrix3, SMatrix, SVector, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::strapdown::Increment;
+use crate::strapdown::{Increment, Kinematics};
 
 pub type Cov = SMatrix<f64, 15, 15>;
 
@@ -111,11 +111,10 @@ impl Ekf {
         let theta = imu.angle - self.gyro_bias * dt;
         let dr = imu.position - self.acc_bias * (0.5 * dt * dt);
         let r = self.q.to_rotation_matrix().into_inner();
-        let g = Vector3::new(0.0, 0.0, vehicle::GRAVITY);
-        self.p += self.v * dt + r * dr - g * (0.5 * dt * dt);
-        self.v += (r * f - g) * dt;
+        let corrected = Increment { force: f, angle: theta, position: dr, dt };
+        let end = corrected.propagate(&Kinematics { position: self.p, velocity: self.v, attitude: self.q });
+        (self.p, self.v, self.q) = (end.position, end.velocity, end.attitude);
         let turn = UnitQuaternion::from_scaled_axis(theta);
-        self.q *= turn;
         let mut phi = Cov::identity();
         let block = |m: &mut Cov, row: usize, col: usize, b: &Matrix3<f64>| m.fixed_view_mut::<3, 3>(row, col).copy_from(b);
         block(&mut phi, POS, VEL, &(Matrix3::identity() * dt));

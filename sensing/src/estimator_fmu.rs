@@ -39,7 +39,7 @@ pub mod vars {
     use fmi2_export::Variable as V;
     fmi2_export::variables! {
         NOISE_SCALE = V::parameter("noise_scale", 1.0, "1", "Multiplies the pose noise the filter assumes (set it with the sensors' noise_scale); the IMU figures are the filter's tuning and stay").min(0.0),
-        SAMPLE_TIME = V::parameter("T", 0.01, "s", "Sample period: every communication step is T (a shorter last step to the stop time too)").min(0.0),
+        SAMPLE_TIME = V::parameter("T", 0.01, "s", "Sample period: every communication step is T (a shorter last step to the stop time samples; a sliver or a step back onto the sample grid does not)").min(0.0),
         ACC_NOISE_PSD = V::parameter("acc_noise_psd", 0.1225, "m2/s3", "Process noise of the velocity: accelerometer noise density squared as the filter assumes it (PX4 EKF2_ACC_NOISE 0.35 m/s2/sqrt(Hz), covering what the model leaves out)").min(0.0),
         ACC_WALK_PSD = V::parameter("acc_bias_walk_psd", 9.0e-6, "m2/s5", "Process noise of the accelerometer bias, density squared (PX4 EKF2_ACC_B_NOISE 3e-3)").min(0.0),
         GYRO_NOISE_PSD = V::parameter("gyro_noise_psd", 2.25e-4, "rad2/s", "Process noise of the attitude: gyroscope noise density squared as the filter assumes it (PX4 EKF2_GYR_NOISE 0.015)").min(0.0),
@@ -130,7 +130,42 @@ pub struct EstimatorFmu {
     interval: f64,
     /// Samples committed.
     samples: u64,
-    sampling: crate::Sampling,
+    sampling: fmi2_export::Sampling,
+    /// The filter advanced by the inputs the outputs were last computed from, for the step to
+    /// commit without computing it again (a function of the state and those inputs: not part
+    /// of the serialised state).
+    #[serde(skip)]
+    ahead: Option<Ahead>,
+}
+
+/// The filter after one communication point's inputs ([`EstimatorFmu::advanced`]) and the
+/// inputs it took.
+#[derive(Clone, Debug, PartialEq)]
+struct Ahead {
+    inputs: Inputs,
+    lagged: Ekf,
+    imu: VecDeque<Increment>,
+}
+
+/// The inputs the filter reads: the IMU's report, the pose and the pose count.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Inputs {
+    imu: [f64; 9],
+    pose: [f64; 7],
+    count: i32,
+}
+
+impl Inputs {
+    fn of(v: &Values) -> Inputs {
+        let mut imu = [0.0; 9];
+        imu[..3].copy_from_slice(&v.reals::<3>(ACC_X_IN));
+        imu[3..6].copy_from_slice(&v.reals::<3>(ANGLE_X_IN));
+        imu[6..].copy_from_slice(&v.reals::<3>(DPOS_X_IN));
+        let mut pose = [0.0; 7];
+        pose[..3].copy_from_slice(&v.reals::<3>(POS_X_IN));
+        pose[3..].copy_from_slice(&v.reals::<4>(ATT_QW_IN));
+        Inputs { imu, pose, count: v.int(POSE_COUNT_IN) }
+    }
 }
 
 /// Samples of pose latency the filter may compensate.
@@ -185,9 +220,11 @@ impl Model for EstimatorFmu {
     const DESCRIPTION: &'static str =
         "State estimator: an error-state EKF fusing the IMU with the pose sensor (position, velocity, attitude, rates, IMU biases), outputs named like the plant's state";
     const VARIABLES: &'static [Variable] = VARIABLES;
+    /// It samples at its period `T` ([`fmi2_export::Sampling`]).
+    const VARIABLE_STEP: bool = false;
 
     fn new(v: &mut Values, experiment: &Experiment) -> Result<Self, ModelError> {
-        let sampling = crate::Sampling::new(v.real(SAMPLE_TIME), experiment)?;
+        let sampling = fmi2_export::Sampling::new(v.real(SAMPLE_TIME), experiment, "T")?;
         let k = v.real(NOISE_SCALE);
         let settings = EkfSettings {
             acc_noise_psd: v.real(ACC_NOISE_PSD),
@@ -214,6 +251,7 @@ impl Model for EstimatorFmu {
             interval: sampling.period,
             samples: 0,
             sampling,
+            ahead: None,
         })
     }
 
@@ -228,7 +266,8 @@ impl Model for EstimatorFmu {
     }
 
     fn outputs(&mut self, _t: f64, v: &mut Values) -> Result<(), ModelError> {
-        let (_, _, e) = self.advanced(v).map_err(ModelError::new)?;
+        let (lagged, imu, e) = self.advanced(v).map_err(ModelError::new)?;
+        self.ahead = Some(Ahead { inputs: Inputs::of(v), lagged, imu });
         let q = e.q.into_inner();
         let rates = Vector3::from(v.reals::<3>(GYRO_X_IN)) - e.gyro_bias;
         let euler = euler_from_quaternion(&q);
@@ -240,7 +279,7 @@ impl Model for EstimatorFmu {
         v.set_reals(P, rates.as_slice());
         v.set_reals(ACC_BIAS_X, e.acc_bias.as_slice());
         v.set_reals(GYRO_BIAS_X, e.gyro_bias.as_slice());
-        let diagonal: Vec<f64> = (0..15).map(|i| e.cov[(i, i)]).collect();
+        let diagonal: [f64; 15] = std::array::from_fn(|i| e.cov[(i, i)]);
         v.set_reals(VAR_X, &diagonal);
         v.set_real(NIS, e.nis);
         v.set_int(STATUS, (e.rejected > 0) as i32);
@@ -248,10 +287,16 @@ impl Model for EstimatorFmu {
     }
 
     fn step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
-        if !self.sampling.samples(t, h)? {
+        if self.sampling.step(t, h, "T")? == fmi2_export::Sampled::Hold {
             return Ok(());
         }
-        let (lagged, imu, _) = self.advanced(v).map_err(ModelError::new)?;
+        let (lagged, imu) = match self.ahead.take().filter(|a| a.inputs == Inputs::of(v)) {
+            Some(a) => (a.lagged, a.imu),
+            None => {
+                let (lagged, imu, _) = self.advanced(v).map_err(ModelError::new)?;
+                (lagged, imu)
+            }
+        };
         self.lagged = lagged;
         self.imu = imu;
         self.last_count = v.int(POSE_COUNT_IN);

@@ -29,8 +29,8 @@
 //! inputs: while the inputs are those of the last sample, the IMU reports the interval that
 //! ended there (a step late, as every link of a Jacobi loop is), not an empty one.
 //!
-//! Steps: `T` per step (a shorter last step to the stop time samples too; a step below a
-//! millionth of `T` takes no sample).
+//! Steps: [`fmi2_export::Sampling`]'s rule, with the period `T` (a step of `T` or the shorter
+//! last one to the stop time samples; a sliver or a step back onto the grid takes no sample).
 
 use fmi2_export::{Experiment, Model, ModelError, Values, Variable};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
@@ -49,7 +49,7 @@ pub mod vars {
     fmi2_export::variables! {
         SEED = V::parameter("seed", 0.0, "", "Seed of the noise (xoshiro256++); the accelerometer, the gyroscope, the pose sensor and the position increment draw from streams derived from it").integer().min(0.0),
         NOISE_SCALE = V::parameter("noise_scale", 1.0, "1", "Multiplies every random error figure (noise densities, turn-on biases, scale errors, pose noise); 0: perfect sensors").min(0.0),
-        SAMPLE_TIME = V::parameter("T", 0.01, "s", "Sample period of the IMU and the loop: every communication step is T (a shorter last step to the stop time too)").min(0.0),
+        SAMPLE_TIME = V::parameter("T", 0.01, "s", "Sample period of the IMU and the loop: every communication step is T (a shorter last step to the stop time samples; a sliver or a step back onto the sample grid does not)").min(0.0),
         ACC_NOISE_PSD = V::parameter("acc_noise_psd", 2.945e-6, "m2/s3", "Accelerometer white noise, density squared: N^2 with N = 1.716e-3 m/s2/sqrt(Hz) (BMI088: 175 ug/sqrt(Hz))").min(0.0),
         ACC_WALK_PSD = V::parameter("acc_bias_walk_psd", 1.0e-8, "m2/s5", "Accelerometer bias random walk, density squared: K^2 with K = 1e-4 m/s3/sqrt(Hz)").min(0.0),
         ACC_TURN_ON = V::parameter("acc_turn_on_bias", 0.196, "m/s2", "Accelerometer turn-on bias, standard deviation per axis (BMI088 zero-g offset: 20 mg)").min(0.0),
@@ -125,7 +125,7 @@ pub struct SensorsFmu {
     /// The true kinematics of the last two samples with the interval that followed each,
     /// newest last; `None` before the steps that took them.
     samples: [Option<(Kinematics, f64)>; 2],
-    sampling: crate::Sampling,
+    sampling: fmi2_export::Sampling,
 }
 
 fn triad(v: &Values, name: &str, first: [u32; 6], scale: f64) -> Result<TriadSpec, ModelError> {
@@ -206,9 +206,11 @@ impl Model for SensorsFmu {
     const DESCRIPTION: &'static str =
         "Simulated sensing: a BMI088-class IMU (specific force and body rates with white noise, bias random walk, turn-on bias, scale error, saturation, quantisation) and a motion-capture pose sensor (noise, rate, latency), seeded";
     const VARIABLES: &'static [Variable] = VARIABLES;
+    /// It samples at its period `T` ([`fmi2_export::Sampling`]).
+    const VARIABLE_STEP: bool = false;
 
     fn new(v: &mut Values, experiment: &Experiment) -> Result<Self, ModelError> {
-        let sampling = crate::Sampling::new(v.real(SAMPLE_TIME), experiment)?;
+        let sampling = fmi2_export::Sampling::new(v.real(SAMPLE_TIME), experiment, "T")?;
         let period = sampling.period;
         let k = v.real(NOISE_SCALE);
         let acc = triad(v, "acc", [ACC_NOISE_PSD, ACC_WALK_PSD, ACC_TURN_ON, ACC_SCALE, ACC_RANGE, ACC_LSB], k)?;
@@ -268,7 +270,7 @@ impl Model for SensorsFmu {
     }
 
     fn step(&mut self, t: f64, h: f64, v: &mut Values) -> Result<(), ModelError> {
-        if !self.sampling.samples(t, h)? {
+        if self.sampling.step(t, h, "T")? == fmi2_export::Sampled::Hold {
             return Ok(());
         }
         self.samples = [self.samples[1], Some((kinematics_of(v), h))];

@@ -52,13 +52,15 @@ impl Increment {
     }
 
     /// The kinematics at the interval's end from those at its start (the inverse of
-    /// [`Increment::between`]).
+    /// [`Increment::between`]): the strapdown propagation the estimator runs.
     pub fn propagate(&self, start: &Kinematics) -> Kinematics {
-        let (r, dt) = (start.attitude, self.dt);
+        let (q, dt) = (start.attitude, self.dt);
+        let r = q.to_rotation_matrix().into_inner();
+        let g = gravity();
         Kinematics {
-            position: start.position + start.velocity * dt + r * self.position - gravity() * (0.5 * dt * dt),
-            velocity: start.velocity + (r * self.force - gravity()) * dt,
-            attitude: r * UnitQuaternion::from_scaled_axis(self.angle),
+            position: start.position + (start.velocity * dt + r * self.position - g * (0.5 * dt * dt)),
+            velocity: start.velocity + (r * self.force - g) * dt,
+            attitude: q * UnitQuaternion::from_scaled_axis(self.angle),
         }
     }
 
